@@ -1,0 +1,56 @@
+cmake_minimum_required(VERSION 3.25)
+project(hawser VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+    set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(HAWSER_BUILD_TESTS "Build the tests" ${PROJECT_IS_TOP_LEVEL})
+option(HAWSER_BUILD_BENCH "Build the benchmarks" ${PROJECT_IS_TOP_LEVEL})
+option(HAWSER_BUILD_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+option(HAWSER_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+
+include(cmake/warnings.cmake)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(fmt REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(Boost 1.74 REQUIRED)
+
+if(HAWSER_BUILD_FUZZ)
+    # Coverage instrumentation for the whole library; the fuzz targets link the fuzzer driver.
+    add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+    add_link_options(-fsanitize=address,undefined)
+endif()
+if(HAWSER_SANITIZE)
+    add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+    add_link_options(-fsanitize=address,undefined)
+endif()
+
+# One library for every layer; the `layering` test keeps the layers apart.
+file(GLOB_RECURSE hawser_core_sources CONFIGURE_DEPENDS
+     ${PROJECT_SOURCE_DIR}/src/hawser/*.cpp)
+list(FILTER hawser_core_sources EXCLUDE REGEX "/src/hawser/cli/")
+add_library(hawser_core STATIC ${hawser_core_sources})
+target_include_directories(hawser_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_compile_features(hawser_core PUBLIC cxx_std_20)
+target_link_libraries(hawser_core
+                      PUBLIC Eigen3::Eigen fmt::fmt Boost::headers nlohmann_json::nlohmann_json
+                      PRIVATE hawser_warnings)
+
+file(GLOB hawser_cli_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/hawser/cli/*.cpp)
+add_executable(hawser ${hawser_cli_sources})
+target_link_libraries(hawser PRIVATE hawser_core CLI11::CLI11 hawser_warnings)
+
+if(HAWSER_BUILD_TESTS)
+    enable_testing()
+    add_subdirectory(tests)
+endif()
+if(HAWSER_BUILD_FUZZ)
+    add_subdirectory(tests/fuzz)
+endif()
+if(HAWSER_BUILD_BENCH)
+    add_subdirectory(bench)
+endif()

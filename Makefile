@@ -1,0 +1,39 @@
+# Thin wrapper over CMake presets. `make run` and `make test` are the two commands of the README.
+JOBS ?= 2
+BUILD := build/release
+FUZZ_BUILD := build/fuzz
+HAWSER := $(BUILD)/hawser
+EXAMPLE := examples/semi-400m
+FUZZ_SECONDS ?= 20
+
+.PHONY: all deps build run test fuzz bench format clean
+
+all: build
+
+deps:
+	@scripts/install-deps.sh
+
+build: deps
+	@cmake --preset release > /dev/null
+	@cmake --build --preset release -j $(JOBS)
+
+run: build
+	@scripts/run-example.sh $(HAWSER) $(EXAMPLE) out
+
+test: build fuzz
+	@ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS) -LE long
+
+# Short libFuzzer runs of every reader (seeded with the example decks); FUZZ_SECONDS each.
+fuzz: deps
+	@cmake --preset fuzz > /dev/null
+	@cmake --build --preset fuzz -j $(JOBS)
+	@scripts/run-fuzz.sh $(FUZZ_BUILD) $(FUZZ_SECONDS)
+
+bench: build
+	@$(BUILD)/bench/hawser_bench --benchmark_min_time=0.2
+
+format:
+	@git ls-files '*.cpp' '*.hpp' | xargs clang-format -i
+
+clean:
+	rm -rf build out

@@ -1,0 +1,6 @@
+find_package(benchmark REQUIRED)
+file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
+if(bench_sources)
+    add_executable(hawser_bench ${bench_sources})
+    target_link_libraries(hawser_bench PRIVATE hawser_core benchmark::benchmark_main)
+endif()

@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# Installs the Debian packages hawser needs to build, test and benchmark.
+# Only packages that are missing are installed, so a second run does nothing.
+set -euo pipefail
+
+packages=(
+    cmake g++ make pkg-config
+    libeigen3-dev      # linear algebra
+    libfmt-dev         # formatting
+    libcli11-dev       # command line
+    nlohmann-json3-dev # JSON output
+    libboost-dev       # Boost.Math (root bracketing, special functions)
+    libgtest-dev libgmock-dev
+    libbenchmark-dev
+    clang libclang-rt-14-dev # libFuzzer targets
+)
+
+missing=()
+for p in "${packages[@]}"; do
+    if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+        missing+=("$p")
+    fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+    exit 0
+fi
+
+echo "install-deps: installing ${missing[*]}"
+sudo_cmd=()
+if [ "$(id -u)" -ne 0 ]; then
+    sudo_cmd=(sudo)
+fi
+export DEBIAN_FRONTEND=noninteractive
+"${sudo_cmd[@]}" apt-get update -qq
+"${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"

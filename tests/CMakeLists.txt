@@ -1,0 +1,36 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_library(hawser_test_support INTERFACE)
+target_include_directories(hawser_test_support INTERFACE ${PROJECT_SOURCE_DIR}/tests)
+target_compile_definitions(hawser_test_support INTERFACE
+    HAWSER_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
+    HAWSER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    HAWSER_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+
+# One executable per tier; the tier is the ctest label.
+function(hawser_test_tier name label)
+    file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${ARGN})
+    if(NOT sources)
+        return()
+    endif()
+    add_executable(${name} ${sources})
+    target_link_libraries(${name} PRIVATE hawser_core hawser_test_support hawser_warnings
+                                          GTest::gtest GTest::gtest_main GTest::gmock)
+    gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+hawser_test_tier(hawser_unit_tests unit ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
+hawser_test_tier(hawser_validation_tests validation ${CMAKE_CURRENT_SOURCE_DIR}/validation/*.cpp)
+hawser_test_tier(hawser_long_tests long ${CMAKE_CURRENT_SOURCE_DIR}/long/*.cpp)
+
+# Layers are used one way (architecture.md): a folder may include only from layers above it.
+add_test(NAME layering
+         COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-layering.sh ${PROJECT_SOURCE_DIR}/src/hawser)
+set_tests_properties(layering PROPERTIES LABELS unit)
+
+# The whole command line on the shipped example: every subcommand runs and writes valid output.
+add_test(NAME example_semi_400m
+         COMMAND ${PROJECT_SOURCE_DIR}/scripts/run-example.sh $<TARGET_FILE:hawser>
+                 ${PROJECT_SOURCE_DIR}/examples/semi-400m ${CMAKE_CURRENT_BINARY_DIR}/example-out)
+set_tests_properties(example_semi_400m PROPERTIES LABELS regression)
