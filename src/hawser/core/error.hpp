@@ -35,7 +35,10 @@ private:
 /// A solver that an analysis depends on stopped short of its tolerance.
 class ConvergenceError : public std::runtime_error {
 public:
-    ConvergenceError(std::string solver, int iterations, double residual, const std::string& message);
+    ConvergenceError(std::string solver,
+                     int iterations,
+                     double residual,
+                     const std::string& message);
     [[nodiscard]] const std::string& solver() const noexcept { return solver_; }
     [[nodiscard]] int iterations() const noexcept { return iterations_; }
     [[nodiscard]] double residual() const noexcept { return residual_; }

@@ -9,14 +9,16 @@ double Segment::effective_area() const {
     return elasticity_factor * std::numbers::pi * diameter * diameter / 4.0;
 }
 
-double Segment::axial_stiffness() const { return modulus * effective_area(); }
+double Segment::axial_stiffness() const {
+    return modulus * effective_area();
+}
 
 double Buoy::force_at(double z) const {
     if (force.empty()) return 0.0;
     if (force.size() == 1 || z <= force.front().z) return force.front().force;
     if (z >= force.back().z) return force.back().force;
-    const auto upper = std::upper_bound(
-        force.begin(), force.end(), z, [](double value, const BuoyForcePoint& p) {
+    const auto upper =
+        std::upper_bound(force.begin(), force.end(), z, [](double value, const BuoyForcePoint& p) {
             return value < p.z;
         });
     const auto lower = upper - 1;
@@ -26,8 +28,8 @@ double Buoy::force_at(double z) const {
 
 double Buoy::force_slope_at(double z) const {
     if (force.size() < 2 || z <= force.front().z || z >= force.back().z) return 0.0;
-    const auto upper = std::upper_bound(
-        force.begin(), force.end(), z, [](double value, const BuoyForcePoint& p) {
+    const auto upper =
+        std::upper_bound(force.begin(), force.end(), z, [](double value, const BuoyForcePoint& p) {
             return value < p.z;
         });
     const auto lower = upper - 1;

@@ -3,10 +3,10 @@
 // directly given characteristic table (mooring file group LINE CHARACTERISTICS DATA, BUOY DATA).
 // Plain data in SI; io/ converts the file units. Segments are numbered from the anchor.
 
-#include "hawser/core/error.hpp"
-
 #include <optional>
 #include <vector>
+
+#include "hawser/core/error.hpp"
 
 namespace hawser::line {
 
@@ -24,19 +24,19 @@ enum class WaveFrequencyElasticity {
 
 /// One homogeneous piece of a line (records LC-6 and LC-7 of the mooring file).
 struct Segment {
-    int elements = 1;                ///< NEL: elements for the profile, FEM and dynamics [-]
-    int buoy = 0;                    ///< IBUOY: BUOY DATA number at the lower end, 0 = none
-    double length = 0.0;             ///< SLENG: unstretched length [m]
-    double breaking_strength = 0.0;  ///< BRKSTR [N]
+    int elements = 1;               ///< NEL: elements for the profile, FEM and dynamics [-]
+    int buoy = 0;                   ///< IBUOY: BUOY DATA number at the lower end, 0 = none
+    double length = 0.0;            ///< SLENG: unstretched length [m]
+    double breaking_strength = 0.0; ///< BRKSTR [N]
     WaveFrequencyElasticity wf_elasticity = WaveFrequencyElasticity::given_modulus; ///< ISTRAIN
-    bool istrain_given = false;      ///< ISTRAIN was written in the file (kept for round trips)
-    double diameter = 0.0;           ///< DIA: nominal diameter [m]
-    double modulus = 0.0;            ///< EMOD: modulus of elasticity [Pa]
-    double elasticity_factor = 1.0;  ///< EMFACT: 2 for chain, 1 for rope [-]
-    double w = 0.0;                  ///< UWIW: submerged weight per unit length [N/m]
-    double weight_ratio = 1.0;       ///< WATFAC: weight in water / weight in air [-]
-    double drag_normal = 0.0;        ///< CDN [-]
-    double drag_longitudinal = 0.0;  ///< CDL [-]
+    bool istrain_given = false;     ///< ISTRAIN was written in the file (kept for round trips)
+    double diameter = 0.0;          ///< DIA: nominal diameter [m]
+    double modulus = 0.0;           ///< EMOD: modulus of elasticity [Pa]
+    double elasticity_factor = 1.0; ///< EMFACT: 2 for chain, 1 for rope [-]
+    double w = 0.0;                 ///< UWIW: submerged weight per unit length [N/m]
+    double weight_ratio = 1.0;      ///< WATFAC: weight in water / weight in air [-]
+    double drag_normal = 0.0;       ///< CDN [-]
+    double drag_longitudinal = 0.0; ///< CDL [-]
     std::vector<StressStrainPoint> stress_strain; ///< LC-8; empty or one point = linear (EMOD)
 
     /// Effective cross-section EMFACT·π·DIA²/4 on which stress acts [m^2].
@@ -95,24 +95,24 @@ struct CharacteristicPoint {
 
 /// A line characteristic: a direct table or a line make-up (LINE CHARACTERISTICS DATA).
 struct LineCharacteristic {
-    int number = 0;                          ///< LICHAR
+    int number = 0;                                               ///< LICHAR
     CharacteristicSource source = CharacteristicSource::catenary; ///< LINPTY
-    int points = 40;                         ///< NPOCHA (3..40)
-    int vertical_levels = 1;                 ///< NVL (1 or 2)
+    int points = 40;                                              ///< NPOCHA (3..40)
+    int vertical_levels = 1;                                      ///< NVL (1 or 2)
 
     // LINPTY = 1
     std::vector<CharacteristicPoint> table; ///< NPOCHA rows
     bool five_column_table = false;         ///< the table was written in the older 5-column form
 
     // LINPTY = 2 or 3
-    bool seabed_contact = true;      ///< IBOTCO = 1
-    bool current_on_line = false;    ///< ICURLI = 1
-    double seabed_slope = 0.0;       ///< ANBOT: positive = seabed slopes down towards anchor [rad]
-    double fairlead_z = 0.0;         ///< TPX3: fairlead depth in vessel axes, down positive [m]
-    double anchor_z = 0.0;           ///< X3GANC: anchor depth in global axes, down positive [m]
-    double max_tension = 6.0e6;      ///< TMAX: largest tension of the table [N]
-    double friction = 1.0;           ///< FRIC: seabed friction coefficient [-]
-    std::vector<Segment> segments;   ///< NSEG segments, anchor first
+    bool seabed_contact = true;    ///< IBOTCO = 1
+    bool current_on_line = false;  ///< ICURLI = 1
+    double seabed_slope = 0.0;     ///< ANBOT: positive = seabed slopes down towards anchor [rad]
+    double fairlead_z = 0.0;       ///< TPX3: fairlead depth in vessel axes, down positive [m]
+    double anchor_z = 0.0;         ///< X3GANC: anchor depth in global axes, down positive [m]
+    double max_tension = 6.0e6;    ///< TMAX: largest tension of the table [N]
+    double friction = 1.0;         ///< FRIC: seabed friction coefficient [-]
+    std::vector<Segment> segments; ///< NSEG segments, anchor first
 
     SourceLocation at;
 };

@@ -5,10 +5,9 @@
 namespace hawser::mooring {
 
 namespace {
-template <class T>
-const T* find_numbered(const std::vector<T>& items, int n) {
-    const auto it = std::find_if(
-        items.begin(), items.end(), [n](const T& item) { return item.number == n; });
+template <class T> const T* find_numbered(const std::vector<T>& items, int n) {
+    const auto it =
+        std::find_if(items.begin(), items.end(), [n](const T& item) { return item.number == n; });
     return it == items.end() ? nullptr : &*it;
 }
 } // namespace
@@ -16,7 +15,11 @@ const T* find_numbered(const std::vector<T>& items, int n) {
 const line::LineCharacteristic* MooringSystem::find_characteristic(int n) const {
     return find_numbered(characteristics, n);
 }
-const line::Buoy* MooringSystem::find_buoy(int n) const { return find_numbered(buoys, n); }
-const LineData* MooringSystem::find_line(int n) const { return find_numbered(lines, n); }
+const line::Buoy* MooringSystem::find_buoy(int n) const {
+    return find_numbered(buoys, n);
+}
+const LineData* MooringSystem::find_line(int n) const {
+    return find_numbered(lines, n);
+}
 
 } // namespace hawser::mooring

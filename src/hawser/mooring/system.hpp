@@ -3,14 +3,14 @@
 // vessel position, lines, characteristics, buoys, thrusters, automatic thruster assistance and
 // curves. Plain data in SI (angles in rad); io/ converts the file units.
 
-#include "hawser/core/error.hpp"
-#include "hawser/core/vec.hpp"
-#include "hawser/line/line_type.hpp"
-
 #include <array>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include "hawser/core/error.hpp"
+#include "hawser/core/vec.hpp"
+#include "hawser/line/line_type.hpp"
 
 namespace hawser::mooring {
 
@@ -33,18 +33,18 @@ enum class LineInitialisation {
 
 /// LINE DATA: one mooring line.
 struct LineData {
-    int number = 0;                ///< ILINE
-    int characteristic = 0;        ///< LICHAR
+    int number = 0;                                                           ///< ILINE
+    int characteristic = 0;                                                   ///< LICHAR
     LineInitialisation initialisation = LineInitialisation::fairlead_tension; ///< INILIN
-    bool winch_operable = false;   ///< IWIRUN = 1
-    bool intact = true;            ///< INTACT = 1
-    Vec2 fairlead{0.0, 0.0};       ///< TPX1, TPX2: fairlead in vessel axes [m]
+    bool winch_operable = false;                                              ///< IWIRUN = 1
+    bool intact = true;                                                       ///< INTACT = 1
+    Vec2 fairlead{0.0, 0.0};                 ///< TPX1, TPX2: fairlead in vessel axes [m]
     std::optional<double> breaking_strength; ///< optional BRKSTR of LD-2 [N]
-    double angle = 0.0;            ///< ALFA: fairlead -> anchor, from vessel x1, clockwise [rad] (INILIN 1, 2)
-    double tension = 0.0;          ///< TENS: fairlead tension [N] (INILIN 1)
+    double angle = 0.0; ///< ALFA: fairlead -> anchor, from vessel x1, clockwise [rad] (INILIN 1, 2)
+    double tension = 0.0;             ///< TENS: fairlead tension [N] (INILIN 1)
     double horizontal_distance = 0.0; ///< XHOR [m] (INILIN 2)
-    Vec2 anchor{0.0, 0.0};         ///< X1GANC, X2GANC: anchor in global axes [m] (INILIN 3)
-    double winch_run = 0.0;        ///< XWINCH: winch run length [m]
+    Vec2 anchor{0.0, 0.0};            ///< X1GANC, X2GANC: anchor in global axes [m] (INILIN 3)
+    double winch_run = 0.0;           ///< XWINCH: winch run length [m]
     SourceLocation at;
 };
 
@@ -55,12 +55,12 @@ enum class ThrusterControl { manual = 1, automatic = 2 };
 
 /// One thruster (TD-3).
 struct Thruster {
-    int number = 0;          ///< ITHRUS
-    Vec2 position{0.0, 0.0}; ///< TTPX1, TTPX2 in vessel axes [m]
-    double force = 0.0;      ///< TFORCE [N]
-    double direction = 0.0;  ///< TDIR: from vessel x1, clockwise [rad]
-    ThrusterKind kind = ThrusterKind::fixed;         ///< ITHRTY
-    double capacity = 0.0;   ///< FTMAX [N]
+    int number = 0;                                    ///< ITHRUS
+    Vec2 position{0.0, 0.0};                           ///< TTPX1, TTPX2 in vessel axes [m]
+    double force = 0.0;                                ///< TFORCE [N]
+    double direction = 0.0;                            ///< TDIR: from vessel x1, clockwise [rad]
+    ThrusterKind kind = ThrusterKind::fixed;           ///< ITHRTY
+    double capacity = 0.0;                             ///< FTMAX [N]
     ThrusterControl control = ThrusterControl::manual; ///< ITHRDP
     SourceLocation at;
 };
@@ -75,16 +75,16 @@ struct ThrusterSystem {
 /// AUTOMATIC THRUSTER ASSISTANCE DATA. Matrices are ordered surge, sway, yaw; SI
 /// (N/m, N/rad, N·m/m, N·m/rad, and the same per m/s or rad/s for the damping).
 struct ThrusterAssistance {
-    std::string description;       ///< CHATA
-    Mat3 position_gain = Mat3::Zero(); ///< ATASTIF, G_P
-    Mat3 velocity_gain = Mat3::Zero(); ///< ATADAMP, G_V
-    Vec2 target{0.0, 0.0};         ///< TARGX1, TARGX2: global [m]
-    double target_heading = 0.0;   ///< TARGX6 [rad]
-    Vec2 reference_point{0.0, 0.0}; ///< VREFX1, VREFX2: vessel axes [m]
-    Vec3 constant_force{0.0, 0.0, 0.0}; ///< ATACF1, ATACF2 [N], ATACF6 [N·m]
+    std::string description;                    ///< CHATA
+    Mat3 position_gain = Mat3::Zero();          ///< ATASTIF, G_P
+    Mat3 velocity_gain = Mat3::Zero();          ///< ATADAMP, G_V
+    Vec2 target{0.0, 0.0};                      ///< TARGX1, TARGX2: global [m]
+    double target_heading = 0.0;                ///< TARGX6 [rad]
+    Vec2 reference_point{0.0, 0.0};             ///< VREFX1, VREFX2: vessel axes [m]
+    Vec3 constant_force{0.0, 0.0, 0.0};         ///< ATACF1, ATACF2 [N], ATACF6 [N·m]
     std::array<bool, 3> mask{true, true, true}; ///< MASK1, MASK2, MASK6
-    bool heading_priority = false; ///< IHPRTY = 1
-    bool mask_given = true;        ///< AT-11/AT-12 were present in the file
+    bool heading_priority = false;              ///< IHPRTY = 1
+    bool mask_given = true;                     ///< AT-11/AT-12 were present in the file
     SourceLocation at;
 };
 

@@ -1,0 +1,1017 @@
+// Multi-segment elastic catenary. The line is integrated from the fairlead down, segment by
+// segment, for a trial pair (H, V) of fairlead tension components; the result is the position of
+// the anchor relative to the fairlead. Newton on (ln H, V) then lands the anchor where it is.
+// Every formula is written once, templated on the number type, and evaluated with Dual<2> where
+// the Jacobian is needed. Equations: docs/theory/catenary.md.
+
+#include "hawser/line/catenary.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include <boost/math/tools/roots.hpp>
+#include <fmt/format.h>
+
+#include "hawser/core/dual.hpp"
+
+namespace hawser::line {
+
+// ------------------------------------------------------------------------------------------------
+// Elasticity
+
+Elasticity Elasticity::linear(double EA) {
+    Elasticity e;
+    e.pieces_.push_back({0.0, 1.0 / EA, 0.0});
+    return e;
+}
+
+Elasticity Elasticity::from_stress_strain(const std::vector<StressStrainPoint>& points,
+                                          double area) {
+    if (points.size() < 2) throw std::invalid_argument("a stress-strain curve needs two points");
+    std::vector<std::pair<double, double>> curve; // (tension, strain)
+    if (points.front().stress > 0.0) curve.emplace_back(0.0, 0.0);
+    for (const auto& p : points)
+        curve.emplace_back(p.stress * area, p.strain);
+    Elasticity e;
+    for (std::size_t j = 0; j + 1 < curve.size(); ++j) {
+        const auto [t0, e0] = curve[j];
+        const auto [t1, e1] = curve[j + 1];
+        if (!(t1 > t0) || !(e1 > e0))
+            throw std::invalid_argument(
+                fmt::format("stress and strain must increase along the curve (point {})", j + 1));
+        const double slope = (e1 - e0) / (t1 - t0);
+        e.pieces_.push_back({t0, slope, e0 - slope * t0});
+    }
+    return e;
+}
+
+std::size_t Elasticity::piece_index(double tension) const {
+    std::size_t j = 0;
+    while (j + 1 < pieces_.size() && tension >= pieces_[j + 1].tension_start)
+        ++j;
+    return j;
+}
+
+double Elasticity::strain(double tension) const {
+    const auto& p = pieces_[piece_index(tension)];
+    return p.slope * tension + p.offset;
+}
+
+double Elasticity::tangent_stiffness(double tension) const {
+    return 1.0 / pieces_[piece_index(tension)].slope;
+}
+
+double Elasticity::strain_integral(double tension) const {
+    double sum = 0.0;
+    for (std::size_t j = 0; j < pieces_.size(); ++j) {
+        const auto& p = pieces_[j];
+        const double lo = p.tension_start;
+        const double hi = j + 1 < pieces_.size() ? pieces_[j + 1].tension_start : tension;
+        const double top = std::min(hi, tension);
+        if (top <= lo) break;
+        sum += 0.5 * p.slope * (top * top - lo * lo) + p.offset * (top - lo);
+    }
+    return sum;
+}
+
+// ------------------------------------------------------------------------------------------------
+// Model
+
+double LineModel::total_length() const {
+    double sum = 0.0;
+    for (const auto& s : segments)
+        sum += s.length;
+    return sum;
+}
+
+LineModel make_line_model(const LineCharacteristic& characteristic, std::span<const Buoy> buoys) {
+    LineModel model;
+    model.seabed_contact = characteristic.seabed_contact;
+    model.seabed_slope = characteristic.seabed_slope;
+    model.friction = characteristic.friction;
+    for (const auto& s : characteristic.segments) {
+        CatenarySegment seg;
+        seg.length = s.length;
+        seg.w = s.w;
+        seg.breaking_strength = s.breaking_strength;
+        seg.elements = std::max(1, s.elements);
+        try {
+            seg.elasticity = s.is_nonlinear() ? Elasticity::from_stress_strain(s.stress_strain,
+                                                                               s.effective_area())
+                                              : Elasticity::linear(s.axial_stiffness());
+        } catch (const std::invalid_argument& e) {
+            throw InputError(
+                s.at, fmt::format("line characteristic {}: {}", characteristic.number, e.what()));
+        }
+        if (s.buoy > 0) {
+            const auto it = std::find_if(
+                buoys.begin(), buoys.end(), [&](const Buoy& b) { return b.number == s.buoy; });
+            if (it == buoys.end())
+                throw InputError(s.at,
+                                 fmt::format("line characteristic {}: buoy {} is not defined",
+                                             characteristic.number,
+                                             s.buoy));
+            seg.load = *it;
+        }
+        model.segments.push_back(std::move(seg));
+    }
+    return model;
+}
+
+namespace {
+
+using D2 = Dual<2>;
+
+// Relative separation below which divided differences switch to their Taylor series about the
+// midpoint; the neglected term is of order (separation)^4 ~ 1e-12.
+constexpr double taylor_threshold = 1e-3;
+// Weight change along a segment, relative to the tension, below which the segment is treated as
+// weightless (constant tension along it).
+constexpr double weightless_threshold = 1e-9;
+
+template <class T> T square(const T& x) {
+    return x * x;
+}
+
+// (asinh(a) - asinh(b)) / (a - b), accurate for a close to b (a weightless segment).
+template <class T> T divided_asinh(const T& a, const T& b) {
+    using std::asinh;
+    using std::sqrt;
+    const T d = a - b;
+    const T m = 0.5 * (a + b);
+    const double scale = std::sqrt(1.0 + square(value_of(m)));
+    if (std::abs(value_of(d)) < taylor_threshold * scale) {
+        const T s2 = 1.0 + m * m;
+        const T s = sqrt(s2);
+        // f' = 1/S, f''' = (2m^2 - 1)/S^5
+        return 1.0 / s + (2.0 * m * m - 1.0) / (s2 * s2 * s) * (d * d) / 24.0;
+    }
+    return (asinh(a) - asinh(b)) / d;
+}
+
+// (sqrt(1+a^2) - sqrt(1+b^2)) / (a - b), in the form without cancellation.
+template <class T> T divided_hypot(const T& a, const T& b) {
+    using std::sqrt;
+    return (a + b) / (sqrt(1.0 + a * a) + sqrt(1.0 + b * b));
+}
+
+// Mean of sqrt(1+x^2) over [b, a]: (G(a) - G(b)) / (a - b) with G = (x S + asinh x)/2.
+double divided_mean_hypot(double a, double b) {
+    const double d = a - b;
+    const double m = 0.5 * (a + b);
+    const double s = std::sqrt(1.0 + m * m);
+    if (std::abs(d) < taylor_threshold * s) return s + d * d / (24.0 * s * s * s); // G''' = 1/S^3
+    const auto g = [](double x) { return 0.5 * (x * std::sqrt(1.0 + x * x) + std::asinh(x)); };
+    return (g(a) - g(b)) / d;
+}
+
+template <class T> T strain_of(const ElasticPiece& p, const T& tension) {
+    return p.slope * tension + p.offset;
+}
+
+// Vertical force of a buoy/clump at depth z, with its derivative carried along.
+template <class T> T point_force(const Buoy& buoy, const T& z) {
+    const double zv = value_of(z);
+    return buoy.force_at(zv) + buoy.force_slope_at(zv) * (z - zv);
+}
+
+// Horizontal and vertical (upwards) projection of a suspended piece of unstretched length `ell`
+// whose upper end carries (H, V_up); weight w per unit length.
+template <class T> struct Projection {
+    T x{0.0};
+    T z{0.0};
+};
+
+template <class T>
+Projection<T> suspended_projection(
+    const Elasticity& elasticity, double w, const T& H, const T& V_up, const T& ell) {
+    using std::sqrt;
+    const T V_low = V_up - w * ell;
+    const T a_up = V_up / H;
+    const T a_low = V_low / H;
+    Projection<T> p{ell * divided_asinh(a_up, a_low), ell * divided_hypot(a_up, a_low)};
+    const auto pieces = elasticity.pieces();
+    if (pieces.size() == 1) {
+        const double k = pieces[0].slope;
+        p.x += ell * k * H;
+        p.z += ell * k * 0.5 * (V_up + V_low);
+        return p;
+    }
+    // Non-linear elasticity: strain = k T + c on each piece, integrated exactly between the values
+    // of V at which the tension crosses a breakpoint.
+    const double tension_scale = value_of(H) + std::abs(value_of(V_up));
+    if (std::abs(w * value_of(ell)) <= weightless_threshold * tension_scale) {
+        const T tension = sqrt(H * H + V_up * V_up);
+        const auto& piece = pieces[elasticity.piece_index(value_of(tension))];
+        p.x += ell * (piece.slope * H + piece.offset * H / tension);
+        p.z += ell * (piece.slope * V_up + piece.offset * V_up / tension);
+        return p;
+    }
+    const bool rising = value_of(V_up) > value_of(V_low);
+    const T v_min = rising ? V_low : V_up;
+    const T v_max = rising ? V_up : V_low;
+    std::array<T, 2 * 10 + 2> cuts{};
+    std::size_t n = 0;
+    cuts[n++] = v_min;
+    for (std::size_t j = 1; j < pieces.size() && n + 2 < cuts.size(); ++j) {
+        const double tj = pieces[j].tension_start;
+        if (tj <= value_of(H)) continue;
+        const T vj = sqrt(tj * tj - H * H);
+        if (value_of(vj) < value_of(v_max) && value_of(vj) > value_of(v_min)) cuts[n++] = vj;
+        if (-value_of(vj) < value_of(v_max) && -value_of(vj) > value_of(v_min)) cuts[n++] = -vj;
+    }
+    cuts[n++] = v_max;
+    std::sort(cuts.begin() + 1,
+              cuts.begin() + static_cast<std::ptrdiff_t>(n) - 1,
+              [](const T& a, const T& b) { return value_of(a) < value_of(b); });
+    const double abs_w = std::abs(w);
+    for (std::size_t i = 0; i + 1 < n; ++i) {
+        const T& v1 = cuts[i];
+        const T& v2 = cuts[i + 1];
+        const T length = (v2 - v1) / abs_w;
+        const double v_mid = 0.5 * (value_of(v1) + value_of(v2));
+        const auto& piece =
+            pieces[elasticity.piece_index(std::sqrt(square(value_of(H)) + v_mid * v_mid))];
+        const T b1 = v1 / H;
+        const T b2 = v2 / H;
+        p.x += length * (piece.slope * H + piece.offset * divided_asinh(b2, b1));
+        p.z += length * (piece.slope * 0.5 * (v1 + v2) + piece.offset * divided_hypot(b2, b1));
+    }
+    return p;
+}
+
+// Elastic stretch of a piece of unstretched length `ell` whose tension varies linearly from t1 to
+// t2 (both >= 0): the mean strain is exact on each linear piece of the strain law.
+template <class T>
+T linear_tension_stretch(const Elasticity& elasticity, const T& ell, const T& t1, const T& t2) {
+    const bool increasing = value_of(t2) >= value_of(t1);
+    const T lo = increasing ? t1 : t2;
+    const T hi = increasing ? t2 : t1;
+    const auto pieces = elasticity.pieces();
+    const std::size_t j_lo = elasticity.piece_index(value_of(lo));
+    const std::size_t j_hi = elasticity.piece_index(value_of(hi));
+    if (j_lo == j_hi) return ell * strain_of(pieces[j_lo], 0.5 * (lo + hi));
+    T stretch{0.0};
+    const T range = hi - lo;
+    T from = lo;
+    for (std::size_t j = j_lo; j <= j_hi; ++j) {
+        const T to = j == j_hi ? hi : T(pieces[j + 1].tension_start);
+        stretch += ell * ((to - from) / range) * strain_of(pieces[j], 0.5 * (from + to));
+        from = to;
+    }
+    return stretch;
+}
+
+// Stretched arc length of a suspended piece (for reporting).
+double suspended_arc(const Elasticity& elasticity, double w, double H, double V_up, double ell) {
+    const double V_low = V_up - w * ell;
+    if (elasticity.is_linear()) {
+        const double mean_tension = H * divided_mean_hypot(V_up / H, V_low / H);
+        return ell * (1.0 + elasticity.pieces()[0].slope * mean_tension);
+    }
+    // Non-linear: fine midpoint sums are enough for a reported length.
+    constexpr int steps = 64;
+    double arc = 0.0;
+    for (int i = 0; i < steps; ++i) {
+        const double v = V_up - w * ell * (i + 0.5) / steps;
+        arc += (1.0 + elasticity.strain(std::hypot(H, v))) * ell / steps;
+    }
+    return arc;
+}
+
+// The state of a trial integration, filled with plain numbers for reporting.
+struct LineTrace {
+    std::vector<double> V_top;        // virtual V at the top of each segment
+    std::vector<double> V_bottom;     // virtual V at the lower end of each segment
+    std::vector<double> node_depth;   // depth of each segment's lower end
+    std::vector<double> node_force;   // point force at each segment's lower end
+    std::vector<double> joint_above;  // tension just above joint i (lower end of segment i)
+    std::vector<double> joint_below;  // tension just below joint i
+    std::vector<double> segment_max;  // largest tension in each segment
+    int touchdown = -1;               // 0-based segment holding the touchdown, -1 = none
+    double touchdown_suspended = 0.0; // unstretched suspended length of that segment
+    double suspended_x = 0.0;
+    double suspended_z = 0.0;
+    double suspended_arc = 0.0;
+    double grounded_length = 0.0; // stretched
+    double anchor_tension = 0.0;
+    double anchor_horizontal = 0.0;
+    double anchor_vertical = 0.0;
+};
+
+// Anchor relative to the fairlead for a trial (H, V) at the fairlead.
+template <class T> struct Landing {
+    T x{0.0}; // horizontal distance anchor -> fairlead
+    T z{0.0}; // vertical span (fairlead above anchor)
+};
+
+struct Problem {
+    const LineModel* line = nullptr;
+    double fairlead_depth = 0.0;
+    double anchor_depth = 0.0;
+};
+
+template <class T>
+Landing<T> shoot(const Problem& problem, const T& H, const T& V_fairlead, LineTrace* trace) {
+    using std::sqrt;
+    const LineModel& line = *problem.line;
+    const std::size_t n = line.segments.size();
+    const double slope = line.seabed_slope;
+    const double tan_slope = std::tan(slope);
+
+    // Pass 1, downwards: virtual V along the whole line (as if nothing touched the seabed), the
+    // suspended projection of every segment and the depth of every joint.
+    std::vector<T> V_top(n), V_bottom(n);
+    std::vector<Projection<T>> projection(n);
+    std::vector<T> node_force(n, T(0.0));
+    T V = V_fairlead;
+    T depth = T(problem.fairlead_depth);
+    for (std::size_t k = n; k-- > 0;) {
+        const auto& seg = line.segments[k];
+        V_top[k] = V;
+        projection[k] = suspended_projection(seg.elasticity, seg.w, H, V, T(seg.length));
+        V_bottom[k] = V - seg.w * seg.length;
+        depth = depth + projection[k].z;
+        if (line.seabed_contact && value_of(depth) > problem.anchor_depth)
+            depth = T(problem.anchor_depth);
+        if (k > 0 && seg.load) node_force[k] = point_force(*seg.load, depth);
+        if (trace) {
+            trace->node_depth[k] = value_of(depth);
+            trace->node_force[k] = value_of(node_force[k]);
+        }
+        V = V_bottom[k] - node_force[k];
+    }
+
+    // Touchdown: the lowest point above which V exceeds the seabed tangent H tan(slope) and below
+    // which it never does again (the grounded part always ends at the anchor).
+    const T threshold = H * tan_slope;
+    int touchdown = -1;
+    T suspended_in_touchdown{0.0};
+    if (line.seabed_contact && value_of(V_bottom[0]) <= value_of(threshold)) {
+        touchdown = static_cast<int>(n); // whole line grounded unless found below
+        for (std::size_t k = 0; k < n; ++k) {
+            const auto& seg = line.segments[k];
+            if (value_of(V_top[k]) > value_of(threshold)) {
+                touchdown = static_cast<int>(k);
+                suspended_in_touchdown = (V_top[k] - threshold) / seg.w;
+                break;
+            }
+            if (k + 1 < n && value_of(V_bottom[k + 1]) > value_of(threshold)) {
+                touchdown = static_cast<int>(k); // at the joint: segment k lies on the seabed
+                suspended_in_touchdown = T(0.0);
+                break;
+            }
+        }
+    }
+
+    Landing<T> landing;
+    const std::size_t first_suspended =
+        touchdown < 0 ? 0 : std::min<std::size_t>(static_cast<std::size_t>(touchdown) + 1, n);
+    for (std::size_t k = first_suspended; k < n; ++k) {
+        landing.x += projection[k].x;
+        landing.z += projection[k].z;
+    }
+    if (touchdown >= 0 && touchdown < static_cast<int>(n) &&
+        value_of(suspended_in_touchdown) > 0.0) {
+        const auto& seg = line.segments[static_cast<std::size_t>(touchdown)];
+        const auto part = suspended_projection(seg.elasticity,
+                                               seg.w,
+                                               H,
+                                               V_top[static_cast<std::size_t>(touchdown)],
+                                               suspended_in_touchdown);
+        landing.x += part.x;
+        landing.z += part.z;
+    }
+    if (trace) {
+        trace->suspended_x = value_of(landing.x);
+        trace->suspended_z = value_of(landing.z);
+        trace->touchdown = touchdown < static_cast<int>(n) ? touchdown : static_cast<int>(n) - 1;
+        trace->touchdown_suspended = value_of(suspended_in_touchdown);
+        for (std::size_t k = 0; k < n; ++k) {
+            trace->V_top[k] = value_of(V_top[k]);
+            trace->V_bottom[k] = value_of(V_bottom[k]);
+        }
+        const double h = value_of(H);
+        for (std::size_t k = first_suspended; k < n; ++k) {
+            const auto& seg = line.segments[k];
+            trace->suspended_arc +=
+                suspended_arc(seg.elasticity, seg.w, h, trace->V_top[k], seg.length);
+            trace->segment_max[k] =
+                std::max(std::hypot(h, trace->V_top[k]), std::hypot(h, trace->V_bottom[k]));
+            if (k > 0) {
+                trace->joint_above[k] = std::hypot(h, trace->V_bottom[k]);
+                trace->joint_below[k] = std::hypot(h, trace->V_bottom[k] - trace->node_force[k]);
+            }
+        }
+        if (touchdown >= 0 && touchdown < static_cast<int>(n) && trace->touchdown_suspended > 0.0) {
+            const auto k = static_cast<std::size_t>(touchdown);
+            const auto& seg = line.segments[k];
+            trace->suspended_arc += suspended_arc(
+                seg.elasticity, seg.w, h, trace->V_top[k], trace->touchdown_suspended);
+            trace->segment_max[k] = std::hypot(h, trace->V_top[k]);
+        }
+    }
+
+    if (touchdown < 0) { // fully suspended: the last segment ends at the anchor
+        if (trace) {
+            const double h = value_of(H);
+            trace->anchor_horizontal = h;
+            trace->anchor_vertical = trace->V_bottom[0];
+            trace->anchor_tension = std::hypot(h, trace->V_bottom[0]);
+        }
+        return landing;
+    }
+
+    // Grounded part, from the touchdown to the anchor: tension falls by the slope component of the
+    // weight plus friction on the normal load, and never below zero.
+    const double cos_slope = std::cos(slope);
+    const double drop_factor = std::sin(slope) + line.friction * cos_slope;
+    T tension = H / cos_slope;
+    T grounded{0.0};
+    if (trace && touchdown + 1 < static_cast<int>(n) && value_of(suspended_in_touchdown) == 0.0)
+        trace->joint_below[static_cast<std::size_t>(touchdown) + 1] = value_of(tension);
+    const std::size_t top_grounded =
+        std::min<std::size_t>(static_cast<std::size_t>(touchdown), n - 1);
+    for (std::size_t k = top_grounded + 1; k-- > 0;) {
+        const auto& seg = line.segments[k];
+        const T ell = k == static_cast<std::size_t>(touchdown)
+                          ? T(seg.length) - suspended_in_touchdown
+                          : T(seg.length);
+        if (trace) trace->segment_max[k] = std::max(trace->segment_max[k], value_of(tension));
+        const double rate = seg.w * drop_factor; // tension drop per unit length
+        T end = tension - rate * ell;
+        T stretch{0.0};
+        if (value_of(end) >= 0.0) {
+            stretch = linear_tension_stretch(seg.elasticity, ell, tension, end);
+        } else if (value_of(tension) > 0.0) { // slack from the point where tension reaches zero
+            const T taut_length = tension / rate;
+            stretch = linear_tension_stretch(seg.elasticity, taut_length, tension, T(0.0));
+            end = T(0.0);
+        } else {
+            end = T(0.0);
+        }
+        grounded += ell + stretch;
+        tension = end;
+        if (k > 0) {
+            if (trace) trace->joint_above[k] = value_of(tension);
+            tension = tension - node_force[k] * drop_factor;
+            if (value_of(tension) < 0.0) tension = T(0.0);
+            if (trace) trace->joint_below[k] = value_of(tension);
+        }
+    }
+    landing.x += grounded * cos_slope;
+    landing.z += grounded * std::sin(slope);
+    if (trace) {
+        trace->grounded_length = value_of(grounded);
+        trace->anchor_tension = value_of(tension);
+        trace->anchor_horizontal = value_of(tension) * cos_slope;
+        trace->anchor_vertical = value_of(tension) * std::sin(slope);
+    }
+    return landing;
+}
+
+LineTrace make_trace(std::size_t n) {
+    LineTrace t;
+    for (auto* v : {&t.V_top,
+                    &t.V_bottom,
+                    &t.node_depth,
+                    &t.node_force,
+                    &t.joint_above,
+                    &t.joint_below,
+                    &t.segment_max})
+        v->assign(n, 0.0);
+    return t;
+}
+
+// Landing and its Jacobian with respect to (H, V).
+struct Linearised {
+    double x = 0.0, z = 0.0;
+    Mat2 jacobian = Mat2::Zero(); // rows (x, z), columns (H, V)
+};
+
+Linearised linearise(const Problem& problem, double H, double V) {
+    const auto landing = shoot(problem, D2(H, 0), D2(V, 1), nullptr);
+    Linearised r;
+    r.x = landing.x.v;
+    r.z = landing.z.v;
+    r.jacobian << landing.x.d[0], landing.x.d[1], landing.z.d[0], landing.z.d[1];
+    return r;
+}
+
+double line_weight_scale(const LineModel& line) {
+    double scale = 0.0;
+    for (const auto& s : line.segments) {
+        scale += std::abs(s.w) * s.length;
+        if (s.load)
+            for (const auto& p : s.load->force)
+                scale = std::max(scale, std::abs(p.force));
+    }
+    return std::max(scale, 1.0);
+}
+
+double min_horizontal(const LineModel& line, const CatenaryOptions& options) {
+    return options.min_horizontal_fraction * line_weight_scale(line);
+}
+
+std::string describe(const Problem& problem, double X, double Z) {
+    return fmt::format("line of {} segments, {:.6g} m long, horizontal distance {:.6g} m, vertical "
+                       "span {:.6g} m",
+                       problem.line->segments.size(),
+                       problem.line->total_length(),
+                       X,
+                       Z);
+}
+
+// Fills the reported quantities of a solution from a converged (H, V).
+void fill_solution(const Problem& problem, double H, double V, LineSolution& s) {
+    const LineModel& line = *problem.line;
+    const std::size_t n = line.segments.size();
+    LineTrace trace = make_trace(n);
+    const auto landing = shoot(problem, H, V, &trace);
+    const auto lin = linearise(problem, H, V);
+    s.fairlead_horizontal = H;
+    s.fairlead_vertical = V;
+    s.fairlead_tension = std::hypot(H, V);
+    s.anchor_tension = trace.anchor_tension;
+    s.anchor_horizontal = trace.anchor_horizontal;
+    s.anchor_vertical = trace.anchor_vertical;
+    s.horizontal_distance = landing.x;
+    s.vertical_span = landing.z;
+    s.length_on_seabed = trace.grounded_length;
+    s.suspended_length = trace.suspended_arc;
+    s.suspended_horizontal = trace.suspended_x;
+    s.suspended_vertical = trace.suspended_z;
+    s.top_angle_from_vertical = std::atan2(H, V);
+    s.regime = trace.touchdown < 0 ? LineRegime::fully_suspended : LineRegime::touchdown;
+    s.touchdown_segment = trace.touchdown < 0 ? 0 : trace.touchdown + 1;
+    s.joint_tensions.assign(trace.joint_above.begin() + 1, trace.joint_above.end());
+    s.joint_tensions_below.assign(trace.joint_below.begin() + 1, trace.joint_below.end());
+    s.segment_max_tensions = trace.segment_max;
+    const double det = lin.jacobian.determinant();
+    s.stiffness = std::abs(det) > 0.0 ? Mat2(lin.jacobian.inverse()) : Mat2::Zero();
+}
+
+// Newton on (ln H, V) with a backtracking line search on the closure error.
+bool newton_ends(const Problem& problem,
+                 double X,
+                 double Z,
+                 double& H,
+                 double& V,
+                 const CatenaryOptions& options,
+                 int& iterations,
+                 double& residual) {
+    const double length = problem.line->total_length();
+    const double tolerance = options.closure_tolerance * length;
+    const double tan_slope = std::tan(problem.line->seabed_slope);
+    const bool seabed = problem.line->seabed_contact;
+    constexpr double max_log_step = 2.0; // at most a factor e^2 on H per step
+    constexpr int max_backtracks = 40;
+    constexpr double sufficient_decrease = 1e-4;
+    auto lin = linearise(problem, H, V);
+    residual = std::hypot(lin.x - X, lin.z - Z);
+    for (iterations = 0; iterations < options.max_newton_iterations; ++iterations) {
+        if (residual <= tolerance) return true;
+        Mat2 J = lin.jacobian;
+        J.col(0) *= H; // d/d(ln H)
+        const Vec2 r(lin.x - X, lin.z - Z);
+        const double det = J.determinant();
+        if (!std::isfinite(det) || det == 0.0) return false;
+        Vec2 step = -J.inverse() * r;
+        if (!step.allFinite()) return false;
+        if (std::abs(step[0]) > max_log_step) step *= max_log_step / std::abs(step[0]);
+        double alpha = 1.0;
+        bool accepted = false;
+        for (int b = 0; b < max_backtracks; ++b, alpha *= 0.5) {
+            const double H_try = H * std::exp(alpha * step[0]);
+            double V_try = V + alpha * step[1];
+            // Keep some line suspended: V at the fairlead above the seabed tangent.
+            if (seabed && V_try <= H_try * tan_slope) continue;
+            const auto trial = linearise(problem, H_try, V_try);
+            const double res = std::hypot(trial.x - X, trial.z - Z);
+            if (std::isfinite(res) && res <= (1.0 - sufficient_decrease * alpha) * residual) {
+                H = H_try;
+                V = V_try;
+                lin = trial;
+                residual = res;
+                accepted = true;
+                break;
+            }
+        }
+        if (!accepted) return false;
+    }
+    return residual <= tolerance;
+}
+
+struct BracketResult {
+    double x = 0.0;
+    bool ok = false;
+    int iterations = 0;
+};
+
+// Root of f on [lo, hi] (f(lo), f(hi) of opposite signs) by TOMS 748.
+template <class F>
+BracketResult bracketed_root(F f, double lo, double hi, double f_lo, double f_hi, int max_iter) {
+    BracketResult r;
+    if (f_lo == 0.0) return {lo, true, 0};
+    if (f_hi == 0.0) return {hi, true, 0};
+    if ((f_lo > 0.0) == (f_hi > 0.0)) return r;
+    auto iterations = static_cast<std::uintmax_t>(max_iter);
+    const auto tol = boost::math::tools::eps_tolerance<double>(50);
+    try {
+        const auto [a, b] =
+            boost::math::tools::toms748_solve(f, lo, hi, f_lo, f_hi, tol, iterations);
+        r.x = 0.5 * (a + b);
+        r.ok = true;
+    } catch (const std::exception&) {
+        r.ok = false;
+    }
+    r.iterations = static_cast<int>(iterations);
+    return r;
+}
+
+// For a given H, the fairlead V that gives vertical span Z (Z increases with V).
+BracketResult
+vertical_for_span(const Problem& problem, double H, double Z, const CatenaryOptions& options) {
+    const LineModel& line = *problem.line;
+    const double scale = line_weight_scale(line);
+    const auto span = [&](double V) { return value_of(shoot(problem, H, V, nullptr).z) - Z; };
+    double lo = line.seabed_contact ? H * std::tan(line.seabed_slope) : -scale;
+    lo += 1e-12 * std::max(scale, std::abs(lo));
+    double f_lo = span(lo);
+    constexpr int max_expansions = 80;
+    for (int i = 0; f_lo > 0.0 && !line.seabed_contact && i < max_expansions; ++i) {
+        lo = lo * 2.0 - scale;
+        f_lo = span(lo);
+    }
+    double hi = std::max(lo, 0.0) + scale + H;
+    double f_hi = span(hi);
+    for (int i = 0; f_hi < 0.0 && i < max_expansions; ++i) {
+        lo = hi;
+        f_lo = f_hi;
+        hi = 2.0 * hi + scale;
+        f_hi = span(hi);
+    }
+    return bracketed_root(span, lo, hi, f_lo, f_hi, options.max_bracket_iterations);
+}
+
+// Robust fallback for both ends given: nested bracketing, outer on ln H (distance increases with
+// H at a fixed vertical span), inner on V.
+bool bracket_ends(const Problem& problem,
+                  double X,
+                  double Z,
+                  double& H,
+                  double& V,
+                  const CatenaryOptions& options,
+                  int& iterations) {
+    const double h_min = min_horizontal(*problem.line, options);
+    iterations = 0;
+    const auto distance = [&](double log_h) {
+        const double h = std::exp(log_h);
+        const auto inner = vertical_for_span(problem, h, Z, options);
+        ++iterations;
+        if (!inner.ok) return std::numeric_limits<double>::quiet_NaN();
+        return value_of(shoot(problem, h, inner.x, nullptr).x) - X;
+    };
+    double lo = std::log(h_min);
+    double f_lo = distance(lo);
+    if (!std::isfinite(f_lo)) return false;
+    double hi = std::log(std::max(line_weight_scale(*problem.line), h_min * 10.0));
+    double f_hi = distance(hi);
+    constexpr int max_expansions = 60;
+    for (int i = 0; std::isfinite(f_hi) && f_hi < 0.0 && i < max_expansions; ++i) {
+        lo = hi;
+        f_lo = f_hi;
+        hi += 1.0;
+        f_hi = distance(hi);
+    }
+    if (!std::isfinite(f_hi)) return false;
+    const auto root = bracketed_root(distance, lo, hi, f_lo, f_hi, options.max_bracket_iterations);
+    if (!root.ok) return false;
+    H = std::exp(root.x);
+    const auto inner = vertical_for_span(problem, H, Z, options);
+    if (!inner.ok) return false;
+    V = inner.x;
+    return true;
+}
+
+// Starting point for Newton: an equivalent homogeneous line (Peyrot & Goulois' estimate for a
+// slack line, the straight stretched chord for a taut one).
+void initial_guess(const LineModel& line, double X, double Z, double& H, double& V) {
+    const double length = line.total_length();
+    double weight = 0.0;
+    double compliance = 0.0;
+    for (const auto& s : line.segments) {
+        weight += s.w * s.length;
+        if (s.load && !s.load->force.empty()) weight += s.load->force.front().force;
+        compliance += s.length * s.elasticity.strain(1.0); // ~ L/EA at small tension
+    }
+    const double w = std::max(std::abs(weight) / length, 1e-6);
+    const double EA = length / std::max(compliance, 1e-300);
+    const double chord = std::hypot(X, Z);
+    if (length <= chord) {
+        const double tension = std::max(EA * (chord / length - 1.0), w * length);
+        H = tension * X / chord;
+        V = tension * Z / chord + 0.5 * weight;
+    } else {
+        const double ratio = (length * length - Z * Z) / (X * X);
+        const double lambda = X > 0.0 && ratio > 1.0 ? std::sqrt(3.0 * (ratio - 1.0)) : 0.2;
+        H = std::max(std::abs(0.5 * w * X / lambda), 1e-3 * w * length);
+        V = 0.5 * w * (Z / std::tanh(lambda) + length);
+    }
+    if (line.seabed_contact) V = std::max(V, H * std::tan(line.seabed_slope) + 1e-6 * w * length);
+}
+
+bool valid_line(const LineModel& line, std::string& why) {
+    if (line.segments.empty()) {
+        why = "the line has no segments";
+        return false;
+    }
+    for (std::size_t k = 0; k < line.segments.size(); ++k) {
+        const auto& s = line.segments[k];
+        if (!(s.length > 0.0) || !std::isfinite(s.w) || !std::isfinite(s.length)) {
+            why = fmt::format("segment {} needs a positive length and a finite weight", k + 1);
+            return false;
+        }
+        if (!(s.elasticity.pieces()[0].slope > 0.0)) {
+            why = fmt::format("segment {} needs a positive axial stiffness", k + 1);
+            return false;
+        }
+    }
+    return true;
+}
+
+} // namespace
+
+// ------------------------------------------------------------------------------------------------
+// Boundary-value problems
+
+LineSolution
+solve_line_ends(const LineModel& line, const LineEnds& ends, const CatenaryOptions& options) {
+    LineSolution s;
+    const double X = ends.horizontal_distance;
+    const double Z = ends.vertical_span();
+    const Problem problem{&line, ends.fairlead_depth, ends.anchor_depth};
+    std::string why;
+    if (!valid_line(line, why) || !(X >= 0.0) || !std::isfinite(Z)) {
+        s.status = SolveStatus::invalid_input;
+        s.message = why.empty()
+                        ? fmt::format("invalid line ends: horizontal distance {} m, vertical "
+                                      "span {} m",
+                                      X,
+                                      Z)
+                        : why;
+        return s;
+    }
+    double H = 0.0;
+    double V = 0.0;
+    initial_guess(line, X, Z, H, V);
+    int iterations = 0;
+    double residual = 0.0;
+    const bool converged = newton_ends(problem, X, Z, H, V, options, iterations, residual);
+    s.method = LineMethod::newton;
+    if (!converged) {
+        // Closer than the hanging line allows? Then the line hangs straight down (H -> 0).
+        auto hanging = solve_hanging_line(line, ends.fairlead_depth, ends.anchor_depth, options);
+        const double tolerance = options.closure_tolerance * line.total_length();
+        if (hanging.ok() && X <= hanging.horizontal_distance + tolerance) {
+            const double surplus = hanging.horizontal_distance - X;
+            hanging.iterations += iterations;
+            hanging.method = LineMethod::bracketing;
+            if (surplus > tolerance) {
+                hanging.regime = LineRegime::slack;
+                hanging.horizontal_distance = X;
+                hanging.stiffness = Mat2::Zero(); // moving an end changes nothing while slack
+                hanging.message = fmt::format("slack line: it hangs straight down and {:.6g} m of "
+                                              "surplus lies folded on the seabed",
+                                              surplus);
+            }
+            return hanging;
+        }
+        int bracket_iterations = 0;
+        if (bracket_ends(problem, X, Z, H, V, options, bracket_iterations)) {
+            s.method = LineMethod::bracketing;
+            iterations += bracket_iterations;
+            int polish = 0;
+            newton_ends(problem, X, Z, H, V, options, polish, residual);
+            iterations += polish;
+        }
+    }
+    const auto landing = shoot(problem, H, V, nullptr);
+    residual = std::hypot(landing.x - X, landing.z - Z);
+    s.iterations = iterations;
+    s.residual = residual;
+    const double tolerance = std::max(options.closure_tolerance * line.total_length(), 1e-9);
+    // Bracketing lands to round-off, which may sit a little above a very tight tolerance.
+    constexpr double bracketing_slack = 1e3;
+    const bool ok = residual <= tolerance || (s.method == LineMethod::bracketing &&
+                                              residual <= bracketing_slack * tolerance);
+    if (!ok) {
+        s.status = SolveStatus::numerical_failure;
+        s.message = fmt::format("catenary (both ends given) did not converge: {}; anchor closure "
+                                "error {:.3g} m after {} iterations (H {:.6g} N, V {:.6g} N)",
+                                describe(problem, X, Z),
+                                residual,
+                                iterations,
+                                H,
+                                V);
+        return s;
+    }
+    fill_solution(problem, H, V, s);
+    s.status = SolveStatus::converged;
+    s.message = fmt::format("converged in {} iterations ({}), closure error {:.3g} m",
+                            iterations,
+                            s.method == LineMethod::newton ? "Newton" : "bracketing",
+                            residual);
+    return s;
+}
+
+LineSolution solve_hanging_line(const LineModel& line,
+                                double fairlead_depth,
+                                double anchor_depth,
+                                const CatenaryOptions& options) {
+    LineSolution s;
+    std::string why;
+    const Problem problem{&line, fairlead_depth, anchor_depth};
+    const double Z = anchor_depth - fairlead_depth;
+    if (!valid_line(line, why) || !std::isfinite(Z)) {
+        s.status = SolveStatus::invalid_input;
+        s.message = why.empty() ? "invalid depths" : why;
+        return s;
+    }
+    const double H = min_horizontal(line, options);
+    const auto root = vertical_for_span(problem, H, Z, options);
+    s.method = LineMethod::tension_given;
+    s.iterations = root.iterations;
+    if (!root.ok) {
+        s.status = SolveStatus::no_bracket;
+        s.message = fmt::format("no hanging configuration reaches the anchor: {}",
+                                describe(problem, 0.0, Z));
+        return s;
+    }
+    fill_solution(problem, H, root.x, s);
+    s.residual = std::abs(s.vertical_span - Z);
+    s.status = SolveStatus::converged;
+    s.message = fmt::format("least tension {:.6g} N", s.fairlead_tension);
+    return s;
+}
+
+LineSolution solve_line_tension(const LineModel& line,
+                                double fairlead_tension,
+                                double fairlead_depth,
+                                double anchor_depth,
+                                const CatenaryOptions& options) {
+    LineSolution s;
+    s.method = LineMethod::tension_given;
+    std::string why;
+    const Problem problem{&line, fairlead_depth, anchor_depth};
+    const double Z = anchor_depth - fairlead_depth;
+    const double T = fairlead_tension;
+    if (!valid_line(line, why) || !(T > 0.0) || !std::isfinite(T) || !std::isfinite(Z)) {
+        s.status = SolveStatus::invalid_input;
+        s.message = why.empty() ? fmt::format("invalid fairlead tension {} N", T) : why;
+        return s;
+    }
+    const double h_min = min_horizontal(line, options);
+    if (T <= h_min) {
+        s.status = SolveStatus::invalid_input;
+        s.message = fmt::format("fairlead tension {} N is too small for this line", T);
+        return s;
+    }
+    // Parametrise by V on the circle H^2 + V^2 = T^2; the span grows with V.
+    const auto span = [&](double V) {
+        const double H = std::sqrt(std::max(T * T - V * V, h_min * h_min));
+        return value_of(shoot(problem, H, V, nullptr).z) - Z;
+    };
+    const double V_hi = std::sqrt(T * T - h_min * h_min);
+    double V_lo = line.seabed_contact ? T * std::sin(line.seabed_slope) : -V_hi;
+    V_lo += 1e-12 * T;
+    const double f_hi = span(V_hi);
+    const double f_lo = span(V_lo);
+    if (f_hi < 0.0) {
+        const auto hanging = solve_hanging_line(line, fairlead_depth, anchor_depth, options);
+        s.status = SolveStatus::no_bracket;
+        s.message = fmt::format(
+            "fairlead tension {:.6g} N is below the least possible tension {} (line hanging "
+            "straight down)",
+            T,
+            hanging.ok() ? fmt::format("{:.6g} N", hanging.fairlead_tension) : "(unknown)");
+        return s;
+    }
+    if (f_lo > 0.0) {
+        s.status = SolveStatus::no_bracket;
+        s.message = fmt::format("fairlead tension {:.6g} N: even a line lying flat from the "
+                                "fairlead spans more than {:.6g} m vertically",
+                                T,
+                                Z);
+        return s;
+    }
+    const auto root = bracketed_root(span, V_lo, V_hi, f_lo, f_hi, options.max_bracket_iterations);
+    s.iterations = root.iterations;
+    if (!root.ok) {
+        s.status = SolveStatus::max_iterations;
+        s.message = fmt::format("catenary (tension given) did not converge in {} iterations: {}",
+                                root.iterations,
+                                describe(problem, 0.0, Z));
+        return s;
+    }
+    const double V = root.x;
+    const double H = std::sqrt(std::max(T * T - V * V, h_min * h_min));
+    fill_solution(problem, H, V, s);
+    s.residual = std::abs(s.vertical_span - Z);
+    s.status = SolveStatus::converged;
+    s.message = fmt::format(
+        "converged in {} iterations, vertical closure {:.3g} m", root.iterations, s.residual);
+    return s;
+}
+
+const LineSolution& require_converged(const LineSolution& solution, int line_number) {
+    if (!solution.ok())
+        throw ConvergenceError(fmt::format("catenary, line {}", line_number),
+                               solution.iterations,
+                               solution.residual,
+                               fmt::format("line {}: {}", line_number, solution.message));
+    return solution;
+}
+
+// ------------------------------------------------------------------------------------------------
+// Profile
+
+std::vector<ProfilePoint>
+line_profile(const LineModel& line, const LineEnds& ends, const LineSolution& solution) {
+    std::vector<ProfilePoint> points;
+    if (!solution.ok()) return points;
+    const Problem problem{&line, ends.fairlead_depth, ends.anchor_depth};
+    const std::size_t n = line.segments.size();
+    LineTrace trace = make_trace(n);
+    (void)shoot(problem, solution.fairlead_horizontal, solution.fairlead_vertical, &trace);
+    const double H = solution.fairlead_horizontal;
+    const double slope = line.seabed_slope;
+    const double drop_factor = std::sin(slope) + line.friction * std::cos(slope);
+
+    // Suspended part: from the fairlead down, in the fairlead's frame; mapped to the anchor's.
+    std::vector<ProfilePoint> suspended;
+    double x = solution.horizontal_distance;
+    double depth = ends.fairlead_depth;
+    double arc = line.total_length();
+    suspended.push_back({arc, x, depth, solution.fairlead_tension, static_cast<int>(n)});
+    const int touchdown = trace.touchdown;
+    for (std::size_t k = n; k-- > 0;) {
+        const auto& seg = line.segments[k];
+        const bool in_touchdown = touchdown >= 0 && static_cast<int>(k) == touchdown;
+        if (touchdown >= 0 && static_cast<int>(k) < touchdown) break;
+        const double suspended_length = in_touchdown ? trace.touchdown_suspended : seg.length;
+        if (suspended_length <= 0.0) break;
+        const int steps = std::max(1, seg.elements);
+        double V = trace.V_top[k];
+        for (int i = 0; i < steps; ++i) {
+            const double ell = suspended_length / steps;
+            const auto p = suspended_projection(seg.elasticity, seg.w, H, V, ell);
+            V -= seg.w * ell;
+            x -= p.x;
+            depth += p.z;
+            arc -= ell;
+            suspended.push_back({arc, x, depth, std::hypot(H, V), static_cast<int>(k) + 1});
+        }
+        if (in_touchdown) break;
+    }
+    // Grounded part: straight along the seabed from the anchor to the touchdown point.
+    if (touchdown >= 0) {
+        double tension = solution.fairlead_horizontal / std::cos(slope);
+        std::vector<ProfilePoint> grounded;
+        double ground_arc = arc;
+        double along = solution.length_on_seabed;
+        const double depth_td = depth;
+        for (std::size_t k =
+                 static_cast<std::size_t>(std::min<int>(touchdown, static_cast<int>(n) - 1)) + 1;
+             k-- > 0;) {
+            const auto& seg = line.segments[k];
+            const double start = static_cast<int>(k) == touchdown
+                                     ? seg.length - trace.touchdown_suspended
+                                     : seg.length;
+            const int steps = std::max(1, seg.elements);
+            for (int i = 0; i < steps; ++i) {
+                const double ell = start / steps;
+                const double end = std::max(0.0, tension - seg.w * drop_factor * ell);
+                const double stretch = linear_tension_stretch(seg.elasticity, ell, tension, end);
+                along -= ell + stretch;
+                tension = end;
+                ground_arc -= ell;
+                grounded.push_back({ground_arc,
+                                    std::max(along, 0.0) * std::cos(slope),
+                                    depth_td + (solution.length_on_seabed - std::max(along, 0.0)) *
+                                                   std::sin(slope),
+                                    tension,
+                                    static_cast<int>(k) + 1});
+            }
+            if (k > 0) tension = std::max(0.0, tension - trace.node_force[k] * drop_factor);
+        }
+        suspended.insert(suspended.end(), grounded.begin(), grounded.end());
+    }
+    points.assign(suspended.rbegin(), suspended.rend());
+    return points;
+}
+
+} // namespace hawser::line
