@@ -315,7 +315,11 @@ struct Problem {
 };
 
 template <class T>
-Landing<T> shoot(const Problem& problem, const T& H, const T& V_fairlead, LineTrace* trace) {
+Landing<T> shoot(const Problem& problem,
+                 const T& H,
+                 const T& V_fairlead,
+                 const T& fairlead_depth,
+                 LineTrace* trace) {
     using std::sqrt;
     const LineModel& line = *problem.line;
     const std::size_t n = line.segments.size();
@@ -328,7 +332,7 @@ Landing<T> shoot(const Problem& problem, const T& H, const T& V_fairlead, LineTr
     std::vector<Projection<T>> projection(n);
     std::vector<T> node_force(n, T(0.0));
     T V = V_fairlead;
-    T depth = T(problem.fairlead_depth);
+    T depth = fairlead_depth;
     for (std::size_t k = n; k-- > 0;) {
         const auto& seg = line.segments[k];
         V_top[k] = V;
@@ -493,7 +497,7 @@ struct Linearised {
 };
 
 Linearised linearise(const Problem& problem, double H, double V) {
-    const auto landing = shoot(problem, D2(H, 0), D2(V, 1), nullptr);
+    const auto landing = shoot(problem, D2(H, 0), D2(V, 1), D2(problem.fairlead_depth), nullptr);
     Linearised r;
     r.x = landing.x.v;
     r.z = landing.z.v;
@@ -530,8 +534,15 @@ void fill_solution(const Problem& problem, double H, double V, LineSolution& s) 
     const LineModel& line = *problem.line;
     const std::size_t n = line.segments.size();
     LineTrace trace = make_trace(n);
-    const auto landing = shoot(problem, H, V, &trace);
-    const auto lin = linearise(problem, H, V);
+    const auto landing = shoot(problem, H, V, problem.fairlead_depth, &trace);
+    // Jacobian of the anchor landing with respect to (H, V) and to the fairlead's depth (which
+    // moves depth-dependent buoys); the line stiffness follows by implicit differentiation with
+    // the anchor fixed: J dHV + (dL/dzf + e_z) dzf = 0 and dZ = -dzf.
+    const auto full =
+        shoot(problem, Dual<3>(H, 0), Dual<3>(V, 1), Dual<3>(problem.fairlead_depth, 2), nullptr);
+    Mat2 J;
+    J << full.x.d[0], full.x.d[1], full.z.d[0], full.z.d[1];
+    const Vec2 depth_sensitivity(full.x.d[2], full.z.d[2] + 1.0);
     s.fairlead_horizontal = H;
     s.fairlead_vertical = V;
     s.fairlead_tension = std::hypot(H, V);
@@ -550,8 +561,14 @@ void fill_solution(const Problem& problem, double H, double V, LineSolution& s) 
     s.joint_tensions.assign(trace.joint_above.begin() + 1, trace.joint_above.end());
     s.joint_tensions_below.assign(trace.joint_below.begin() + 1, trace.joint_below.end());
     s.segment_max_tensions = trace.segment_max;
-    const double det = lin.jacobian.determinant();
-    s.stiffness = std::abs(det) > 0.0 ? Mat2(lin.jacobian.inverse()) : Mat2::Zero();
+    const double det = J.determinant();
+    if (std::abs(det) > 0.0) {
+        const Mat2 inverse = J.inverse();
+        s.stiffness.col(0) = inverse.col(0);
+        s.stiffness.col(1) = inverse * depth_sensitivity;
+    } else {
+        s.stiffness = Mat2::Zero();
+    }
 }
 
 // Newton on (ln H, V) with a backtracking line search on the closure error.
@@ -637,7 +654,9 @@ BracketResult
 vertical_for_span(const Problem& problem, double H, double Z, const CatenaryOptions& options) {
     const LineModel& line = *problem.line;
     const double scale = line_weight_scale(line);
-    const auto span = [&](double V) { return value_of(shoot(problem, H, V, nullptr).z) - Z; };
+    const auto span = [&](double V) {
+        return value_of(shoot(problem, H, V, problem.fairlead_depth, nullptr).z) - Z;
+    };
     double lo = line.seabed_contact ? H * std::tan(line.seabed_slope) : -scale;
     lo += 1e-12 * std::max(scale, std::abs(lo));
     double f_lo = span(lo);
@@ -673,7 +692,7 @@ bool bracket_ends(const Problem& problem,
         const auto inner = vertical_for_span(problem, h, Z, options);
         ++iterations;
         if (!inner.ok) return std::numeric_limits<double>::quiet_NaN();
-        return value_of(shoot(problem, h, inner.x, nullptr).x) - X;
+        return value_of(shoot(problem, h, inner.x, problem.fairlead_depth, nullptr).x) - X;
     };
     double lo = std::log(h_min);
     double f_lo = distance(lo);
@@ -799,7 +818,7 @@ solve_line_ends(const LineModel& line, const LineEnds& ends, const CatenaryOptio
             iterations += polish;
         }
     }
-    const auto landing = shoot(problem, H, V, nullptr);
+    const auto landing = shoot(problem, H, V, problem.fairlead_depth, nullptr);
     residual = std::hypot(landing.x - X, landing.z - Z);
     s.iterations = iterations;
     s.residual = residual;
@@ -883,7 +902,7 @@ LineSolution solve_line_tension(const LineModel& line,
     // Parametrise by V on the circle H^2 + V^2 = T^2; the span grows with V.
     const auto span = [&](double V) {
         const double H = std::sqrt(std::max(T * T - V * V, h_min * h_min));
-        return value_of(shoot(problem, H, V, nullptr).z) - Z;
+        return value_of(shoot(problem, H, V, problem.fairlead_depth, nullptr).z) - Z;
     };
     const double V_hi = std::sqrt(T * T - h_min * h_min);
     double V_lo = line.seabed_contact ? T * std::sin(line.seabed_slope) : -V_hi;
@@ -946,7 +965,11 @@ line_profile(const LineModel& line, const LineEnds& ends, const LineSolution& so
     const Problem problem{&line, ends.fairlead_depth, ends.anchor_depth};
     const std::size_t n = line.segments.size();
     LineTrace trace = make_trace(n);
-    (void)shoot(problem, solution.fairlead_horizontal, solution.fairlead_vertical, &trace);
+    (void)shoot(problem,
+                solution.fairlead_horizontal,
+                solution.fairlead_vertical,
+                ends.fairlead_depth,
+                &trace);
     const double H = solution.fairlead_horizontal;
     const double slope = line.seabed_slope;
     const double drop_factor = std::sin(slope) + line.friction * std::cos(slope);

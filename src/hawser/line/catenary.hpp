@@ -105,7 +105,12 @@ enum class LineRegime {
 };
 
 /// How the solution was found (recorded because fallbacks exist, style.md 3.6).
-enum class LineMethod { newton, bracketing, tension_given };
+enum class LineMethod {
+    newton,        ///< Newton on both ends
+    bracketing,    ///< the nested bracketing fallback, or the hanging line
+    tension_given, ///< boundary-value problem 1
+    table,         ///< interpolated in a characteristic table (LINPTY = 1)
+};
 
 /// Everything the CAT analysis gives for one line at one position (manual 3.6.2), SI.
 struct LineSolution {

@@ -1,0 +1,183 @@
+#include "hawser/line/characteristic.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+namespace hawser::line {
+
+namespace {
+constexpr int min_points = 3;
+constexpr int max_points = 40;
+
+CharacteristicLevel tabulate_level(const LineModel& line,
+                                   double fairlead_depth,
+                                   double anchor_depth,
+                                   int points,
+                                   double max_tension,
+                                   const CharacteristicOptions& options,
+                                   double& least_tension,
+                                   std::string& failure) {
+    CharacteristicLevel level{fairlead_depth, anchor_depth, {}};
+    const auto hanging = solve_hanging_line(line, fairlead_depth, anchor_depth, options.catenary);
+    if (!hanging.ok()) {
+        failure = fmt::format("least possible tension not found: {}", hanging.message);
+        return level;
+    }
+    least_tension = hanging.fairlead_tension;
+    const double lowest = std::max(least_tension, options.min_tension);
+    if (!(max_tension > lowest)) {
+        failure = fmt::format("TMAX {:.6g} N is not above the lowest tension of the table {:.6g} N",
+                              max_tension,
+                              lowest);
+        return level;
+    }
+    for (int k = 0; k < points; ++k) {
+        const double tension = lowest + (max_tension - lowest) * k / (points - 1);
+        if (k == 0 && lowest == least_tension) {
+            level.rows.push_back(characteristic_point(hanging));
+            continue;
+        }
+        const auto s =
+            solve_line_tension(line, tension, fairlead_depth, anchor_depth, options.catenary);
+        if (!s.ok()) {
+            failure = fmt::format("row {} (tension {:.6g} N): {}", k + 1, tension, s.message);
+            return level;
+        }
+        level.rows.push_back(characteristic_point(s));
+    }
+    return level;
+}
+} // namespace
+
+namespace {
+std::vector<double> column(const std::vector<CharacteristicPoint>& rows,
+                           double CharacteristicPoint::*field) {
+    if (rows.size() < static_cast<std::size_t>(min_points))
+        throw std::invalid_argument(
+            fmt::format("a characteristic table needs at least {} rows", min_points));
+    std::vector<double> values;
+    values.reserve(rows.size());
+    for (const auto& r : rows)
+        values.push_back(r.*field);
+    return values;
+}
+
+MonotoneCubic against_distance(const std::vector<CharacteristicPoint>& rows,
+                               double CharacteristicPoint::*field) {
+    return MonotoneCubic(column(rows, &CharacteristicPoint::horizontal_distance),
+                         column(rows, field),
+                         Extrapolation::linear);
+}
+} // namespace
+
+TableCharacteristic::TableCharacteristic(std::vector<CharacteristicPoint> rows)
+    : rows_(std::move(rows)), tension_(against_distance(rows_, &CharacteristicPoint::tension)),
+      horizontal_(against_distance(rows_, &CharacteristicPoint::horizontal)),
+      transverse_(against_distance(rows_, &CharacteristicPoint::transverse)),
+      vertical_(against_distance(rows_, &CharacteristicPoint::vertical)),
+      suspended_(against_distance(rows_, &CharacteristicPoint::suspended_length)),
+      anchor_(against_distance(rows_, &CharacteristicPoint::anchor_tension)) {
+    for (std::size_t k = 1; k < rows_.size(); ++k)
+        if (!(rows_[k].tension > rows_[k - 1].tension))
+            throw std::invalid_argument(
+                fmt::format("characteristic tension must increase with distance (row {})", k + 1));
+}
+
+CharacteristicPoint TableCharacteristic::at(double x) const {
+    return {x,
+            tension_.value(x),
+            horizontal_.value(x),
+            transverse_.value(x),
+            vertical_.value(x),
+            suspended_.value(x),
+            anchor_.value(x)};
+}
+
+double TableCharacteristic::tension_slope(double x) const {
+    return tension_.derivative(x);
+}
+double TableCharacteristic::horizontal_slope(double x) const {
+    return horizontal_.derivative(x);
+}
+
+double TableCharacteristic::distance_for_tension(double tension) const {
+    return tension_.inverse(tension);
+}
+
+bool TableCharacteristic::in_range(double x) const {
+    return x >= rows_.front().horizontal_distance && x <= rows_.back().horizontal_distance;
+}
+
+LineSolution TableCharacteristic::solution_at(double x) const {
+    const auto p = at(x);
+    LineSolution s;
+    s.fairlead_tension = p.tension;
+    s.fairlead_horizontal = p.horizontal;
+    s.fairlead_vertical = p.vertical;
+    s.anchor_tension = p.anchor_tension;
+    s.anchor_horizontal = p.anchor_tension;
+    s.horizontal_distance = x;
+    s.suspended_length = p.suspended_length;
+    s.top_angle_from_vertical = std::atan2(p.horizontal, p.vertical);
+    s.stiffness(0, 0) = horizontal_slope(x);
+    s.stiffness(1, 0) = vertical_.derivative(x);
+    s.method = LineMethod::table;
+    s.status = SolveStatus::converged;
+    s.message = in_range(x) ? "interpolated in the characteristic table"
+                            : fmt::format("extrapolated beyond the characteristic table "
+                                          "({:.6g} m to {:.6g} m)",
+                                          rows_.front().horizontal_distance,
+                                          rows_.back().horizontal_distance);
+    return s;
+}
+
+CharacteristicPoint characteristic_point(const LineSolution& s) {
+    return {s.horizontal_distance,
+            s.fairlead_tension,
+            s.fairlead_horizontal,
+            0.0,
+            s.fairlead_vertical,
+            s.suspended_length,
+            s.anchor_tension};
+}
+
+ComputedCharacteristic compute_characteristic(const LineModel& line,
+                                              double fairlead_depth,
+                                              double anchor_depth,
+                                              int points,
+                                              double max_tension,
+                                              int levels,
+                                              const CharacteristicOptions& options) {
+    ComputedCharacteristic result;
+    if (points < min_points || points > max_points || levels < 1 || levels > 2) {
+        result.message = fmt::format("a characteristic has {}..{} points and 1 or 2 vertical "
+                                     "levels (asked for {} points, {} levels)",
+                                     min_points,
+                                     max_points,
+                                     points,
+                                     levels);
+        return result;
+    }
+    for (int level = 0; level < levels; ++level) {
+        const double depth = fairlead_depth + level * options.second_level_offset;
+        std::string failure;
+        double least = 0.0;
+        auto table =
+            tabulate_level(line, depth, anchor_depth, points, max_tension, options, least, failure);
+        if (!failure.empty()) {
+            result.status = SolveStatus::numerical_failure;
+            result.message = fmt::format("vertical level {}: {}", level + 1, failure);
+            return result;
+        }
+        if (level == 0) result.least_tension = least;
+        result.levels.push_back(std::move(table));
+    }
+    result.status = SolveStatus::converged;
+    result.message = fmt::format(
+        "{} points from {:.6g} N to {:.6g} N", points, result.least_tension, max_tension);
+    return result;
+}
+
+} // namespace hawser::line

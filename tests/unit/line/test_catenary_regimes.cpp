@@ -1,0 +1,167 @@
+// Sloping seabed, non-linear elasticity and depth-dependent buoys: each checked against an
+// independent computation (closed form, brute-force integration, finite differences).
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "hawser/line/catenary.hpp"
+
+#include "support/close.hpp"
+
+namespace hawser::line {
+namespace {
+
+using test::is_close;
+
+constexpr double chain_w = 1.35e3; // [N/m]
+constexpr double chain_EA = 6.0e8; // [N]
+
+CatenarySegment segment(double length, double w, Elasticity elasticity) {
+    CatenarySegment s;
+    s.length = length;
+    s.w = w;
+    s.elasticity = std::move(elasticity);
+    s.elements = 20;
+    return s;
+}
+
+TEST(CatenarySlope, SlopingSeabedMatchesClosedForm) {
+    // Frictionless inextensible line touching down on a seabed that slopes down towards the
+    // anchor: the suspended part leaves the seabed tangentially, V_td = H tan(slope).
+    for (const double slope_deg : {-3.0, 2.0, 5.0}) {
+        const double slope = slope_deg * M_PI / 180.0;
+        const double L = 2000, H = 5.0e5, V = 8.0e5;
+        LineModel line;
+        line.segments = {segment(L, chain_w, Elasticity::linear(1e15))};
+        line.seabed_slope = slope;
+        line.friction = 0.0;
+        const double Vtd = H * std::tan(slope);
+        const double Ls = (V - Vtd) / chain_w;
+        const double xs = H / chain_w * (std::asinh(V / H) - std::asinh(Vtd / H));
+        const double zs = H / chain_w * (std::hypot(1.0, V / H) - std::hypot(1.0, Vtd / H));
+        const double Lg = L - Ls;
+        const double X = xs + Lg * std::cos(slope);
+        const double Z = zs + Lg * std::sin(slope);
+        const auto s = solve_line_ends(line, {X, 10.0, 10.0 + Z});
+        ASSERT_TRUE(s.ok()) << s.message;
+        // Closure 1e-10 of the length; the conditioning of (H, V) in (X, Z) costs ~2 digits.
+        EXPECT_TRUE(is_close(s.fairlead_horizontal, H, 1e-7, 0.0)) << slope_deg;
+        EXPECT_TRUE(is_close(s.fairlead_vertical, V, 1e-7, 0.0)) << slope_deg;
+        // Without friction the tension along the slope falls by w sin(slope) per metre.
+        const double Ta = H / std::cos(slope) - chain_w * std::sin(slope) * Lg;
+        EXPECT_TRUE(is_close(s.anchor_tension, Ta, 1e-7, 0.0)) << slope_deg;
+        EXPECT_TRUE(is_close(s.length_on_seabed, Lg, 1e-7, 0.0)) << slope_deg;
+    }
+}
+
+// Brute-force integration of the suspended elastic line from the fairlead down:
+// dx/ds = H/T (1 + e(T)), dz/ds = V/T (1 + e(T)), V(s) = V_top - w s.
+struct Span {
+    double x, z;
+};
+Span integrate(const Elasticity& e, double L, double w, double H, double V_top) {
+    constexpr int steps = 200000; // midpoint rule: error ~ (L/steps)^2, about 1e-8 relative here
+    Span span{0.0, 0.0};
+    const double ds = L / steps;
+    for (int i = 0; i < steps; ++i) {
+        const double V = V_top - w * ds * (i + 0.5);
+        const double T = std::hypot(H, V);
+        const double stretch = 1.0 + e.strain(T);
+        span.x += H / T * stretch * ds;
+        span.z += V / T * stretch * ds;
+    }
+    return span;
+}
+
+TEST(CatenaryNonlinear, LinearCurveEqualsLinearStiffness) {
+    const double area = 0.01, E = 6.0e10; // EA = 6e8 N
+    const auto curve = Elasticity::from_stress_strain({{0.0, 0.0}, {E * 0.01, 0.01}}, area);
+    LineModel a, b;
+    a.segments = {segment(2000, chain_w, Elasticity::linear(E * area))};
+    b.segments = {segment(2000, chain_w, curve)};
+    a.friction = b.friction = 0.6;
+    const LineEnds ends{1800, 20, 420};
+    const auto sa = solve_line_ends(a, ends);
+    const auto sb = solve_line_ends(b, ends);
+    ASSERT_TRUE(sa.ok() && sb.ok()) << sa.message << sb.message;
+    // A one-piece curve extrapolates linearly: the same material, so round-off only.
+    EXPECT_TRUE(is_close(sb.fairlead_horizontal, sa.fairlead_horizontal, 1e-9, 0.0));
+    EXPECT_TRUE(is_close(sb.fairlead_vertical, sa.fairlead_vertical, 1e-9, 0.0));
+    EXPECT_TRUE(is_close(sb.anchor_tension, sa.anchor_tension, 1e-8, 1e-3));
+}
+
+TEST(CatenaryNonlinear, PolyesterCurveMatchesBruteForceIntegration) {
+    // A soft, stiffening polyester-like curve: three pieces crossed along the line.
+    const double area = 0.0177; // 150 mm rope
+    const auto e = Elasticity::from_stress_strain(
+        {{0.0, 0.0}, {5.0e7, 0.03}, {1.5e8, 0.06}, {3.0e8, 0.08}}, area);
+    const double L = 1200, w = 60.0, H = 1.2e6, V = 1.4e6;
+    const auto span = integrate(e, L, w, H, V);
+    LineModel line;
+    line.segments = {segment(L, w, e)};
+    line.seabed_contact = false;
+    const auto s = solve_line_ends(line, {span.x, 0.0, span.z});
+    ASSERT_TRUE(s.ok()) << s.message;
+    // The brute force carries ~1e-8 relative error in the span; (H, V) amplify it ~100 times.
+    EXPECT_TRUE(is_close(s.fairlead_horizontal, H, 1e-5, 0.0));
+    EXPECT_TRUE(is_close(s.fairlead_vertical, V, 1e-5, 0.0));
+}
+
+TEST(CatenaryNonlinear, StiffnessMatchesFiniteDifferences) {
+    const double area = 0.0177;
+    const auto e = Elasticity::from_stress_strain(
+        {{0.0, 0.0}, {5.0e7, 0.03}, {1.5e8, 0.06}, {3.0e8, 0.08}}, area);
+    LineModel line;
+    line.segments = {segment(300, chain_w, Elasticity::linear(chain_EA)),
+                     segment(1400, 60.0, e),
+                     segment(150, chain_w, Elasticity::linear(chain_EA))};
+    line.friction = 1.0;
+    const LineEnds ends{1650, 20, 420};
+    const auto s = solve_line_ends(line, ends);
+    ASSERT_TRUE(s.ok()) << s.message;
+    const double d = 1e-3;
+    const auto p = solve_line_ends(line, {ends.horizontal_distance + d, 20, 420});
+    const auto m = solve_line_ends(line, {ends.horizontal_distance - d, 20, 420});
+    // Central differences on a C1 piecewise-smooth map: 1e-4 relative.
+    EXPECT_TRUE(is_close(
+        s.stiffness(0, 0), (p.fairlead_horizontal - m.fairlead_horizontal) / (2 * d), 1e-4, 0.0));
+    EXPECT_TRUE(is_close(
+        s.stiffness(1, 0), (p.fairlead_vertical - m.fairlead_vertical) / (2 * d), 1e-4, 0.0));
+}
+
+TEST(CatenaryBuoy, DepthDependentBuoyStiffnessMatchesFiniteDifferences) {
+    LineModel line;
+    line.segments = {segment(900, chain_w, Elasticity::linear(chain_EA)),
+                     segment(500, 400.0, Elasticity::linear(3.0e8)),
+                     segment(300, chain_w, Elasticity::linear(chain_EA))};
+    Buoy buoy;
+    buoy.number = 1;
+    // Buoyancy shrinking with depth (a compressible buoy): -300 kN at 100 m, -200 kN at 400 m.
+    buoy.force = {{100.0, -3.0e5}, {400.0, -2.0e5}};
+    line.segments[1].load = buoy;
+    line.friction = 1.0;
+    const LineEnds ends{1400, 20, 420};
+    const auto s = solve_line_ends(line, ends);
+    ASSERT_TRUE(s.ok()) << s.message;
+    const double d = 1e-3;
+    const auto xp = solve_line_ends(line, {ends.horizontal_distance + d, 20, 420});
+    const auto xm = solve_line_ends(line, {ends.horizontal_distance - d, 20, 420});
+    const auto zp = solve_line_ends(line, {ends.horizontal_distance, 20 - d, 420});
+    const auto zm = solve_line_ends(line, {ends.horizontal_distance, 20 + d, 420});
+    EXPECT_TRUE(is_close(
+        s.stiffness(0, 0), (xp.fairlead_horizontal - xm.fairlead_horizontal) / (2 * d), 1e-4, 0.0));
+    EXPECT_TRUE(is_close(
+        s.stiffness(1, 1), (zp.fairlead_vertical - zm.fairlead_vertical) / (2 * d), 1e-4, 0.0));
+    // The joint tensions step by the buoy force at the buoy's depth.
+    ASSERT_EQ(s.joint_tensions.size(), 2u);
+    const double H = s.fairlead_horizontal;
+    const double V_above = s.fairlead_vertical - chain_w * 300 - 400.0 * 500;
+    EXPECT_TRUE(is_close(s.joint_tensions[0], std::hypot(H, V_above), 1e-12, 0.0));
+    // Below the buoy V_above + B with B between 200 and 300 kN.
+    EXPECT_GT(s.joint_tensions_below[0], std::hypot(H, V_above + 2.0e5) - 1e-6);
+    EXPECT_LT(s.joint_tensions_below[0], std::hypot(H, V_above + 3.0e5) + 1e-6);
+}
+
+} // namespace
+} // namespace hawser::line
