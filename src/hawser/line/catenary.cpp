@@ -10,6 +10,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <stdexcept>
 
 #include <boost/math/tools/roots.hpp>
@@ -762,6 +763,9 @@ bool valid_line(const LineModel& line, std::string& why) {
     return true;
 }
 
+std::optional<LineSolution>
+slack_solution(const Problem& problem, double X, double Z, const CatenaryOptions& options);
+
 } // namespace
 
 // ------------------------------------------------------------------------------------------------
@@ -784,6 +788,15 @@ solve_line_ends(const LineModel& line, const LineEnds& ends, const CatenaryOptio
                         : why;
         return s;
     }
+    if (line.seabed_contact && Z <= X * std::tan(line.seabed_slope)) {
+        s.status = SolveStatus::invalid_input;
+        s.message = fmt::format("the fairlead lies in or below the seabed: {:.6g} m above the "
+                                "anchor where the seabed, sloping {:.3g} deg, is {:.6g} m above it",
+                                Z,
+                                line.seabed_slope / std::numbers::pi * 180.0,
+                                X * std::tan(line.seabed_slope));
+        return s;
+    }
     double H = 0.0;
     double V = 0.0;
     initial_guess(line, X, Z, H, V);
@@ -792,22 +805,12 @@ solve_line_ends(const LineModel& line, const LineEnds& ends, const CatenaryOptio
     const bool converged = newton_ends(problem, X, Z, H, V, options, iterations, residual);
     s.method = LineMethod::newton;
     if (!converged) {
-        // Closer than the hanging line allows? Then the line hangs straight down (H -> 0).
-        auto hanging = solve_hanging_line(line, ends.fairlead_depth, ends.anchor_depth, options);
-        const double tolerance = options.closure_tolerance * line.total_length();
-        if (hanging.ok() && X <= hanging.horizontal_distance + tolerance) {
-            const double surplus = hanging.horizontal_distance - X;
-            hanging.iterations += iterations;
-            hanging.method = LineMethod::bracketing;
-            if (surplus > tolerance) {
-                hanging.regime = LineRegime::slack;
-                hanging.horizontal_distance = X;
-                hanging.stiffness = Mat2::Zero(); // moving an end changes nothing while slack
-                hanging.message = fmt::format("slack line: it hangs straight down and {:.6g} m of "
-                                              "surplus lies folded on the seabed",
-                                              surplus);
-            }
-            return hanging;
+        // More line than the path "along the seabed to below the fairlead, then straight up"
+        // needs? Then it is slack: the top hangs vertically (H -> 0) over the seabed below the
+        // fairlead and the surplus lies folded on the seabed.
+        if (auto slack = slack_solution(problem, X, Z, options)) {
+            slack->iterations += iterations;
+            return *slack;
         }
         int bracket_iterations = 0;
         if (bracket_ends(problem, X, Z, H, V, options, bracket_iterations)) {
@@ -876,6 +879,46 @@ LineSolution solve_hanging_line(const LineModel& line,
     s.message = fmt::format("least tension {:.6g} N", s.fairlead_tension);
     return s;
 }
+
+namespace {
+std::optional<LineSolution>
+slack_solution(const Problem& problem, double X, double Z, const CatenaryOptions& options) {
+    const LineModel& line = *problem.line;
+    if (!line.seabed_contact) {
+        // No seabed: only the vertical hanging line itself (X ~ 0) is "slack".
+        auto hanging =
+            solve_hanging_line(line, problem.fairlead_depth, problem.anchor_depth, options);
+        if (!hanging.ok() ||
+            X > hanging.horizontal_distance + options.closure_tolerance * line.total_length())
+            return std::nullopt;
+        hanging.horizontal_distance = X;
+        return hanging;
+    }
+    const double slope = line.seabed_slope;
+    const double height_below_fairlead = Z - X * std::tan(slope); // fairlead above the seabed
+    if (!(height_below_fairlead > 0.0)) return std::nullopt;
+    LineModel flat = line;
+    flat.seabed_slope = 0.0;
+    auto hanging = solve_hanging_line(
+        flat, problem.fairlead_depth, problem.fairlead_depth + height_below_fairlead, options);
+    const double needed = X / std::cos(slope); // seabed path from the anchor to below the fairlead
+    const double tolerance = options.closure_tolerance * line.total_length();
+    if (!hanging.ok() || hanging.length_on_seabed < needed - tolerance) return std::nullopt;
+    const double surplus = hanging.length_on_seabed - needed;
+    hanging.method = LineMethod::bracketing;
+    hanging.horizontal_distance = X;
+    hanging.vertical_span = Z;
+    hanging.anchor_tension = hanging.anchor_horizontal = hanging.anchor_vertical = 0.0;
+    if (surplus > tolerance) {
+        hanging.regime = LineRegime::slack;
+        hanging.stiffness = Mat2::Zero(); // moving an end changes nothing while slack
+        hanging.message = fmt::format("slack line: it hangs straight down and {:.6g} m of surplus "
+                                      "lies folded on the seabed",
+                                      surplus);
+    }
+    return hanging;
+}
+} // namespace
 
 LineSolution solve_line_tension(const LineModel& line,
                                 double fairlead_tension,
