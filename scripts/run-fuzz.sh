@@ -22,7 +22,7 @@ for target in "$build"/tests/fuzz/fuzz_*; do
         tail -40 "$build/fuzz-$reader.log"
         status=1
     else
-        grep -E '^Done|^#[0-9]+.*DONE' "$build/fuzz-$reader.log" | tail -1 || true
+        grep -aE '^Done|DONE' "$build/fuzz-$reader.log" | tail -1 || true
     fi
 done
 exit $status

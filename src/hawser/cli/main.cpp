@@ -1,7 +1,34 @@
-#include <CLI/CLI.hpp>
+// hawser's command line. Exit codes: 0 ok, 1 some computations failed, 2 bad input,
+// 3 internal error; bad arguments keep CLI11's own codes.
+
+#include <exception>
+
+#include <fmt/format.h>
+
+#include "hawser/cli/commands.hpp"
+#include "hawser/core/error.hpp"
 
 int main(int argc, char** argv) {
     CLI::App app{"hawser: static and dynamic analysis of moored vessels"};
+    app.require_subcommand(1);
+    const auto run_line = hawser::cli::add_line_command(app);
+    const auto run_characteristics = hawser::cli::add_characteristics_command(app);
     CLI11_PARSE(app, argc, argv);
-    return 0;
+    try {
+        if (app.got_subcommand("line")) return run_line();
+        if (app.got_subcommand("characteristics")) return run_characteristics();
+        return 0;
+    } catch (const hawser::InputError& e) {
+        fmt::print(stderr, "{}\n", e.describe());
+        return 2;
+    } catch (const hawser::ConvergenceError& e) {
+        fmt::print(stderr, "error: {}\n", e.what());
+        return 1;
+    } catch (const hawser::NotApplicable& e) {
+        fmt::print(stderr, "** Chosen method of calculation not applicable ** ({})\n", e.what());
+        return 1;
+    } catch (const std::exception& e) {
+        fmt::print(stderr, "internal error: {}\n", e.what());
+        return 3;
+    }
 }

@@ -13,6 +13,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include <boost/container/small_vector.hpp>
 #include <boost/math/tools/roots.hpp>
 #include <fmt/format.h>
 
@@ -313,7 +314,26 @@ struct Problem {
     const LineModel* line = nullptr;
     double fairlead_depth = 0.0;
     double anchor_depth = 0.0;
+    // Seabed slope functions, computed once per solve.
+    double tan_slope = 0.0;
+    double sin_slope = 0.0;
+    double cos_slope = 1.0;
+
+    Problem(const LineModel* l, double fairlead, double anchor)
+        : line(l), fairlead_depth(fairlead), anchor_depth(anchor),
+          tan_slope(std::tan(l->seabed_slope)), sin_slope(std::sin(l->seabed_slope)),
+          cos_slope(std::cos(l->seabed_slope)) {}
 };
+
+// Most lines have a handful of segments: keep the per-segment work arrays off the heap.
+constexpr std::size_t inline_segments = 8;
+template <class T> using SegmentArray = boost::container::small_vector<T, inline_segments>;
+
+bool has_depth_dependent_load(const LineModel& line) {
+    return std::any_of(line.segments.begin(), line.segments.end(), [](const CatenarySegment& s) {
+        return s.load && s.load->force.size() > 1;
+    });
+}
 
 template <class T>
 Landing<T> shoot(const Problem& problem,
@@ -324,14 +344,13 @@ Landing<T> shoot(const Problem& problem,
     using std::sqrt;
     const LineModel& line = *problem.line;
     const std::size_t n = line.segments.size();
-    const double slope = line.seabed_slope;
-    const double tan_slope = std::tan(slope);
+    const double tan_slope = problem.tan_slope;
 
     // Pass 1, downwards: virtual V along the whole line (as if nothing touched the seabed), the
     // suspended projection of every segment and the depth of every joint.
-    std::vector<T> V_top(n), V_bottom(n);
-    std::vector<Projection<T>> projection(n);
-    std::vector<T> node_force(n, T(0.0));
+    SegmentArray<T> V_top(n), V_bottom(n);
+    SegmentArray<Projection<T>> projection(n);
+    SegmentArray<T> node_force(n, T(0.0));
     T V = V_fairlead;
     T depth = fairlead_depth;
     for (std::size_t k = n; k-- > 0;) {
@@ -432,8 +451,8 @@ Landing<T> shoot(const Problem& problem,
 
     // Grounded part, from the touchdown to the anchor: tension falls by the slope component of the
     // weight plus friction on the normal load, and never below zero.
-    const double cos_slope = std::cos(slope);
-    const double drop_factor = std::sin(slope) + line.friction * cos_slope;
+    const double cos_slope = problem.cos_slope;
+    const double drop_factor = problem.sin_slope + line.friction * cos_slope;
     T tension = H / cos_slope;
     T grounded{0.0};
     if (trace && touchdown + 1 < static_cast<int>(n) && value_of(suspended_in_touchdown) == 0.0)
@@ -468,12 +487,12 @@ Landing<T> shoot(const Problem& problem,
         }
     }
     landing.x += grounded * cos_slope;
-    landing.z += grounded * std::sin(slope);
+    landing.z += grounded * problem.sin_slope;
     if (trace) {
         trace->grounded_length = value_of(grounded);
         trace->anchor_tension = value_of(tension);
         trace->anchor_horizontal = value_of(tension) * cos_slope;
-        trace->anchor_vertical = value_of(tension) * std::sin(slope);
+        trace->anchor_vertical = value_of(tension) * problem.sin_slope;
     }
     return landing;
 }
@@ -539,11 +558,16 @@ void fill_solution(const Problem& problem, double H, double V, LineSolution& s) 
     // Jacobian of the anchor landing with respect to (H, V) and to the fairlead's depth (which
     // moves depth-dependent buoys); the line stiffness follows by implicit differentiation with
     // the anchor fixed: J dHV + (dL/dzf + e_z) dzf = 0 and dZ = -dzf.
-    const auto full =
-        shoot(problem, Dual<3>(H, 0), Dual<3>(V, 1), Dual<3>(problem.fairlead_depth, 2), nullptr);
     Mat2 J;
-    J << full.x.d[0], full.x.d[1], full.z.d[0], full.z.d[1];
-    const Vec2 depth_sensitivity(full.x.d[2], full.z.d[2] + 1.0);
+    Vec2 depth_sensitivity(0.0, 1.0);
+    if (has_depth_dependent_load(line)) {
+        const auto full = shoot(
+            problem, Dual<3>(H, 0), Dual<3>(V, 1), Dual<3>(problem.fairlead_depth, 2), nullptr);
+        J << full.x.d[0], full.x.d[1], full.z.d[0], full.z.d[1];
+        depth_sensitivity += Vec2(full.x.d[2], full.z.d[2]);
+    } else {
+        J = linearise(problem, H, V).jacobian;
+    }
     s.fairlead_horizontal = H;
     s.fairlead_vertical = V;
     s.fairlead_tension = std::hypot(H, V);

@@ -1,0 +1,18 @@
+#pragma once
+// The subcommands of the hawser command line. Each registers its options on the CLI11 app and
+// returns the function that runs it (exit code 0 ok, 1 some lines failed).
+
+#include <functional>
+
+#include <CLI/CLI.hpp>
+
+namespace hawser::cli {
+
+using Runner = std::function<int()>;
+
+/// `hawser line FILE.mim [--line N] [--tension T | --distance X] [--json] [--profile]`
+Runner add_line_command(CLI::App& app);
+/// `hawser characteristics FILE.mim --line N [--csv | --json]`
+Runner add_characteristics_command(CLI::App& app);
+
+} // namespace hawser::cli

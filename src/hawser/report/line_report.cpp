@@ -1,0 +1,161 @@
+#include "hawser/report/line_report.hpp"
+
+#include <cctype>
+#include <cstddef>
+#include <string>
+
+#include <fmt/format.h>
+
+#include "hawser/core/units.hpp"
+#include "hawser/report/tables.hpp"
+
+namespace hawser::report {
+
+namespace {
+
+// The joint label of the manual; from joint 9 on it no longer fits before the colon, and the
+// shorter form keeps the colon in column 48 up to three-digit segment numbers.
+std::string joint_label(std::size_t lower_segment) {
+    std::string label = fmt::format(
+        "Tension at connection between segments {} and {}", lower_segment, lower_segment + 1);
+    if (label.size() + 1 >= colon_column)
+        label = fmt::format(
+            "Tension at connection of segments {} and {}", lower_segment, lower_segment + 1);
+    return label;
+}
+
+std::string capitalised(std::string text) {
+    if (!text.empty())
+        text.front() = static_cast<char>(std::toupper(static_cast<unsigned char>(text.front())));
+    return text;
+}
+
+// Column headings of §8.10; each number is right-justified to the end of its heading.
+constexpr std::string_view characteristic_heading = " Hor. dist.  Tension  Hor. comp.  Transv. "
+                                                    "comp.  Vert. comp.  Susp. length  Anchor "
+                                                    "force\n";
+constexpr std::string_view characteristic_units = "    (m)       (kN)      (kN)         (kN)"
+                                                  "           (kN)          (m)           (kN)\n";
+constexpr int characteristic_decimals = 2;
+
+std::string characteristic_rows(const std::vector<line::CharacteristicPoint>& rows) {
+    constexpr int d = characteristic_decimals;
+    std::string text{characteristic_heading};
+    text += characteristic_units;
+    for (const auto& p : rows) {
+        text += fixed(p.horizontal_distance, 11, d);
+        text += fixed(p.tension / units::kN, 9, d);
+        text += fixed(p.horizontal / units::kN, 12, d);
+        text += fixed(p.transverse / units::kN, 15, d);
+        text += fixed(p.vertical / units::kN, 13, d);
+        text += fixed(p.suspended_length, 14, d);
+        text += fixed(p.anchor_tension / units::kN, 14, d);
+        text += '\n';
+    }
+    return text;
+}
+
+std::string characteristic_title(int number) {
+    return title_block(fmt::format("LINE CHARACTERISTIC NO.{:3d}", number));
+}
+
+constexpr std::string_view characteristic_csv_header =
+    "level,horizontal_distance_m,tension_kN,horizontal_kN,transverse_kN,vertical_kN,"
+    "suspended_length_m,anchor_tension_kN\n";
+
+void append_csv_rows(std::string& csv,
+                     std::size_t level,
+                     const std::vector<line::CharacteristicPoint>& rows) {
+    for (const auto& p : rows) {
+        csv += fmt::format("{},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g}\n",
+                           level,
+                           p.horizontal_distance,
+                           p.tension / units::kN,
+                           p.horizontal / units::kN,
+                           p.transverse / units::kN,
+                           p.vertical / units::kN,
+                           p.suspended_length,
+                           p.anchor_tension / units::kN);
+    }
+}
+
+} // namespace
+
+std::string
+line_data_block(int line_number, const line::LineSolution& solution, std::string_view method) {
+    const auto& s = solution;
+    std::string text = title_block(fmt::format("COMPUTATION OF LINE DATA ({} - analysis)", method));
+    text += labelled_line("Line number", fmt::format("{:8d}", line_number));
+    if (!s.ok()) {
+        text += fmt::format(" *** Line data not found: {} ***\n", s.message);
+        return text;
+    }
+    text += labelled_value("Line tension", s.fairlead_tension / units::kN, "kN");
+    text +=
+        labelled_value("Horizontal component of tension", s.fairlead_horizontal / units::kN, "kN");
+    text += labelled_value("Vertical component of tension", s.fairlead_vertical / units::kN, "kN");
+    text += labelled_value("Tension at anchor", s.anchor_tension / units::kN, "kN");
+    text += labelled_value("Horizontal distance to anchor", s.horizontal_distance, "m");
+    text += labelled_value("Length on seabed", s.length_on_seabed, "m");
+    text += labelled_value("Suspended length", s.suspended_length, "m");
+    text +=
+        labelled_value("Horizontal projection of suspended length", s.suspended_horizontal, "m");
+    text += labelled_value("Vertical projection of suspended length", s.suspended_vertical, "m");
+    text += labelled_value(
+        "Angle at upper end from vertical", units::to_degrees(s.top_angle_from_vertical), "deg");
+    for (std::size_t j = 0; j < s.joint_tensions.size(); ++j)
+        text += labelled_value(joint_label(j + 1), s.joint_tensions[j] / units::kN, "kN");
+    if (s.regime == line::LineRegime::slack)
+        text += fmt::format(" ** {} **\n", capitalised(s.message));
+    return text;
+}
+
+std::string characteristic_table(int characteristic_number,
+                                 const line::ComputedCharacteristic& characteristic) {
+    std::string text = characteristic_title(characteristic_number);
+    const auto& levels = characteristic.levels;
+    for (std::size_t k = 0; k < levels.size(); ++k) {
+        if (k > 0) text += '\n';
+        if (levels.size() > 1 || !characteristic.ok())
+            text += labelled_line("Vertical level", fmt::format("{:8d}", k + 1));
+        text += labelled_value("Fairlead depth", levels[k].fairlead_depth, "m");
+        text += labelled_value("Anchor depth", levels[k].anchor_depth, "m");
+        text += characteristic_rows(levels[k].rows);
+    }
+    if (!characteristic.ok())
+        text +=
+            fmt::format(" *** Line characteristic not computed: {} ***\n", characteristic.message);
+    return text;
+}
+
+std::string characteristic_table(int characteristic_number,
+                                 const std::vector<line::CharacteristicPoint>& rows) {
+    return characteristic_title(characteristic_number) + characteristic_rows(rows);
+}
+
+std::string characteristic_csv(const line::ComputedCharacteristic& characteristic) {
+    std::string csv{characteristic_csv_header};
+    for (std::size_t k = 0; k < characteristic.levels.size(); ++k)
+        append_csv_rows(csv, k + 1, characteristic.levels[k].rows);
+    return csv;
+}
+
+std::string characteristic_csv(const std::vector<line::CharacteristicPoint>& rows) {
+    std::string csv{characteristic_csv_header};
+    append_csv_rows(csv, 1, rows);
+    return csv;
+}
+
+std::string line_profile_csv(const std::vector<line::ProfilePoint>& profile) {
+    std::string csv = "arc_length_m,x_m,depth_m,tension_kN,segment\n";
+    for (const auto& p : profile)
+        csv += fmt::format("{:.9g},{:.9g},{:.9g},{:.9g},{}\n",
+                           p.arc_length,
+                           p.x,
+                           p.depth,
+                           p.tension / units::kN,
+                           p.segment);
+    return csv;
+}
+
+} // namespace hawser::report
