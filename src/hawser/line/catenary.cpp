@@ -348,7 +348,7 @@ Landing<T> shoot(const Problem& problem,
 
     // Pass 1, downwards: virtual V along the whole line (as if nothing touched the seabed), the
     // suspended projection of every segment and the depth of every joint.
-    SegmentArray<T> V_top(n), V_bottom(n);
+    SegmentArray<T> V_top(n, T(0.0)), V_bottom(n, T(0.0));
     SegmentArray<Projection<T>> projection(n);
     SegmentArray<T> node_force(n, T(0.0));
     T V = V_fairlead;
