@@ -116,9 +116,9 @@ std::string compact_form(const Decimal& d) {
     return best;
 }
 
-bool reads_back(const Decimal& d, double si_value, double unit) {
+bool reads_back(const Decimal& d, double value, double unit) {
     const auto parsed = parse_number(exponent_form(d, 1));
-    return parsed && *parsed * unit == si_value;
+    return parsed && *parsed * unit == value;
 }
 
 RealText make_text(const Decimal& d, bool exact) {
@@ -126,7 +126,7 @@ RealText make_text(const Decimal& d, bool exact) {
 }
 
 /// Last resort: a double next to the quotient whose shortest form reads back exactly.
-std::optional<Decimal> search_neighbours(double quotient, double si_value, double unit) {
+std::optional<Decimal> search_neighbours(double quotient, double value, double unit) {
     double up = quotient;
     double down = quotient;
     for (int step = 0; step < neighbour_steps; ++step) {
@@ -134,7 +134,7 @@ std::optional<Decimal> search_neighbours(double quotient, double si_value, doubl
         down = std::nextafter(down, -INFINITY);
         for (const double candidate : {up, down}) {
             const Decimal d = to_decimal(candidate, 0);
-            if (reads_back(d, si_value, unit)) return d;
+            if (reads_back(d, value, unit)) return d;
         }
     }
     return std::nullopt;
@@ -151,23 +151,23 @@ std::string join(const std::vector<std::string>& items) {
 
 } // namespace
 
-RealText format_real(double si_value, double unit, int max_digits) {
-    if (!std::isfinite(si_value)) {
-        throw std::invalid_argument(fmt::format("cannot write the non-finite value {}", si_value));
+RealText format_real(double value, double unit, int max_digits) {
+    if (!std::isfinite(value)) {
+        throw std::invalid_argument(fmt::format("cannot write the non-finite value {}", value));
     }
-    if (si_value == 0.0) return {"0.", "0", 1, true};
-    const double quotient = si_value / unit;
+    if (value == 0.0) return {"0.", "0", 1, true};
+    const double quotient = value / unit;
     if (!std::isfinite(quotient) || quotient == 0.0) {
         throw std::invalid_argument(
-            fmt::format("cannot write {} in units of {}: out of range", si_value, unit));
+            fmt::format("cannot write {} in units of {}: out of range", value, unit));
     }
     const int limit = std::clamp(max_digits, 1, max_significant_digits);
     for (int digits = 1; digits <= limit; ++digits) {
         const Decimal d = to_decimal(quotient, digits);
-        if (reads_back(d, si_value, unit)) return make_text(d, true);
+        if (reads_back(d, value, unit)) return make_text(d, true);
     }
     if (limit == max_significant_digits) {
-        if (const auto d = search_neighbours(quotient, si_value, unit)) return make_text(*d, true);
+        if (const auto d = search_neighbours(quotient, value, unit)) return make_text(*d, true);
     }
     return make_text(to_decimal(quotient, limit), false);
 }
@@ -177,8 +177,8 @@ RecordWriter& RecordWriter::integer(long long value) {
     return *this;
 }
 
-RecordWriter& RecordWriter::real(double si_value, double unit) {
-    items_.push_back({{}, si_value, unit, true});
+RecordWriter& RecordWriter::real(double value, double unit) {
+    items_.push_back({{}, value, unit, true});
     return *this;
 }
 
@@ -193,7 +193,7 @@ std::string RecordWriter::str(bool* exact) const {
     std::vector<std::string> compact;
     bool all_exact = true;
     for (const auto& item : items_) {
-        reals.push_back(item.is_real ? format_real(item.si_value, item.unit) : RealText{});
+        reals.push_back(item.is_real ? format_real(item.value, item.unit) : RealText{});
         all_exact = all_exact && reals.back().exact;
         readable.push_back(item.is_real ? reals.back().readable : item.fixed);
         compact.push_back(item.is_real ? reals.back().compact : item.fixed);
@@ -207,7 +207,7 @@ std::string RecordWriter::str(bool* exact) const {
          --digits) {
         for (std::size_t i = 0; i < items_.size(); ++i) {
             if (items_[i].is_real && reals[i].digits > digits) {
-                compact[i] = format_real(items_[i].si_value, items_[i].unit, digits).compact;
+                compact[i] = format_real(items_[i].value, items_[i].unit, digits).compact;
                 if (exact) *exact = false;
             }
         }

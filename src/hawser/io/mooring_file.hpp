@@ -73,14 +73,14 @@ inline constexpr Names<5> buoy_drag = {"CDH", "CDV", "BMASS", "CMH", "CMV"}; // 
 inline constexpr Names<1> thruster_count = {"NTHRUS"};                       // TD-2
 inline constexpr Names<8> thruster = {
     "ITHRUS", "TTPX1", "TTPX2", "TFORCE", "TDIR", "ITHRTY", "FTMAX", "ITHRDP"}; // TD-3
+// AT-2..4, one row per record.
 inline constexpr std::array<Names<3>, 3> stiffness = {{
-    // AT-2..4
     {"ATASTIF(1,1)", "ATASTIF(1,2)", "ATASTIF(1,3)"},
     {"ATASTIF(2,1)", "ATASTIF(2,2)", "ATASTIF(2,3)"},
     {"ATASTIF(3,1)", "ATASTIF(3,2)", "ATASTIF(3,3)"},
 }};
+// AT-5..7, one row per record.
 inline constexpr std::array<Names<3>, 3> damping = {{
-    // AT-5..7
     {"ATADAMP(1,1)", "ATADAMP(1,2)", "ATADAMP(1,3)"},
     {"ATADAMP(2,1)", "ATADAMP(2,2)", "ATADAMP(2,3)"},
     {"ATADAMP(3,1)", "ATADAMP(3,2)", "ATADAMP(3,3)"},

@@ -181,16 +181,16 @@ struct RealText {
     bool exact = true;    ///< reading back gives exactly the value (false only if impossible)
 };
 
-/// Formats `si_value / unit` with the fewest significant digits (at most `max_digits`) such that
-/// parse_number(text) * unit == si_value. Throws std::invalid_argument for a non-finite value.
-[[nodiscard]] RealText format_real(double si_value, double unit = 1.0, int max_digits = 17);
+/// Formats `value / unit` with the fewest significant digits (at most `max_digits`) such that
+/// parse_number(text) * unit == value. Throws std::invalid_argument for a non-finite value.
+[[nodiscard]] RealText format_real(double value, double unit = 1.0, int max_digits = 17);
 
 /// Builds one data record of at most 80 columns, items separated by one blank.
 class RecordWriter {
 public:
     RecordWriter& integer(long long value);
     /// A real given in SI, written in file units (`unit` = SI value of one file unit).
-    RecordWriter& real(double si_value, double unit = 1.0);
+    RecordWriter& real(double value, double unit = 1.0);
     RecordWriter& word(std::string_view text);
     /// The record. Uses the readable forms when they fit 80 columns, the compact forms otherwise,
     /// and as a last resort fewer digits; `exact` (when given) is then set false.
@@ -199,7 +199,7 @@ public:
 private:
     struct Item {
         std::string fixed; ///< integers and words
-        double si_value = 0.0;
+        double value = 0.0;
         double unit = 1.0;
         bool is_real = false;
     };

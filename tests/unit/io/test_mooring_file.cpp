@@ -618,7 +618,7 @@ TEST_P(MooringFileError, IsReportedWithFieldLineAndColumn) {
 
 // Small valid pieces the cases are built from.
 const std::string buoy = "BUOY DATA\n1 1\n0 -5\n0 0 1 0 0\n";        // 4 lines
-const std::string table_char = "LINE CHARACTERISTICS DATA\n1\n1 3\n" // 3 lines
+const std::string table_char = "LINE CHARACTERISTICS DATA\n1\n1 3\n" // 6 lines
                                "10 1 1 0 0 5 0\n20 2 2 0 0 10 0\n30 3 3 0 0 15 0\n";
 const std::string lines_1 = "LINE DATA\n1 1 1\n0 0\n0 100\n"; // 4 lines
 
