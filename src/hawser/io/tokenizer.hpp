@@ -181,8 +181,9 @@ struct RealText {
     bool exact = true;    ///< reading back gives exactly the value (false only if impossible)
 };
 
-/// Formats `value / unit` with the fewest significant digits (at most `max_digits`) such that
-/// parse_number(text) * unit == value. Throws std::invalid_argument for a non-finite value.
+/// Formats the SI `value` in file units (value / unit) with the fewest significant digits (at
+/// most `max_digits`) such that parse_number(text) * unit == value, i.e. the reader's conversion
+/// gives the same double back. Throws std::invalid_argument for a non-finite value.
 [[nodiscard]] RealText format_real(double value, double unit = 1.0, int max_digits = 17);
 
 /// Builds one data record of at most 80 columns, items separated by one blank.
