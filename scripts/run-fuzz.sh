@@ -15,8 +15,10 @@ for target in "$build"/tests/fuzz/fuzz_*; do
     mkdir -p "$work"
     seeds=("$root/tests/fuzz/$reader/corpus")
     [ -d "$root/examples" ] && seeds+=("$root/examples")
+    dict=()
+    [ -f "$root/tests/fuzz/$reader/$reader.dict" ] && dict=(-dict="$root/tests/fuzz/$reader/$reader.dict")
     echo "fuzz: $reader for ${seconds}s"
-    if ! "$target" -max_total_time="$seconds" -max_len=8192 -timeout=5 \
+    if ! "$target" -max_total_time="$seconds" -max_len=8192 -timeout=5 "${dict[@]}" \
         -artifact_prefix="$build/artifacts/$reader-" "$work" "${seeds[@]}" \
         > "$build/fuzz-$reader.log" 2>&1; then
         tail -40 "$build/fuzz-$reader.log"

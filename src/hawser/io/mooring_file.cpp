@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "hawser/core/units.hpp"
 
@@ -124,7 +125,7 @@ private:
     Names names_;
 };
 
-/// LC-6, segment line A, as written (file units).
+/// LC-6, segment line A, checked and in SI; combined with LC-7 into a line::Segment.
 struct SegmentSpec {
     int elements = 1;               ///< NEL
     int buoy = 0;                   ///< IBUOY
@@ -311,19 +312,19 @@ void MooringReader::read_group(Group group, const SourceLocation& at) {
         read_vessel_position(at);
         break;
     case Group::line_data:
-        do
+        do {
             read_line();
-        while (more_data()); // several record sets under one identifier (M-4)
+        } while (more_data()); // several record sets under one identifier (M-4)
         break;
     case Group::line_characteristics:
-        do
+        do {
             read_characteristic();
-        while (more_data());
+        } while (more_data());
         break;
     case Group::buoy_data:
-        do
+        do {
             read_buoy();
-        while (more_data());
+        } while (more_data());
         break;
     case Group::curve_data:
         read_curve(at);

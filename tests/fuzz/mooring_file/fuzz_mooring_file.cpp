@@ -54,9 +54,17 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     std::vector<hawser::io::Diagnostic> warnings;
     const std::string written = hawser::io::write_mooring_file(system, {}, &warnings);
     check_line_width(written);
-    // Records that could only fit 80 columns with fewer digits are reported by the writer; they
-    // cannot round-trip exactly, so only the line width is checked for them.
-    if (shortened(warnings)) return 0;
+    // Records that could only fit 80 columns with fewer digits (e.g. "4*" repeats of 17-digit
+    // numbers) are reported by the writer. They cannot round-trip exactly; the shortened file must
+    // still read back or be rejected with an InputError (shortening may make XLLC non-increasing).
+    if (shortened(warnings)) {
+        try {
+            check_line_width(hawser::io::write_mooring_file(
+                hawser::io::read_mooring_text(written, "written.mim")));
+        } catch (const hawser::InputError&) {
+        }
+        return 0;
+    }
     hawser::mooring::MooringSystem again;
     try {
         again = hawser::io::read_mooring_text(written, "written.mim");
