@@ -1,11 +1,19 @@
 #!/usr/bin/env bash
 # Fails when a layer includes a header of a layer below it (architecture.md, "Layers").
-# Order: core, line, mooring, io, report, cli. Also: no printing before report/.
+# Ranks (a folder may include folders of its own rank or lower):
+#   0 core | 1 env vessel line | 2 loads linedyn | 3 mooring response tension | 4 analysis
+#   5 io | 6 report | 7 mais cli
+# Also: no printing before report/.
 set -u
 root=${1:-src/hawser}
-layers=(core line mooring io report cli)
 status=0
-rank() { local i; for i in "${!layers[@]}"; do [ "${layers[$i]}" = "$1" ] && echo "$i" && return; done; echo 99; }
+rank() {
+    case "$1" in
+    core) echo 0 ;; env | vessel | line) echo 1 ;; loads | linedyn) echo 2 ;;
+    mooring | response | tension) echo 3 ;; analysis) echo 4 ;; io) echo 5 ;; report) echo 6 ;;
+    mais | cli) echo 7 ;; *) echo 99 ;;
+    esac
+}
 for dir in "$root"/*/; do
     layer=$(basename "$dir")
     mine=$(rank "$layer")
