@@ -284,15 +284,18 @@ double suspended_arc(const Elasticity& elasticity, double w, double H, double V_
     return arc;
 }
 
+// Most lines have a handful of segments: keep the per-segment work arrays off the heap.
+constexpr std::size_t inline_segments = 8;
+template <class T> using SegmentArray = boost::container::small_vector<T, inline_segments>;
+
 // The state of a trial integration, filled with plain numbers for reporting.
 struct LineTrace {
-    std::vector<double> V_top;        // virtual V at the top of each segment
-    std::vector<double> V_bottom;     // virtual V at the lower end of each segment
-    std::vector<double> node_depth;   // depth of each segment's lower end
-    std::vector<double> node_force;   // point force at each segment's lower end
-    std::vector<double> joint_above;  // tension just above joint i (lower end of segment i)
-    std::vector<double> joint_below;  // tension just below joint i
-    std::vector<double> segment_max;  // largest tension in each segment
+    SegmentArray<double> V_top;       // virtual V at the top of each segment
+    SegmentArray<double> V_bottom;    // virtual V at the lower end of each segment
+    SegmentArray<double> node_force;  // point force at each segment's lower end
+    SegmentArray<double> joint_above; // tension just above joint i (lower end of segment i)
+    SegmentArray<double> joint_below; // tension just below joint i
+    SegmentArray<double> segment_max; // largest tension in each segment
     int touchdown = -1;               // 0-based segment holding the touchdown, -1 = none
     double touchdown_suspended = 0.0; // unstretched suspended length of that segment
     double suspended_x = 0.0;
@@ -318,22 +321,22 @@ struct Problem {
     double tan_slope = 0.0;
     double sin_slope = 0.0;
     double cos_slope = 1.0;
+    // A buoy or clump whose force depends on its depth: joint depths are then needed while
+    // integrating down, so every segment's projection is computed in the first pass.
+    bool depth_dependent = false;
 
     Problem(const LineModel* l, double fairlead, double anchor)
         : line(l), fairlead_depth(fairlead), anchor_depth(anchor),
           tan_slope(std::tan(l->seabed_slope)), sin_slope(std::sin(l->seabed_slope)),
-          cos_slope(std::cos(l->seabed_slope)) {}
+          cos_slope(std::cos(l->seabed_slope)), depth_dependent(has_depth_dependent_load(*l)) {}
+
+    static bool has_depth_dependent_load(const LineModel& line) {
+        return std::any_of(
+            line.segments.begin(), line.segments.end(), [](const CatenarySegment& s) {
+                return s.load && s.load->force.size() > 1;
+            });
+    }
 };
-
-// Most lines have a handful of segments: keep the per-segment work arrays off the heap.
-constexpr std::size_t inline_segments = 8;
-template <class T> using SegmentArray = boost::container::small_vector<T, inline_segments>;
-
-bool has_depth_dependent_load(const LineModel& line) {
-    return std::any_of(line.segments.begin(), line.segments.end(), [](const CatenarySegment& s) {
-        return s.load && s.load->force.size() > 1;
-    });
-}
 
 template <class T>
 Landing<T> shoot(const Problem& problem,
@@ -346,8 +349,8 @@ Landing<T> shoot(const Problem& problem,
     const std::size_t n = line.segments.size();
     const double tan_slope = problem.tan_slope;
 
-    // Pass 1, downwards: virtual V along the whole line (as if nothing touched the seabed), the
-    // suspended projection of every segment and the depth of every joint.
+    // Pass 1, downwards: virtual V along the whole line (as if nothing touched the seabed) and,
+    // when a point force depends on depth, every segment's projection and joint depth.
     SegmentArray<T> V_top(n, T(0.0)), V_bottom(n, T(0.0));
     SegmentArray<Projection<T>> projection(n);
     SegmentArray<T> node_force(n, T(0.0));
@@ -356,16 +359,15 @@ Landing<T> shoot(const Problem& problem,
     for (std::size_t k = n; k-- > 0;) {
         const auto& seg = line.segments[k];
         V_top[k] = V;
-        projection[k] = suspended_projection(seg.elasticity, seg.w, H, V, T(seg.length));
         V_bottom[k] = V - seg.w * seg.length;
-        depth = depth + projection[k].z;
-        if (line.seabed_contact && value_of(depth) > problem.anchor_depth)
-            depth = T(problem.anchor_depth);
-        if (k > 0 && seg.load) node_force[k] = point_force(*seg.load, depth);
-        if (trace) {
-            trace->node_depth[k] = value_of(depth);
-            trace->node_force[k] = value_of(node_force[k]);
+        if (problem.depth_dependent) {
+            projection[k] = suspended_projection(seg.elasticity, seg.w, H, V, T(seg.length));
+            depth = depth + projection[k].z;
+            if (line.seabed_contact && value_of(depth) > problem.anchor_depth)
+                depth = T(problem.anchor_depth);
         }
+        if (k > 0 && seg.load) node_force[k] = point_force(*seg.load, depth);
+        if (trace) trace->node_force[k] = value_of(node_force[k]);
         V = V_bottom[k] - node_force[k];
     }
 
@@ -395,6 +397,10 @@ Landing<T> shoot(const Problem& problem,
     const std::size_t first_suspended =
         touchdown < 0 ? 0 : std::min<std::size_t>(static_cast<std::size_t>(touchdown) + 1, n);
     for (std::size_t k = first_suspended; k < n; ++k) {
+        if (!problem.depth_dependent) {
+            const auto& seg = line.segments[k];
+            projection[k] = suspended_projection(seg.elasticity, seg.w, H, V_top[k], T(seg.length));
+        }
         landing.x += projection[k].x;
         landing.z += projection[k].z;
     }
@@ -499,13 +505,8 @@ Landing<T> shoot(const Problem& problem,
 
 LineTrace make_trace(std::size_t n) {
     LineTrace t;
-    for (auto* v : {&t.V_top,
-                    &t.V_bottom,
-                    &t.node_depth,
-                    &t.node_force,
-                    &t.joint_above,
-                    &t.joint_below,
-                    &t.segment_max})
+    for (auto* v :
+         {&t.V_top, &t.V_bottom, &t.node_force, &t.joint_above, &t.joint_below, &t.segment_max})
         v->assign(n, 0.0);
     return t;
 }
@@ -550,7 +551,9 @@ std::string describe(const Problem& problem, double X, double Z) {
 }
 
 // Fills the reported quantities of a solution from a converged (H, V).
-void fill_solution(const Problem& problem, double H, double V, LineSolution& s) {
+// `jacobian`, when given, is d(landing)/d(H, V) at (H, V) from the solve that found them.
+void fill_solution(
+    const Problem& problem, double H, double V, LineSolution& s, const Mat2* jacobian = nullptr) {
     const LineModel& line = *problem.line;
     const std::size_t n = line.segments.size();
     LineTrace trace = make_trace(n);
@@ -560,13 +563,13 @@ void fill_solution(const Problem& problem, double H, double V, LineSolution& s) 
     // the anchor fixed: J dHV + (dL/dzf + e_z) dzf = 0 and dZ = -dzf.
     Mat2 J;
     Vec2 depth_sensitivity(0.0, 1.0);
-    if (has_depth_dependent_load(line)) {
+    if (problem.depth_dependent) {
         const auto full = shoot(
             problem, Dual<3>(H, 0), Dual<3>(V, 1), Dual<3>(problem.fairlead_depth, 2), nullptr);
         J << full.x.d[0], full.x.d[1], full.z.d[0], full.z.d[1];
         depth_sensitivity += Vec2(full.x.d[2], full.z.d[2]);
     } else {
-        J = linearise(problem, H, V).jacobian;
+        J = jacobian ? *jacobian : linearise(problem, H, V).jacobian;
     }
     s.fairlead_horizontal = H;
     s.fairlead_vertical = V;
@@ -585,7 +588,7 @@ void fill_solution(const Problem& problem, double H, double V, LineSolution& s) 
     s.touchdown_segment = trace.touchdown < 0 ? 0 : trace.touchdown + 1;
     s.joint_tensions.assign(trace.joint_above.begin() + 1, trace.joint_above.end());
     s.joint_tensions_below.assign(trace.joint_below.begin() + 1, trace.joint_below.end());
-    s.segment_max_tensions = trace.segment_max;
+    s.segment_max_tensions.assign(trace.segment_max.begin(), trace.segment_max.end());
     const double det = J.determinant();
     if (std::abs(det) > 0.0) {
         const Mat2 inverse = J.inverse();
@@ -604,10 +607,11 @@ bool newton_ends(const Problem& problem,
                  double& V,
                  const CatenaryOptions& options,
                  int& iterations,
-                 double& residual) {
+                 double& residual,
+                 Mat2* jacobian = nullptr) {
     const double length = problem.line->total_length();
     const double tolerance = options.closure_tolerance * length;
-    const double tan_slope = std::tan(problem.line->seabed_slope);
+    const double tan_slope = problem.tan_slope;
     const bool seabed = problem.line->seabed_contact;
     constexpr double max_log_step = 2.0; // at most a factor e^2 on H per step
     constexpr int max_backtracks = 40;
@@ -615,7 +619,10 @@ bool newton_ends(const Problem& problem,
     auto lin = linearise(problem, H, V);
     residual = std::hypot(lin.x - X, lin.z - Z);
     for (iterations = 0; iterations < options.max_newton_iterations; ++iterations) {
-        if (residual <= tolerance) return true;
+        if (residual <= tolerance) {
+            if (jacobian) *jacobian = lin.jacobian;
+            return true;
+        }
         Mat2 J = lin.jacobian;
         J.col(0) *= H; // d/d(ln H)
         const Vec2 r(lin.x - X, lin.z - Z);
@@ -790,6 +797,17 @@ bool valid_line(const LineModel& line, std::string& why) {
 std::optional<LineSolution>
 slack_solution(const Problem& problem, double X, double Z, const CatenaryOptions& options);
 
+// The regime of a trial (H, V), for failure messages.
+std::string regime_at(const Problem& problem, double H, double V) {
+    if (!(H > 0.0) || !std::isfinite(H) || !std::isfinite(V)) return "no valid trial";
+    LineTrace trace = make_trace(problem.line->segments.size());
+    (void)shoot(problem, H, V, problem.fairlead_depth, &trace);
+    if (trace.touchdown < 0) return "fully suspended";
+    return fmt::format("touchdown in segment {}, {:.6g} m of it suspended",
+                       trace.touchdown + 1,
+                       trace.touchdown_suspended);
+}
+
 } // namespace
 
 // ------------------------------------------------------------------------------------------------
@@ -826,7 +844,9 @@ solve_line_ends(const LineModel& line, const LineEnds& ends, const CatenaryOptio
     initial_guess(line, X, Z, H, V);
     int iterations = 0;
     double residual = 0.0;
-    const bool converged = newton_ends(problem, X, Z, H, V, options, iterations, residual);
+    Mat2 jacobian;
+    const bool converged =
+        newton_ends(problem, X, Z, H, V, options, iterations, residual, &jacobian);
     s.method = LineMethod::newton;
     if (!converged) {
         // More line than the path "along the seabed to below the fairlead, then straight up"
@@ -845,8 +865,10 @@ solve_line_ends(const LineModel& line, const LineEnds& ends, const CatenaryOptio
             iterations += polish;
         }
     }
-    const auto landing = shoot(problem, H, V, problem.fairlead_depth, nullptr);
-    residual = std::hypot(landing.x - X, landing.z - Z);
+    if (!converged) {
+        const auto landing = shoot(problem, H, V, problem.fairlead_depth, nullptr);
+        residual = std::hypot(landing.x - X, landing.z - Z);
+    }
     s.iterations = iterations;
     s.residual = residual;
     const double tolerance = std::max(options.closure_tolerance * line.total_length(), 1e-9);
@@ -857,15 +879,17 @@ solve_line_ends(const LineModel& line, const LineEnds& ends, const CatenaryOptio
     if (!ok) {
         s.status = SolveStatus::numerical_failure;
         s.message = fmt::format("catenary (both ends given) did not converge: {}; anchor closure "
-                                "error {:.3g} m after {} iterations (H {:.6g} N, V {:.6g} N)",
+                                "error {:.3g} m after {} iterations (H {:.6g} N, V {:.6g} N; last "
+                                "regime tried: {})",
                                 describe(problem, X, Z),
                                 residual,
                                 iterations,
                                 H,
-                                V);
+                                V,
+                                regime_at(problem, H, V));
         return s;
     }
-    fill_solution(problem, H, V, s);
+    fill_solution(problem, H, V, s, converged ? &jacobian : nullptr);
     s.status = SolveStatus::converged;
     s.message = fmt::format("converged in {} iterations ({}), closure error {:.3g} m",
                             iterations,
