@@ -16,6 +16,8 @@ struct SweepSummary {
     int unexplained = 0; ///< failures without a message, or "converged" with a bad closure
     int refused = 0;     ///< unphysical ends (fairlead below the seabed) refused as invalid
     std::string first_failure;
+    line::LineModel first_failed_line; ///< for reproducing the first failure
+    line::LineEnds first_failed_ends;
 
     [[nodiscard]] std::string report() const {
         std::ostringstream out;
@@ -84,7 +86,11 @@ inline SweepSummary run_catenary_sweep(unsigned long seed, int cases) {
         if (!s.ok()) {
             ++summary.failures;
             if (s.message.empty()) ++summary.unexplained;
-            if (summary.first_failure.empty()) summary.first_failure = what.str();
+            if (summary.first_failure.empty()) {
+                summary.first_failure = what.str();
+                summary.first_failed_line = line;
+                summary.first_failed_ends = ends;
+            }
         } else if (!(s.residual <= 1e-6 * length) || !std::isfinite(s.fairlead_tension)) {
             ++summary.unexplained;
             if (summary.first_failure.empty()) summary.first_failure = what.str();
