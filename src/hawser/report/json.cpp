@@ -53,6 +53,8 @@ nlohmann::json line_solution_json(int line, const line::LineSolution& s) {
         {"iterations", s.iterations},
         {"residual", s.residual},
         {"method", std::string(to_string(s.method))},
+        {"status", std::string(hawser::to_string(s.status))},
+        {"message", s.message},
     };
 }
 

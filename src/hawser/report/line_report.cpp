@@ -96,11 +96,17 @@ line_data_block(int line_number, const line::LineSolution& solution, std::string
     text += labelled_value("Vertical component of tension", s.fairlead_vertical / units::kN, "kN");
     text += labelled_value("Tension at anchor", s.anchor_tension / units::kN, "kN");
     text += labelled_value("Horizontal distance to anchor", s.horizontal_distance, "m");
-    text += labelled_value("Length on seabed", s.length_on_seabed, "m");
+    // A characteristic table holds no geometry beyond the suspended length: say so rather
+    // than print zeros.
+    const bool table = s.method == line::LineMethod::table;
+    const auto length_line = [&](std::string_view label, double value) {
+        return table ? labelled_line(label, "     n/a (direct characteristic)")
+                     : labelled_value(label, value, "m");
+    };
+    text += length_line("Length on seabed", s.length_on_seabed);
     text += labelled_value("Suspended length", s.suspended_length, "m");
-    text +=
-        labelled_value("Horizontal projection of suspended length", s.suspended_horizontal, "m");
-    text += labelled_value("Vertical projection of suspended length", s.suspended_vertical, "m");
+    text += length_line("Horizontal projection of suspended length", s.suspended_horizontal);
+    text += length_line("Vertical projection of suspended length", s.suspended_vertical);
     text += labelled_value(
         "Angle at upper end from vertical", units::to_degrees(s.top_angle_from_vertical), "deg");
     for (std::size_t j = 0; j < s.joint_tensions.size(); ++j)

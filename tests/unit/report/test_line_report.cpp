@@ -324,7 +324,9 @@ TEST(LineSolutionJson, HasExactlyTheKeysInSI) {
                                                  "stiffness",
                                                  "iterations",
                                                  "residual",
-                                                 "method"};
+                                                 "method",
+                                                 "status",
+                                                 "message"};
     std::set<std::string> keys;
     for (const auto& item : j.items())
         keys.insert(item.key());
@@ -354,6 +356,8 @@ TEST(LineSolutionJson, HasExactlyTheKeysInSI) {
     EXPECT_EQ(j["iterations"].get<int>(), s.iterations);
     EXPECT_EQ(j["regime"], "touchdown");
     EXPECT_EQ(j["method"], "newton");
+    EXPECT_EQ(j["status"], "converged");
+    EXPECT_EQ(j["message"], s.message);
     ASSERT_EQ(j["stiffness"].size(), 2u);
     for (int r = 0; r < 2; ++r) {
         ASSERT_EQ(j["stiffness"][r].size(), 2u);
@@ -575,6 +579,32 @@ TEST(LineProfileCsv, OneRowPerNodeInKilonewtons) {
         EXPECT_EQ(std::stoi(f[4]), p.segment);
     }
     EXPECT_GT(profile.back().tension, 1.0e5); // so that N vs kN would show
+}
+
+} // namespace
+} // namespace hawser::report
+
+namespace hawser::report {
+namespace {
+
+TEST(LineData, DirectCharacteristicPrintsNoGeometryItHasNot) {
+    std::vector<line::CharacteristicPoint> rows;
+    for (int k = 0; k < 5; ++k)
+        rows.push_back({1000.0 + 50.0 * k,
+                        1.0e6 + 2.0e5 * k,
+                        8.0e5 + 1.5e5 * k,
+                        0.0,
+                        6.0e5 + 1.0e5 * k,
+                        800.0 + 20.0 * k,
+                        1.0e5 * k});
+    const line::TableCharacteristic table(rows);
+    const auto text = line_data_block(8, table.solution_at(1100.0), "table");
+    EXPECT_NE(text.find("Length on seabed ............................ :      n/a"),
+              std::string::npos)
+        << text;
+    EXPECT_NE(text.find("Line tension ................................ :  1400.00 kN"),
+              std::string::npos)
+        << text;
 }
 
 } // namespace
