@@ -15,6 +15,18 @@ inline constexpr double kNm = 1.0e3;                       // N*m per kN*m
 inline constexpr double tonne = 1.0e3;                     // kg per tonne
 inline constexpr double degree = std::numbers::pi / 180.0; // rad per degree
 
+// Lengths and masses of the SESAM unit table (manual Appendix E1.3).
+inline constexpr double metre = 1.0;         // m per m
+inline constexpr double cm = 0.01;           // m per cm
+inline constexpr double mm = 0.001;          // m per mm
+inline constexpr double ft = 0.3048;         // m per international foot
+inline constexpr double inch = 0.0254;       // m per international inch
+inline constexpr double kilogram = 1.0;      // kg per kg
+inline constexpr double long_ton = 1016.047; // kg per UK long ton (as the manual gives it)
+inline constexpr double lb = 0.4535924;      // kg per pound (as the manual gives it)
+inline constexpr double kips = 453.5924;     // kg per kilopound (as the manual gives it)
+inline constexpr double slug = 14.5939;      // kg per slug (as the manual gives it)
+
 /// Angle in degrees -> radians.
 constexpr double from_degrees(double degrees) {
     return degrees * degree;

@@ -347,6 +347,7 @@ Landing<T> shoot(const Problem& problem,
     using std::sqrt;
     const LineModel& line = *problem.line;
     const std::size_t n = line.segments.size();
+    if (n == 0) return {}; // refused before any solve (valid_line); keeps the indexing below safe
     const double tan_slope = problem.tan_slope;
 
     // Pass 1, downwards: virtual V along the whole line (as if nothing touched the seabed) and,

@@ -33,6 +33,9 @@ struct DirectionalCoefficients {
     std::vector<double> directions; ///< going-to, relative, increasing [rad]
     std::vector<Vec6> values;       ///< per direction; units per the model (N·s²/m², N·m·s²/m², ...)
     bool six_dof = false;           ///< the file gave all six components (else 1, 2, 6 only)
+    /// Symmetry of the data: MOSSI conjectures it from the last direction given (formats.md 3.5,
+    /// 3.7); interpolation mirrors the directions given to the full circle accordingly.
+    Symmetry symmetry = Symmetry::none;
     [[nodiscard]] bool empty() const { return directions.empty(); }
 };
 
@@ -43,7 +46,8 @@ struct Damping {
     Mat6 linear = Mat6::Zero();          ///< linear damping matrix [N·s/m, N·s, N·m·s]
     bool quadratic_given = false;
     bool linear_given = false;
-    bool six_dof = false; ///< given in 6-DOF form (else rows/columns 1, 2, 6)
+    bool six_dof = false; ///< given in 6-DOF form (else rows/columns 1, 2, 6); when only one
+                          ///< of the two blocks was, the other has zeros in components 3-5
 };
 
 /// First-order motion transfer functions: complex response per unit wave amplitude, phase a lead
@@ -95,6 +99,10 @@ struct Vessel {
     /// Description texts of the MOSSI text lines 11000, 12000, 20000, 30000, 40000 (kept for
     /// round trips), or what the WAMIT/SESAM reader found.
     std::vector<std::string> descriptions;
+    /// MOSSI identifier of the text line each description came from (11000, 12000, 20000, 30000
+    /// or 40000), parallel to `descriptions`; shorter (usually empty) when texts come from
+    /// elsewhere. The MOSSI writer puts each text back on its line.
+    std::vector<int> description_identifiers;
     SourceLocation at; ///< the file it came from
 };
 
