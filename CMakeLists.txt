@@ -18,6 +18,7 @@ find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(Boost 1.74 REQUIRED)
+find_package(tomlplusplus 3 REQUIRED)
 
 if(HAWSER_BUILD_FUZZ)
     # Coverage instrumentation for the whole library; the fuzz targets link the fuzzer driver.
@@ -38,6 +39,7 @@ target_include_directories(hawser_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_compile_features(hawser_core PUBLIC cxx_std_20)
 target_link_libraries(hawser_core
                       PUBLIC Eigen3::Eigen fmt::fmt Boost::headers nlohmann_json::nlohmann_json
+                             tomlplusplus::tomlplusplus
                       PRIVATE hawser_warnings)
 
 file(GLOB hawser_cli_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/hawser/cli/*.cpp)

@@ -9,6 +9,7 @@ packages=(
     libfmt-dev         # formatting
     libcli11-dev       # command line
     nlohmann-json3-dev # JSON output
+    libtomlplusplus-dev # TOML case files
     libboost-dev       # Boost.Math (root bracketing, special functions)
     libgtest-dev libgmock-dev
     libbenchmark-dev

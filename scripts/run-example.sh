@@ -9,6 +9,11 @@ out=$3
 mooring="$example/mooring.mim"
 mkdir -p "$out"
 
+# The case and everything it references.
+if [ -f "$example/case.toml" ]; then
+    "$hawser" check "$example/case.toml" > "$out/check.txt"
+fi
+
 # Every line at its initialised position: the manual's line data blocks, and JSON in SI.
 "$hawser" line "$mooring" > "$out/lines.txt"
 "$hawser" line "$mooring" --json > "$out/lines.json"

@@ -34,3 +34,8 @@ add_test(NAME example_semi_400m
          COMMAND ${PROJECT_SOURCE_DIR}/scripts/run-example.sh $<TARGET_FILE:hawser>
                  ${PROJECT_SOURCE_DIR}/examples/semi-400m ${CMAKE_CURRENT_BINARY_DIR}/example-out)
 set_tests_properties(example_semi_400m PROPERTIES LABELS regression)
+
+add_test(NAME cli_check_reports_every_problem
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/cli/check_reports_every_problem.sh $<TARGET_FILE:hawser>
+                 ${PROJECT_SOURCE_DIR}/tests/data/cases/broken/case.toml)
+set_tests_properties(cli_check_reports_every_problem PROPERTIES LABELS regression)

@@ -14,5 +14,7 @@ using Runner = std::function<int()>;
 Runner add_line_command(CLI::App& app);
 /// `hawser characteristics FILE.mim --line N [--csv | --json]`
 Runner add_characteristics_command(CLI::App& app);
+/// `hawser check case.toml`
+Runner add_check_command(CLI::App& app);
 
 } // namespace hawser::cli

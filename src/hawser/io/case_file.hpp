@@ -1,0 +1,47 @@
+#pragma once
+// The TOML case file (`case.toml`): what to analyse and with which constants and options.
+// Paths are relative to the case file's folder. Example:
+//
+//     mooring = "mooring.mim"     # mooring system file (required)
+//     vessel = "vessel.mos"       # optional: MOSSI file, WAMIT .out or SESAM .SIF
+//     dof = 3                     # 3 or 6
+//     environment = "WA JO 10 14 / 3.3 / / 180 0 WI I 30 10 180 CU 1.0 180 0"
+//     [constants]
+//     gravity = 9.81              # m/s^2
+//     water_density = 1025.0      # kg/m^3
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "hawser/core/constants.hpp"
+#include "hawser/core/error.hpp"
+
+namespace hawser::io {
+
+/// Physical constants of an analysis; printed with every result.
+struct Constants {
+    double gravity = constants::standard_gravity;        ///< [m/s^2]
+    double water_density = constants::sea_water_density; ///< [kg/m^3]
+};
+
+/// A case as written, paths resolved against the case file's folder.
+struct CaseFile {
+    std::filesystem::path path;    ///< the case file itself
+    std::filesystem::path mooring; ///< mooring system file
+    std::optional<std::filesystem::path> vessel;
+    int dof = 3;                            ///< 3 (surge, sway, yaw) or 6
+    std::optional<std::string> environment; ///< LTS new-form keyword line
+    Constants constants;
+    SourceLocation mooring_at, vessel_at, environment_at; ///< where each key stood
+};
+
+/// Reads a case file. Throws InputError naming the file, line and column for a TOML syntax
+/// error, a missing `mooring` key, a key of the wrong type or an unknown key.
+[[nodiscard]] CaseFile read_case_file(const std::filesystem::path& path);
+/// As read_case_file from text; `path` names the file in messages and anchors relative paths.
+[[nodiscard]] CaseFile read_case_text(std::string_view text, const std::filesystem::path& path);
+
+} // namespace hawser::io

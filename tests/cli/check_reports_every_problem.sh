@@ -1,0 +1,14 @@
+#!/usr/bin/env bash
+# `hawser check` on a case with two independent problems: exit code 2, both reported.
+set -u
+hawser=$1
+case_file=$2
+output=$("$hawser" check "$case_file" 2>&1)
+status=$?
+fail() { echo "$1"; echo "--- output:"; echo "$output"; exit 1; }
+[ "$status" -eq 2 ] || fail "expected exit code 2, got $status"
+grep -q "line 2" <<< "$output" || fail "the line below its least tension is not reported"
+grep -q "least possible tension" <<< "$output" || fail "the reason is not given"
+grep -q "missing.mos" <<< "$output" || fail "the missing vessel file is not reported"
+grep -q "2 problems found" <<< "$output" || fail "the count is not printed"
+echo "ok"

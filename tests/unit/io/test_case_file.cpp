@@ -1,0 +1,80 @@
+// The TOML case file: keys, defaults, relative paths and errors with their locations.
+
+#include <gtest/gtest.h>
+
+#include "hawser/io/case_file.hpp"
+
+#include "support/close.hpp"
+
+namespace hawser::io {
+namespace {
+
+TEST(CaseFile, ReadsEveryKeyAndResolvesPathsAgainstItsFolder) {
+    const auto c = read_case_text(R"(mooring = "mooring.mim"
+vessel = "data/vessel.mos"
+dof = 6
+environment = "WA JO 10 14 / 3.3 / / 180 0"
+[constants]
+gravity = 9.80665
+water_density = 1026
+)",
+                                  "cases/semi/case.toml");
+    EXPECT_EQ(c.mooring, std::filesystem::path("cases/semi/mooring.mim"));
+    ASSERT_TRUE(c.vessel);
+    EXPECT_EQ(*c.vessel, std::filesystem::path("cases/semi/data/vessel.mos"));
+    EXPECT_EQ(c.dof, 6);
+    ASSERT_TRUE(c.environment);
+    EXPECT_EQ(*c.environment, "WA JO 10 14 / 3.3 / / 180 0");
+    EXPECT_DOUBLE_EQ(c.constants.gravity, 9.80665);
+    EXPECT_DOUBLE_EQ(c.constants.water_density, 1026.0); // an integer is accepted as a real
+    EXPECT_EQ(c.environment_at.line, 4u);
+}
+
+TEST(CaseFile, DefaultsWhenOnlyTheMooringIsGiven) {
+    const auto c = read_case_text("mooring = \"/abs/m.mim\"\n", "case.toml");
+    EXPECT_EQ(c.mooring, std::filesystem::path("/abs/m.mim"));
+    EXPECT_FALSE(c.vessel);
+    EXPECT_FALSE(c.environment);
+    EXPECT_EQ(c.dof, 3);
+    EXPECT_DOUBLE_EQ(c.constants.gravity, 9.81);
+    EXPECT_DOUBLE_EQ(c.constants.water_density, 1025.0);
+}
+
+struct BadCase {
+    const char* name;
+    const char* text;
+    std::size_t line;
+    const char* says;
+};
+
+class CaseFileError : public ::testing::TestWithParam<BadCase> {};
+
+TEST_P(CaseFileError, NamesLineAndProblem) {
+    const auto& c = GetParam();
+    try {
+        (void)read_case_text(c.text, "case.toml");
+        FAIL() << "expected InputError";
+    } catch (const InputError& e) {
+        EXPECT_EQ(e.where().file, "case.toml");
+        EXPECT_EQ(e.where().line, c.line) << e.describe();
+        EXPECT_NE(std::string(e.what()).find(c.says), std::string::npos) << e.what();
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    CaseFile,
+    CaseFileError,
+    ::testing::Values(
+        BadCase{"missing_mooring", "dof = 3\n", 0, "'mooring'"},
+        BadCase{"mooring_not_string", "mooring = 3\n", 1, "expects a string"},
+        BadCase{"bad_dof", "mooring = \"m\"\ndof = 4\n", 2, "3 or 6"},
+        BadCase{"dof_real", "mooring = \"m\"\ndof = 3.0\n", 2, "3 or 6"},
+        BadCase{"unknown_key", "mooring = \"m\"\nvesel = \"v\"\n", 2, "vesel"},
+        BadCase{"syntax", "mooring = \"m\n", 1, ""},
+        BadCase{
+            "negative_gravity", "mooring = \"m\"\n[constants]\ngravity = -9.81\n", 3, "positive"},
+        BadCase{"unknown_constant", "mooring = \"m\"\n[constants]\nrho = 1025\n", 3, "rho"}),
+    [](const auto& info) { return info.param.name; });
+
+} // namespace
+} // namespace hawser::io
