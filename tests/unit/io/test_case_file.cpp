@@ -74,7 +74,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{
             "negative_gravity", "mooring = \"m\"\n[constants]\ngravity = -9.81\n", 3, "positive"},
         BadCase{"unknown_constant", "mooring = \"m\"\n[constants]\nrho = 1025\n", 3, "rho"}),
-    [](const auto& info) { return info.param.name; });
+    [](const ::testing::TestParamInfo<BadCase>& p) { return std::string(p.param.name); });
 
 } // namespace
 } // namespace hawser::io
