@@ -91,7 +91,7 @@ TEST(Jonswap, EnergyIsWithinTheFewPerMilleOfTheManualsNormalisation) {
         EXPECT_TRUE(is_close(spectral_moment(s, 0) / m0_of_height(8.0), row.ratio, 0.0, 5e-6))
             << "gamma = " << row.gamma;
     }
-    // And never more than 0.3 % away over the usual range 1..7.
+    // And never more than 0.3 % away over the usual range 1..7 (largest 0.29 % at gamma = 2).
     for (double gamma = 1.0; gamma <= 7.0; gamma += 0.25) {
         const WaveSpectrum s = Jonswap{.Hs = 3.0, .Tp = 9.0, .gamma = gamma};
         EXPECT_TRUE(is_close(spectral_moment(s, 0), m0_of_height(3.0), 3e-3, 0.0)) << gamma;
@@ -300,6 +300,7 @@ TEST(Spreading, ConstantNormalisesPsi) {
     using Rule = boost::math::quadrature::gauss_kronrod<double, 61>;
     for (const double n : {1.0, 2.0, 3.5, 10.0, 30.0}) {
         auto psi = [&](double b) { return spreading_function(n, b); };
+        // Gauss–Kronrod of cos^n, including the non-smooth end points of n = 1 and 3.5.
         EXPECT_TRUE(is_close(Rule::integrate(psi, -pi / 2, pi / 2, 15, 1e-14), 1.0, 1e-12, 0.0));
     }
 }
@@ -316,10 +317,11 @@ TEST(Spreading, WeightsSumToOneAreSymmetricAndAreTheSectorIntegrals) {
                 EXPECT_EQ(sectors[k].weight, mirror.weight); // exactly symmetric
                 EXPECT_EQ(sectors[k].offset, -mirror.offset);
             }
-            EXPECT_TRUE(is_close(sum, 1.0, 1e-15, 0.0));
+            EXPECT_TRUE(is_close(sum, 1.0, 1e-15, 0.0)); // normalised: rounding of the sum
         }
     }
-    // n = 2: int C cos^2 = (2/pi) (b/2 + sin(2b)/4) between the sector edges (k - 11/2) pi/11.
+    // n = 2: int C cos^2 = (2/pi) (b/2 + sin(2b)/4) between the sector edges (k - 11/2) pi/11;
+    // rtol 1e-13: incomplete beta against sin, and the differences of nearby values.
     const auto sectors = spreading_sectors({.exponent = 2.0, .directions = 11});
     auto F = [](double b) { return 2.0 / pi * (b / 2.0 + std::sin(2.0 * b) / 4.0); };
     for (int k = 0; k < 11; ++k) {
@@ -351,6 +353,7 @@ TEST(DirectionalComponents, KeepTheEnergyAndCarryAllPartsOfEachDirection) {
         EXPECT_EQ(c.parts.size(), 2U); // wind sea and swell of one direction travel together
         m0 += spectral_moment(c, 0);
     }
+    // The same moments summed with weights that add to 1: rounding only.
     EXPECT_TRUE(is_close(m0, spectral_moment(t, 0), 1e-14, 0.0));
     EXPECT_TRUE(
         is_close(density(components[3], 0.8), components[3].weight * density(t, 0.8), 1e-14, 0.0));
