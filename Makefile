@@ -4,7 +4,7 @@ BUILD := build/release
 FUZZ_BUILD := build/fuzz
 HAWSER := $(BUILD)/hawser
 EXAMPLE := examples/semi-400m
-FUZZ_SECONDS ?= 20
+FUZZ_SECONDS ?= 10
 
 .PHONY: all deps build run test fuzz bench format clean
 

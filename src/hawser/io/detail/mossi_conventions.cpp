@@ -136,17 +136,21 @@ FilePair rao_to_file(std::complex<double> value, double scale) {
     const double amplitude = std::abs(value) / scale;
     const double phase = std::arg(value) / units::degree;
     if (!std::isfinite(amplitude) || !std::isfinite(phase)) return {amplitude, phase, false};
-    // Estimates within a few ulps of the file pair; a phase outside (-180, 180] or a negative
-    // amplitude in the file is found through the other branches.
+    // Estimates within a few ulps of the file pair; a phase in (-360, -180] or (180, 360) (the
+    // reader reduces it modulo 360) or a negative amplitude in the file is found through the
+    // other branches. The phase of a negative amplitude is the argument of -H, computed as such
+    // to keep its full relative precision (arg H - 180 would not).
+    const double opposite = std::arg(-value) / units::degree;
     struct Centre {
         double amplitude;
         double phase;
     };
-    const std::array<Centre, 5> centres = {{{amplitude, phase},
+    const std::array<Centre, 6> centres = {{{amplitude, phase},
                                             {amplitude, phase + full_circle_deg},
                                             {amplitude, phase - full_circle_deg},
-                                            {-amplitude, phase + half_circle_deg},
-                                            {-amplitude, phase - half_circle_deg}}};
+                                            {-amplitude, opposite},
+                                            {-amplitude, opposite + full_circle_deg},
+                                            {-amplitude, opposite - full_circle_deg}}};
     // Candidates nearest to each centre first: 0, +1, -1, +2, -2, ... steps.
     const auto offset = [](int n) { return n % 2 == 1 ? (n + 1) / 2 : -(n / 2); };
     constexpr int candidates = 2 * neighbour_steps + 1;
