@@ -153,7 +153,8 @@ int owning_block(int identifier) {
 }
 
 /// Reorders `directions` increasing and `values` with them.
-template <typename T> void sort_by_direction(std::vector<double>& directions, std::vector<T>& values) {
+template <typename T>
+void sort_by_direction(std::vector<double>& directions, std::vector<T>& values) {
     std::vector<std::size_t> order(directions.size());
     std::iota(order.begin(), order.end(), std::size_t{0});
     std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
@@ -209,11 +210,8 @@ private:
     void enter_group(const DataLine& line);
     void read_block(const DataLine& line);
 
-    [[nodiscard]] int count(const Record& record,
-                            std::size_t index,
-                            std::string_view field,
-                            int low,
-                            int high) const;
+    [[nodiscard]] int
+    count(const Record& record, std::size_t index, std::string_view field, int low, int high) const;
     [[nodiscard]] std::vector<Item>
     read_list(int header, int count, std::string_view prefix, const std::string& label);
     void check_increasing(const std::vector<Item>& items, std::string_view unit) const;
@@ -227,11 +225,8 @@ private:
     void read_mass(bool added);
     void read_stiffness();
     void read_current();
-    [[nodiscard]] vessel::DirectionalCoefficients read_coefficients(int base,
-                                                                    int count,
-                                                                    std::string_view prefix,
-                                                                    std::string_view what,
-                                                                    Convention convention);
+    [[nodiscard]] vessel::DirectionalCoefficients read_coefficients(
+        int base, int count, std::string_view prefix, std::string_view what, Convention convention);
     void read_quadratic_damping();
     void read_linear_damping();
     void read_wind();
@@ -263,7 +258,8 @@ void MossiReader::split(std::string_view text) {
         if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
         offset = eol == std::string_view::npos ? text.size() : eol + 1;
         ++number;
-        const std::string_view head = line.substr(0, std::min(line.size(), free_format::line_width));
+        const std::string_view head =
+            line.substr(0, std::min(line.size(), free_format::line_width));
         const FirstItem item = first_item(head);
         if (!started) {
             // Leading lines without identifiers are skipped (MO-3).
@@ -312,17 +308,15 @@ void MossiReader::check_old_format() const {
 Record MossiReader::take(int expected, std::string label) {
     const DataLine* line = peek();
     if (!line) {
-        throw InputError(end_location(),
-                         fmt::format("the file ends where identifier {} ({}) is expected",
-                                     expected,
-                                     label));
+        throw InputError(
+            end_location(),
+            fmt::format("the file ends where identifier {} ({}) is expected", expected, label));
     }
     if (line->identifier != expected) {
-        throw InputError(location(*line),
-                         fmt::format("expected identifier {}, found {} ({})",
-                                     expected,
-                                     line->identifier,
-                                     label));
+        throw InputError(
+            location(*line),
+            fmt::format(
+                "expected identifier {}, found {} ({})", expected, line->identifier, label));
     }
     ++pos_;
     Record record = tokenize_record(line->text, file_, line->number);
@@ -333,7 +327,8 @@ Record MossiReader::take(int expected, std::string label) {
 void MossiReader::check_extra(const Record& record, std::size_t used, std::string_view last_field) {
     if (record.size() <= used) return;
     warn(record.location(used),
-         fmt::format("{}: {} item(s) after {} ignored", record.label, record.size() - used, last_field));
+         fmt::format(
+             "{}: {} item(s) after {} ignored", record.label, record.size() - used, last_field));
 }
 
 void MossiReader::once(std::string_view block, const DataLine& line) {
@@ -360,15 +355,14 @@ void MossiReader::enter_group(const DataLine& line) {
     current_group_ = group;
 }
 
-int MossiReader::count(const Record& record,
-                       std::size_t index,
-                       std::string_view field,
-                       int low,
-                       int high) const {
+int MossiReader::count(
+    const Record& record, std::size_t index, std::string_view field, int low, int high) const {
     const int value = read_int(record, index, field);
     if (value < low || value > high) {
-        throw field_error(
-            record, index, field, fmt::format("must be between {} and {}, found {}", low, high, value));
+        throw field_error(record,
+                          index,
+                          field,
+                          fmt::format("must be between {} and {}, found {}", low, high, value));
     }
     return value;
 }
@@ -600,9 +594,9 @@ void MossiReader::read_mass(bool added) {
     };
     Mat6 m = Mat6::Zero();
     for (std::size_t row = 0; row < n; ++row) {
-        Record record =
-            row == 0 ? std::move(first)
-                     : take(base + 1 + static_cast<int>(row), fmt::format("{}, row {}", what, row + 1));
+        Record record = row == 0 ? std::move(first)
+                                 : take(base + 1 + static_cast<int>(row),
+                                        fmt::format("{}, row {}", what, row + 1));
         if (record.size() - 1 != n) {
             throw InputError(record.location(std::min(record.size(), n + 1)),
                              fmt::format("{}: needs {} values like row 1 ({}-DOF form), found {}",
@@ -629,8 +623,9 @@ void MossiReader::read_stiffness() {
     Mat3 k = Mat3::Zero();
     constexpr int first_component = 3; // heave, roll, pitch
     for (int row = 0; row < 3; ++row) {
-        const Record record = take(md::stiffness_header + 1 + row,
-                                   fmt::format("hydrostatic stiffness, row {}", row + first_component));
+        const Record record =
+            take(md::stiffness_header + 1 + row,
+                 fmt::format("hydrostatic stiffness, row {}", row + first_component));
         std::string field;
         for (int col = 0; col < 3; ++col) {
             field = fmt::format("k{}{}", row + first_component, col + first_component);
@@ -665,11 +660,8 @@ void MossiReader::read_current() {
     }
 }
 
-vessel::DirectionalCoefficients MossiReader::read_coefficients(int base,
-                                                               int count,
-                                                               std::string_view prefix,
-                                                               std::string_view what,
-                                                               Convention convention) {
+vessel::DirectionalCoefficients MossiReader::read_coefficients(
+    int base, int count, std::string_view prefix, std::string_view what, Convention convention) {
     SourceLocation start;
     constexpr std::size_t three = 4; // Dir and components 1, 2, 6
     constexpr std::size_t six = 7;   // Dir and components 1..6
@@ -699,12 +691,12 @@ vessel::DirectionalCoefficients MossiReader::read_coefficients(int base,
                                          c.six_dof ? 6 : 3,
                                          n));
         }
-        directions.push_back({read_real(record, 1, "Dir"), record.location(1), "Dir", record.label});
+        directions.push_back(
+            {read_real(record, 1, "Dir"), record.location(1), "Dir", record.label});
         Vec6 v = Vec6::Zero();
         for (std::size_t j = 0; j + 1 < n; ++j) {
             const int component = c.six_dof ? static_cast<int>(j) : md::three_dof_components[j];
-            v(component) =
-                read_real(record, j + 2, fmt::format("{}{}", prefix, component + 1));
+            v(component) = read_real(record, j + 2, fmt::format("{}{}", prefix, component + 1));
         }
         c.values.push_back(v);
     }
@@ -771,10 +763,9 @@ void MossiReader::read_linear_damping() {
     };
     Mat6 m = Mat6::Zero();
     for (std::size_t row = 0; row < n; ++row) {
-        Record record =
-            row == 0 ? std::move(first)
-                     : take(base + 1 + static_cast<int>(row),
-                            fmt::format("linear damping, row {}", component(row) + 1));
+        Record record = row == 0 ? std::move(first)
+                                 : take(base + 1 + static_cast<int>(row),
+                                        fmt::format("linear damping, row {}", component(row) + 1));
         if (record.size() - 1 != n) {
             throw InputError(record.location(std::min(record.size(), n + 1)),
                              fmt::format("{}: needs {} values like row 1 ({}-DOF form), found {}",
@@ -784,8 +775,7 @@ void MossiReader::read_linear_damping() {
                                          record.size() - 1));
         }
         for (std::size_t col = 0; col < n; ++col) {
-            const std::string field =
-                fmt::format("cl{}{}", component(row) + 1, component(col) + 1);
+            const std::string field = fmt::format("cl{}{}", component(row) + 1, component(col) + 1);
             m(component(row), component(col)) = read_real(record, col + 1, field);
         }
     }
@@ -829,8 +819,8 @@ void MossiReader::read_motion() {
     check_increasing(directions, "deg");
     check_span(directions);
     vessel::MotionTransferFunctions rao;
-    rao.symmetry = isym == 1 ? Symmetry::port_starboard
-                             : (isym == 2 ? Symmetry::quadrant : Symmetry::none);
+    rao.symmetry =
+        isym == 1 ? Symmetry::port_starboard : (isym == 2 ? Symmetry::quadrant : Symmetry::none);
     const std::string coverage = md::symmetry_coverage_error(
         rao.symmetry, directions.front().value, directions.back().value);
     if (!coverage.empty()) reject(directions.front(), coverage);
@@ -977,11 +967,9 @@ void MossiReader::read_drift() {
         for (int d = 1; d <= ndir; ++d) {
             std::vector<Mat3> row;
             for (int f = 1; f <= nw; ++f) {
-                const Record record =
-                    take(md::drift_identifier(md::drift_damping_base, d, f),
-                         fmt::format("drift damping coefficients, direction {}, frequency {}",
-                                     d,
-                                     f));
+                const Record record = take(
+                    md::drift_identifier(md::drift_damping_base, d, f),
+                    fmt::format("drift damping coefficients, direction {}, frequency {}", d, f));
                 Mat3 b;
                 for (std::size_t j = 0; j < fields.size(); ++j) {
                     b(static_cast<Eigen::Index>(j / 3), static_cast<Eigen::Index>(j % 3)) =

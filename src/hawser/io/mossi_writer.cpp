@@ -68,9 +68,8 @@ struct FileDirections {
     bool exact = true;
 };
 
-FileDirections file_directions(const std::vector<double>& radians,
-                               Convention convention,
-                               Window window) {
+FileDirections
+file_directions(const std::vector<double>& radians, Convention convention, Window window) {
     FileDirections out;
     std::vector<double> degrees;
     for (const double beta : radians) {
@@ -96,7 +95,8 @@ bool fits(Symmetry symmetry, const FileDirections& d, SymmetryRule rule) {
     if (d.degrees.empty()) return true;
     const double first = d.degrees.front();
     const double last = d.degrees.back();
-    if (rule == SymmetryRule::isym) return md::symmetry_coverage_error(symmetry, first, last).empty();
+    if (rule == SymmetryRule::isym)
+        return md::symmetry_coverage_error(symmetry, first, last).empty();
     const auto conjectured = md::conjecture_symmetry(first, last);
     return conjectured.error.empty() && conjectured.symmetry == symmetry;
 }
@@ -114,7 +114,9 @@ void check_count(std::string_view what, std::string_view name, std::size_t count
 
 class MossiWriter {
 public:
-    MossiWriter(std::string file, const MossiWriteOptions& options, std::vector<Diagnostic>* warnings)
+    MossiWriter(std::string file,
+                const MossiWriteOptions& options,
+                std::vector<Diagnostic>* warnings)
         : file_(std::move(file)), options_(options), warnings_(warnings) {}
 
     std::string write(const vessel::Vessel& vessel);
@@ -174,11 +176,11 @@ std::string MossiWriter::write(const vessel::Vessel& vessel) {
     emit("' MOSSI vessel description file (extended version-6 format) written by hawser");
     // Texts that did not come from a MOSSI text line go to comment lines.
     for (std::size_t i = 0; i < vessel.descriptions.size(); ++i) {
-        const bool labelled = i < vessel.description_identifiers.size() &&
-                              std::find(md::text_identifiers.begin(),
-                                        md::text_identifiers.end(),
-                                        vessel.description_identifiers[i]) !=
-                                  md::text_identifiers.end();
+        const bool labelled =
+            i < vessel.description_identifiers.size() &&
+            std::find(md::text_identifiers.begin(),
+                      md::text_identifiers.end(),
+                      vessel.description_identifiers[i]) != md::text_identifiers.end();
         if (labelled) continue;
         std::string text = vessel.descriptions[i];
         std::replace(text.begin(), text.end(), '\n', ' ');
@@ -219,7 +221,8 @@ void MossiWriter::report() {
 }
 
 void MossiWriter::text_lines(const vessel::Vessel& vessel, int identifier) {
-    const std::size_t n = std::min(vessel.descriptions.size(), vessel.description_identifiers.size());
+    const std::size_t n =
+        std::min(vessel.descriptions.size(), vessel.description_identifiers.size());
     for (std::size_t i = 0; i < n; ++i) {
         if (vessel.description_identifiers[i] != identifier) continue;
         const std::string& original = vessel.descriptions[i];
@@ -228,8 +231,8 @@ void MossiWriter::text_lines(const vessel::Vessel& vessel, int identifier) {
         const auto first = text.find_first_not_of(blanks);
         text = first == std::string::npos ? std::string() : text.substr(first);
         // A character that ends the identifier item needs no blank before it.
-        const bool tight = !text.empty() && (text.front() == ',' || text.front() == '/' ||
-                                             text.front() == '\'');
+        const bool tight =
+            !text.empty() && (text.front() == ',' || text.front() == '/' || text.front() == '\'');
         const std::size_t room = free_format::line_width - text_prefix + (tight ? 1 : 0);
         text = text.substr(0, room);
         text = text.substr(0, text.find_last_not_of(blanks) + 1);
@@ -249,7 +252,8 @@ void MossiWriter::list(int header, const std::vector<double>& values) {
     for (std::size_t i = 0, line = 1; i < values.size(); ++line) {
         RecordWriter writer;
         writer.integer(header + static_cast<long long>(line));
-        for (std::size_t j = 0; j < static_cast<std::size_t>(md::values_per_line) && i < values.size();
+        for (std::size_t j = 0;
+             j < static_cast<std::size_t>(md::values_per_line) && i < values.size();
              ++j, ++i)
             writer.real(values[i]);
         record(writer);
@@ -355,10 +359,8 @@ MossiWriter::Coefficients MossiWriter::prepare_coefficients(
     Coefficients out;
     if (c.empty()) return out;
     if (c.values.size() != c.directions.size()) {
-        throw std::invalid_argument(fmt::format("{}: {} directions but {} values",
-                                                what,
-                                                c.directions.size(),
-                                                c.values.size()));
+        throw std::invalid_argument(fmt::format(
+            "{}: {} directions but {} values", what, c.directions.size(), c.values.size()));
     }
     out.table = c;
     out.directions = prepare(out.table, convention, SymmetryRule::conjecture, what);
@@ -449,9 +451,8 @@ void MossiWriter::write_motion(const vessel::MotionTransferFunctions& given) {
             for (std::size_t f = 0; f < h.size(); ++f) {
                 const auto pair = md::rao_to_file(h[f], c >= first_rotation ? k[f] : 1.0);
                 record(RecordWriter()
-                           .integer(md::rao_identifier(static_cast<int>(i) + 1,
-                                                       c + 1,
-                                                       static_cast<int>(f) + 1))
+                           .integer(md::rao_identifier(
+                               static_cast<int>(i) + 1, c + 1, static_cast<int>(f) + 1))
                            .real(pair.amplitude)
                            .real(pair.phase_degrees));
                 if (!pair.exact && inexact_++ == 0) first_inexact_ = line_;
@@ -466,7 +467,8 @@ void MossiWriter::write_drift(const vessel::DriftCoefficients& given) {
     constexpr std::string_view what = "drift coefficients";
     auto drift = given;
     static_cast<void>(vessel::expand(given)); // throws std::invalid_argument if inconsistent
-    const FileDirections d = prepare(drift, Convention::coming_from, SymmetryRule::conjecture, what);
+    const FileDirections d =
+        prepare(drift, Convention::coming_from, SymmetryRule::conjecture, what);
     check_count(what, "NWWAC", drift.frequencies.size());
     check_count(what, "NDIRWA", d.source.size());
     if (drift.frequencies.empty() || d.source.empty()) {

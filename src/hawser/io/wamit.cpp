@@ -857,6 +857,18 @@ HeadingLayout layout_headings(const std::vector<double>& headings) {
     return layout;
 }
 
+/// A conversion to SI must give finite numbers; huge file values (or a huge ULEN) do not.
+void require_finite(bool finite, const SourceLocation& at, std::string_view what) {
+    if (!finite) {
+        throw InputError(at,
+                         fmt::format("{} overflows in SI units (a value or ULEN too large)", what));
+    }
+}
+
+bool is_finite(Complex z) {
+    return std::isfinite(z.real()) && std::isfinite(z.imag());
+}
+
 /// Frequencies [rad/s] of the periods of a table, increasing (periods decreasing).
 std::vector<double> frequencies_of(const DirectionalTable& table) {
     std::vector<double> omega;
@@ -866,7 +878,8 @@ std::vector<double> frequencies_of(const DirectionalTable& table) {
 }
 
 /// Non-dimensional WAMIT RAOs (xibar) -> the model's transfer functions.
-vessel::MotionTransferFunctions to_motion(const DirectionalTable& table,
+vessel::MotionTransferFunctions to_motion(const TextFile& file,
+                                          const DirectionalTable& table,
                                           const HeadingLayout& layout,
                                           const Scales& s,
                                           double depth) {
@@ -880,15 +893,19 @@ vessel::MotionTransferFunctions to_motion(const DirectionalTable& table,
     for (std::size_t d = 0; d < layout.beta.size(); ++d) {
         for (auto it = table.rows.rbegin(); it != table.rows.rend(); ++it) {
             const ModeValues& v = it->second.at(layout.beta[d]);
-            for (std::size_t c = 0; c < modes; ++c)
-                m.values[d][c].push_back(rao_factor[c] * s.motion(c) * v.value[c]);
+            for (std::size_t c = 0; c < modes; ++c) {
+                const Complex h = rao_factor[c] * s.motion(c) * v.value[c];
+                require_finite(is_finite(h), file.at(v.line), "the RAO");
+                m.values[d][c].push_back(h);
+            }
         }
     }
     return m;
 }
 
 /// Non-dimensional WAMIT mean drift -> the model's drift coefficients (real part, axis flip).
-vessel::DriftCoefficients to_drift(const DirectionalTable& table,
+vessel::DriftCoefficients to_drift(const TextFile& file,
+                                   const DirectionalTable& table,
                                    const HeadingLayout& layout,
                                    const Scales& s,
                                    bool six_dof) {
@@ -906,6 +923,7 @@ vessel::DriftCoefficients to_drift(const DirectionalTable& table,
                 if (six_dof || momentum_modes[c])
                     f(c) = axis_flip[c] * s.drift(c) * v.value[c].real();
             }
+            require_finite(f.allFinite(), file.at(v.line), "the drift coefficient");
             drift.values[d].push_back(f);
         }
     }
@@ -954,6 +972,7 @@ DirectionalTable solve_motions(const TextFile& radiation_file,
             for (std::size_t i = 0; i < modes; ++i)
                 X(i) = v.value[i] * s.force(i);
             const CVec6 xi = lu.solve(X);
+            require_finite(xi.allFinite(), force_file.at(v.line), "the solved RAO");
             for (std::size_t i = 0; i < modes; ++i) {
                 v.value[i] = xi(i) / s.motion(i);
                 v.given[i] = true;
@@ -1028,8 +1047,8 @@ private:
     Scales scales_;
     std::optional<TextFile> radiation_file_;
     std::optional<RadiationTable> radiation_;
-    std::optional<Mat6> hydrostatic_bar_; ///< non-dimensional, WAMIT axes
-    BodyMatrices body_;                   ///< WAMIT axes, SI; where they came from in `source`
+    std::optional<Mat6> hydrostatic_; ///< SI, WAMIT axes
+    BodyMatrices body_;               ///< WAMIT axes, SI; where they came from in `source`
     std::optional<Frc> frc_;
     std::optional<BodyMatrices> mmx_;
     std::vector<Diagnostic> warnings_;
@@ -1087,6 +1106,7 @@ vessel::Vessel Reader::read(std::vector<Diagnostic>& warnings) {
 void Reader::read_body_matrices() {
     if (options_.mass) {
         body_.mass = flip_axes(*options_.mass);
+        body_.source = "the options";
     } else if (mmx_ && mmx_->mass) {
         body_.mass = mmx_->mass;
         body_.source = mmx_->source;
@@ -1106,6 +1126,7 @@ void Reader::read_body_matrices() {
     };
     body_.stiffness = external(options_.external_stiffness, &BodyMatrices::stiffness);
     body_.damping = external(options_.external_damping, &BodyMatrices::damping);
+    if (body_.mass) require_finite(body_.mass->allFinite(), {body_.source}, "the mass matrix");
 }
 
 void Reader::read_added_mass(vessel::Vessel& vessel) {
@@ -1137,14 +1158,19 @@ void Reader::read_added_mass(vessel::Vessel& vessel) {
     for (std::size_t i = 0; i < modes; ++i)
         for (std::size_t j = 0; j < modes; ++j)
             A(i, j) = chosen->second.A(i, j) * scales_.added_mass(i, j);
+    require_finite(A.allFinite(), radiation_file_->at(chosen->second.line), "the added mass");
     vessel.added_mass = flip_axes(A);
 }
 
 void Reader::read_hydrostatics(vessel::Vessel& vessel) {
+    Mat6 C_bar;
+    SourceLocation at;
     if (const auto hst = load_sibling(path_, "hst")) {
-        hydrostatic_bar_ = read_hst(*hst);
+        C_bar = read_hst(*hst);
+        at = hst->at(0);
     } else if (header_.hydrostatic) {
-        hydrostatic_bar_ = header_.hydrostatic;
+        C_bar = *header_.hydrostatic;
+        at = out_->at(0);
         warn({expected_name(path_, "hst")},
              "no .hst file: the hydrostatic stiffness comes from the .out (5 significant digits)");
     } else {
@@ -1155,7 +1181,9 @@ void Reader::read_hydrostatics(vessel::Vessel& vessel) {
     Mat6 C;
     for (std::size_t i = 0; i < modes; ++i)
         for (std::size_t j = 0; j < modes; ++j)
-            C(i, j) = (*hydrostatic_bar_)(i, j) * scales_.stiffness(i, j);
+            C(i, j) = C_bar(i, j) * scales_.stiffness(i, j);
+    require_finite(C.allFinite(), at, "the hydrostatic stiffness");
+    hydrostatic_ = C;
     vessel.hydrostatic = Mat3(flip_axes(C).block<3, 3>(2, 2));
 }
 
@@ -1192,7 +1220,7 @@ void Reader::read_motions(vessel::Vessel& vessel) {
         const DirectionalTable t = read_directional(*rao_file, false);
         const HeadingLayout layout = layout_headings(t.headings);
         warn_headings(*rao_file, t, layout);
-        vessel.motion = to_motion(t, layout, scales_, header_.water_depth);
+        vessel.motion = to_motion(*rao_file, t, layout, scales_, header_.water_depth);
         vessel.descriptions.push_back("motion RAOs from " + rao_file->name());
         return;
     }
@@ -1206,7 +1234,7 @@ void Reader::read_motions(vessel::Vessel& vessel) {
     if (!force_file) force_file = load_sibling(path_, "2");
     if (!radiation_) missing += " .1 (added mass and damping),";
     if (!force_file) missing += " .3 or .2 (exciting force),";
-    if (!hydrostatic_bar_) missing += " .hst (hydrostatics),";
+    if (!hydrostatic_) missing += " .hst (hydrostatics),";
     if (!body_.mass) missing += " the mass (.mmx, .frc form 2, radii of gyration in the .out),";
     if (!missing.empty()) {
         missing.pop_back();
@@ -1216,23 +1244,19 @@ void Reader::read_motions(vessel::Vessel& vessel) {
         return;
     }
     const DirectionalTable force = read_directional(*force_file, false);
-    Mat6 C;
-    for (std::size_t i = 0; i < modes; ++i)
-        for (std::size_t j = 0; j < modes; ++j)
-            C(i, j) = (*hydrostatic_bar_)(i, j) * scales_.stiffness(i, j);
     const DirectionalTable xibar = solve_motions(*radiation_file_,
                                                  *radiation_,
                                                  *force_file,
                                                  force,
                                                  *body_.mass,
-                                                 C,
+                                                 *hydrostatic_,
                                                  body_.stiffness.value_or(Mat6::Zero()),
                                                  body_.damping.value_or(Mat6::Zero()),
                                                  scales_);
     const HeadingLayout layout = layout_headings(force.headings);
     warn_headings(*force_file, force, layout);
-    vessel.motion = to_motion(xibar, layout, scales_, header_.water_depth);
-    const std::string mass_source = options_.mass ? "the options" : body_.source;
+    vessel.motion = to_motion(*force_file, xibar, layout, scales_, header_.water_depth);
+    const std::string& mass_source = body_.source;
     if (options_.raos == WamitRaoSource::automatic) {
         warn({expected_name(path_, "4")},
              fmt::format("no .4 file: the RAOs are computed from {}, {} and the mass of {}",
@@ -1278,7 +1302,7 @@ void Reader::read_drift(vessel::Vessel& vessel) {
         warn(file->at(0),
              "the .8 file gives surge, sway and yaw only: heave, roll and pitch drift are zero");
     }
-    vessel.drift = to_drift(t, layout, scales_, pressure);
+    vessel.drift = to_drift(*file, t, layout, scales_, pressure);
     vessel.descriptions.push_back(
         fmt::format("mean drift from {} ({})",
                     file->name(),

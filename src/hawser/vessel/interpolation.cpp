@@ -81,9 +81,8 @@ void check_rao(const MotionTransferFunctions& rao) {
     check_directions(what, rao.directions);
     if (rao.values.size() != rao.directions.size()) {
         bad_table(what,
-                  fmt::format("{} directions but values for {}",
-                              rao.directions.size(),
-                              rao.values.size()));
+                  fmt::format(
+                      "{} directions but values for {}", rao.directions.size(), rao.values.size()));
     }
     for (const auto& direction : rao.values) {
         if (direction.size() != static_cast<std::size_t>(dof)) {
@@ -307,8 +306,7 @@ std::complex<double> MotionInterpolator::value(int component, double omega, doub
     return blend(at(d.lower), at(d.upper), d.weight);
 }
 
-std::array<std::complex<double>, dof> MotionInterpolator::values(double omega,
-                                                                 double beta) const {
+std::array<std::complex<double>, dof> MotionInterpolator::values(double omega, double beta) const {
     std::array<std::complex<double>, dof> out;
     for (int c = 0; c < dof; ++c)
         out[static_cast<std::size_t>(c)] = value(c, omega, beta);

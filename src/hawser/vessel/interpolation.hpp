@@ -51,8 +51,8 @@ inline constexpr double direction_tolerance = 1e-9;
 
 /// One direction of the full circle.
 struct CircleDirection {
-    double direction = 0.0;  ///< going-to, relative, in [0, 2 pi) [rad]
-    std::size_t source = 0;  ///< index of the direction given it is an image of
+    double direction = 0.0; ///< going-to, relative, in [0, 2 pi) [rad]
+    std::size_t source = 0; ///< index of the direction given it is an image of
     Mirror mirror = Mirror::none;
 };
 

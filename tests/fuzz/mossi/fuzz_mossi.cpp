@@ -71,8 +71,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     // with an InputError (shortening may make frequencies or directions non-increasing).
     if (shortened(warnings, written)) {
         try {
-            check_line_width(hawser::io::write_mossi_file(
-                hawser::io::read_mossi_text(written, "written.mos")));
+            check_line_width(
+                hawser::io::write_mossi_file(hawser::io::read_mossi_text(written, "written.mos")));
         } catch (const hawser::InputError&) {
         }
         return 0;

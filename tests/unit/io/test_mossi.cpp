@@ -66,7 +66,8 @@ bool contains(const std::string& text, const std::string& part) {
 }
 
 /// `text` with the first line that starts with `start` replaced by `line` (or removed).
-std::string replace_line(const std::string& text, const std::string& start, const std::string& line) {
+std::string
+replace_line(const std::string& text, const std::string& start, const std::string& line) {
     const std::size_t at = text.find("\n" + start);
     EXPECT_NE(at, std::string::npos) << start;
     const std::size_t end = text.find('\n', at + 1);
@@ -75,7 +76,8 @@ std::string replace_line(const std::string& text, const std::string& start, cons
 
 // Field-by-field comparison (name and location differ between files).
 
-void expect_same(const vessel::DirectionalCoefficients& a, const vessel::DirectionalCoefficients& b) {
+void expect_same(const vessel::DirectionalCoefficients& a,
+                 const vessel::DirectionalCoefficients& b) {
     EXPECT_EQ(a.directions, b.directions);
     ASSERT_EQ(a.values.size(), b.values.size());
     for (std::size_t i = 0; i < a.values.size(); ++i)
@@ -246,9 +248,9 @@ TEST_F(SemiDeck, DriftCoefficientsWithConjecturedSymmetry) {
     EXPECT_FALSE(drift.six_dof);
     EXPECT_TRUE(drift.damping.empty());
     EXPECT_EQ(drift.frequencies, (std::vector<double>{0.3, 0.6, 0.9, 1.2}));
-    EXPECT_EQ(drift.directions[1], pi);           // coming from 0
-    EXPECT_EQ(drift.values[1][0](0), -900.0);     // 41101 WDC1 [N/m^2]
-    EXPECT_EQ(drift.values[2][3](5), 2.4e5);      // 41204 WDC6 (coming from 90) [N m/m^2]
+    EXPECT_EQ(drift.directions[1], pi);       // coming from 0
+    EXPECT_EQ(drift.values[1][0](0), -900.0); // 41101 WDC1 [N/m^2]
+    EXPECT_EQ(drift.values[2][3](5), 2.4e5);  // 41204 WDC6 (coming from 90) [N m/m^2]
     EXPECT_EQ(drift.values[2][3](2), 0.0);
 }
 
@@ -289,7 +291,7 @@ TEST_F(ShipDeck, ReadsFor6DofWithoutWarnings) {
     EXPECT_TRUE(v.mass_six_dof);
     EXPECT_EQ((*v.mass)(4, 0), -4.0e8); // m51 [kg m]
     EXPECT_EQ((*v.added_mass)(1, 5), 2.0e8);
-    EXPECT_EQ((*v.hydrostatic)(0, 0), 1.1e8); // k33 [N/m]
+    EXPECT_EQ((*v.hydrostatic)(0, 0), 1.1e8);  // k33 [N/m]
     EXPECT_EQ((*v.hydrostatic)(0, 2), -2.2e8); // k35
     EXPECT_EQ((*v.hydrostatic)(2, 2), 7.5e11); // k55 [N m/rad]
 }
@@ -376,8 +378,9 @@ TEST(MossiOptionsTest, SixDofModelNeedsStiffnessWithMass) {
 
 TEST(MossiOptionsTest, MassRequiredOnlyWhenAsked) {
     const std::string rao_only = "30100 1\n30101 0.5\n30200 1\n30201 0.\n" +
-                                 fmt::format("{}", "31101 1 0\n31201 0 0\n31301 1 0\n"
-                                                   "31401 0 0\n31501 1 0\n31601 0 0\n");
+                                 fmt::format("{}",
+                                             "31101 1 0\n31201 0 0\n31301 1 0\n"
+                                             "31401 0 0\n31501 1 0\n31601 0 0\n");
     const Vessel v = read(rao_only);
     EXPECT_FALSE(v.mass);
     ASSERT_TRUE(v.motion);
@@ -397,7 +400,8 @@ TEST(MossiOptionsTest, SixDofModelWarnsFor3DofCoefficients) {
     (void)read(no_mass, &warnings, options);
     // Current, quadratic and linear damping, wind, drift.
     ASSERT_EQ(warnings.size(), 5u);
-    EXPECT_TRUE(contains(warnings[0].message, "quadratic current coefficients given in 3-DOF form"));
+    EXPECT_TRUE(
+        contains(warnings[0].message, "quadratic current coefficients given in 3-DOF form"));
     EXPECT_TRUE(contains(warnings[4].message, "drift coefficients given in 3-DOF form"));
 }
 
@@ -465,7 +469,8 @@ TEST(MossiLayout, WarningsForColumn80ExtraItemsAndUnknownIdentifiers) {
     EXPECT_EQ(warnings[0].at.line, 1u);
     EXPECT_EQ(warnings[0].at.column, 81u);
     EXPECT_TRUE(contains(warnings[0].message, "column 80"));
-    EXPECT_TRUE(contains(warnings[1].message, "1 item(s) after k35 ignored")) << warnings[1].message;
+    EXPECT_TRUE(contains(warnings[1].message, "1 item(s) after k35 ignored"))
+        << warnings[1].message;
     EXPECT_EQ(warnings[1].at.column, 13u);
     EXPECT_TRUE(contains(warnings[2].message, "3 line(s) with identifiers hawser does not use"))
         << warnings[2].message;
@@ -530,7 +535,7 @@ TEST(MossiLayout, DirectionsCrossingZero) {
                              "24104 180. 1 1 1\n";
     const Vessel v = read(text);
     EXPECT_EQ(v.wind.symmetry, Symmetry::port_starboard);
-    EXPECT_EQ(v.wind.directions[0], 0.0); // from 180
+    EXPECT_EQ(v.wind.directions[0], 0.0);                             // from 180
     EXPECT_TRUE(is_close(v.wind.directions[1], deg(90), 1e-15, 0.0)); // from -90
     const std::string written = expect_round_trip(v);
     EXPECT_TRUE(contains(written, "24101 -90. 1. 2. 3.")) << written;
@@ -572,8 +577,9 @@ TEST(MossiErrors, BadNumbersNameLineColumnAndField) {
     const InputError e = error_of(replace_line(semi, "11102 ", "11102 0.0 4.2E7x 0.0"));
     EXPECT_EQ(e.where().line, 8u);
     EXPECT_EQ(e.where().column, 11u);
-    EXPECT_TRUE(contains(e.what(), "field 'm22' (11102 structural mass, row 2) expects a number, "
-                                   "found \"4.2E7x\""))
+    EXPECT_TRUE(contains(e.what(),
+                         "field 'm22' (11102 structural mass, row 2) expects a number, "
+                         "found \"4.2E7x\""))
         << e.what();
     const InputError a = error_of(replace_line(semi, "32403 ", "32403 0.06 -4x5."));
     EXPECT_TRUE(contains(a.what(), "field 'PHASE'")) << a.what();
@@ -588,7 +594,8 @@ TEST(MossiErrors, BadNumbersNameLineColumnAndField) {
 
 TEST(MossiErrors, LineWithoutIdentifier) {
     const InputError e = error_of("11101 1 0 0\n1.0 0 1 0\n11103 0 0 1\n");
-    EXPECT_TRUE(contains(e.what(), "expected a line starting with a 5-digit identifier")) << e.what();
+    EXPECT_TRUE(contains(e.what(), "expected a line starting with a 5-digit identifier"))
+        << e.what();
     EXPECT_EQ(e.where().line, 2u);
 }
 
@@ -682,8 +689,8 @@ TEST(MossiWriter, FullPrecisionValuesReadBackExactly) {
     for (int d = 1; d <= 3; ++d) {
         for (int c = 1; c <= 6; ++c) {
             for (int f = 1; f <= 3; ++f) {
-                text += fmt::format("3{}{}{:02} {:.17g} {:.17g}\n", d, c, f, amplitude(random),
-                                    phase(random));
+                text += fmt::format(
+                    "3{}{}{:02} {:.17g} {:.17g}\n", d, c, f, amplitude(random), phase(random));
             }
         }
     }
@@ -691,6 +698,29 @@ TEST(MossiWriter, FullPrecisionValuesReadBackExactly) {
             "24102 0.30000000000000004 1 2 3\n";
     const Vessel v = read(text);
     expect_round_trip(v);
+}
+
+TEST(MossiWriter, PhasesBeyondOneTurnAndNegativeAmplitudes) {
+    // The reader takes the phase modulo 360 deg; the writer finds file values that give the same
+    // doubles (found by the fuzzer: -161 at 0.1 deg, a phase of 9030100 deg).
+    const std::string text = "30100 1\n30101 0.5\n30200 1\n30201 0.\n"
+                             "31101 -161 .1\n31201 0.5 9030100\n31301 0.7 -270\n"
+                             "31401 -0.3 -359.9\n31501 2 540.5\n31601 -1E-3 179.99999999999997\n";
+    const Vessel v = read(text);
+    EXPECT_TRUE(is_close(v.motion->values[0][0][0].real(), -161.0 * std::cos(deg(0.1)), 1e-15, 0));
+    expect_round_trip(v);
+}
+
+TEST(MossiWriter, TextLinesKeepWhatTheReaderGave) {
+    // A text right after the identifier (",text": the comma ends the identifier item) keeps its
+    // 75 characters; a carriage return inside a text is kept.
+    const std::string text = "11000," + std::string(74, 'c') + "\n20000 a\rb\n";
+    const Vessel v = read(text);
+    ASSERT_EQ(v.descriptions.size(), 2u);
+    EXPECT_EQ(v.descriptions[0].size(), 75u);
+    EXPECT_EQ(v.descriptions[1], "a\rb");
+    const std::string written = expect_round_trip(v);
+    EXPECT_TRUE(contains(written, "\n11000,ccc")) << written;
 }
 
 TEST(MossiWriter, CompactNumbersOnDriftDampingLines) {
@@ -726,7 +756,8 @@ TEST(MossiWriter, SymmetryTheDirectionsCannotCarryIsMirroredOut) {
     const std::string written = write_mossi_file(v, {}, &warnings);
     // The mirror images (-60 deg) need not be exact file values: a second warning may say so.
     ASSERT_GE(warnings.size(), 1u);
-    EXPECT_TRUE(contains(warnings[0].message, "mirrored to the full circle")) << warnings[0].message;
+    EXPECT_TRUE(contains(warnings[0].message, "mirrored to the full circle"))
+        << warnings[0].message;
     const Vessel again = read(written);
     const auto full = vessel::expand(drift);
     EXPECT_EQ(again.drift->symmetry, Symmetry::none);

@@ -672,6 +672,24 @@ TEST(WamitErrors, OutWithoutGravityAndGarbledOut) {
     }
 }
 
+TEST(WamitErrors, OverflowInSiUnitsIsAnError) {
+    // ULEN = 1e100: the roll added mass would be Abar rho L^5 = 1e503 kg m^2.
+    const auto dir = scratch_dir();
+    const auto set = make_synthetic(dir, {"0.0", "180.0"});
+    std::string out = synthetic_out;
+    const std::string scale = "Length scale:        2.00000";
+    out.replace(out.find(scale), scale.size(), "Length scale:        1.0E+100");
+    write(set.out, out);
+    try {
+        (void)read_wamit(set.out);
+        FAIL() << "no error";
+    } catch (const InputError& e) {
+        EXPECT_NE(e.where().file.find("box.1"), std::string::npos);
+        EXPECT_EQ(std::string(e.what()),
+                  "the added mass overflows in SI units (a value or ULEN too large)");
+    }
+}
+
 TEST(WamitErrors, RequestedSourcesThatAreMissing) {
     const auto dir = scratch_dir();
     copy_set(cylinder_out, dir, {".out", ".1", ".hst"});

@@ -29,7 +29,8 @@ double deg(double degrees) {
 /// A made-up value of component c at direction index d and frequency index f, distinct for
 /// every (d, c, f).
 cplx sample(std::size_t d, int c, std::size_t f) {
-    return {1.0 + 10.0 * static_cast<double>(d) + static_cast<double>(c) + 0.1 * static_cast<double>(f),
+    return {1.0 + 10.0 * static_cast<double>(d) + static_cast<double>(c) +
+                0.1 * static_cast<double>(f),
             0.5 - static_cast<double>(c) + 0.01 * static_cast<double>(f)};
 }
 
@@ -142,9 +143,9 @@ TEST(SymmetryExpansion, QuadrantRaoUsesBothSignVectors) {
     const std::array<int, dof> f = {-1, 1, 1, 1, -1, -1};
     for (std::size_t c = 0; c < 6; ++c) {
         const auto h30 = rao.values[1][c][1];
-        EXPECT_EQ(full.values[3][c][1], static_cast<double>(f[c]) * h30);        // 150
-        EXPECT_EQ(full.values[5][c][1], static_cast<double>(s[c] * f[c]) * h30); // 210
-        EXPECT_EQ(full.values[7][c][1], static_cast<double>(s[c]) * h30);        // 330
+        EXPECT_EQ(full.values[3][c][1], static_cast<double>(f[c]) * h30);                 // 150
+        EXPECT_EQ(full.values[5][c][1], static_cast<double>(s[c] * f[c]) * h30);          // 210
+        EXPECT_EQ(full.values[7][c][1], static_cast<double>(s[c]) * h30);                 // 330
         EXPECT_EQ(full.values[4][c][1], static_cast<double>(f[c]) * rao.values[0][c][1]); // 180
     }
 }
@@ -163,7 +164,7 @@ TEST(SymmetryExpansion, DriftDampingMirrorsWithProductSigns) {
         drift.damping.push_back({b * static_cast<double>(d + 1)});
     }
     const auto full = expand(drift);
-    ASSERT_EQ(full.directions.size(), 5u); // 0 45 90 270 315
+    ASSERT_EQ(full.directions.size(), 5u);    // 0 45 90 270 315
     const Mat3 mirrored = full.damping[4][0]; // 315 = image of 45
     Mat3 expected;
     expected << 11, -12, -16, -21, 22, 26, -61, 62, 66;
@@ -230,7 +231,8 @@ TEST(MotionInterpolator, ExactAtNodesLinearBetween) {
     }
     // Midway in frequency and direction: the mean of the four corners (bilinear).
     const cplx mid = h.value(2, 0.45, deg(45));
-    const cplx expected = 0.25 * (sample(0, 2, 0) + sample(0, 2, 1) + sample(1, 2, 0) + sample(1, 2, 1));
+    const cplx expected =
+        0.25 * (sample(0, 2, 0) + sample(0, 2, 1) + sample(1, 2, 0) + sample(1, 2, 1));
     EXPECT_TRUE(is_close(mid.real(), expected.real(), 1e-14, 0.0));
     EXPECT_TRUE(is_close(mid.imag(), expected.imag(), 1e-14, 0.0));
     // Across 2 pi: 315 deg is midway between 270 (index 3) and 360 = 0 (index 0).

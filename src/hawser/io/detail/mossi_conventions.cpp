@@ -164,8 +164,8 @@ FilePair rao_to_file(std::complex<double> value, double scale) {
                 const double a = step(centre.amplitude, offset(in));
                 const double r = a * scale;
                 if (r * c != value.real() || r * s != value.imag()) continue;
-                const double a_short = shortest(
-                    a, [&](double x) { return rao_from_file(x, p, scale) == value; });
+                const double a_short =
+                    shortest(a, [&](double x) { return rao_from_file(x, p, scale) == value; });
                 const double p_short = shortest(
                     p, [&](double x) { return rao_from_file(a_short, x, scale) == value; });
                 return {a_short, p_short, true};
@@ -191,8 +191,7 @@ SymmetryRule conjecture_symmetry(double first_deg, double last_deg) {
     return {vessel::Symmetry::none, {}};
 }
 
-std::string
-symmetry_coverage_error(vessel::Symmetry symmetry, double first_deg, double last_deg) {
+std::string symmetry_coverage_error(vessel::Symmetry symmetry, double first_deg, double last_deg) {
     switch (symmetry) {
     case vessel::Symmetry::none:
         return {};

@@ -41,9 +41,9 @@ inline constexpr int drift_damping_base = 42000;    ///< 42dff damping coefficie
 inline constexpr std::array<int, 5> text_identifiers = {
     text_mass, text_stiffness, text_group_2, text_group_3, text_group_4};
 
-inline constexpr int max_count = 99;       ///< largest NW, NDIR, NDIRCU, ... (two-digit field)
-inline constexpr int values_per_line = 5;  ///< frequencies or directions per line
-inline constexpr int cycle = 10;           ///< direction digit of 3dcff/41dff/42dff cycles mod 10
+inline constexpr int max_count = 99;      ///< largest NW, NDIR, NDIRCU, ... (two-digit field)
+inline constexpr int values_per_line = 5; ///< frequencies or directions per line
+inline constexpr int cycle = 10;          ///< direction digit of 3dcff/41dff/42dff cycles mod 10
 inline constexpr std::string_view drift_damping_keyword = "DAMPCOEFF"; ///< MDSTR
 
 /// Line identifier of value `frequency` (1-based) of `component` (1..6) of `direction`
@@ -124,9 +124,8 @@ struct SymmetryRule {
 
 /// Why the directions do not fit the ISYM code `symmetry` (ISYM 1 needs [0, 180], ISYM 2
 /// [0, 90] or [90, 180], both ends given); empty when they do.
-[[nodiscard]] std::string symmetry_coverage_error(vessel::Symmetry symmetry,
-                                                  double first_deg,
-                                                  double last_deg);
+[[nodiscard]] std::string
+symmetry_coverage_error(vessel::Symmetry symmetry, double first_deg, double last_deg);
 
 /// ISYM of a symmetry and back.
 [[nodiscard]] int isym(vessel::Symmetry symmetry);
