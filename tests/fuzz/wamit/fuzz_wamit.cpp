@@ -72,11 +72,23 @@ void check(const hawser::vessel::Vessel& v) {
     }
 }
 
+/// The directory of this process's files, removed at exit.
+struct ScratchDir {
+    fs::path path = fs::temp_directory_path() / ("hawser_fuzz_wamit_" + std::to_string(::getpid()));
+    ScratchDir() = default;
+    ScratchDir(const ScratchDir&) = delete;
+    ScratchDir& operator=(const ScratchDir&) = delete;
+    ~ScratchDir() {
+        std::error_code ec;
+        fs::remove_all(path, ec);
+    }
+};
+
 } // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-    static const fs::path dir =
-        fs::temp_directory_path() / ("hawser_fuzz_wamit_" + std::to_string(::getpid()));
+    static const ScratchDir scratch;
+    const fs::path& dir = scratch.path;
     fs::remove_all(dir);
     fs::create_directories(dir);
     const std::string input(reinterpret_cast<const char*>(data), size);
