@@ -134,6 +134,15 @@ Vec6 initial_pose(const MooringSystem& system) {
     return pose;
 }
 
+Mat6 body_rates(const Vec6& pose, bool six_dof) {
+    // The body perturbation per pose rate is (T^T, T^T E) (P.9).
+    const Mat3 T = loads::local_to_global(pose, six_dof);
+    Mat6 rates = Mat6::Zero();
+    rates.topLeftCorner<3, 3>() = T.transpose();
+    rates.bottomRightCorner<3, 3>() = T.transpose() * euler_rates(T, pose(yaw));
+    return rates;
+}
+
 Mat3 MooringForce::planar_stiffness() const {
     Mat3 K;
     for (std::size_t i = 0; i < 3; ++i)
@@ -209,11 +218,7 @@ MooringForce mooring_force(const std::vector<LineState>& lines,
     result.stiffness = Ad.transpose() * result.stiffness_global * Ad;
     result.stiffness.topRightCorner<3, 3>() -= cross_matrix(result.force.head<3>());
     result.stiffness.bottomRightCorner<3, 3>() -= cross_matrix(result.force.tail<3>());
-    // d force / d pose: the body perturbation per pose rate is (T^T, T^T E) (P.9).
-    Mat6 rates = Mat6::Zero();
-    rates.topLeftCorner<3, 3>() = T.transpose();
-    rates.bottomRightCorner<3, 3>() = T.transpose() * euler_rates(T, pose(yaw));
-    result.d_pose = -result.stiffness * rates;
+    result.d_pose = -result.stiffness * body_rates(pose, six_dof);
     if (!six_dof) {
         loads::restrict_to_plane(result.force);
         loads::restrict_to_plane(result.force_global);

@@ -106,6 +106,11 @@ struct MooringForce {
                                          const Vec6& pose,
                                          const PositioningOptions& options = {});
 
+/// The body perturbation per unit change of the pose (P.9): d(u, phi) = R d(pose), u a translation
+/// along the vessel axes and phi a small rotation about them, at `pose` (3-DOF: the heading
+/// only turns the translations). MooringForce::stiffness = -d_pose R^-1.
+[[nodiscard]] Mat6 body_rates(const Vec6& pose, bool six_dof);
+
 /// Throws ConvergenceError ("mooring force", naming every failed line) unless all intact lines
 /// converged.
 const MooringForce& require_converged(const MooringForce& force);

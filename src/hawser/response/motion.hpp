@@ -41,7 +41,7 @@ struct MotionOptions {
     StatisticalParameters statistics;
     LfExtremeChoice lf_extremes = LfExtremeChoice::non_gaussian;
     WfGridOptions wf_grid;
-    LfAnalysisOptions lf;
+    LfAnalysisOptions lf_options;
     /// The vessel point of the point statistics and of the specific force (vessel axes) [m];
     /// absent: no point results.
     std::optional<Vec3> point;
@@ -102,7 +102,8 @@ struct MotionResult {
     std::array<ResponseStatistics, 3> point; ///< translations of options.point (when given)
     std::optional<ResponseStatistics> point_along_direction;
     std::vector<FairleadMotion> fairleads;
-    std::optional<std::array<SpecificForceStatistics, 3>> specific_force; ///< at options.point
+    /// At options.point, the origin when it is absent.
+    std::optional<std::array<SpecificForceStatistics, 3>> specific_force;
     double gravity = 0.0;              ///< the g of the specific force [m/s^2]
     std::vector<std::string> warnings; ///< of the WF grid, the LF analysis, the loads
 };
