@@ -1,6 +1,7 @@
 #include "hawser/response/lf_analysis.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 
@@ -146,6 +147,32 @@ double relative_change(const VectorXd& now, const VectorXd& before) {
     return change;
 }
 
+constexpr std::array<const char*, 6> dof_names = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
+
+/// The message for the first undamped oscillatory mode of `eigensystem`, empty when none is.
+std::string undamped_mode(const LfEigensystem& eigensystem,
+                          const std::vector<int>& dofs,
+                          const MatrixXd& mass) {
+    for (const LfMode& mode : eigensystem.modes) {
+        if (!mode.natural_period || mode.damping_ratio >= lf_analysis_defaults::least_damping_ratio)
+            continue;
+        const auto n = static_cast<Eigen::Index>(dofs.size());
+        Eigen::Index dominant = 0;
+        // The DOF with the largest share of the mode's kinetic energy, |v_i|^2 M_ii: the
+        // displacements alone mix metres and radians.
+        (mode.eigenvector.head(n).cwiseAbs2().cwiseProduct(mass.diagonal())).maxCoeff(&dominant);
+        return fmt::format(
+            "the LF mode of period {:.1f} s, mostly {}, has no damping (ratio "
+            "{:.1e}): its response has no bound; give the vessel damping in {} "
+            "(MOSSI 2350x/2360x)",
+            *mode.natural_period,
+            dof_names[static_cast<std::size_t>(dofs[static_cast<std::size_t>(dominant)])],
+            mode.damping_ratio,
+            dof_names[static_cast<std::size_t>(dofs[static_cast<std::size_t>(dominant)])]);
+    }
+    return {};
+}
+
 void validate(const LfAnalysisOptions& o) {
     if (!(o.tolerance > 0.0 && o.tolerance < 1.0))
         throw std::invalid_argument(
@@ -275,6 +302,12 @@ LfAnalysis lf_analysis(const mooring::StaticSystem& system,
         if (!a.response.ok()) {
             a.status = a.response.status;
             a.message = fmt::format("LF response at iteration {}: {}", step, a.response.message);
+            return a;
+        }
+        if (const std::string undamped = undamped_mode(a.response.eigensystem, dofs, a.model.M);
+            !undamped.empty()) {
+            a.status = SolveStatus::numerical_failure;
+            a.message = fmt::format("LF model at iteration {}: {}", step, undamped);
             return a;
         }
         a.covariance_x =

@@ -46,6 +46,10 @@ inline constexpr double relaxation = 0.5;
 /// this share of its critical damping 2 sqrt(K M) for the first response only, so that the
 /// start is finite; the linearisation replaces it from the second iteration on [-].
 inline constexpr double start_damping_ratio = 0.05;
+/// A mode with a natural period and a damping ratio below this lacks damping in the data (the
+/// LF modes of moored floaters have 1-20 % of critical; 0.1 % gives resonant standard deviations
+/// of tens of metres in heave): the analysis stops and names the DOF that needs damping [-].
+inline constexpr double least_damping_ratio = 1e-3;
 /// A standard deviation below this share of the largest of its kind (positions with positions,
 /// velocities with velocities, in SI) is not used in the relative change [-].
 inline constexpr double negligible_share = 1e-9;

@@ -1,0 +1,76 @@
+// Timings of the motion analysis of the example case (docs/performance.md): examples/semi-400m in
+// its 100-year storm about its equilibrium: WF statistics on 200 frequencies, the LF model
+// linearised over 12 lines to its fixed point (Gauss–Hermite n = 2), LF responses to the drift
+// and wind spectra, the extremes of the six components and of the 12 fairleads along their
+// lines. 3-DOF, and 6-DOF with 5 % of critical damping added in heave, roll and pitch (the
+// vessel file has none, and the LF analysis refuses an undamped mode).
+
+#include <cmath>
+#include <filesystem>
+
+#include <benchmark/benchmark.h>
+
+#include "hawser/io/case_loader.hpp"
+#include "hawser/mooring/static_equilibrium.hpp"
+#include "hawser/response/motion.hpp"
+
+namespace {
+
+using namespace hawser;
+
+struct Example {
+    vessel::Vessel vessel;
+    mooring::StaticSystem system;
+    Vec6 mean_pose;
+};
+
+Example example(bool six_dof) {
+    const auto c = io::load_case(std::filesystem::path(HAWSER_SOURCE_DIR) / "examples" /
+                                 "semi-400m" / "case.toml");
+    Example e{*c.vessel, {}, Vec6::Zero()};
+    if (six_dof) {
+        const Mat6 M = *e.vessel.mass + e.vessel.added_mass.value_or(Mat6::Zero());
+        for (int i = 0; i < 3; ++i)
+            e.vessel.damping.linear(2 + i, 2 + i) =
+                2.0 * 0.05 * std::sqrt((*e.vessel.hydrostatic)(i, i) * M(2 + i, 2 + i));
+        e.vessel.damping.linear_given = true;
+        e.vessel.damping.six_dof = true;
+    }
+    auto options = c.file.force_options;
+    options.six_dof = six_dof;
+    e.system = mooring::make_static_system(c.mooring, &e.vessel, c.sea_state, options);
+    e.mean_pose = mooring::find_equilibrium(e.system).solution.pose;
+    return e;
+}
+
+void motion(benchmark::State& state, bool six_dof, bool with_equilibrium) {
+    const Example e = example(six_dof);
+    int iterations = 0;
+    for (auto _ : state) {
+        Vec6 pose = e.mean_pose;
+        if (with_equilibrium) pose = mooring::find_equilibrium(e.system).solution.pose;
+        const auto m = response::motion_analysis(e.system, e.vessel, pose);
+        iterations = m.lf ? m.lf->iterations : -1;
+        benchmark::DoNotOptimize(m.components);
+    }
+    state.counters["lf_iterations"] = iterations;
+}
+
+void BM_MotionStorm3Dof(benchmark::State& state) {
+    motion(state, false, state.range(0) != 0);
+}
+void BM_MotionStorm6Dof(benchmark::State& state) {
+    motion(state, true, state.range(0) != 0);
+}
+BENCHMARK(BM_MotionStorm3Dof)
+    ->ArgName("with_equilibrium")
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_MotionStorm6Dof)
+    ->ArgName("with_equilibrium")
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond);
+
+} // namespace
