@@ -180,7 +180,7 @@ MotionResult motion_analysis(const mooring::StaticSystem& system,
             result.warnings.push_back(w);
     }
     if (options.lf) {
-        result.lf = lf_analysis(system, vessel, mean_pose, options.lf_options);
+        result.lf = lf_analysis(system, vessel, mean_pose, options.lf_analysis);
         if (!result.lf->ok())
             result.warnings.push_back(fmt::format("LF analysis ({}): {}; no LF statistics",
                                                   to_string(result.lf->status),
