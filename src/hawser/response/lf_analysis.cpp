@@ -173,6 +173,16 @@ std::string undamped_mode(const LfEigensystem& eigensystem,
     return {};
 }
 
+/// The grid of the fixed-point iteration: options.grid with fewer base points and a coarser
+/// refinement, no spectra kept.
+LfGridOptions iteration_grid(const LfAnalysisOptions& options) {
+    LfGridOptions g = options.grid;
+    g.base_points = std::max(1, static_cast<int>(g.base_points * options.iteration_base_share));
+    g.relative_spacing = std::max(g.relative_spacing, options.iteration_relative_spacing);
+    g.keep_spectra = false;
+    return g;
+}
+
 void validate(const LfAnalysisOptions& o) {
     if (!(o.tolerance > 0.0 && o.tolerance < 1.0))
         throw std::invalid_argument(
@@ -183,6 +193,16 @@ void validate(const LfAnalysisOptions& o) {
     if (!(o.relaxation > 0.0 && o.relaxation <= 1.0))
         throw std::invalid_argument(
             fmt::format("LF analysis: relaxation {} is not in (0, 1]", o.relaxation));
+    if (!(o.iteration_base_share > 0.0 && o.iteration_base_share <= 1.0))
+        throw std::invalid_argument(fmt::format(
+            "LF analysis: iteration_base_share {} is not in (0, 1]", o.iteration_base_share));
+    if (!(o.iteration_relative_spacing > 0.0 && o.iteration_relative_spacing <= 1.0))
+        throw std::invalid_argument(
+            fmt::format("LF analysis: iteration_relative_spacing {} is not in (0, 1]",
+                        o.iteration_relative_spacing));
+    if (!(o.grid_change_limit > 0.0))
+        throw std::invalid_argument(
+            fmt::format("LF analysis: grid_change_limit {} is not positive", o.grid_change_limit));
     if (!(o.start_damping_ratio >= 0.0))
         throw std::invalid_argument(
             fmt::format("LF analysis: start_damping_ratio {} is negative", o.start_damping_ratio));
@@ -297,18 +317,20 @@ LfAnalysis lf_analysis(const mooring::StaticSystem& system,
         fixed.damping_tangent + fixed.damping(), a.model.K, a.model.M, options.start_damping_ratio);
     double previous_change = 0.0;
     bool relaxed = false; // the matrices of the coming response were under-relaxed
-    for (int step = 0;; ++step) {
-        a.response = lf_response(a.model, spectra, options.grid);
+    // Iterate on a coarser grid, then answer on options.grid (D-56).
+    const LfGridOptions coarse = iteration_grid(options);
+    const auto respond = [&](const LfGridOptions& grid, int step, bool fine) {
+        a.response = lf_response(a.model, spectra, grid);
         if (!a.response.ok()) {
             a.status = a.response.status;
             a.message = fmt::format("LF response at iteration {}: {}", step, a.response.message);
-            return a;
+            return false;
         }
         if (const std::string undamped = undamped_mode(a.response.eigensystem, dofs, a.model.M);
             !undamped.empty()) {
             a.status = SolveStatus::numerical_failure;
             a.message = fmt::format("LF model at iteration {}: {}", step, undamped);
-            return a;
+            return false;
         }
         a.covariance_x =
             a.response.responses[0].covariance_x + a.response.responses[1].covariance_x;
@@ -316,6 +338,7 @@ LfAnalysis lf_analysis(const mooring::StaticSystem& system,
             a.response.responses[0].covariance_v + a.response.responses[1].covariance_v;
         LfIteration it;
         it.relaxed = relaxed;
+        it.final_grid = fine;
         it.sigma_x = a.covariance_x.diagonal().cwiseMax(0.0).cwiseSqrt();
         it.sigma_v = a.covariance_v.diagonal().cwiseMax(0.0).cwiseSqrt();
         if (!a.history.empty()) {
@@ -323,13 +346,35 @@ LfAnalysis lf_analysis(const mooring::StaticSystem& system,
                                  relative_change(it.sigma_v, a.history.back().sigma_v));
         }
         a.history.push_back(it);
+        return true;
+    };
+    bool fine = !options.coarse_iterations;
+    for (int step = 0;; ++step) {
+        if (!respond(fine ? options.grid : coarse, step, fine)) return a;
+        double change = a.history.back().change;
         a.iterations = step;
-        a.residual = it.change;
-        if (step > 0 && it.change < options.tolerance) {
-            a.status = SolveStatus::converged;
-            a.message =
-                fmt::format("converged in {} iterations (relative change {:.2e})", step, it.change);
-            break;
+        a.residual = change;
+        if (step > 0 && change < options.tolerance) {
+            if (fine) {
+                a.status = SolveStatus::converged;
+                a.message = fmt::format(
+                    "converged in {} iterations (relative change {:.2e})", step, change);
+                break;
+            }
+            // The same model on the answer's grid: the change is the coarse grid's error.
+            fine = true;
+            if (!respond(options.grid, step, fine)) return a;
+            const double grid_change = a.history.back().change;
+            if (grid_change < options.grid_change_limit) {
+                a.status = SolveStatus::converged;
+                a.message = fmt::format("converged in {} iterations (relative change {:.2e}; "
+                                        "{:.2e} from the iteration grid to the final one)",
+                                        step,
+                                        change,
+                                        grid_change);
+                break;
+            }
+            change = grid_change; // iterate on in the final grid
         }
         if (step == options.max_iterations) {
             a.status = SolveStatus::max_iterations;
@@ -337,7 +382,7 @@ LfAnalysis lf_analysis(const mooring::StaticSystem& system,
                 fmt::format("no fixed point in {} iterations: the standard deviations still "
                             "change by {:.2e} (tolerance {:.1e})",
                             step,
-                            it.change,
+                            change,
                             options.tolerance);
             break;
         }
@@ -355,13 +400,13 @@ LfAnalysis lf_analysis(const mooring::StaticSystem& system,
         MatrixXd K = lin.K + fixed.stiffness();
         MatrixXd C = lin.C + fixed.damping();
         relaxed = false;
-        if (step > 1 && it.change > previous_change) {
+        if (step > 1 && change > previous_change) {
             // Oscillation or divergence: under-relax (theory.md 2.5.4.2).
             K = a.model.K + options.relaxation * (K - a.model.K);
             C = a.model.C + options.relaxation * (C - a.model.C);
             relaxed = true;
         }
-        previous_change = it.change;
+        previous_change = change;
         a.model.K = K;
         a.model.C = C;
         a.parts.lines = K - fixed.stiffness();

@@ -46,6 +46,14 @@ inline constexpr double relaxation = 0.5;
 /// this share of its critical damping 2 sqrt(K M) for the first response only, so that the
 /// start is finite; the linearisation replaces it from the second iteration on [-].
 inline constexpr double start_damping_ratio = 0.05;
+/// The fixed point is found on a coarser grid than the answer's: this share of its base points
+/// and at least this relative spacing kappa (14 points in each half-power band, an error of
+/// about 2.5e-3 of a resonant peak's variance), then the model is solved once on the answer's
+/// grid; when the standard deviations move by more than grid_change_limit there, the iteration
+/// goes on in the answer's grid (D-56) [-].
+inline constexpr double iteration_base_share = 0.5;
+inline constexpr double iteration_relative_spacing = 0.1;
+inline constexpr double grid_change_limit = 1e-2;
 /// A mode with a natural period and a damping ratio below this lacks damping in the data (the
 /// LF modes of moored floaters have 1-20 % of critical; 0.1 % gives resonant standard deviations
 /// of tens of metres in heave): the analysis stops and names the DOF that needs damping [-].
@@ -65,6 +73,12 @@ struct LfAnalysisOptions {
     int max_iterations = lf_analysis_defaults::max_iterations;              ///< >= 1
     double relaxation = lf_analysis_defaults::relaxation;                   ///< (0, 1]
     double start_damping_ratio = lf_analysis_defaults::start_damping_ratio; ///< >= 0
+    /// Iterate on the coarser grid below, then answer on `grid`; false: every step on `grid`.
+    bool coarse_iterations = true;
+    double iteration_base_share = lf_analysis_defaults::iteration_base_share; ///< (0, 1]
+    double iteration_relative_spacing =
+        lf_analysis_defaults::iteration_relative_spacing;               ///< (0, 1]
+    double grid_change_limit = lf_analysis_defaults::grid_change_limit; ///< > 0
 };
 
 /// One step of the fixed-point iteration.
@@ -73,6 +87,7 @@ struct LfIteration {
     Eigen::VectorXd sigma_v; ///< [m/s, rad/s]
     double change = 0.0;     ///< largest relative change from the step before; 0 for the first
     bool relaxed = false;    ///< K and C of this step were under-relaxed
+    bool final_grid = false; ///< on LfAnalysisOptions::grid (else the iteration grid)
 };
 
 /// The parts of the linear model, each n x n in the model's DOFs.

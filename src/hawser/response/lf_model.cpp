@@ -338,11 +338,21 @@ std::vector<double> lf_combination_spectrum(const LfResponse& response,
     if (r.spectra.size() != response.omega.size()) {
         throw std::invalid_argument("LF response: the spectra were not kept (keep_spectra)");
     }
-    const Eigen::VectorXcd cc = c.cast<Complex>();
+    // c real and S_x Hermitian: c^T S_x c = c^T Re(S_x) c, summed in place (no temporaries:
+    // this runs for every response of every point of the grid).
+    const Eigen::Index n = c.size();
     std::vector<double> S;
     S.reserve(r.spectra.size());
-    for (const Eigen::MatrixXcd& Sx : r.spectra)
-        S.push_back((cc.transpose() * Sx * cc).value().real());
+    for (const Eigen::MatrixXcd& Sx : r.spectra) {
+        double value = 0.0;
+        for (Eigen::Index j = 0; j < n; ++j) {
+            double column = 0.0;
+            for (Eigen::Index i = 0; i < n; ++i)
+                column += c(i) * Sx(i, j).real();
+            value += c(j) * column;
+        }
+        S.push_back(value);
+    }
     return S;
 }
 

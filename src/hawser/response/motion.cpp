@@ -71,7 +71,12 @@ private:
         const LfResponse& response = lf_->response;
         const StatisticalParameters& p = options_.statistics;
         LfResponseStatistics s;
-        s.wave = response::lf_statistics(response, 0, c, p);
+        // The wave-induced spectrum once, for m4 and the bandwidth B_x.
+        const std::vector<double> wave = lf_combination_spectrum(response, 0, c);
+        s.wave = signal_statistics(c.dot(response.responses[0].covariance_x * c),
+                                   c.dot(response.responses[0].covariance_v * c),
+                                   trapezoid_moments(response.omega, wave).order(4),
+                                   p);
         s.wind = response::lf_statistics(response, 1, c, p);
         const double variance = c.dot(lf_->covariance_x * c);
         const double velocity_variance = c.dot(lf_->covariance_v * c);
@@ -85,8 +90,7 @@ private:
         s.non_gaussian.extreme = s.wave.extreme;
         if (s.wave.sigma > 0.0 && s.wave.zero_crossing_period) {
             s.force_bandwidth = spectrum_bandwidth(response.omega, projected_force(*lf_, c));
-            s.response_bandwidth =
-                spectrum_bandwidth(response.omega, lf_combination_spectrum(response, 0, c));
+            s.response_bandwidth = spectrum_bandwidth(response.omega, wave);
             if (s.force_bandwidth > 0.0 && s.response_bandwidth > 0.0) {
                 s.non_gaussian = stansberg_extreme(s.wave.sigma,
                                                    s.force_bandwidth,

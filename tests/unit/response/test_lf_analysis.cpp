@@ -174,14 +174,30 @@ TEST(LfAnalysis, ExampleStormReachesAFixedPoint) {
     EXPECT_GE(a.iterations, 2);
     EXPECT_LT(a.residual, options.tolerance);
     EXPECT_TRUE(a.response.eigensystem.stable);
-    // The fixed point: linearising again about the final statistics returns the final model.
-    // The line part of K is checked through its effect: sigma within 2 tolerances of the last
-    // step (the change of sigma is what the stopping rule bounds).
+    // The stopping rule: the last two steps on the iteration grid agree to the tolerance, and
+    // the answer on the final grid is the same model solved there.
+    ASSERT_GE(a.history.size(), 3U);
     const auto& last = a.history.back();
-    const auto& before = a.history[a.history.size() - 2];
+    const auto& coarse = a.history[a.history.size() - 2];
+    const auto& before = a.history[a.history.size() - 3];
+    EXPECT_TRUE(last.final_grid);
+    EXPECT_FALSE(coarse.final_grid);
+    for (Eigen::Index i = 0; i < 3; ++i) {
+        EXPECT_LT(std::abs(coarse.sigma_x(i) - before.sigma_x(i)),
+                  options.tolerance * coarse.sigma_x(i));
+        EXPECT_LT(std::abs(last.sigma_x(i) - coarse.sigma_x(i)),
+                  options.grid_change_limit * last.sigma_x(i));
+    }
+    // Iterating on the final grid throughout gives the same answer to the coarse grid's error
+    // (2.5e-3 of a resonant variance, 1.3e-3 of sigma) plus the fixed point's tolerance.
+    LfAnalysisOptions fine = options;
+    fine.coarse_iterations = false;
+    const LfAnalysis b = lf_analysis(e.system, *e.loaded.vessel, e.equilibrium.solution.pose, fine);
+    ASSERT_TRUE(b.ok()) << b.message;
     for (Eigen::Index i = 0; i < 3; ++i)
-        EXPECT_LT(std::abs(last.sigma_x(i) - before.sigma_x(i)),
-                  options.tolerance * last.sigma_x(i));
+        EXPECT_TRUE(
+            is_close(std::sqrt(a.covariance_x(i, i)), std::sqrt(b.covariance_x(i, i)), 3e-3, 0.0))
+            << "dof " << i;
     // Surge and sway LF motions of a 400 m-depth semi in a 100-year storm: metres, not mm or km.
     EXPECT_GT(last.sigma_x(0), 0.5);
     EXPECT_LT(last.sigma_x(0), 50.0);
