@@ -3,14 +3,17 @@
 // system, the secant line stiffness tending to the tangent one for a small sea, the fixed point
 // of the iteration in the example's storm, and the motion statistics built from it.
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <numbers>
 
 #include <gtest/gtest.h>
 
+#include "hawser/env/current.hpp"
 #include "hawser/io/case_loader.hpp"
 #include "hawser/loads/frames.hpp"
+#include "hawser/loads/wave_drift.hpp"
 #include "hawser/mooring/static_equilibrium.hpp"
 #include "hawser/response/lf_analysis.hpp"
 #include "hawser/response/motion.hpp"
@@ -203,6 +206,54 @@ TEST(LfAnalysis, ExampleStormReachesAFixedPoint) {
     EXPECT_LT(last.sigma_x(0), 50.0);
     // Quadratic current damping: the linearised C grows with sigma_v beyond the tangent.
     EXPECT_GT(a.parts.damping(0, 0), 0.0);
+}
+
+TEST(LfAnalysis, DriftResponseMatchesBruteForceIntegration) {
+    // The example's final model under its own LF drift spectrum (2.23, Aranha interaction),
+    // integrated on 200 000 uniform points: the refined grid of about 860 points must agree to
+    // the 0.5 %.
+    const ExampleCase e = example(false);
+    const Vec6 pose = e.equilibrium.solution.pose;
+    const LfAnalysis a = lf_analysis(e.system, *e.loaded.vessel, pose);
+    ASSERT_TRUE(a.ok()) << a.message;
+    loads::SlowDriftOptions drift;
+    drift.interaction = e.system.load_options.interaction;
+    const auto components = env::directional_components(e.system.sea_state);
+    const loads::SlowDriftSpectra S =
+        loads::slow_drift_spectra(components,
+                                  *e.system.loads.drift,
+                                  env::vessel_current(e.system.sea_state.current),
+                                  pose,
+                                  drift);
+    constexpr std::array<int, 3> dof = {0, 1, 5};
+    const auto force = [&](double w) {
+        Eigen::Matrix3cd F = Eigen::Matrix3cd::Zero();
+        const auto upper = std::upper_bound(S.mu.begin(), S.mu.end(), w);
+        if (upper == S.mu.begin() || upper == S.mu.end()) return F;
+        const auto j = static_cast<std::size_t>(upper - S.mu.begin());
+        const double t = (w - S.mu[j - 1]) / (S.mu[j] - S.mu[j - 1]);
+        const Mat6 D = (1.0 - t) * S.density[j - 1] + t * S.density[j];
+        for (int r = 0; r < 3; ++r)
+            for (int c = 0; c < 3; ++c)
+                F(r, c) = D(dof[static_cast<std::size_t>(r)], dof[static_cast<std::size_t>(c)]);
+        return F;
+    };
+    const Eigen::Matrix3cd M = a.model.M.cast<std::complex<double>>();
+    const Eigen::Matrix3cd C = a.model.C.cast<std::complex<double>>();
+    const Eigen::Matrix3cd K = a.model.K.cast<std::complex<double>>();
+    constexpr int points = 200000;
+    const double h = lf_defaults::omega_max / points;
+    Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+    for (int p = 0; p <= points; ++p) {
+        const double w = p * h;
+        const Eigen::Matrix3cd H = (K - w * w * M + std::complex<double>(0.0, w) * C).inverse();
+        covariance += (p == 0 || p == points ? 0.5 : 1.0) * h * (H * force(w) * H.adjoint()).real();
+    }
+    for (Eigen::Index i = 0; i < 3; ++i)
+        EXPECT_TRUE(
+            is_close(a.response.responses[0].covariance_x(i, i), covariance(i, i), 5e-3, 0.0))
+            << "dof " << i << ": " << a.response.responses[0].covariance_x(i, i) << " vs "
+            << covariance(i, i);
 }
 
 /// The example vessel with linear damping of `ratio` of critical in heave, roll and pitch
