@@ -814,8 +814,10 @@ std::string regime_at(const Problem& problem, double H, double V) {
 // ------------------------------------------------------------------------------------------------
 // Boundary-value problems
 
-LineSolution
-solve_line_ends(const LineModel& line, const LineEnds& ends, const CatenaryOptions& options) {
+LineSolution solve_line_ends(const LineModel& line,
+                             const LineEnds& ends,
+                             const CatenaryOptions& options,
+                             const std::optional<Vec2>& start) {
     LineSolution s;
     const double X = ends.horizontal_distance;
     const double Z = ends.vertical_span();
@@ -842,12 +844,26 @@ solve_line_ends(const LineModel& line, const LineEnds& ends, const CatenaryOptio
     }
     double H = 0.0;
     double V = 0.0;
-    initial_guess(line, X, Z, H, V);
+    const bool usable_start =
+        start && start->x() > 0.0 && std::isfinite(start->x()) && std::isfinite(start->y()) &&
+        (!line.seabed_contact || start->y() > start->x() * std::tan(line.seabed_slope));
+    if (usable_start) {
+        H = start->x();
+        V = start->y();
+    } else {
+        initial_guess(line, X, Z, H, V);
+    }
     int iterations = 0;
     double residual = 0.0;
     Mat2 jacobian;
-    const bool converged =
-        newton_ends(problem, X, Z, H, V, options, iterations, residual, &jacobian);
+    bool converged = newton_ends(problem, X, Z, H, V, options, iterations, residual, &jacobian);
+    if (!converged && usable_start) {
+        // The given start was not close enough: begin again from the estimate.
+        initial_guess(line, X, Z, H, V);
+        int again = 0;
+        converged = newton_ends(problem, X, Z, H, V, options, again, residual, &jacobian);
+        iterations += again;
+    }
     s.method = LineMethod::newton;
     if (!converged) {
         // More line than the path "along the seabed to below the fairlead, then straight up"

@@ -147,9 +147,14 @@ struct LineSolution {
     [[nodiscard]] bool ok() const noexcept { return status == SolveStatus::converged; }
 };
 
-/// Boundary-value problem 2: both ends given -> fairlead tension and angle.
-[[nodiscard]] LineSolution
-solve_line_ends(const LineModel& line, const LineEnds& ends, const CatenaryOptions& options = {});
+/// Boundary-value problem 2: both ends given -> fairlead tension and angle. `start` (H, V at the
+/// fairlead [N], H > 0) is where Newton begins, e.g. the solution at nearby ends (a time step or
+/// a Newton step of the vessel before); the built-in estimate when absent or unusable. The
+/// answer does not depend on it beyond the closure tolerance; the number of iterations does.
+[[nodiscard]] LineSolution solve_line_ends(const LineModel& line,
+                                           const LineEnds& ends,
+                                           const CatenaryOptions& options = {},
+                                           const std::optional<Vec2>& start = std::nullopt);
 
 /// Boundary-value problem 1: fairlead tension and the depths of both ends given -> horizontal
 /// distance. Fails (status no_bracket) when the tension is below the least possible tension.

@@ -64,6 +64,24 @@ EnvironmentForces environment_forces(const VesselLoadModel& model,
                                      const Vec6& pose,
                                      const Vec6& velocity,
                                      const EnvironmentForceOptions& options) {
+    return environment_forces(model, sea_state, nullptr, pose, velocity, options);
+}
+
+std::optional<DriftSpectralWeights> drift_weights(const VesselLoadModel& model,
+                                                  const env::SeaState& sea_state,
+                                                  const EnvironmentForceOptions& options) {
+    if (!model.drift) return std::nullopt;
+    const auto components = env::directional_components(sea_state, options.spectrum_quadrature);
+    if (components.empty()) return std::nullopt;
+    return drift_spectral_weights(components, model.drift->table().frequencies, options.quadrature);
+}
+
+EnvironmentForces environment_forces(const VesselLoadModel& model,
+                                     const env::SeaState& sea_state,
+                                     const DriftSpectralWeights* weights,
+                                     const Vec6& pose,
+                                     const Vec6& velocity,
+                                     const EnvironmentForceOptions& options) {
     EnvironmentForces result;
     const bool six = options.six_dof;
 
@@ -86,9 +104,15 @@ EnvironmentForces environment_forces(const VesselLoadModel& model,
                                      "no current force");
     }
 
-    const auto components = env::directional_components(sea_state, options.spectrum_quadrature);
-    if (!components.empty()) {
-        if (model.drift) {
+    std::optional<DriftSpectralWeights> computed;
+    if (!weights) {
+        computed = drift_weights(model, sea_state, options);
+        if (computed) weights = &*computed;
+    }
+    const bool waves = weights != nullptr ||
+                       !env::directional_components(sea_state, options.spectrum_quadrature).empty();
+    if (waves) {
+        if (model.drift && weights) {
             MeanDriftOptions drift_options = options.drift;
             drift_options.interaction = options.interaction;
             if (options.interaction.drift_damping && !model.drift->has_damping()) {
@@ -96,13 +120,8 @@ EnvironmentForces environment_forces(const VesselLoadModel& model,
                     "wave-drift damping asked for, but the drift data have no damping "
                     "coefficients: no frequency-dependent wave-current interaction");
             }
-            MeanWaveDrift d = mean_wave_drift(components,
-                                              *model.drift,
-                                              current,
-                                              pose,
-                                              velocity,
-                                              drift_options,
-                                              options.quadrature);
+            MeanWaveDrift d =
+                mean_wave_drift(*weights, *model.drift, current, pose, velocity, drift_options);
             result.wave_drift = {true, d.force, d.d_pose, d.d_velocity};
             result.wave_drift_damping = d.damping;
             if (!six) restrict_to_plane(result.wave_drift_damping);

@@ -83,6 +83,20 @@ struct EnvironmentForces {
                                                    const Vec6& pose,
                                                    const Vec6& velocity,
                                                    const EnvironmentForceOptions& options = {});
+/// The same with the wave-drift spectral weights given (drift_weights(): they depend on the sea
+/// state only, so a loop over poses or time steps computes them once); null computes them.
+[[nodiscard]] EnvironmentForces environment_forces(const VesselLoadModel& model,
+                                                   const env::SeaState& sea_state,
+                                                   const DriftSpectralWeights* weights,
+                                                   const Vec6& pose,
+                                                   const Vec6& velocity,
+                                                   const EnvironmentForceOptions& options = {});
+/// The spectral weights of the waves of `sea_state` on the drift table of `model`; none without
+/// waves or drift data.
+[[nodiscard]] std::optional<DriftSpectralWeights>
+drift_weights(const VesselLoadModel& model,
+              const env::SeaState& sea_state,
+              const EnvironmentForceOptions& options = {});
 /// The same, building the load model first.
 [[nodiscard]] EnvironmentForces environment_forces(const vessel::Vessel& vessel,
                                                    const env::SeaState& sea_state,

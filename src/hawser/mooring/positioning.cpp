@@ -38,7 +38,11 @@ line::LineSolution solve_at(const LineState& state,
     }
     const line::LineEnds ends{
         distance, fairlead_depth, state.anchor_depth.value_or(state.fairlead.z())};
-    return line::solve_line_ends(state.model, ends, options.catenary);
+    const auto& last = state.solution;
+    std::optional<Vec2> start;
+    if (options.start_from_last_solution && last.ok() && last.regime != line::LineRegime::slack)
+        start = Vec2(last.fairlead_horizontal, last.fairlead_vertical);
+    return line::solve_line_ends(state.model, ends, options.catenary, start);
 }
 
 std::optional<double> ratio(double strength, double tension) {

@@ -47,6 +47,7 @@ StaticSystem make_static_system(const MooringSystem& system,
         // still-water origin that loads::environment_forces assumes: handled here.
         s.hydrostatic = s.loads.hydrostatic;
         s.loads.hydrostatic.reset();
+        s.drift_weights = loads::drift_weights(s.loads, s.sea_state, s.load_options);
     }
     if (s.six_dof) {
         const MooringForce initial =
@@ -62,8 +63,13 @@ StaticForces static_forces(const StaticSystem& system, const Vec6& pose, const V
     f.pose = pose;
     f.mooring = mooring_force(system.lines, pose, system.positioning);
     f.thrust = thrust_at(system, pose, velocity);
-    f.environment = loads::environment_forces(
-        system.loads, system.sea_state, pose, velocity, system.load_options);
+    f.environment =
+        loads::environment_forces(system.loads,
+                                  system.sea_state,
+                                  system.drift_weights ? &*system.drift_weights : nullptr,
+                                  pose,
+                                  velocity,
+                                  system.load_options);
     Mat6 d_hydrostatic = Mat6::Zero();
     if (system.six_dof) {
         f.hydrostatic = system.ballast;

@@ -30,6 +30,10 @@ struct StaticSystem {
     loads::VesselLoadModel loads;
     loads::EnvironmentForceOptions load_options;
     env::SeaState sea_state;
+    /// The wave-drift spectral weights of sea_state (loads::drift_weights), computed once by
+    /// make_static_system: every static_forces evaluation reuses them. Reset (or recompute) it
+    /// when sea_state is changed afterwards.
+    std::optional<loads::DriftSpectralWeights> drift_weights;
     PositioningOptions positioning;
     Vec6 initial_pose = Vec6::Zero(); ///< the ballasted position of the 6-DOF model
     /// Heave, roll and pitch: the hydrostatic stiffness about initial_pose (6-DOF) [N/m, N m/rad].

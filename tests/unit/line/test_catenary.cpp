@@ -319,3 +319,32 @@ TEST(Catenary, ProfileEndsAtBothEnds) {
 
 } // namespace
 } // namespace hawser::line
+
+namespace hawser::line {
+namespace {
+
+TEST(Catenary, NewtonStartChangesTheIterationsNotTheAnswer) {
+    const LineModel m = single(2000.0, 1350.0, 6.0e8);
+    const LineEnds ends{1760.0, 20.0, 420.0};
+    const LineSolution plain = solve_line_ends(m, ends);
+    ASSERT_TRUE(plain.ok()) << plain.message;
+    // From the solution at ends 5 cm further out (a time step away).
+    const LineSolution near = solve_line_ends(m, {1760.05, 20.0, 420.0});
+    const LineSolution warm =
+        solve_line_ends(m, ends, {}, Vec2(near.fairlead_horizontal, near.fairlead_vertical));
+    ASSERT_TRUE(warm.ok()) << warm.message;
+    EXPECT_LE(warm.iterations, plain.iterations);
+    EXPECT_TRUE(is_close(warm.fairlead_tension, plain.fairlead_tension, solve_rtol, 0.0));
+    // A start far off (100 times the tension) or unusable (H <= 0, V below the seabed tangent)
+    // still finds the same line.
+    for (const Vec2& start : {Vec2(100.0 * plain.fairlead_horizontal, plain.fairlead_vertical),
+                              Vec2(-1.0, 1.0e5),
+                              Vec2(1.0e5, -1.0e5)}) {
+        const LineSolution s = solve_line_ends(m, ends, {}, start);
+        ASSERT_TRUE(s.ok()) << s.message;
+        EXPECT_TRUE(is_close(s.fairlead_tension, plain.fairlead_tension, solve_rtol, 0.0));
+    }
+}
+
+} // namespace
+} // namespace hawser::line

@@ -204,3 +204,32 @@ TEST(EnvironmentForces, TotalJacobiansMatchFiniteDifferences) {
 
 } // namespace
 } // namespace hawser::loads
+
+namespace hawser::loads {
+namespace {
+
+TEST(EnvironmentForces, PrecomputedDriftWeightsGiveTheSameForces) {
+    const vessel::Vessel vessel = test_vessel();
+    const env::SeaState sea = test_sea();
+    EnvironmentForceOptions options;
+    options.six_dof = true;
+    const VesselLoadModel model = load_model(vessel, options);
+    const auto weights = drift_weights(model, sea, options);
+    ASSERT_TRUE(weights.has_value());
+    const EnvironmentForces once =
+        environment_forces(model, sea, &*weights, test_pose(), test_velocity(), options);
+    const EnvironmentForces each =
+        environment_forces(model, sea, test_pose(), test_velocity(), options);
+    // The same weights and the same arithmetic: equal to the last bit.
+    EXPECT_EQ(once.total(), each.total());
+    EXPECT_EQ(once.total_d_pose(), each.total_d_pose());
+    EXPECT_EQ(once.wave_drift_damping, each.wave_drift_damping);
+    // No waves: no weights, and no drift force.
+    env::SeaState calm = sea;
+    calm.waves = {};
+    calm.swell.reset();
+    EXPECT_FALSE(drift_weights(model, calm, options).has_value());
+}
+
+} // namespace
+} // namespace hawser::loads
