@@ -74,6 +74,8 @@ LineState initialise_line(const MooringSystem& system,
     state.number = data.number;
     state.characteristic = data.characteristic;
     state.intact = data.intact;
+    state.initialisation = data.initialisation;
+    state.winch_operable = data.winch_operable;
     state.winch_run = data.winch_run;
     const bool table = c.source == line::CharacteristicSource::direct_table;
     const double fairlead_z = table ? 0.0 : c.fairlead_z;

@@ -18,7 +18,12 @@ struct LineState {
     int number = 0;
     int characteristic = 0;
     bool intact = true;
-    Vec3 fairlead{0.0, 0.0, 0.0}; ///< global, at the initial position [m]
+    /// INILIN: what a reset of the vessel position keeps (manual 3.4.3.9, mooring/moves.hpp).
+    LineInitialisation initialisation = LineInitialisation::fairlead_tension;
+    bool winch_operable = false; ///< IWIRUN = 1: a winch move may change the line's length
+    /// Global, at the pose where the line was last placed (the initial position, or where a move
+    /// put the vessel) [m].
+    Vec3 fairlead{0.0, 0.0, 0.0};
     /// The fairlead in vessel axes (TPX1, TPX2, TPX3; TPX3 = 0 for a direct-table line): what
     /// moves with the vessel when its pose changes [m].
     Vec3 fairlead_local{0.0, 0.0, 0.0};
@@ -29,7 +34,7 @@ struct LineState {
     /// The make-up with the winch run applied (empty for a direct-table line).
     line::LineModel model;
     std::optional<line::TableCharacteristic> table; ///< LINPTY = 1
-    line::LineSolution solution;                    ///< at the initial position
+    line::LineSolution solution;                    ///< where the line was last placed
     double breaking_strength = 0.0; ///< weakest segment, or LD-2 BRKSTR for a table line [N]
 
     [[nodiscard]] bool is_table() const { return table.has_value(); }

@@ -123,24 +123,44 @@ Mat6 positioning_stiffness(const StaticSystem& system, const Vec6& pose) {
     return k;
 }
 
+namespace {
+
+PositioningPoint positioning_point(const StaticSystem& system, double offset, const Vec6& pose) {
+    PositioningPoint p;
+    p.offset = offset;
+    p.pose = pose;
+    const MooringForce lines = mooring_force(system.lines, p.pose, system.positioning);
+    const ThrustForces thrust = thrust_at(system, p.pose, Vec6::Zero());
+    p.force = lines.force + thrust.force;
+    for (const auto& l : lines.lines)
+        p.tensions.push_back(l.intact && l.solution.ok() ? l.solution.fairlead_tension : 0.0);
+    p.ok = lines.ok();
+    if (!p.ok) p.message = lines.message;
+    return p;
+}
+
+} // namespace
+
 std::vector<PositioningPoint> positioning_restoring(const StaticSystem& system,
                                                     double direction,
                                                     const std::vector<double>& offsets) {
     std::vector<PositioningPoint> points;
     const Vec2 along(std::cos(direction), std::sin(direction));
     for (const double offset : offsets) {
-        PositioningPoint p;
-        p.offset = offset;
-        p.pose = system.initial_pose;
-        p.pose.head<2>() += offset * along;
-        const MooringForce lines = mooring_force(system.lines, p.pose, system.positioning);
-        const ThrustForces thrust = thrust_at(system, p.pose, Vec6::Zero());
-        p.force = lines.force + thrust.force;
-        for (const auto& l : lines.lines)
-            p.tensions.push_back(l.intact && l.solution.ok() ? l.solution.fairlead_tension : 0.0);
-        p.ok = lines.ok();
-        if (!p.ok) p.message = lines.message;
-        points.push_back(std::move(p));
+        Vec6 pose = system.initial_pose;
+        pose.head<2>() += offset * along;
+        points.push_back(positioning_point(system, offset, pose));
+    }
+    return points;
+}
+
+std::vector<PositioningPoint> positioning_yaw_restoring(const StaticSystem& system,
+                                                        const std::vector<double>& rotations) {
+    std::vector<PositioningPoint> points;
+    for (const double rotation : rotations) {
+        Vec6 pose = system.initial_pose;
+        pose[5] += rotation;
+        points.push_back(positioning_point(system, rotation, pose));
     }
     return points;
 }

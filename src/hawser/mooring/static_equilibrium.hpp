@@ -95,7 +95,7 @@ struct Equilibrium {
 
 /// One point of a restoring curve of the whole positioning system (lines and thrusters).
 struct PositioningPoint {
-    double offset = 0.0; ///< along the direction [m]
+    double offset = 0.0; ///< along the direction [m], or the heading rotation of a yaw curve [rad]
     Vec6 pose = Vec6::Zero();
     Vec6 force = Vec6::Zero();    ///< lines + thrusters, vessel axes [N, N m]
     std::vector<double> tensions; ///< fairlead tension per line, input order; 0 broken/failed [N]
@@ -108,5 +108,11 @@ struct PositioningPoint {
 /// unchanged (manual 3.7.1).
 [[nodiscard]] std::vector<PositioningPoint> positioning_restoring(
     const StaticSystem& system, double direction, const std::vector<double>& offsets);
+
+/// The force (chiefly the yaw moment about the vessel origin) of the positioning system with the
+/// vessel turned from its initial pose by each of `rotations` [rad], position unchanged (manual
+/// 3.7.1, "Restoring ... moment"). PositioningPoint::offset holds the rotation.
+[[nodiscard]] std::vector<PositioningPoint>
+positioning_yaw_restoring(const StaticSystem& system, const std::vector<double>& rotations);
 
 } // namespace hawser::mooring

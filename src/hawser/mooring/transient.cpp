@@ -9,6 +9,7 @@
 
 #include "hawser/loads/fixed_force.hpp"
 #include "hawser/loads/frames.hpp"
+#include "hawser/mooring/moves.hpp"
 
 namespace hawser::mooring {
 
@@ -32,6 +33,36 @@ struct StepFailure {
 
 } // namespace
 
+PointMotionSummary summarise_point_motion(std::span<const double> time,
+                                          std::span<const Vec3> track,
+                                          double direction,
+                                          const std::optional<Vec3>& fixed_point) {
+    if (time.size() != track.size() || track.empty())
+        throw std::invalid_argument(fmt::format(
+            "a point's track needs one position per time ({} times, {} positions, at least one)",
+            time.size(),
+            track.size()));
+    PointMotionSummary m;
+    m.direction = direction;
+    m.fixed_point = fixed_point.value_or(track.front());
+    const Vec2 along(std::cos(direction), std::sin(direction));
+    m.min_distance.value = std::numeric_limits<double>::infinity();
+    m.max_distance.value = -1.0;
+    m.max_offset_along.value = -std::numeric_limits<double>::infinity();
+    for (std::size_t k = 0; k < track.size(); ++k) {
+        const Vec3 moved = track[k] - track.front();
+        const double t = time[k];
+        const double offset_along = moved.head<2>().dot(along);
+        if (offset_along > m.max_offset_along.value) m.max_offset_along = {offset_along, t, 0};
+        const double offset = moved.head<2>().norm();
+        if (offset > m.max_offset.value) m.max_offset = {offset, t, 0};
+        const double distance = (track[k] - m.fixed_point).norm();
+        if (distance > m.max_distance.value) m.max_distance = {distance, t, 0};
+        if (distance < m.min_distance.value) m.min_distance = {distance, t, 0};
+    }
+    return m;
+}
+
 Mat6 virtual_mass(const vessel::Vessel& vessel) {
     if (!vessel.mass)
         throw std::invalid_argument(
@@ -44,15 +75,9 @@ TransientResult simulate_transient(const StaticSystem& intact,
                                    const Vec6& start,
                                    const TransientOptions& options) {
     StaticSystem system = intact;
-    for (const int number : options.broken_lines) {
-        const auto it = std::find_if(system.lines.begin(),
-                                     system.lines.end(),
-                                     [&](const LineState& l) { return l.number == number; });
-        if (it == system.lines.end())
-            throw std::invalid_argument(
-                fmt::format("cannot break line {}: there is no such line", number));
-        it->intact = false;
-    }
+    // Each step's line solves start from the last step's (updated by the observer).
+    system.positioning.start_from_last_solution = true;
+    set_lines_intact(system.lines, options.broken_lines, false);
     const bool six = system.six_dof;
     Mat6 m = mass;
     if (!six) {
@@ -71,29 +96,40 @@ TransientResult simulate_transient(const StaticSystem& intact,
     r.tensions.assign(system.lines.size(), {});
     r.min_safety_factor.value = std::numeric_limits<double>::infinity();
 
+    // The forces at the last state evaluated: the observer's state after a step is where the
+    // next step starts, so each step costs two evaluations of the forces, not three.
+    struct {
+        bool valid = false;
+        MotionState state;
+        StaticForces forces;
+    } last;
+    const auto forces_at = [&](const MotionState& s) -> const StaticForces& {
+        if (!last.valid || s.pose != last.state.pose || s.rate != last.state.rate) {
+            last.forces = static_forces(system, s.pose, frame(s.pose, six).transpose() * s.rate);
+            last.state = s;
+            last.valid = true;
+        }
+        return last.forces;
+    };
     const AccelerationModel acceleration = [&](double, const MotionState& s) {
         const Mat6 to_global = frame(s.pose, six);
-        const Vec6 velocity = to_global.transpose() * s.rate; // vessel axes
-        StaticForces f = static_forces(system, s.pose, velocity);
+        const StaticForces& f = forces_at(s);
         if (!f.ok) throw StepFailure{f.message};
         Vec6 force = f.total;
         if (!six) loads::restrict_to_plane(force);
         return Vec6(to_global * inverse.solve(force));
     };
-    const Vec3 start_point =
-        start.head<translations>() + loads::local_to_global(start, six) * options.point;
     const StepObserver record = [&](double t, const MotionState& s) {
-        const StaticForces f =
-            static_forces(system, s.pose, frame(s.pose, six).transpose() * s.rate);
+        const StaticForces& f = forces_at(s);
         r.time.push_back(t);
         r.pose.push_back(s.pose);
         const Vec3 point =
             s.pose.head<translations>() + loads::local_to_global(s.pose, six) * options.point;
         r.point.push_back(point);
-        const double offset = (point - start_point).head<2>().norm();
-        if (offset > r.max_offset.value) r.max_offset = {offset, t, 0};
         for (std::size_t n = 0; n < f.mooring.lines.size(); ++n) {
             const auto& line = f.mooring.lines[n];
+            // The next step's line solves start from here (a fraction of a metre away).
+            if (line.intact && line.solution.ok()) system.lines[n].solution = line.solution;
             const double tension =
                 line.intact && line.solution.ok() ? line.solution.fairlead_tension : 0.0;
             r.tensions[n].push_back(tension);
@@ -114,6 +150,15 @@ TransientResult simulate_transient(const StaticSystem& intact,
         r.message = fmt::format("transient stopped after {:.1f} s: {}", reached, failure.message);
     }
     r.iterations = static_cast<int>(r.time.size()) - 1;
+    if (!r.time.empty()) {
+        r.point_motion =
+            summarise_point_motion(r.time, r.point, options.offset_direction, options.fixed_point);
+        r.max_offset = r.point_motion.max_offset;
+        r.final_pose = r.pose.back();
+    } else {
+        r.final_pose = start;
+    }
+    r.lines = system.lines;
     if (r.ok() && reached < options.integration.duration) {
         r.status = SolveStatus::numerical_failure;
         r.message =

@@ -6,6 +6,7 @@
 // ATA (allocation at every step).
 
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,12 @@ struct TransientOptions {
     TimeIntegrationOptions integration; ///< 2 s steps over 200 s with modified Euler by default
     std::vector<int> broken_lines;      ///< line numbers broken at t = 0
     Vec3 point = Vec3::Zero();          ///< vessel point whose track is followed (vessel axes) [m]
+    /// Fixed horizontal direction of the offset of the point (the manual's Psi, DATA
+    /// MODIFICATION): global, from north clockwise [rad].
+    double offset_direction = 0.0;
+    /// Fixed point in space whose distance from the point is followed: global (xG, yG, zG) [m];
+    /// the point's own start when absent.
+    std::optional<Vec3> fixed_point;
 };
 
 /// An extreme over the run: its value, and when and on which line it happened.
@@ -29,15 +36,42 @@ struct TransientExtreme {
     int line = 0;      ///< 0 when not per line
 };
 
+/// What the manual's PRINT RESULTS of TRANSIENT MOTION OF SELECTED POINT gives (dialogue.md 8.6).
+struct PointMotionSummary {
+    double direction = 0.0;          ///< of the offset: global, from north clockwise [rad]
+    Vec3 fixed_point = Vec3::Zero(); ///< global [m]
+    /// Largest offset of the point from its start along `direction`, (x(t) - x(0)) . u; 0 at
+    /// t = 0, so never negative [m].
+    TransientExtreme max_offset_along;
+    TransientExtreme max_distance; ///< largest distance |x(t) - fixed_point| (3-D) [m]
+    TransientExtreme min_distance; ///< least distance |x(t) - fixed_point| (3-D) [m]
+    TransientExtreme max_offset;   ///< largest horizontal distance from the start [m]
+};
+
+/// The extremes of a track `track` (global positions of a point at the times `time`), the first
+/// sample being the start; the first time of each extreme is kept. `fixed_point` defaults to the
+/// start. Throws std::invalid_argument when the spans differ in length or are empty.
+[[nodiscard]] PointMotionSummary summarise_point_motion(std::span<const double> time,
+                                                        std::span<const Vec3> track,
+                                                        double direction,
+                                                        const std::optional<Vec3>& fixed_point);
+
 struct TransientResult {
-    std::vector<double> time;                  ///< [s]
-    std::vector<Vec6> pose;                    ///< global [m, rad]
-    std::vector<Vec3> point;                   ///< global position of the followed point [m]
+    std::vector<double> time; ///< [s]
+    std::vector<Vec6> pose;   ///< global [m, rad]
+    /// Global position of the followed point: its trajectory (X1, X2 the north-east plane) [m].
+    std::vector<Vec3> point;
     std::vector<int> line_numbers;             ///< the order of `tensions` rows
     std::vector<std::vector<double>> tensions; ///< [line][step] fairlead tension; 0 broken [N]
     TransientExtreme max_tension;              ///< largest fairlead tension [N]
     TransientExtreme min_safety_factor;        ///< least fairlead safety factor [-]
     TransientExtreme max_offset; ///< largest horizontal distance of the point from its start [m]
+    PointMotionSummary point_motion; ///< the point's offset along a direction, distance extremes
+    /// Where the vessel is at the end of the run (the last pose reached): what the next analysis
+    /// uses if the vessel is to remain in its last position (manual 3.7.10); the lines, with the
+    /// broken ones marked, are in `lines`.
+    Vec6 final_pose = Vec6::Zero();
+    std::vector<LineState> lines; ///< the lines of the run (options.broken_lines broken)
     SolveStatus status = SolveStatus::converged; ///< numerical_failure when a force failed mid-run
     int iterations = 0;                          ///< steps taken
     double residual = 0.0;                       ///< unused (0): time stepping has none
