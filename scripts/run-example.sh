@@ -32,6 +32,14 @@ if [ -f "$example/case.toml" ]; then
     # The most loaded line (12) breaks at the storm equilibrium.
     "$hawser" transient "$example/case.toml" --break 12 > "$out/transient-break12.txt"
     "$hawser" transient "$example/case.toml" --break 12 --csv > "$out/transient-break12.csv"
+    # From the storm equilibrium the winches haul the vessel 10 m north (manual 3.7.4), then the
+    # moved system settles; and the yaw restoring moment of the positioning system.
+    "$hawser" move "$example/case.toml" --from-equilibrium --by 10,0,0 --winches --equilibrium \
+        > "$out/move-winches.txt"
+    "$hawser" move "$example/case.toml" --from-equilibrium --by 10,0,0 --winches --equilibrium \
+        --json > "$out/move-winches.json"
+    "$hawser" restoring "$example/case.toml" --yaw=-10:10:2 > "$out/restoring-yaw.txt"
+    "$hawser" restoring "$example/case.toml" --yaw=-10:10:2 --csv > "$out/restoring-yaw.csv"
 fi
 
 # Every line at its initialised position: the manual's line data blocks, and JSON in SI.
@@ -71,5 +79,13 @@ assert eq["converged"], eq["message"]
 least = min(l["safety_factor"] for l in eq["lines"] if l["intact"])
 print(f"hawser: equilibrium offset {eq['offset']:.2f} m towards {eq['offset_direction_deg']:.1f} deg; "
       f"largest tension {max(l['tension'] for l in eq['lines']) / 1e3:.0f} kN, least safety factor {least:.2f}")
+move = json.load(open(f"{out}/move-winches.json"))
+assert move["converged"], move["message"]
+assert move["equilibrium"]["converged"], move["equilibrium"]["message"]
+hauled = max(abs(l["winch_change"]) for l in move["lines"])
+print(f"hawser: winch move 10 m north: winch runs up to {hauled:.2f} m, tensions change by at most "
+      f"{max(abs(l['tension_after'] - l['tension_before']) for l in move['lines']) / 1e3:.1f} kN")
+yaw = open(f"{out}/restoring-yaw.csv").read().splitlines()
+assert yaw[0].startswith("rotation_deg,") and len(yaw) == 12, yaw[0]
 print(f"hawser: {len(lines)} lines solved; sea Hm0 {waves['Hm0']:.2f} m, Tz {waves['Tz']:.2f} s; outputs in {out}/")
 PY

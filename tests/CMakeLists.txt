@@ -58,3 +58,9 @@ add_test(NAME cli_mooring_statics
          COMMAND ${PROJECT_SOURCE_DIR}/tests/cli/mooring_statics.sh $<TARGET_FILE:hawser>
                  ${PROJECT_SOURCE_DIR}/examples/semi-400m/case.toml)
 set_tests_properties(cli_mooring_statics PROPERTIES LABELS regression)
+
+add_test(NAME cli_moves_command
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/cli/moves_command.sh $<TARGET_FILE:hawser>
+                 ${PROJECT_SOURCE_DIR}/examples/semi-400m/case.toml
+                 ${CMAKE_CURRENT_BINARY_DIR}/moves-out)
+set_tests_properties(cli_moves_command PROPERTIES LABELS regression)

@@ -28,7 +28,8 @@ csv=$("$hawser" transient "$case_file" --break 12 --duration 10 --csv) || fail "
 python3 - "$csv" <<'PY' || fail "wrong transient series"
 import sys
 rows = [r.split(",") for r in sys.argv[1].strip().splitlines()]
-assert rows[0][:4] == ["time_s", "x1_m", "x2_m", "heading_deg"] and len(rows[0]) == 16, rows[0]
+assert rows[0][:4] == ["time_s", "x1_m", "x2_m", "heading_deg"] and len(rows[0]) == 19, rows[0]
+assert rows[0][16:] == ["point_x1_m", "point_x2_m", "point_x3_m"], rows[0]
 assert [float(r[0]) for r in rows[1:]] == [0, 2, 4, 6, 8, 10]
 assert all(float(r[15]) == 0.0 for r in rows[1:]), "the broken line 12 must carry nothing"
 PY

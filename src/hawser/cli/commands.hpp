@@ -20,15 +20,21 @@ Runner add_check_command(CLI::App& app);
 Runner add_spectrum_command(CLI::App& app);
 /// `hawser forces case.toml [--json]`
 Runner add_forces_command(CLI::App& app);
-/// `hawser equilibrium case.toml [--json] [--ata-off]`
+/// `hawser equilibrium case.toml [--json] [--ata-off] [--broken N,...] [--reference-point X,Y,Z]`
 Runner add_equilibrium_command(CLI::App& app);
-/// `hawser stiffness case.toml [--json] [--ata-off]`
+/// `hawser stiffness case.toml [--json] [--ata-off] [--broken N,...]`
 Runner add_stiffness_command(CLI::App& app);
-/// `hawser restoring case.toml --direction DEG --offsets GRID [--csv | --json] [--ata-off]`
+/// `hawser restoring case.toml (--direction DEG --offsets GRID | --yaw GRID_DEG) [--csv | --json]
+/// [--ata-off] [--broken N,...]`
 Runner add_restoring_command(CLI::App& app);
-/// `hawser transient case.toml --break LINE... [--dt S] [--duration S] [--rk4] [--csv]`
+/// `hawser transient case.toml --break LINE... [--dt S] [--duration S] [--rk4] [--csv]
+/// [--point X,Y,Z] [--direction DEG] [--fixed-point N,E,Z] [--keep-final OUT.mim]`
 Runner add_transient_command(CLI::App& app);
 /// `hawser convert VESSEL OUT.mos [--merge EXTRA]... [--replace]`
 Runner add_convert_command(CLI::App& app);
+/// `hawser move case.toml (--to X1,X2,HEADING | --by DX1,DX2,DPSI) [--winches | --locked |
+/// --reset] [--from-equilibrium] [--broken N,...] [--equilibrium] [--write-mooring OUT.mim]
+/// [--json] [--ata-off]`
+Runner add_move_command(CLI::App& app);
 
 } // namespace hawser::cli

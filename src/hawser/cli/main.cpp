@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
     const auto run_restoring = hawser::cli::add_restoring_command(app);
     const auto run_transient = hawser::cli::add_transient_command(app);
     const auto run_convert = hawser::cli::add_convert_command(app);
+    const auto run_move = hawser::cli::add_move_command(app);
     CLI11_PARSE(app, argc, argv);
     try {
         if (app.got_subcommand("line")) return run_line();
@@ -33,6 +34,7 @@ int main(int argc, char** argv) {
         if (app.got_subcommand("restoring")) return run_restoring();
         if (app.got_subcommand("transient")) return run_transient();
         if (app.got_subcommand("convert")) return run_convert();
+        if (app.got_subcommand("move")) return run_move();
         return 0;
     } catch (const hawser::InputError& e) {
         fmt::print(stderr, "{}\n", e.describe());

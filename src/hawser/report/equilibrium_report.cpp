@@ -224,4 +224,41 @@ nlohmann::json equilibrium_json(const mooring::Equilibrium& e, bool six_dof) {
             {"lines", lines}};
 }
 
+namespace {
+
+double offset_bearing(const Vec3& offset) {
+    return offset.head<2>().norm() > 0.0 ? bearing_deg(std::atan2(offset.y(), offset.x())) : 0.0;
+}
+
+} // namespace
+
+std::string reference_point_block(const mooring::ReferencePointForce& r, bool six_dof) {
+    std::string text = title_block("REFERENCE POINT");
+    text += labelled_line("Point in the vessel x, y, z",
+                          fmt::format("{} {} {} m",
+                                      fixed(r.point.x(), value_width, value_decimals),
+                                      fixed(r.point.y(), value_width, value_decimals),
+                                      fixed(r.point.z(), value_width, value_decimals)));
+    text += labelled_line("Position X1 (north)", metres(r.position.x()));
+    text += labelled_line("Position X2 (east)", metres(r.position.y()));
+    if (six_dof) text += labelled_line("Position X3 (down)", metres(r.position.z()));
+    text += labelled_line("Offset X1 (north)", metres(r.offset.x()));
+    text += labelled_line("Offset X2 (east)", metres(r.offset.y()));
+    if (six_dof) text += labelled_line("Offset X3 (down)", metres(r.offset.z()));
+    text += labelled_line("Horizontal offset", metres(r.offset.head<2>().norm()));
+    text += labelled_line(
+        "Direction of offset",
+        fmt::format("{} deg", fixed(offset_bearing(r.offset), value_width, value_decimals)));
+    return text;
+}
+
+nlohmann::json reference_point_json(const mooring::ReferencePointForce& r, bool six_dof) {
+    return {{"point", {r.point.x(), r.point.y(), r.point.z()}},
+            {"position", {r.position.x(), r.position.y(), r.position.z()}},
+            {"offset", {r.offset.x(), r.offset.y(), r.offset.z()}},
+            {"horizontal_offset", r.offset.head<2>().norm()},
+            {"offset_direction_deg", offset_bearing(r.offset)},
+            {"force", components(r.force, six_dof)}};
+}
+
 } // namespace hawser::report

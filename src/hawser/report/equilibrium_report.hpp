@@ -39,4 +39,16 @@ line_tensions_table(const mooring::MooringForce& mooring,
 [[nodiscard]] nlohmann::json equilibrium_json(const mooring::Equilibrium& equilibrium,
                                               bool six_dof);
 
+/// " * REFERENCE POINT *" (manual 3.4.3.8, 3.7.5): the point in vessel axes, its global position
+/// and its offset from its position at the initial pose, global axes (X3 in 6-DOF), and its
+/// horizontal offset and direction.
+[[nodiscard]] std::string reference_point_block(const mooring::ReferencePointForce& point,
+                                                bool six_dof);
+
+/// {"point": [x, y, z], "position": [X1, X2, X3], "offset": [dX1, dX2, dX3],
+/// "horizontal_offset", "offset_direction_deg", "force": [...]} (mooring force about the point,
+/// vessel axes); SI.
+[[nodiscard]] nlohmann::json reference_point_json(const mooring::ReferencePointForce& point,
+                                                  bool six_dof);
+
 } // namespace hawser::report

@@ -1,0 +1,136 @@
+#include "hawser/report/move_report.hpp"
+
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "hawser/core/units.hpp"
+#include "hawser/report/force_columns.hpp"
+#include "hawser/report/tables.hpp"
+
+namespace hawser::report {
+
+namespace {
+
+constexpr double full_circle_deg = 360.0;
+constexpr int value_width = 9;
+constexpr int value_decimals = 2;
+
+double bearing_deg(double radians) {
+    const double d = std::fmod(units::to_degrees(radians), full_circle_deg);
+    return d < 0.0 ? d + full_circle_deg : d;
+}
+
+std::string pose_pair(double before, double after, std::string_view unit) {
+    return fmt::format("{} -> {} {}",
+                       fixed(before, value_width, value_decimals),
+                       fixed(after, value_width, value_decimals),
+                       unit);
+}
+
+nlohmann::json force_components(const Vec6& v, bool six_dof) {
+    nlohmann::json a = nlohmann::json::array();
+    for_force_columns(six_dof, [&](const ForceColumn& c) { a.push_back(v[c.component]); });
+    return a;
+}
+
+} // namespace
+
+nlohmann::json pose_json(const Vec6& p) {
+    return {{"x1", p[0]},
+            {"x2", p[1]},
+            {"x3", p[2]},
+            {"roll", p[3]},
+            {"pitch", p[4]},
+            {"heading", p[5]}};
+}
+
+std::string move_tables(const mooring::MoveResult& r, bool six_dof) {
+    std::string text;
+    if (!r.ok()) text += fmt::format(" *** Move not completed ***\n {}\n", r.message);
+    text += title_block("VESSEL MOVED");
+    text += labelled_line("Move", std::string(mooring::to_string(r.mode)));
+    const Vec6& a = r.pose_before;
+    const Vec6& b = r.pose_after;
+    text += labelled_line("Position X1 (north)", pose_pair(a[0], b[0], "m"));
+    text += labelled_line("Position X2 (east)", pose_pair(a[1], b[1], "m"));
+    if (six_dof) {
+        text += labelled_line("Position X3 (down)", pose_pair(a[2], b[2], "m"));
+        text += labelled_line("Roll",
+                              pose_pair(units::to_degrees(a[3]), units::to_degrees(b[3]), "deg"));
+        text += labelled_line("Pitch",
+                              pose_pair(units::to_degrees(a[4]), units::to_degrees(b[4]), "deg"));
+    }
+    text += labelled_line("Heading",
+                          pose_pair(units::to_degrees(a[5]), units::to_degrees(b[5]), "deg"));
+    text += '\n';
+    text += title_block("LINE TENSIONS AFTER MOVE");
+    text += " Line  Tension before  Tension after  Hor. distance  Winch run  Run now  Azimuth  "
+            "Safety\n";
+    text += " No.       (kN)            (kN)           (m)          (m)        (m)     (deg)   "
+            "factor\n";
+    for (const auto& m : r.moves) {
+        if (!m.intact) {
+            text += fmt::format(" {:>4}  broken\n", m.number);
+            continue;
+        }
+        if (!m.ok()) {
+            text += fmt::format(" {:>4}  no solution: {}\n", m.number, m.message);
+            continue;
+        }
+        text += fmt::format(" {:>4}  {}  {}  {}  {}  {}  {}  {}\n",
+                            m.number,
+                            fixed(m.tension_before / units::kN, 14, 1),
+                            fixed(m.tension_after / units::kN, 13, 1),
+                            fixed(m.distance_after, 13, 1),
+                            fixed(m.winch_change, 9, 3),
+                            fixed(m.winch_run, 7, 3),
+                            fixed(bearing_deg(m.azimuth_after), 7, 1),
+                            m.safety_factor ? fixed(*m.safety_factor, 6, 2)
+                                            : fmt::format("{:>6}", "n/a"));
+    }
+    text += " Winch run: line hauled in by this move (negative: paid out); run now: in all.\n";
+    return text;
+}
+
+nlohmann::json move_json(const mooring::MoveResult& r, bool six_dof) {
+    nlohmann::json lines = nlohmann::json::array();
+    for (const auto& m : r.moves) {
+        nlohmann::json l = {{"line", m.number},
+                            {"intact", m.intact},
+                            {"winch_operable", m.winch_operable},
+                            {"tension_before", m.tension_before},
+                            {"tension_after", m.tension_after},
+                            {"distance_before", m.distance_before},
+                            {"distance_after", m.distance_after},
+                            {"azimuth_before_deg", bearing_deg(m.azimuth_before)},
+                            {"azimuth_after_deg", bearing_deg(m.azimuth_after)},
+                            {"anchor_before", {m.anchor_before.x(), m.anchor_before.y()}},
+                            {"anchor_after", {m.anchor_after.x(), m.anchor_after.y()}},
+                            {"projection", m.projection},
+                            {"winch_change", m.winch_change},
+                            {"winch_run", m.winch_run},
+                            {"status", std::string(to_string(m.status))}};
+        l["safety_factor"] = m.safety_factor ? nlohmann::json(*m.safety_factor) : nullptr;
+        if (!m.ok()) {
+            l["message"] = m.message;
+            l["residual"] = m.residual;
+        }
+        lines.push_back(l);
+    }
+    nlohmann::json order = nlohmann::json::array();
+    for_force_columns(six_dof, [&](const ForceColumn& c) { order.push_back(c.json); });
+    return {{"mode", std::string(mooring::to_string(r.mode))},
+            {"converged", r.ok()},
+            {"message", r.message},
+            {"iterations", r.iterations},
+            {"residual", r.residual},
+            {"pose_before", pose_json(r.pose_before)},
+            {"pose_after", pose_json(r.pose_after)},
+            {"force_order", order},
+            {"force_before", force_components(r.force_before.force, six_dof)},
+            {"force_after", force_components(r.force_after.force, six_dof)},
+            {"lines", lines}};
+}
+
+} // namespace hawser::report
