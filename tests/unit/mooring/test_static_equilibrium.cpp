@@ -174,3 +174,30 @@ TEST(StaticEquilibrium, ExampleSemiInItsStormConverges) {
 
 } // namespace
 } // namespace hawser::mooring
+
+namespace hawser::mooring {
+namespace {
+
+TEST(PositioningYawRestoring, IsTheLinesYawCurveWithoutThrustersAndRestores) {
+    const StaticSystem s = make_static_system(test::spread(8), nullptr, env::SeaState{}, {});
+    const std::vector<double> rotations{units::from_degrees(-3.0), 0.0, units::from_degrees(3.0)};
+    const auto points = positioning_yaw_restoring(s, rotations);
+    const auto lines = yaw_restoring_curve(s.lines, s.initial_pose, rotations, s.positioning);
+    ASSERT_EQ(points.size(), 3u);
+    for (std::size_t k = 0; k < points.size(); ++k) {
+        ASSERT_TRUE(points[k].ok) << points[k].message;
+        EXPECT_EQ(points[k].offset, rotations[k]);
+        EXPECT_DOUBLE_EQ(points[k].pose[5], s.initial_pose[5] + rotations[k]);
+        // No thrusters: the lines' moment, the same solves (a yaw moment is the same in vessel
+        // and global axes).
+        EXPECT_DOUBLE_EQ(points[k].force[5], lines.points[k].yaw_moment);
+    }
+    // A symmetric spread: no moment unturned (to the lines' closure), a restoring one either
+    // way, antisymmetric to 1e-6.
+    EXPECT_LT(std::abs(points[1].force[5]), 1.0);
+    EXPECT_LT(points[2].force[5], 0.0);
+    EXPECT_TRUE(is_close(points[0].force[5], -points[2].force[5], 1e-6, 0.0));
+}
+
+} // namespace
+} // namespace hawser::mooring

@@ -2,6 +2,7 @@
 // stays, a broken line sends the vessel away from it, and both integrators agree.
 
 #include <cmath>
+#include <numbers>
 
 #include <gtest/gtest.h>
 
@@ -75,7 +76,7 @@ TEST(Transient, BrokenLineSendsTheVesselAwayFromIt) {
     const double heading = s.initial_pose[5];
     const Vec2 bow(std::cos(heading), std::sin(heading));
     const Vec2 moved = r.pose.back().head<2>() - s.initial_pose.head<2>();
-    EXPECT_LT(moved.dot(bow), -0.5);  // astern, away from the broken line
+    EXPECT_LT(moved.dot(bow), -0.5); // astern, away from the broken line
     // Moving astern stretches the broken line's neighbours (45 deg either side): they take the
     // load, one or the other by the rounding of the symmetric motion.
     EXPECT_TRUE(r.max_tension.line == 2 || r.max_tension.line == 8) << r.max_tension.line;
@@ -107,6 +108,32 @@ TEST(Transient, UnknownLineIsRefused) {
     o.broken_lines = {9};
     EXPECT_THROW((void)simulate_transient(s, semi_mass(), s.initial_pose, o),
                  std::invalid_argument);
+}
+
+} // namespace
+} // namespace hawser::mooring
+
+namespace hawser::mooring {
+namespace {
+
+TEST(Transient, ReportsThePointsExtremesTheLastPoseAndTheLines) {
+    const auto s = spread_system(8);
+    TransientOptions o;
+    o.broken_lines = {1};
+    o.point = Vec3(30.0, 10.0, 0.0);
+    o.offset_direction = s.initial_pose[5] + std::numbers::pi; // astern, away from line 1
+    o.fixed_point = Vec3(0.0, 0.0, 0.0);
+    const auto r = simulate_transient(s, semi_mass(), s.initial_pose, o);
+    ASSERT_TRUE(r.ok()) << r.message;
+    const auto expected =
+        summarise_point_motion(r.time, r.point, o.offset_direction, o.fixed_point);
+    EXPECT_EQ(r.point_motion.max_offset_along.value, expected.max_offset_along.value);
+    EXPECT_EQ(r.point_motion.max_distance.time, expected.max_distance.time);
+    EXPECT_GT(r.point_motion.max_offset_along.value, 0.5); // it drifts astern
+    EXPECT_EQ(r.final_pose, r.pose.back());
+    ASSERT_EQ(r.lines.size(), 8u);
+    EXPECT_FALSE(r.lines[0].intact);
+    EXPECT_TRUE(r.lines[1].intact);
 }
 
 } // namespace
