@@ -223,6 +223,8 @@ MoveResult move_by_winches(const std::vector<LineState>& lines,
         if (!state.is_table() && !state.model.segments.empty()) {
             auto& top = state.model.segments.back();
             if (!(top.length - hauled > 0.0)) {
+                m.status = SolveStatus::invalid_input;
+                m.message = "the winch cannot haul in that much";
                 fail(r,
                      SolveStatus::invalid_input,
                      fmt::format("line {}: the winch cannot haul in {:.6g} m, the top segment "
@@ -286,6 +288,11 @@ MoveResult reset_vessel_position(const std::vector<LineState>& lines,
             break;
         }
         }
+        if (!s.solution.ok()) {
+            r.moves[i].status = s.solution.status;
+            r.moves[i].residual = s.solution.residual;
+            r.moves[i].message = s.solution.message;
+        }
         if (!s.solution.ok())
             fail(r,
                  s.solution.status,
@@ -346,6 +353,10 @@ MooringSystem mooring_system_at(const MooringSystem& system,
                 fmt::format("line {} is not a line of the mooring system", state.number));
         LineData& d = *it;
         d.initialisation = state.initialisation;
+        // A line placed without a solution (a broken line whose ends no longer solve) has no
+        // tension to write: its anchor places it.
+        if (d.initialisation == LineInitialisation::fairlead_tension && !state.solution.ok())
+            d.initialisation = LineInitialisation::anchor_position;
         d.intact = state.intact;
         d.winch_run = state.winch_run;
         d.angle = bearing(state.azimuth - pose(heading));

@@ -63,6 +63,13 @@ std::string move_tables(const mooring::MoveResult& r, bool six_dof) {
     }
     text += labelled_line("Heading",
                           pose_pair(units::to_degrees(a[5]), units::to_degrees(b[5]), "deg"));
+    if (r.force_after.lines.size() != r.moves.size()) {
+        // Stopped before the lines were solved at the new position: nothing to tabulate but the
+        // lines that stopped it.
+        for (const auto& m : r.moves)
+            if (!m.ok()) text += fmt::format(" Line {:>4}: {}\n", m.number, m.message);
+        return text;
+    }
     text += '\n';
     text += title_block("LINE TENSIONS AFTER MOVE");
     text += " Line  Tension before  Tension after  Hor. distance  Winch run  Run now  Azimuth  "

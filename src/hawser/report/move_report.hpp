@@ -12,7 +12,8 @@
 namespace hawser::report {
 
 /// " * VESSEL MOVED *": the mode, the position and heading before and after (X3, roll and pitch
-/// in 6-DOF); then " * LINE TENSIONS AFTER MOVE *". A failed move says so with its message.
+/// in 6-DOF); then " * LINE TENSIONS AFTER MOVE *". A failed move says so with its message; one
+/// stopped before the lines were solved at the new position lists only the lines that stopped it.
 [[nodiscard]] std::string move_tables(const mooring::MoveResult& move, bool six_dof);
 
 /// {"mode", "converged", "message", "iterations", "residual", "pose_before": {...},
