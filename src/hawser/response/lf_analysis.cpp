@@ -91,11 +91,10 @@ struct FixedParts {
 };
 
 FixedParts fixed_parts(const mooring::StaticSystem& system,
-                       const Vec6& mean_pose,
+                       const mooring::StaticForces& f,
                        const Mat6& to_pose,
                        const std::vector<int>& dofs,
                        std::vector<std::string>& warnings) {
-    const mooring::StaticForces f = mooring::static_forces(system, mean_pose);
     if (!f.ok)
         throw std::invalid_argument(
             fmt::format("LF analysis: the lines fail at the mean pose: {}", f.message));
@@ -116,7 +115,7 @@ FixedParts fixed_parts(const mooring::StaticSystem& system,
     if (system.assistance && system.thrust.ata_on) {
         // Unsaturated gains: the ATA delivered without allocation (theory.md 2.6.4).
         const mooring::ThrustForces ata = mooring::thrust_forces(
-            nullptr, &*system.assistance, mean_pose, Vec6::Zero(), system.thrust);
+            nullptr, &*system.assistance, f.pose, Vec6::Zero(), system.thrust);
         p.ata_stiffness = restrict(Mat6(-ata.d_pose * to_pose), dofs);
         p.ata_damping = restrict(Mat6(-ata.d_velocity), dofs);
     }
@@ -235,7 +234,8 @@ LfAnalysis lf_analysis(const mooring::StaticSystem& system,
     a.parts.mass = restrict(*vessel.mass, dofs);
     a.parts.added_mass = restrict(vessel.added_mass.value_or(Mat6::Zero()), dofs);
     a.model.M = a.parts.mass + a.parts.added_mass;
-    const FixedParts fixed = fixed_parts(system, mean_pose, to_pose, dofs, a.warnings);
+    const mooring::StaticForces at_mean = mooring::static_forces(system, mean_pose);
+    const FixedParts fixed = fixed_parts(system, at_mean, to_pose, dofs, a.warnings);
     a.parts.environment = fixed.environment;
     a.parts.hydrostatic = fixed.hydrostatic;
     a.parts.ata_stiffness = fixed.ata_stiffness;
@@ -283,11 +283,17 @@ LfAnalysis lf_analysis(const mooring::StaticSystem& system,
     // pose and the damping at rest are kept, so that the separate expectations over q and over v
     // each solve only what varies.
     const env::SeaState calm = current_only(system.sea_state);
+    // The quadrature poses lie within a few sigma of the mean: each line's Newton iteration
+    // starts from its solution there.
+    std::vector<mooring::LineState> lines = system.lines;
+    for (std::size_t i = 0; i < lines.size(); ++i)
+        lines[i].solution = at_mean.mooring.lines[i].solution;
+    mooring::PositioningOptions positioning = system.positioning;
+    positioning.start_from_last_solution = true;
     std::string line_failure; // the first pose where a line failed, for the message
     const auto line_force = [&](const VectorXd& q) {
         const Vec6 pose = mean_pose + to_pose * expand(q, dofs);
-        const mooring::MooringForce m =
-            mooring::mooring_force(system.lines, pose, system.positioning);
+        const mooring::MooringForce m = mooring::mooring_force(lines, pose, positioning);
         ++a.force_evaluations;
         if (!m.ok()) {
             if (line_failure.empty())

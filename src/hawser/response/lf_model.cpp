@@ -215,7 +215,9 @@ bool integrate_spectra(const LfModel& model,
     const Matrix M = model.M.cast<Complex>();
     const Matrix C = model.C.cast<Complex>();
     const Matrix K = model.K.cast<Complex>();
+    using RealMatrix = Eigen::Matrix<double, N, N>;
     Matrix Z(n, n), H(n, n), HS(n, n), Sx(n, n), SF(n, n);
+    RealMatrix Hr(n, n), Hi(n, n), Sr(n, n), HSr(n, n), SxRe(n, n);
     Eigen::PartialPivLU<Matrix> lu(n);
     for (std::size_t i = 0; i < result.omega.size(); ++i) {
         const double w = result.omega[i];
@@ -231,6 +233,8 @@ bool integrate_spectra(const LfModel& model,
                 pivot_ratio(lu));
             return false;
         }
+        Hr = H.real();
+        Hi = H.imag();
         const double weight = trapezoid_weight(result.omega, i);
         for (std::size_t s = 0; s < force_spectra.size(); ++s) {
             const Eigen::MatrixXcd spectrum = force_spectra[s](w);
@@ -246,10 +250,22 @@ bool integrate_spectra(const LfModel& model,
                                              n);
                 return false;
             }
+            auto& r = result.responses[s];
+            if (!options.keep_spectra && spectrum.imag().isZero(0.0)) {
+                // A real force spectrum (drift, wind) and only the covariances wanted:
+                // Re(H S H*) = Hr S Hr^T + Hi S Hi^T, half the work of the complex products.
+                Sr = spectrum.real();
+                HSr.noalias() = Hr * Sr;
+                SxRe.noalias() = HSr * Hr.transpose();
+                HSr.noalias() = Hi * Sr;
+                SxRe.noalias() += HSr * Hi.transpose();
+                r.covariance_x += weight * SxRe;
+                r.covariance_v += (weight * w * w) * SxRe;
+                continue;
+            }
             SF = spectrum;
             HS.noalias() = H * SF;
             Sx.noalias() = HS * H.adjoint();
-            auto& r = result.responses[s];
             r.covariance_x += weight * Sx.real();
             r.covariance_v += (weight * w * w) * Sx.real();
             if (options.keep_spectra) r.spectra.emplace_back(Sx);
