@@ -41,7 +41,7 @@ struct MotionOptions {
     StatisticalParameters statistics;
     LfExtremeChoice lf_extremes = LfExtremeChoice::non_gaussian;
     WfGridOptions wf_grid;
-    LfAnalysisOptions lf;
+    LfAnalysisOptions lf_analysis; ///< the LF model, its iteration and grid
     /// The vessel point of the point statistics and of the specific force (vessel axes) [m];
     /// absent: no point results.
     std::optional<Vec3> point;
