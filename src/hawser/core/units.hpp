@@ -14,6 +14,7 @@ inline constexpr double kN_per_m = 1.0e3;                  // N/m per kN/m
 inline constexpr double kNm = 1.0e3;                       // N*m per kN*m
 inline constexpr double tonne = 1.0e3;                     // kg per tonne
 inline constexpr double degree = std::numbers::pi / 180.0; // rad per degree
+inline constexpr double hour = 3600.0;                     // s per hour
 
 // Lengths and masses of the SESAM unit table (manual Appendix E1.3).
 inline constexpr double metre = 1.0;         // m per m

@@ -2,14 +2,15 @@
 
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 #include <fmt/format.h>
-
-#include "hawser/core/units.hpp"
 #include <toml++/toml.h>
 
+#include "hawser/core/units.hpp"
 #include "hawser/io/environment_line.hpp"
 
 namespace hawser::io {
@@ -18,12 +19,33 @@ namespace {
 
 constexpr int three_dof = 3;
 constexpr int six_dof = 6;
-constexpr std::array<std::string_view, 7> top_level_keys = {
-    "mooring", "vessel", "dof", "environment", "constants", "fixed_force", "loads"};
+constexpr std::array<std::string_view, 9> top_level_keys = {"mooring",
+                                                            "vessel",
+                                                            "dof",
+                                                            "environment",
+                                                            "constants",
+                                                            "fixed_force",
+                                                            "loads",
+                                                            "statistics",
+                                                            "motion"};
 constexpr std::array<std::string_view, 2> constant_keys = {"gravity", "water_density"};
 constexpr std::array<std::string_view, 3> fixed_force_keys = {"force_kN", "moment_kNm", "point_m"};
 constexpr std::array<std::string_view, 4> load_keys = {
     "wave_drift_damping", "ship_length", "wind_coefficient_height", "damping_model"};
+
+constexpr std::array<std::string_view, 4> statistics_keys = {
+    "duration_h", "extreme", "quantile", "lf_extremes"};
+constexpr std::array<std::string_view, 7> motion_keys = {"gauss_hermite_points",
+                                                         "wf_frequencies",
+                                                         "lf_max_iterations",
+                                                         "lf_tolerance",
+                                                         "lf_omega_max",
+                                                         "point_m",
+                                                         "direction_deg"};
+// The ranges MIMOSA's SET STATISTICAL PARAMETERS menu accepts (dialogue.md 5.5).
+constexpr double least_duration_h = 0.01;
+constexpr double largest_duration_h = 100.0;
+constexpr int least_wf_frequencies = 2;
 
 SourceLocation location(const std::filesystem::path& file, const toml::source_region& at) {
     return {file.string(), at.begin.line, at.begin.column};
@@ -76,9 +98,54 @@ double positive_number(const toml::table& table,
     return *value;
 }
 
-const toml::table& sub_table(const toml::node& node,
-                             std::string_view key,
-                             const std::filesystem::path& file) {
+/// A number key in [least, largest] (open ends when `open`); `fallback` when absent. `what`
+/// names the quantity in the message.
+double number_in_range(const toml::table& table,
+                       std::string_view key,
+                       double fallback,
+                       double least,
+                       double largest,
+                       bool open,
+                       std::string_view what,
+                       const std::filesystem::path& file) {
+    const auto* node = table.get(key);
+    if (!node) return fallback;
+    const auto value = node->value<double>(); // integers are accepted as reals
+    const bool inside =
+        value && std::isfinite(*value) &&
+        (open ? *value > least && *value < largest : *value >= least && *value <= largest);
+    if (!inside)
+        throw InputError(location(file, node->source()),
+                         fmt::format("key '{}' expects {} in {}{:g}, {:g}{}",
+                                     key,
+                                     what,
+                                     open ? "(" : "[",
+                                     least,
+                                     largest,
+                                     open ? ")" : "]"));
+    return *value;
+}
+
+/// An integer key >= least (and <= largest when given); `fallback` when absent.
+int integer_at_least(const toml::table& table,
+                     std::string_view key,
+                     int fallback,
+                     int least,
+                     std::optional<int> largest,
+                     const std::filesystem::path& file) {
+    const auto* node = table.get(key);
+    if (!node) return fallback;
+    const auto value = node->value<std::int64_t>();
+    if (!node->is_integer() || !value || *value < least || (largest && *value > *largest))
+        throw InputError(
+            location(file, node->source()),
+            largest ? fmt::format("key '{}' expects an integer from {} to {}", key, least, *largest)
+                    : fmt::format("key '{}' expects an integer >= {}", key, least));
+    return static_cast<int>(*value);
+}
+
+const toml::table&
+sub_table(const toml::node& node, std::string_view key, const std::filesystem::path& file) {
     const auto* table = node.as_table();
     if (!table)
         throw InputError(location(file, node.source()),
@@ -129,6 +196,64 @@ std::size_t word(const toml::table& table,
 
 constexpr std::array<std::string_view, 3> drift_damping_words = {"none", "file", "aranha"};
 constexpr std::array<std::string_view, 2> damping_model_words = {"extended", "original"};
+// In the order of response::ExtremeStatistic and response::LfExtremeChoice.
+constexpr std::array<std::string_view, 3> extreme_words = {"expected", "most_probable", "quantile"};
+constexpr std::array<std::string_view, 2> lf_extreme_words = {"non_gaussian", "rayleigh"};
+
+void read_statistics(const toml::table& table,
+                     response::MotionOptions& options,
+                     const std::filesystem::path& file) {
+    refuse_unknown_keys(table, statistics_keys, "[statistics]", file);
+    auto& s = options.statistics;
+    s.duration = units::hour * number_in_range(table,
+                                               "duration_h",
+                                               s.duration / units::hour,
+                                               least_duration_h,
+                                               largest_duration_h,
+                                               false,
+                                               "a duration in hours",
+                                               file);
+    constexpr std::array statistics = {response::ExtremeStatistic::expected,
+                                       response::ExtremeStatistic::most_probable,
+                                       response::ExtremeStatistic::quantile};
+    s.statistic = statistics[word(table, "extreme", extreme_words, 0, file)];
+    s.quantile = number_in_range(table, "quantile", s.quantile, 0.0, 1.0, true, "a quantile", file);
+    options.lf_extremes = word(table, "lf_extremes", lf_extreme_words, 0, file) == 0
+                              ? response::LfExtremeChoice::non_gaussian
+                              : response::LfExtremeChoice::rayleigh;
+}
+
+void read_motion(const toml::table& table,
+                 response::MotionOptions& options,
+                 const std::filesystem::path& file) {
+    refuse_unknown_keys(table, motion_keys, "[motion]", file);
+    auto& lf = options.lf_analysis;
+    auto& quadrature = lf.linearisation.quadrature;
+    quadrature.points = integer_at_least(table,
+                                         "gauss_hermite_points",
+                                         quadrature.points,
+                                         response::linearisation_defaults::min_points,
+                                         response::linearisation_defaults::max_points,
+                                         file);
+    options.wf_grid.frequencies = integer_at_least(
+        table, "wf_frequencies", options.wf_grid.frequencies, least_wf_frequencies, {}, file);
+    lf.max_iterations =
+        integer_at_least(table, "lf_max_iterations", lf.max_iterations, 1, {}, file);
+    lf.tolerance = number_in_range(
+        table, "lf_tolerance", lf.tolerance, 0.0, 1.0, true, "a relative change", file);
+    lf.grid.omega_max = positive_number(table, "lf_omega_max", lf.grid.omega_max, file);
+    if (table.contains("point_m")) options.point = vector3(table, "point_m", units::metre, file);
+    if (const auto* node = table.get("direction_deg")) {
+        const auto value = node->value<double>();
+        const auto at = location(file, node->source());
+        if (!value || !std::isfinite(*value))
+            throw InputError(at, "key 'direction_deg' expects a number (degrees)");
+        if (!options.point)
+            throw InputError(at,
+                             "key 'direction_deg' needs the key 'point_m' (the point it moves)");
+        options.direction = units::from_degrees(*value);
+    }
+}
 
 void read_loads(const toml::table& table,
                 loads::EnvironmentForceOptions& options,
@@ -142,8 +267,8 @@ void read_loads(const toml::table& table,
     if (damping == 2 && !(options.ship_length > 0.0))
         throw InputError(location(file, table.get("wave_drift_damping")->source()),
                          "wave_drift_damping = \"aranha\" needs the key 'ship_length' (m)");
-    options.wind.coefficient_height = positive_number(
-        table, "wind_coefficient_height", options.wind.coefficient_height, file);
+    options.wind.coefficient_height =
+        positive_number(table, "wind_coefficient_height", options.wind.coefficient_height, file);
     options.damping_model = word(table, "damping_model", damping_model_words, 0, file) == 0
                                 ? loads::DampingModel::extended
                                 : loads::DampingModel::original;
@@ -199,6 +324,10 @@ CaseFile read_case_text(std::string_view text, const std::filesystem::path& path
         read_loads(sub_table(*node, "loads", path), c.force_options, path);
     if (const auto* node = root.get("fixed_force"))
         read_fixed_force(sub_table(*node, "fixed_force", path), c.force_options, path);
+    if (const auto* node = root.get("statistics"))
+        read_statistics(sub_table(*node, "statistics", path), c.motion_options, path);
+    if (const auto* node = root.get("motion"))
+        read_motion(sub_table(*node, "motion", path), c.motion_options, path);
     c.force_options.six_dof = c.dof == six_dof;
     c.force_options.gravity = c.constants.gravity;
     return c;

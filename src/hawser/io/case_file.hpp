@@ -18,6 +18,19 @@
 //     ship_length = 115.0         # m; needed by "aranha"
 //     wind_coefficient_height = 10.0  # m; height of the speed the wind coefficients refer to
 //     damping_model = "extended"  # "extended" (version-6 MOSSI) or "original" (2.29)
+//     [statistics]                # optional; MIMOSA's defaults (SET STATISTICAL PARAMETERS)
+//     duration_h = 3.0            # hours, 0.01-100
+//     extreme = "expected"        # "expected", "most_probable" or "quantile"
+//     quantile = 0.9              # 0 < q < 1, used by "quantile"
+//     lf_extremes = "non_gaussian"  # or "rayleigh" (LF wave part)
+//     [motion]                    # optional
+//     gauss_hermite_points = 2    # 2..20, of the LF stochastic linearisation
+//     wf_frequencies = 200        # WF grid points
+//     lf_max_iterations = 50      # of the LF fixed point
+//     lf_tolerance = 1e-3         # relative change of the LF standard deviations
+//     lf_omega_max = 0.6          # rad/s, upper end of the LF grid
+//     point_m = [0, 0, -20]       # optional response point, vessel axes
+//     direction_deg = 90          # optional, with point_m: the point's motion along it
 //
 // docs/user/case-file.md describes every key.
 #include <filesystem>
@@ -30,6 +43,7 @@
 #include "hawser/core/error.hpp"
 #include "hawser/env/sea_state.hpp"
 #include "hawser/loads/environment_forces.hpp"
+#include "hawser/response/motion.hpp"
 
 namespace hawser::io {
 
@@ -50,6 +64,10 @@ struct CaseFile {
     /// How the environment forces are computed: [loads], [fixed_force], with six_dof and gravity
     /// set from `dof` and [constants].
     loads::EnvironmentForceOptions force_options;
+    /// The motion analysis: [statistics] (duration in s, the extreme statistic, q, the LF
+    /// extreme method) and [motion] (grids, the LF iteration, the response point); the rest at
+    /// the response layer's defaults.
+    response::MotionOptions motion_options;
     SourceLocation mooring_at, vessel_at, environment_at; ///< where each key stood
 };
 

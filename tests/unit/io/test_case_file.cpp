@@ -1,5 +1,7 @@
 // The TOML case file: keys, defaults, relative paths and errors with their locations.
 
+#include <numbers>
+
 #include <gtest/gtest.h>
 
 #include "hawser/io/case_file.hpp"
@@ -88,7 +90,83 @@ INSTANTIATE_TEST_SUITE_P(
                 "item 2"},
         BadCase{
             "negative_gravity", "mooring = \"m\"\n[constants]\ngravity = -9.81\n", 3, "positive"},
-        BadCase{"unknown_constant", "mooring = \"m\"\n[constants]\nrho = 1025\n", 3, "rho"}),
+        BadCase{"unknown_constant", "mooring = \"m\"\n[constants]\nrho = 1025\n", 3, "rho"},
+        BadCase{"statistics_not_table",
+                "mooring = \"m\"\nstatistics = 3\n",
+                2,
+                "key 'statistics' expects a table"},
+        BadCase{"unknown_statistics_key",
+                "mooring = \"m\"\n[statistics]\nduration = 3\n",
+                3,
+                "unknown key 'duration' in [statistics]; expected one of 'duration_h'"},
+        BadCase{"short_duration",
+                "mooring = \"m\"\n[statistics]\nduration_h = 0.001\n",
+                3,
+                "key 'duration_h' expects a duration in hours in [0.01, 100]"},
+        BadCase{
+            "long_duration", "mooring = \"m\"\n[statistics]\nduration_h = 101\n", 3, "[0.01, 100]"},
+        BadCase{"duration_text",
+                "mooring = \"m\"\n[statistics]\nduration_h = \"3\"\n",
+                3,
+                "duration_h"},
+        BadCase{"bad_extreme",
+                "mooring = \"m\"\n[statistics]\nextreme = \"mean\"\n",
+                3,
+                "key 'extreme' expects one of \"expected\", \"most_probable\", \"quantile\""},
+        BadCase{"quantile_one",
+                "mooring = \"m\"\n[statistics]\nquantile = 1\n",
+                3,
+                "key 'quantile' expects a quantile in (0, 1)"},
+        BadCase{"quantile_zero", "mooring = \"m\"\n[statistics]\nquantile = 0.0\n", 3, "(0, 1)"},
+        BadCase{"bad_lf_extremes",
+                "mooring = \"m\"\n[statistics]\nlf_extremes = \"N\"\n",
+                3,
+                "key 'lf_extremes' expects one of \"non_gaussian\", \"rayleigh\""},
+        BadCase{"motion_not_table", "mooring = \"m\"\nmotion = [1]\n", 2, "[motion]"},
+        BadCase{"unknown_motion_key",
+                "mooring = \"m\"\n[motion]\npoint = [0, 0, 0]\n",
+                3,
+                "unknown key 'point' in [motion]"},
+        BadCase{"one_gauss_hermite_point",
+                "mooring = \"m\"\n[motion]\ngauss_hermite_points = 1\n",
+                3,
+                "key 'gauss_hermite_points' expects an integer from 2 to 20"},
+        BadCase{"many_gauss_hermite_points",
+                "mooring = \"m\"\n[motion]\ngauss_hermite_points = 21\n",
+                3,
+                "from 2 to 20"},
+        BadCase{"real_gauss_hermite_points",
+                "mooring = \"m\"\n[motion]\ngauss_hermite_points = 3.0\n",
+                3,
+                "an integer"},
+        BadCase{"one_wf_frequency",
+                "mooring = \"m\"\n[motion]\nwf_frequencies = 1\n",
+                3,
+                "key 'wf_frequencies' expects an integer >= 2"},
+        BadCase{"no_lf_iterations",
+                "mooring = \"m\"\n[motion]\nlf_max_iterations = 0\n",
+                3,
+                "key 'lf_max_iterations' expects an integer >= 1"},
+        BadCase{"lf_tolerance_one",
+                "mooring = \"m\"\n[motion]\nlf_tolerance = 1.5\n",
+                3,
+                "key 'lf_tolerance' expects a relative change in (0, 1)"},
+        BadCase{"negative_lf_omega_max",
+                "mooring = \"m\"\n[motion]\nlf_omega_max = -0.6\n",
+                3,
+                "key 'lf_omega_max' expects a positive number"},
+        BadCase{"short_point",
+                "mooring = \"m\"\n[motion]\npoint_m = [1, 2]\n",
+                3,
+                "key 'point_m' expects three numbers"},
+        BadCase{"direction_without_point",
+                "mooring = \"m\"\n[motion]\ndirection_deg = 90\n",
+                3,
+                "key 'direction_deg' needs the key 'point_m'"},
+        BadCase{"direction_text",
+                "mooring = \"m\"\n[motion]\npoint_m = [0, 0, 0]\ndirection_deg = \"E\"\n",
+                4,
+                "key 'direction_deg' expects a number"}),
     [](const ::testing::TestParamInfo<BadCase>& p) { return std::string(p.param.name); });
 
 TEST(CaseFile, LoadsAndFixedForceTablesSetTheForceOptionsInSi) {
@@ -127,6 +205,78 @@ TEST(CaseFile, WithoutLoadsTheDefaultsAreMimosas) {
     EXPECT_FALSE(c.force_options.interaction.drift_damping);
     EXPECT_EQ(c.force_options.damping_model, loads::DampingModel::extended);
     EXPECT_FALSE(c.force_options.fixed);
+}
+
+TEST(CaseFile, StatisticsAndMotionTablesSetTheMotionOptionsInSi) {
+    const auto c = read_case_text(R"(mooring = "m.mim"
+[statistics]
+duration_h = 0.5
+extreme = "quantile"
+quantile = 0.95
+lf_extremes = "rayleigh"
+[motion]
+gauss_hermite_points = 5
+wf_frequencies = 400
+lf_max_iterations = 80
+lf_tolerance = 1e-5
+lf_omega_max = 0.8
+point_m = [50, -10, -25.5]
+direction_deg = 90
+)",
+                                  "case.toml");
+    const auto& o = c.motion_options;
+    EXPECT_DOUBLE_EQ(o.statistics.duration, 1800.0); // 0.5 h in s
+    EXPECT_EQ(o.statistics.statistic, response::ExtremeStatistic::quantile);
+    EXPECT_DOUBLE_EQ(o.statistics.quantile, 0.95);
+    EXPECT_EQ(o.lf_extremes, response::LfExtremeChoice::rayleigh);
+    EXPECT_EQ(o.lf_analysis.linearisation.quadrature.points, 5);
+    EXPECT_EQ(o.wf_grid.frequencies, 400);
+    EXPECT_EQ(o.lf_analysis.max_iterations, 80);
+    EXPECT_DOUBLE_EQ(o.lf_analysis.tolerance, 1e-5);
+    EXPECT_DOUBLE_EQ(o.lf_analysis.grid.omega_max, 0.8);
+    ASSERT_TRUE(o.point);
+    EXPECT_EQ(*o.point, Vec3(50.0, -10.0, -25.5));
+    ASSERT_TRUE(o.direction);
+    // pi / 2 from 90 deg: one rounding of the degree factor.
+    EXPECT_TRUE(test::is_close(*o.direction, std::numbers::pi / 2.0, 1e-15, 0.0));
+}
+
+TEST(CaseFile, MostProbableAndNonGaussianAreRead) {
+    const auto c = read_case_text("mooring = \"m.mim\"\n[statistics]\nextreme = "
+                                  "\"most_probable\"\nlf_extremes = \"non_gaussian\"\n"
+                                  "duration_h = 100\n",
+                                  "case.toml");
+    EXPECT_EQ(c.motion_options.statistics.statistic, response::ExtremeStatistic::most_probable);
+    EXPECT_EQ(c.motion_options.lf_extremes, response::LfExtremeChoice::non_gaussian);
+    EXPECT_DOUBLE_EQ(c.motion_options.statistics.duration, 360000.0); // the largest, 100 h
+}
+
+TEST(CaseFile, WithoutStatisticsAndMotionTheDefaultsAreMimosas) {
+    const auto c = read_case_text("mooring = \"m.mim\"\n", "case.toml");
+    const auto& o = c.motion_options;
+    EXPECT_DOUBLE_EQ(o.statistics.duration, 10800.0); // 3 hours
+    EXPECT_EQ(o.statistics.statistic, response::ExtremeStatistic::expected);
+    EXPECT_DOUBLE_EQ(o.statistics.quantile, 0.9);
+    EXPECT_EQ(o.lf_extremes, response::LfExtremeChoice::non_gaussian);
+    EXPECT_EQ(o.lf_analysis.linearisation.quadrature.points, 2);
+    EXPECT_EQ(o.wf_grid.frequencies, 200);
+    EXPECT_EQ(o.lf_analysis.max_iterations, 50);
+    EXPECT_DOUBLE_EQ(o.lf_analysis.tolerance, 1e-3);
+    EXPECT_DOUBLE_EQ(o.lf_analysis.grid.omega_max, 0.6);
+    EXPECT_FALSE(o.point);
+    EXPECT_FALSE(o.direction);
+    EXPECT_TRUE(o.wf);
+    EXPECT_TRUE(o.lf);
+}
+
+TEST(CaseFile, MotionErrorsGiveTheColumnOfTheValue) {
+    try {
+        (void)read_case_text("mooring = \"m\"\n[motion]\nwf_frequencies = 1\n", "case.toml");
+        FAIL() << "expected InputError";
+    } catch (const InputError& e) {
+        EXPECT_EQ(e.where().line, 3u);
+        EXPECT_EQ(e.where().column, 18u) << e.describe(); // the 1 after "wf_frequencies = "
+    }
 }
 
 TEST(CaseEnvironment, AppliesTheLineToACalmSea) {
