@@ -209,7 +209,10 @@ matrix_text(std::string_view title, const Eigen::MatrixXd& m, const std::vector<
                 : "?";
         text += fmt::format(" {:<8}", dof);
         for (Eigen::Index j = 0; j < m.cols(); ++j)
-            text += fmt::format("{:>{}.{}e}", m(i, j), matrix_width, matrix_digits - 1);
+            text += fmt::format("{:>{}.{}e}",
+                                m(i, j) + 0.0, // no "-0.0000e+00"
+                                matrix_width,
+                                matrix_digits - 1);
         text += '\n';
     }
     return text;
@@ -556,6 +559,8 @@ std::string specific_force_table(const MotionResult& r) {
     if (r.options.point) {
         const Vec3& p = *r.options.point;
         text += fmt::format(" Point in vessel ({:.2f}, {:.2f}, {:.2f}) m\n", p[0], p[1], p[2]);
+    } else {
+        text += " At the vessel origin\n";
     }
     text += fmt::format(" {:<{}}", "Direction", mode_width) + heading_cell("Std. dev.") +
             heading_cell("StD WF") + heading_cell("StD LF") + heading_cell("Mean period") +
@@ -629,16 +634,16 @@ std::string eigensystem_block(const response::LfEigensystem& e, bool eigenvector
 
 std::string lf_iteration_table(const response::LfAnalysis& lf) {
     std::string text = title_block("LF ITERATIONS");
-    text += fmt::format(" {:>4}", "It.");
-    for (const int d : lf.dofs) {
-        const auto& c = component(static_cast<std::size_t>(d));
-        text += heading_cell(fmt::format("{} ({})", c.name, unit_of(c.angle, 0)));
-    }
-    for (const int d : lf.dofs) {
-        const auto& c = component(static_cast<std::size_t>(d));
-        text += heading_cell(fmt::format("v ({})", unit_of(c.angle, 1)));
-    }
-    text += heading_cell("Change") + '\n';
+    // Two heading rows: the DOF, then the unit of the position or the velocity column.
+    std::string names = fmt::format(" {:>4}", "It.");
+    std::string units_row = fmt::format(" {:>4}", "");
+    for (const int derivative : {0, 1})
+        for (const int d : lf.dofs) {
+            const auto& c = component(static_cast<std::size_t>(d));
+            names += heading_cell(c.name);
+            units_row += heading_cell(fmt::format("({})", unit_of(c.angle, derivative)));
+        }
+    text += names + heading_cell("Change") + '\n' + units_row + '\n';
     for (std::size_t k = 0; k < lf.history.size(); ++k) {
         const auto& h = lf.history[k];
         text += fmt::format(" {:>4}", k + 1);
@@ -655,7 +660,8 @@ std::string lf_iteration_table(const response::LfAnalysis& lf) {
         text += k == 0 ? blank_cell() : fmt::format("{:>{}.2e}", h.change, column_width);
         text += h.relaxed ? " relaxed\n" : "\n";
     }
-    text += " Standard deviations of the LF position and velocity (waves + wind)\n";
+    text += " Standard deviations of the LF position and velocity (waves + wind); step 1 is the "
+            "tangent model\n";
     text += labelled_line("LF iteration", std::string(to_string(lf.status)));
     text += labelled_line("Iterations / last relative change",
                           fmt::format("{} / {:.2e}", lf.iterations, lf.residual));

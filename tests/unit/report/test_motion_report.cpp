@@ -411,8 +411,10 @@ TEST(MotionJson, AWfOnlyResultHasNoLfParts) {
 TEST(MotionReport, IterationTableShowsEveryStep) {
     const auto text = lf_iteration_table(*sample().lf);
     EXPECT_TRUE(contains(text, " * LF ITERATIONS *"));
-    EXPECT_TRUE(contains(text, "Surge (m)"));
-    EXPECT_TRUE(contains(text, "v (deg/s)"));
+    // DOF names over both groups, the units under them.
+    EXPECT_TRUE(contains(text, "  It.       Surge        Sway         Yaw       Surge        Sway"))
+        << text;
+    EXPECT_TRUE(contains(text, "(m)         (m)       (deg)       (m/s)       (m/s)     (deg/s)"));
     // Second step: surge 5 m, yaw 0.02 rad = 1.1459 deg, change 0.25, relaxed.
     EXPECT_TRUE(contains(text, "    2      5.0000      2.0000      1.1459")) << text;
     EXPECT_TRUE(contains(text, "2.50e-01 relaxed")) << text;
