@@ -32,6 +32,10 @@ if [ -f "$example/case.toml" ]; then
     # The most loaded line (12) breaks at the storm equilibrium.
     "$hawser" transient "$example/case.toml" --break 12 > "$out/transient-break12.txt"
     "$hawser" transient "$example/case.toml" --break 12 --csv > "$out/transient-break12.csv"
+    # The vessel's WF and LF motion statistics about the storm equilibrium, with the LF model
+    # matrices, the eigensystem and the iterations of the linearisation.
+    "$hawser" motion "$example/case.toml" --matrices > "$out/motion.txt"
+    "$hawser" motion "$example/case.toml" --json > "$out/motion.json"
 fi
 
 # Every line at its initialised position: the manual's line data blocks, and JSON in SI.
@@ -71,5 +75,25 @@ assert eq["converged"], eq["message"]
 least = min(l["safety_factor"] for l in eq["lines"] if l["intact"])
 print(f"hawser: equilibrium offset {eq['offset']:.2f} m towards {eq['offset_direction_deg']:.1f} deg; "
       f"largest tension {max(l['tension'] for l in eq['lines']) / 1e3:.0f} kN, least safety factor {least:.2f}")
+motion = json.load(open(f"{out}/motion.json"))
+for key in ("wf", "lf", "lf_eigen", "total", "options"):
+    assert key in motion, f"motion.json lacks '{key}'"
+modes = ("surge", "sway", "heave", "roll", "pitch", "yaw")
+for mode in modes:
+    assert set(motion["wf"][mode]) >= {"std", "std_velocity", "std_acceleration", "significant", "Tz", "max"}, mode
+lf_modes = [m for m in modes if m in motion["lf"]]
+assert len(lf_modes) in (3, 6), lf_modes
+for mode in lf_modes:
+    assert set(motion["lf"][mode]) >= {"std", "std_wave", "std_wind", "significant", "Tz",
+                                       "max_rayleigh", "max_non_gaussian", "max"}, mode
+    assert mode in motion["total"], mode
+assert len(motion["lf_eigen"]) == 2 * len(lf_modes), motion["lf_eigen"]
+assert all(set(e) >= {"real", "imag", "period", "damping_ratio"} for e in motion["lf_eigen"])
+assert motion["lf_status"]["converged"], motion["lf_status"]["message"]
+wf, lf = motion["wf"]["surge"], motion["lf"]["surge"]
+periods = ", ".join("%.0f" % e["period"] for e in motion["lf_eigen"][::2] if e["period"])
+print(f"hawser: motion surge WF std {wf['std']:.2f} m, LF std {lf['std']:.2f} m, "
+      f"total max {motion['total']['surge']['max']:.2f} m ({motion['options']['extreme']}, "
+      f"{motion['options']['duration'] / 3600:g} h); LF natural periods {periods} s")
 print(f"hawser: {len(lines)} lines solved; sea Hm0 {waves['Hm0']:.2f} m, Tz {waves['Tz']:.2f} s; outputs in {out}/")
 PY

@@ -58,3 +58,9 @@ add_test(NAME cli_mooring_statics
          COMMAND ${PROJECT_SOURCE_DIR}/tests/cli/mooring_statics.sh $<TARGET_FILE:hawser>
                  ${PROJECT_SOURCE_DIR}/examples/semi-400m/case.toml)
 set_tests_properties(cli_mooring_statics PROPERTIES LABELS regression)
+
+add_test(NAME cli_motion_command
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/cli/motion_command.sh $<TARGET_FILE:hawser>
+                 ${PROJECT_SOURCE_DIR}/examples/semi-400m/case.toml
+                 ${CMAKE_CURRENT_BINARY_DIR}/motion-out)
+set_tests_properties(cli_motion_command PROPERTIES LABELS regression)

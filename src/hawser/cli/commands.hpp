@@ -28,6 +28,10 @@ Runner add_stiffness_command(CLI::App& app);
 Runner add_restoring_command(CLI::App& app);
 /// `hawser transient case.toml --break LINE... [--dt S] [--duration S] [--rk4] [--csv]`
 Runner add_transient_command(CLI::App& app);
+/// `hawser motion case.toml [--wf | --lf | --both] [--point X,Y,Z] [--direction DEG] [--json]
+/// [--matrices] [--velocity] [--acceleration]` (exit 1 when the equilibrium or the LF analysis
+/// fails)
+Runner add_motion_command(CLI::App& app);
 /// `hawser convert VESSEL OUT.mos [--merge EXTRA]... [--replace]`
 Runner add_convert_command(CLI::App& app);
 

@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
     const auto run_stiffness = hawser::cli::add_stiffness_command(app);
     const auto run_restoring = hawser::cli::add_restoring_command(app);
     const auto run_transient = hawser::cli::add_transient_command(app);
+    const auto run_motion = hawser::cli::add_motion_command(app);
     const auto run_convert = hawser::cli::add_convert_command(app);
     CLI11_PARSE(app, argc, argv);
     try {
@@ -32,6 +33,7 @@ int main(int argc, char** argv) {
         if (app.got_subcommand("stiffness")) return run_stiffness();
         if (app.got_subcommand("restoring")) return run_restoring();
         if (app.got_subcommand("transient")) return run_transient();
+        if (app.got_subcommand("motion")) return run_motion();
         if (app.got_subcommand("convert")) return run_convert();
         return 0;
     } catch (const hawser::InputError& e) {

@@ -1,0 +1,167 @@
+// Vessel motion of a case (manual 3.5.1, dialogue.md 5.7): `hawser motion`. Finds the
+// equilibrium in the case's environment, then the WF and LF motion statistics about it with the
+// case's [statistics] and [motion] options; the command line overrides them.
+
+#include <cmath>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+#include <fmt/format.h>
+
+#include "hawser/cli/commands.hpp"
+#include "hawser/core/units.hpp"
+#include "hawser/io/case_loader.hpp"
+#include "hawser/mooring/static_equilibrium.hpp"
+#include "hawser/report/motion_report.hpp"
+#include "hawser/response/motion.hpp"
+
+namespace hawser::cli {
+
+namespace {
+
+constexpr int json_indent = 2;
+
+struct MotionArgs {
+    std::string case_file;
+    bool wf_only = false;
+    bool lf_only = false;
+    bool both = false;
+    std::optional<std::string> point;
+    std::optional<double> direction_deg;
+    bool json = false;
+    bool matrices = false;
+    bool velocity = false;
+    bool acceleration = false;
+};
+
+/// "X,Y,Z" in m, vessel axes.
+Vec3 parse_point(const std::string& text) {
+    Vec3 p;
+    std::size_t start = 0;
+    for (int i = 0; i < 3; ++i) {
+        const auto end = text.find(',', start);
+        const bool last = i == 2;
+        if ((end == std::string::npos) != last)
+            throw InputError({},
+                             fmt::format("--point '{}': expects three numbers X,Y,Z in m", text));
+        const std::string item = text.substr(start, last ? std::string::npos : end - start);
+        std::size_t used = 0;
+        try {
+            p[i] = std::stod(item, &used);
+        } catch (const std::exception&) {
+            used = 0;
+        }
+        if (used == 0 || used != item.size() || !std::isfinite(p[i]))
+            throw InputError(
+                {},
+                fmt::format(
+                    "--point '{}': item {} '{}' is not a number (X,Y,Z in m)", text, i + 1, item));
+        start = end + 1;
+    }
+    return p * units::metre;
+}
+
+int run_motion(const MotionArgs& args) {
+    const io::LoadedCase c = io::load_case(args.case_file);
+    for (const auto& w : c.warnings)
+        fmt::print(stderr, "{}\n", w.describe());
+    const SourceLocation at{c.file.path.string(), 0, 0};
+    if (!c.vessel) throw InputError(at, "the motion needs a vessel (its RAOs and mass)");
+
+    response::MotionOptions options = c.file.motion_options;
+    if (args.wf_only || args.lf_only) {
+        options.wf = args.wf_only;
+        options.lf = args.lf_only;
+    }
+    if (args.both) options.wf = options.lf = true;
+    if (args.point) {
+        options.point = parse_point(*args.point);
+        options.direction.reset(); // a new point: the case's direction belonged to its point
+    }
+    if (args.direction_deg) {
+        if (!options.point)
+            throw InputError(
+                {}, "--direction needs a point: --point X,Y,Z or [motion] point_m in the case");
+        if (!std::isfinite(*args.direction_deg))
+            throw InputError({}, "--direction expects a number (degrees)");
+        options.direction = units::from_degrees(*args.direction_deg);
+    }
+
+    mooring::StaticSystem system;
+    try {
+        system =
+            mooring::make_static_system(c.mooring, &*c.vessel, c.sea_state, c.file.force_options);
+    } catch (const std::invalid_argument& e) {
+        throw InputError(at, e.what());
+    }
+    const auto equilibrium = mooring::find_equilibrium(system);
+    if (!equilibrium.ok()) {
+        fmt::print(stderr,
+                   "*** Equilibrium position not found ***\n{}\n",
+                   equilibrium.solution.ok() ? equilibrium.forces.message
+                                             : equilibrium.solution.message);
+        return 1;
+    }
+
+    response::MotionResult result;
+    try {
+        result = response::motion_analysis(system, *c.vessel, equilibrium.solution.pose, options);
+    } catch (const std::invalid_argument& e) {
+        throw InputError(at, e.what());
+    }
+    report::MotionReportOptions shown;
+    shown.velocity = args.velocity;
+    shown.acceleration = args.acceleration;
+    shown.matrices = args.matrices;
+    shown.wave_drift_damping = report::wave_drift_damping_label(c.file.force_options);
+    const bool lf_failed = options.lf && (!result.lf || !result.lf->ok());
+    if (args.json) {
+        auto j = report::motion_json(result, shown);
+        j["equilibrium"] = {{"converged", equilibrium.ok()},
+                            {"iterations", equilibrium.solution.iterations},
+                            {"residual", equilibrium.solution.residual_norm}};
+        std::cout << j.dump(json_indent) << '\n';
+    } else {
+        std::cout << report::motion_report(result, shown);
+    }
+    if (lf_failed && result.lf)
+        fmt::print(stderr,
+                   "LF analysis did not converge ({}): {}\n",
+                   to_string(result.lf->status),
+                   result.lf->message);
+    return lf_failed ? 1 : 0;
+}
+
+} // namespace
+
+Runner add_motion_command(CLI::App& app) {
+    auto args = std::make_shared<MotionArgs>();
+    auto* cmd = app.add_subcommand(
+        "motion", "WF and LF motion statistics of the vessel about its equilibrium");
+    cmd->add_option("case", args->case_file, "case file (case.toml)")
+        ->required()
+        ->check(CLI::ExistingFile);
+    auto* wf = cmd->add_flag("--wf", args->wf_only, "WF motion only");
+    auto* lf = cmd->add_flag("--lf", args->lf_only, "LF motion only");
+    auto* both = cmd->add_flag("--both", args->both, "WF and LF motion and their total (default)");
+    wf->excludes(lf)->excludes(both);
+    lf->excludes(both);
+    cmd->add_option("--point",
+                    args->point,
+                    "response point X,Y,Z in vessel axes [m] (replaces [motion] point_m)");
+    cmd->add_option("--direction",
+                    args->direction_deg,
+                    "with a point: its motion along this vessel direction, from x1 towards x2 "
+                    "[deg]");
+    cmd->add_flag("--json", args->json, "one JSON object, SI units (m, rad, s)");
+    cmd->add_flag(
+        "--matrices", args->matrices, "print the LF model matrices, their parts and eigenvectors");
+    cmd->add_flag("--velocity", args->velocity, "also the WF velocity statistics");
+    cmd->add_flag("--acceleration", args->acceleration, "also the WF acceleration statistics");
+    return [args] { return run_motion(*args); };
+}
+
+} // namespace hawser::cli
