@@ -3,7 +3,7 @@
 # definitions (sigma_LF^2 = sigma_wave^2 + sigma_wind^2, significant = 2 sigma, the Rayleigh
 # maxima of (2.53) from sigma and Tz, the total of (2.64)); the case's [statistics] and [motion]
 # options reach the analysis; a point at the origin moves as the origin; bad input exits 2 and an
-# LF iteration that cannot converge exits 1 with the report still printed.
+# LF iteration that cannot converge exits 1 with the report still printed; 6 DOF.
 set -u
 hawser=$1
 case_file=$2
@@ -98,6 +98,10 @@ for part in "MOTION ANALYSIS" "WF MOTION *" "WF MOTION. VELOCITY" "WF MOTION. AC
     grep -qF -- "$part" <<< "$text" || fail "the report lacks '$part'"
 done
 
+plain=$("$hawser" motion "$case_file") || fail "plain text report failed"
+grep -qF "LF MODES" <<< "$plain" || fail "the report lacks the LF modes"
+if grep -qF "LF MODEL MATRICES" <<< "$plain"; then fail "matrices printed without --matrices"; fi
+
 # Bad input: exit 2 with a clear message.
 err=$("$hawser" motion "$case_file" --point 1,2 2>&1 >/dev/null)
 [ $? -eq 2 ] || fail "a two-number --point must exit 2"
@@ -109,6 +113,24 @@ err=$("$hawser" motion "$bad" 2>&1 >/dev/null)
 [ $? -eq 2 ] || fail "a bad [motion] key must exit 2"
 grep -q "bad.toml:[0-9]*:[0-9]*: error: key 'gauss_hermite_points' expects an integer from 2 to 20" \
     <<< "$err" || fail "unclear case-file message: $err"
+
+# 6 DOF: six LF components and twelve eigenvalues, or (the example's vessel data have no damping
+# in heave, roll and pitch) a failed LF analysis that says why, exit 1 and no LF statistics.
+six=$(variant six '')
+sed -i 's/^dof = 3/dof = 6/' "$six"
+out=$("$hawser" motion "$six" --json 2>/dev/null)
+rc=$?
+python3 - "$rc" "$out" <<'PY' || fail "wrong 6-DOF motion"
+import json, sys
+rc, j = int(sys.argv[1]), json.loads(sys.argv[2])
+assert j["six_dof"] and len(j["wf"]) == 6
+if rc == 0:
+    assert len(j["lf"]) == 6 and len(j["lf_eigen"]) == 12, (j["lf"].keys(), len(j["lf_eigen"]))
+else:
+    assert rc == 1, rc
+    assert j["lf"] is None and j["total"] == {}
+    assert not j["lf_status"]["converged"] and j["lf_status"]["message"], j["lf_status"]
+PY
 
 # An LF iteration cut short: exit 1, the WF report still printed.
 short=$(variant short '\n[motion]\nlf_max_iterations = 1\n')

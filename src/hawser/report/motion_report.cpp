@@ -418,8 +418,8 @@ std::string motion_options_block(const MotionResult& r, const MotionReportOption
             fmt::format("{:.2f}, {:.2f}, {:.2f} m", (*o.point)[0], (*o.point)[1], (*o.point)[2]));
         if (o.direction)
             text += labelled_value("Direction in vessel", units::to_degrees(*o.direction), "deg");
-        text += labelled_value("Gravity (specific force)", r.gravity, "m/s2");
     }
+    if (r.specific_force) text += labelled_value("Gravity (specific force)", r.gravity, "m/s2");
     text += '\n' + title_block("MEAN POSITION");
     const Vec6& p = r.mean_pose;
     text += labelled_value("Position X1 (north)", p[0], "m");
@@ -604,6 +604,27 @@ std::string lf_matrices_block(const response::LfAnalysis& lf) {
     return text;
 }
 
+std::string lf_modes_lines(const response::LfEigensystem& e) {
+    std::string text = "  No.  Natural period (s)  Damping ratio\n";
+    for (std::size_t i = 0; i < e.modes.size(); ++i) {
+        const auto& m = e.modes[i];
+        text += fmt::format(" {:>4}  {:>18}  {:>13.4f}\n",
+                            i + 1,
+                            m.natural_period ? fixed(*m.natural_period, 18, 2) : "-",
+                            m.damping_ratio);
+    }
+    if (!e.modes.empty() && !e.stable)
+        text += " The LF model is unstable: an eigenvalue has a real part >= 0\n";
+    return text;
+}
+
+std::string lf_modes_table(const response::LfEigensystem& e) {
+    std::string text = title_block("LF MODES");
+    if (!e.ok())
+        text += fmt::format(" Eigensystem not found ({}): {}\n", to_string(e.status), e.message);
+    return text + lf_modes_lines(e);
+}
+
 std::string eigensystem_block(const response::LfEigensystem& e, bool eigenvectors) {
     std::string text = " *** Eigenvalues ***\n\n";
     if (!e.ok())
@@ -619,17 +640,7 @@ std::string eigensystem_block(const response::LfEigensystem& e, bool eigenvector
                 text += complex_pair(v[k]) + '\n';
         }
     }
-    text += "\n  No.  Natural period (s)  Damping ratio\n";
-    for (std::size_t i = 0; i < e.modes.size(); ++i) {
-        const auto& m = e.modes[i];
-        text += fmt::format(" {:>4}  {:>18}  {:>13.4f}\n",
-                            i + 1,
-                            m.natural_period ? fixed(*m.natural_period, 18, 2) : "-",
-                            m.damping_ratio);
-    }
-    if (!e.modes.empty() && !e.stable)
-        text += " The LF model is unstable: an eigenvalue has a real part >= 0\n";
-    return text;
+    return text + '\n' + lf_modes_lines(e);
 }
 
 std::string lf_iteration_table(const response::LfAnalysis& lf) {
@@ -687,8 +698,12 @@ std::string motion_report(const MotionResult& r, const MotionReportOptions& opti
     add(fairlead_motion_table(r));
     add(specific_force_table(r));
     if (r.lf) {
-        if (options.matrices) add(lf_matrices_block(*r.lf));
-        add(eigensystem_block(r.lf->response.eigensystem, options.matrices));
+        if (options.matrices) {
+            add(lf_matrices_block(*r.lf));
+            add(eigensystem_block(r.lf->response.eigensystem, true));
+        } else {
+            add(lf_modes_table(r.lf->response.eigensystem));
+        }
         add(lf_iteration_table(*r.lf));
     }
     return text;

@@ -71,13 +71,17 @@ struct MotionReportOptions {
 [[nodiscard]] std::string eigensystem_block(const response::LfEigensystem& eigensystem,
                                             bool eigenvectors);
 
+/// " * LF MODES *": natural period and damping ratio (2.59) of every eigenvalue.
+[[nodiscard]] std::string lf_modes_table(const response::LfEigensystem& eigensystem);
+
 /// " * LF ITERATIONS *": the standard deviations of position and velocity and the relative
 /// change at every fixed-point iteration, and how the iteration ended.
 [[nodiscard]] std::string lf_iteration_table(const response::LfAnalysis& lf);
 
 /// The whole report in order: options, WF (velocity, acceleration when asked), LF, total,
-/// point, fairleads, specific force, the eigensystem (and the matrices when asked) and the
-/// iterations.
+/// point, fairleads, specific force, the LF modes (with `matrices` the LF model matrices and the
+/// whole eigensystem instead, as MIMOSA's "Print LF model matrices" and "Print eigensystem")
+/// and the iterations.
 [[nodiscard]] std::string motion_report(const response::MotionResult& result,
                                         const MotionReportOptions& options = {});
 

@@ -152,6 +152,15 @@ TEST(MotionReport, EigenvaluesArePrintedAsTheManualsComplexPairs) {
         << with_vectors;
 }
 
+TEST(MotionReport, WithoutMatricesOnlyTheModesArePrinted) {
+    const auto text = motion_report(sample());
+    EXPECT_TRUE(contains(text, " * LF MODES *"));
+    EXPECT_TRUE(contains(text, "220.97"));
+    EXPECT_FALSE(contains(text, "Eigenvalues"));
+    EXPECT_FALSE(contains(text, "LF MODEL MATRICES"));
+    EXPECT_TRUE(contains(text, " * LF ITERATIONS *"));
+}
+
 TEST(MotionReport, WfTableInMetresAndDegreesWithTheStatisticNamed) {
     auto r = sample();
     const auto text = wf_motion_table(r);
