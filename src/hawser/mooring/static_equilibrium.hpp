@@ -30,6 +30,10 @@ struct StaticSystem {
     loads::VesselLoadModel loads;
     loads::EnvironmentForceOptions load_options;
     env::SeaState sea_state;
+    /// The wave-drift spectral weights of sea_state (loads::drift_weights), computed once by
+    /// make_static_system: every static_forces evaluation reuses them. Reset (or recompute) it
+    /// when sea_state is changed afterwards.
+    std::optional<loads::DriftSpectralWeights> drift_weights;
     PositioningOptions positioning;
     Vec6 initial_pose = Vec6::Zero(); ///< the ballasted position of the 6-DOF model
     /// Heave, roll and pitch: the hydrostatic stiffness about initial_pose (6-DOF) [N/m, N m/rad].
@@ -91,7 +95,7 @@ struct Equilibrium {
 
 /// One point of a restoring curve of the whole positioning system (lines and thrusters).
 struct PositioningPoint {
-    double offset = 0.0; ///< along the direction [m]
+    double offset = 0.0; ///< along the direction [m], or the heading rotation of a yaw curve [rad]
     Vec6 pose = Vec6::Zero();
     Vec6 force = Vec6::Zero();    ///< lines + thrusters, vessel axes [N, N m]
     std::vector<double> tensions; ///< fairlead tension per line, input order; 0 broken/failed [N]
@@ -104,5 +108,11 @@ struct PositioningPoint {
 /// unchanged (manual 3.7.1).
 [[nodiscard]] std::vector<PositioningPoint> positioning_restoring(
     const StaticSystem& system, double direction, const std::vector<double>& offsets);
+
+/// The force (chiefly the yaw moment about the vessel origin) of the positioning system with the
+/// vessel turned from its initial pose by each of `rotations` [rad], position unchanged (manual
+/// 3.7.1, "Restoring ... moment"). PositioningPoint::offset holds the rotation.
+[[nodiscard]] std::vector<PositioningPoint>
+positioning_yaw_restoring(const StaticSystem& system, const std::vector<double>& rotations);
 
 } // namespace hawser::mooring
