@@ -98,6 +98,13 @@ for part in "MOTION ANALYSIS" "WF MOTION *" "WF MOTION. VELOCITY" "WF MOTION. AC
     grep -qF -- "$part" <<< "$text" || fail "the report lacks '$part'"
 done
 
+broken=$("$hawser" motion "$case_file" --broken 12 --json) || fail "motion --broken failed"
+python3 - "$broken" <<'PY' || fail "a broken line still has a fairlead motion"
+import json, sys
+j = json.loads(sys.argv[1])
+assert sorted(f["line"] for f in j["fairleads"]) == list(range(1, 12)), j["fairleads"]
+PY
+
 plain=$("$hawser" motion "$case_file") || fail "plain text report failed"
 grep -qF "LF MODES" <<< "$plain" || fail "the report lacks the LF modes"
 if grep -qF "LF MODEL MATRICES" <<< "$plain"; then fail "matrices printed without --matrices"; fi

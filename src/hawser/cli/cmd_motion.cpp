@@ -1,6 +1,7 @@
 // Vessel motion of a case (manual 3.5.1, dialogue.md 5.7): `hawser motion`. Finds the
-// equilibrium in the case's environment, then the WF and LF motion statistics about it with the
-// case's [statistics] and [motion] options; the command line overrides them.
+// equilibrium in the case's environment (lines broken and the ATA off on request), then the WF
+// and LF motion statistics about it with the case's [statistics] and [motion] options; the
+// command line overrides them.
 
 #include <cmath>
 #include <iostream>
@@ -8,9 +9,11 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <fmt/format.h>
 
+#include "hawser/cli/case_system.hpp"
 #include "hawser/cli/commands.hpp"
 #include "hawser/core/units.hpp"
 #include "hawser/io/case_loader.hpp"
@@ -35,6 +38,8 @@ struct MotionArgs {
     bool matrices = false;
     bool velocity = false;
     bool acceleration = false;
+    bool ata_off = false;
+    std::vector<int> broken;
 };
 
 /// "X,Y,Z" in m, vessel axes.
@@ -65,9 +70,9 @@ Vec3 parse_point(const std::string& text) {
 }
 
 int run_motion(const MotionArgs& args) {
-    const io::LoadedCase c = io::load_case(args.case_file);
-    for (const auto& w : c.warnings)
-        fmt::print(stderr, "{}\n", w.describe());
+    const LoadedSystem l = load_system(args.case_file, args.ata_off, args.broken);
+    const io::LoadedCase& c = l.c;
+    const mooring::StaticSystem& system = l.system;
     const SourceLocation at{c.file.path.string(), 0, 0};
     if (!c.vessel) throw InputError(at, "the motion needs a vessel (its RAOs and mass)");
 
@@ -90,13 +95,6 @@ int run_motion(const MotionArgs& args) {
         options.direction = units::from_degrees(*args.direction_deg);
     }
 
-    mooring::StaticSystem system;
-    try {
-        system =
-            mooring::make_static_system(c.mooring, &*c.vessel, c.sea_state, c.file.force_options);
-    } catch (const std::invalid_argument& e) {
-        throw InputError(at, e.what());
-    }
     const auto equilibrium = mooring::find_equilibrium(system);
     if (!equilibrium.ok()) {
         fmt::print(stderr,
@@ -161,6 +159,9 @@ Runner add_motion_command(CLI::App& app) {
         "--matrices", args->matrices, "print the LF model matrices, their parts and eigenvectors");
     cmd->add_flag("--velocity", args->velocity, "also the WF velocity statistics");
     cmd->add_flag("--acceleration", args->acceleration, "also the WF acceleration statistics");
+    cmd->add_flag("--ata-off", args->ata_off, "switch the automatic thruster assistance off");
+    cmd->add_option("--broken", args->broken, "line number(s) broken for the analysis")
+        ->delimiter(',');
     return [args] { return run_motion(*args); };
 }
 

@@ -31,8 +31,8 @@ Runner add_restoring_command(CLI::App& app);
 /// [--point X,Y,Z] [--direction DEG] [--fixed-point N,E,Z] [--keep-final OUT.mim]`
 Runner add_transient_command(CLI::App& app);
 /// `hawser motion case.toml [--wf | --lf | --both] [--point X,Y,Z] [--direction DEG] [--json]
-/// [--matrices] [--velocity] [--acceleration]` (exit 1 when the equilibrium or the LF analysis
-/// fails)
+/// [--matrices] [--velocity] [--acceleration] [--ata-off] [--broken N,...]` (exit 1 when the
+/// equilibrium or the LF analysis fails)
 Runner add_motion_command(CLI::App& app);
 /// `hawser convert VESSEL OUT.mos [--merge EXTRA]... [--replace]`
 Runner add_convert_command(CLI::App& app);
