@@ -40,6 +40,10 @@ if [ -f "$example/case.toml" ]; then
         --json > "$out/move-winches.json"
     "$hawser" restoring "$example/case.toml" --yaw=-10:10:2 > "$out/restoring-yaw.txt"
     "$hawser" restoring "$example/case.toml" --yaw=-10:10:2 --csv > "$out/restoring-yaw.csv"
+    # The vessel's WF and LF motion statistics about the storm equilibrium, with the LF model
+    # matrices, the eigensystem and the iterations of the linearisation.
+    "$hawser" motion "$example/case.toml" --matrices > "$out/motion.txt"
+    "$hawser" motion "$example/case.toml" --json > "$out/motion.json"
 fi
 
 # Every line at its initialised position: the manual's line data blocks, and JSON in SI.
@@ -87,5 +91,25 @@ print(f"hawser: winch move 10 m north: winch runs up to {hauled:.2f} m, tensions
       f"{max(abs(l['tension_after'] - l['tension_before']) for l in move['lines']) / 1e3:.1f} kN")
 yaw = open(f"{out}/restoring-yaw.csv").read().splitlines()
 assert yaw[0].startswith("rotation_deg,") and len(yaw) == 12, yaw[0]
+motion = json.load(open(f"{out}/motion.json"))
+for key in ("wf", "lf", "lf_eigen", "total", "options"):
+    assert key in motion, f"motion.json lacks '{key}'"
+modes = ("surge", "sway", "heave", "roll", "pitch", "yaw")
+for mode in modes:
+    assert set(motion["wf"][mode]) >= {"std", "std_velocity", "std_acceleration", "significant", "Tz", "max"}, mode
+lf_modes = [m for m in modes if m in motion["lf"]]
+assert len(lf_modes) in (3, 6), lf_modes
+for mode in lf_modes:
+    assert set(motion["lf"][mode]) >= {"std", "std_wave", "std_wind", "significant", "Tz",
+                                       "max_rayleigh", "max_non_gaussian", "max"}, mode
+    assert mode in motion["total"], mode
+assert len(motion["lf_eigen"]) == 2 * len(lf_modes), motion["lf_eigen"]
+assert all(set(e) >= {"real", "imag", "period", "damping_ratio"} for e in motion["lf_eigen"])
+assert motion["lf_status"]["converged"], motion["lf_status"]["message"]
+wf, lf = motion["wf"]["surge"], motion["lf"]["surge"]
+periods = ", ".join("%.0f" % e["period"] for e in motion["lf_eigen"][::2] if e["period"])
+print(f"hawser: motion surge WF std {wf['std']:.2f} m, LF std {lf['std']:.2f} m, "
+      f"total max {motion['total']['surge']['max']:.2f} m ({motion['options']['extreme']}, "
+      f"{motion['options']['duration'] / 3600:g} h); LF natural periods {periods} s")
 print(f"hawser: {len(lines)} lines solved; sea Hm0 {waves['Hm0']:.2f} m, Tz {waves['Tz']:.2f} s; outputs in {out}/")
 PY

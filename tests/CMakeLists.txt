@@ -64,3 +64,9 @@ add_test(NAME cli_moves_command
                  ${PROJECT_SOURCE_DIR}/examples/semi-400m/case.toml
                  ${CMAKE_CURRENT_BINARY_DIR}/moves-out)
 set_tests_properties(cli_moves_command PROPERTIES LABELS regression)
+
+add_test(NAME cli_motion_command
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/cli/motion_command.sh $<TARGET_FILE:hawser>
+                 ${PROJECT_SOURCE_DIR}/examples/semi-400m/case.toml
+                 ${CMAKE_CURRENT_BINARY_DIR}/motion-out)
+set_tests_properties(cli_motion_command PROPERTIES LABELS regression)

@@ -30,6 +30,10 @@ Runner add_restoring_command(CLI::App& app);
 /// `hawser transient case.toml --break LINE... [--dt S] [--duration S] [--rk4] [--csv]
 /// [--point X,Y,Z] [--direction DEG] [--fixed-point N,E,Z] [--keep-final OUT.mim]`
 Runner add_transient_command(CLI::App& app);
+/// `hawser motion case.toml [--wf | --lf | --both] [--point X,Y,Z] [--direction DEG] [--json]
+/// [--matrices] [--velocity] [--acceleration] [--ata-off] [--broken N,...]` (exit 1 when the
+/// equilibrium or the LF analysis fails)
+Runner add_motion_command(CLI::App& app);
 /// `hawser convert VESSEL OUT.mos [--merge EXTRA]... [--replace]`
 Runner add_convert_command(CLI::App& app);
 /// `hawser move case.toml (--to X1,X2,HEADING | --by DX1,DX2,DPSI) [--winches | --locked |
