@@ -140,13 +140,17 @@ std::string write_numerical_spectrum(const env::NumericalSpectrum& spectrum) {
     out += "' First row except entry (1,1) is direction (degrees, going to)\n";
     out += "' Entry (1,1) is not used; densities in m^2 s/rad\n";
     out += "0.";
-    for (const double direction : spectrum.directions)
-        out += " " + format_real(direction, units::degree).readable;
+    for (const double direction : spectrum.directions) {
+        out += ' ';
+        out += format_real(direction, units::degree).readable;
+    }
     out += "\n";
     for (std::size_t i = 0; i < spectrum.omega.size(); ++i) {
         out += format_real(spectrum.omega[i]).readable;
-        for (const auto& column : spectrum.density)
-            out += " " + format_real(column[i]).readable;
+        for (const auto& column : spectrum.density) {
+            out += ' ';
+            out += format_real(column[i]).readable;
+        }
         out += "\n";
     }
     return out;
