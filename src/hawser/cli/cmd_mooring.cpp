@@ -125,6 +125,29 @@ double largest(const std::vector<double>& values) {
 }
 
 /// `restoring --yaw GRID`: the moment (and forces) against the heading rotation.
+/// The force and line-tension arrays of a restoring curve (the JSON, SI).
+void add_curve_json(nlohmann::json& j,
+                    const std::vector<mooring::PositioningPoint>& points,
+                    const std::vector<mooring::LineState>& lines) {
+    j["force"] = nlohmann::json::array();
+    for (const auto& p : points)
+        j["force"].push_back({p.force[0], p.force[1], p.force[5]});
+    j["lines"] = nlohmann::json::array();
+    for (std::size_t n = 0; n < lines.size(); ++n) {
+        nlohmann::json tensions = nlohmann::json::array();
+        for (const auto& p : points)
+            tensions.push_back(p.tensions[n]);
+        j["lines"].push_back({{"line", lines[n].number}, {"tension", tensions}});
+    }
+}
+
+/// The CSV header's tension columns, one per line, and the end of the header.
+void print_tension_columns(const std::vector<mooring::LineState>& lines) {
+    for (const auto& line : lines)
+        std::cout << fmt::format(",tension_line{}_N", line.number);
+    std::cout << '\n';
+}
+
 int run_yaw_restoring(const CaseArgs& args, const LoadedSystem& l) {
     const auto rotations_deg = io::parse_signed_grid("--yaw", args.yaw);
     std::vector<double> rotations;
@@ -139,22 +162,11 @@ int run_yaw_restoring(const CaseArgs& args, const LoadedSystem& l) {
         }
     if (args.json) {
         nlohmann::json j = {{"rotation_deg", rotations_deg}, {"rotation", rotations}};
-        j["force"] = nlohmann::json::array();
-        for (const auto& p : points)
-            j["force"].push_back({p.force[0], p.force[1], p.force[5]});
-        j["lines"] = nlohmann::json::array();
-        for (std::size_t n = 0; n < l.system.lines.size(); ++n) {
-            nlohmann::json tensions = nlohmann::json::array();
-            for (const auto& p : points)
-                tensions.push_back(p.tensions[n]);
-            j["lines"].push_back({{"line", l.system.lines[n].number}, {"tension", tensions}});
-        }
+        add_curve_json(j, points, l.system.lines);
         std::cout << j.dump(json_indent) << '\n';
     } else if (args.csv) {
         std::cout << "rotation_deg,surge_N,sway_N,yaw_Nm";
-        for (const auto& line : l.system.lines)
-            std::cout << fmt::format(",tension_line{}_N", line.number);
-        std::cout << '\n';
+        print_tension_columns(l.system.lines);
         for (std::size_t k = 0; k < points.size(); ++k) {
             const auto& p = points[k];
             std::cout << fmt::format("{:.9g},{:.9g},{:.9g},{:.9g}",
@@ -196,22 +208,11 @@ int run_restoring(const CaseArgs& args) {
         }
     if (args.json) {
         nlohmann::json j = {{"direction_deg", args.direction_deg}, {"offsets", offsets}};
-        j["force"] = nlohmann::json::array();
-        for (const auto& p : points)
-            j["force"].push_back({p.force[0], p.force[1], p.force[5]});
-        j["lines"] = nlohmann::json::array();
-        for (std::size_t n = 0; n < l.system.lines.size(); ++n) {
-            nlohmann::json tensions = nlohmann::json::array();
-            for (const auto& p : points)
-                tensions.push_back(p.tensions[n]);
-            j["lines"].push_back({{"line", l.system.lines[n].number}, {"tension", tensions}});
-        }
+        add_curve_json(j, points, l.system.lines);
         std::cout << j.dump(json_indent) << '\n';
     } else if (args.csv) {
         std::cout << "offset_m,surge_N,sway_N,yaw_Nm";
-        for (const auto& line : l.system.lines)
-            std::cout << fmt::format(",tension_line{}_N", line.number);
-        std::cout << '\n';
+        print_tension_columns(l.system.lines);
         for (const auto& p : points) {
             std::cout << fmt::format(
                 "{:.9g},{:.9g},{:.9g},{:.9g}", p.offset, p.force[0], p.force[1], p.force[5]);
