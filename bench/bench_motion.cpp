@@ -2,10 +2,8 @@
 // its 100-year storm about its equilibrium: WF statistics on 200 frequencies, the LF model
 // linearised over 12 lines to its fixed point (Gauss–Hermite n = 2), LF responses to the drift
 // and wind spectra, the extremes of the six components and of the 12 fairleads along their
-// lines. 3-DOF, and 6-DOF with 5 % of critical damping added in heave, roll and pitch (the
-// vessel file has none, and the LF analysis refuses an undamped mode).
+// lines. 3-DOF and 6-DOF.
 
-#include <cmath>
 #include <filesystem>
 
 #include <benchmark/benchmark.h>
@@ -28,14 +26,6 @@ Example example(bool six_dof) {
     const auto c = io::load_case(std::filesystem::path(HAWSER_SOURCE_DIR) / "examples" /
                                  "semi-400m" / "case.toml");
     Example e{*c.vessel, {}, Vec6::Zero()};
-    if (six_dof) {
-        const Mat6 M = *e.vessel.mass + e.vessel.added_mass.value_or(Mat6::Zero());
-        for (int i = 0; i < 3; ++i)
-            e.vessel.damping.linear(2 + i, 2 + i) =
-                2.0 * 0.05 * std::sqrt((*e.vessel.hydrostatic)(i, i) * M(2 + i, 2 + i));
-        e.vessel.damping.linear_given = true;
-        e.vessel.damping.six_dof = true;
-    }
     auto options = c.file.force_options;
     options.six_dof = six_dof;
     e.system = mooring::make_static_system(c.mooring, &e.vessel, c.sea_state, options);

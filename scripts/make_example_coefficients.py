@@ -45,6 +45,11 @@ wind at 10 m, the reference of hawser's wind load):
   * the columns between the water line and the deck underside, no shielding (the usual MODU
     practice).
 
+Damping (236xx, 6-DOF form): linear damping of heave, roll and pitch only, for the 6-DOF LF
+model, which has no other damping in these modes: the external roll damping of the data set's
+semisub.frc (2e9 N m s/rad, 5.3 % of critical) and the same share of critical for heave and
+pitch (M + A and C from vessel.mos).
+
 Usage:
   scripts/make_example_coefficients.py            the MOSSI file on stdout
   scripts/make_example_coefficients.py --summary  the derivation table (README numbers)
@@ -108,6 +113,20 @@ PROFILE_ALPHA = 0.12  # DNV-RP-C205 power law, open sea with waves
 REFERENCE_HEIGHT = 10.0  # m, the coefficients refer to the mean wind at 10 m
 
 DIRECTIONS = [10.0 * i for i in range(19)]  # deg, 0..180
+
+# --- Linear damping of heave, roll and pitch (for the 6-DOF LF model) ------------------------
+# The data set's semisub.frc gives an external roll damping of 2e9 N m s/rad (WAMIT used it for
+# the RAOs); heave and pitch get the same share of their critical damping 2 sqrt(C M), with
+# M = mass + zero-frequency added mass and C the hydrostatic stiffness of vessel.mos (the WAMIT
+# .out converted by `hawser convert`). Surge, sway and yaw take none: their LF damping is the
+# current, the wave drift (Aranha) and the thruster assistance.
+ROLL_DAMPING = 2.0e9  # N m s/rad, semisub.frc
+VERTICAL_MASS = {  # mass + added mass: heave [kg], roll, pitch [kg m^2]
+    "heave": 5.19798e7 + 6.6490725e7,
+    "roll": 5.66060022e10 + 7.067847525e10,
+    "pitch": 6.00886488e10 + 5.653993275e10,
+}
+VERTICAL_STIFFNESS = {"heave": 9.785152913175e6, "roll": 2.8190818458e9, "pitch": 2.81907179055e9}
 
 
 # --- Geometry checks against the data set ---------------------------------------------------
@@ -332,7 +351,16 @@ HEADER = """\
 ' Wind 241xx: coming-from direction relative to the vessel [deg];
 '   force = C V^2 with V the mean wind at 10 m.
 ' Last direction 180 deg: port/starboard symmetry.
+' Linear damping 236xx (6-DOF form): heave, roll, pitch only.
 ' Assumptions and sources: examples/semi-400m/README.md, section Vessel."""
+
+
+def vertical_damping():
+    """Linear damping of heave, roll and pitch [N s/m, N m s/rad] and its share of critical."""
+    def critical(mode):
+        return 2.0 * math.sqrt(VERTICAL_STIFFNESS[mode] * VERTICAL_MASS[mode])
+    ratio = ROLL_DAMPING / critical("roll")
+    return {mode: ratio * critical(mode) for mode in VERTICAL_MASS}, ratio
 
 
 def print_mossi():
@@ -348,6 +376,13 @@ def print_mossi():
     print(f"24100 {len(wind)}")
     print("' Dir WQ1 WQ2 WQ6")
     print("\n".join(mossi_lines(24100, wind)))
+    damping, ratio = vertical_damping()
+    print(f"' Linear damping, 6-DOF form: heave, roll, pitch at {100 * ratio:.1f} % of critical")
+    print("23600 0. 0. 0.")
+    diagonal = [0.0, 0.0, damping["heave"], damping["roll"], damping["pitch"], 0.0]
+    for i in range(6):
+        row = ["0." if j != i or diagonal[i] == 0.0 else f"{diagonal[i]:.4E}" for j in range(6)]
+        print(f"2360{i + 1} " + " ".join(row))
 
 
 def print_summary():

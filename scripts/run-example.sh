@@ -44,6 +44,9 @@ if [ -f "$example/case.toml" ]; then
     # matrices, the eigensystem and the iterations of the linearisation.
     "$hawser" motion "$example/case.toml" --matrices > "$out/motion.txt"
     "$hawser" motion "$example/case.toml" --json > "$out/motion.json"
+    # The same in the 6-DOF model.
+    "$hawser" motion "$example/case-6dof.toml" --matrices > "$out/motion-6dof.txt"
+    "$hawser" motion "$example/case-6dof.toml" --json > "$out/motion-6dof.json"
 fi
 
 # Every line at its initialised position: the manual's line data blocks, and JSON in SI.
@@ -62,7 +65,7 @@ done
 
 # Check what was written: JSON parses, every line converged, tensions are positive.
 python3 - "$out" <<'PY'
-import glob, json, sys
+import glob, json, math, sys
 out = sys.argv[1]
 lines = json.load(open(f"{out}/lines.json"))["lines"]
 assert lines, "no lines solved"
@@ -111,5 +114,11 @@ periods = ", ".join("%.0f" % e["period"] for e in motion["lf_eigen"][::2] if e["
 print(f"hawser: motion surge WF std {wf['std']:.2f} m, LF std {lf['std']:.2f} m, "
       f"total max {motion['total']['surge']['max']:.2f} m ({motion['options']['extreme']}, "
       f"{motion['options']['duration'] / 3600:g} h); LF natural periods {periods} s")
+motion6 = json.load(open(f"{out}/motion-6dof.json"))
+assert motion6["lf_status"]["converged"], motion6["lf_status"]["message"]
+assert len(motion6["lf"]) == 6 and len(motion6["lf_eigen"]) == 12, sorted(motion6["lf"])
+print(f"hawser: 6-DOF motion heave LF std {motion6['lf']['heave']['std']:.3f} m, pitch LF std "
+      f"{math.degrees(motion6['lf']['pitch']['std']):.2f} deg, surge total max "
+      f"{motion6['total']['surge']['max']:.2f} m")
 print(f"hawser: {len(lines)} lines solved; sea Hm0 {waves['Hm0']:.2f} m, Tz {waves['Tz']:.2f} s; outputs in {out}/")
 PY

@@ -121,22 +121,21 @@ err=$("$hawser" motion "$bad" 2>&1 >/dev/null)
 grep -q "bad.toml:[0-9]*:[0-9]*: error: key 'gauss_hermite_points' expects an integer from 2 to 20" \
     <<< "$err" || fail "unclear case-file message: $err"
 
-# 6 DOF: six LF components and twelve eigenvalues, or (the example's vessel data have no damping
-# in heave, roll and pitch) a failed LF analysis that says why, exit 1 and no LF statistics.
+# 6 DOF: six LF components and twelve eigenvalues (the example's 236xx damping holds heave, roll
+# and pitch), the LF heave and pitch finite and the sigmas adding up as in 3 DOF.
 six=$(variant six '')
 sed -i 's/^dof = 3/dof = 6/' "$six"
 out=$("$hawser" motion "$six" --json 2>/dev/null)
 rc=$?
 python3 - "$rc" "$out" <<'PY' || fail "wrong 6-DOF motion"
-import json, sys
+import json, math, sys
 rc, j = int(sys.argv[1]), json.loads(sys.argv[2])
+assert rc == 0, rc
 assert j["six_dof"] and len(j["wf"]) == 6
-if rc == 0:
-    assert len(j["lf"]) == 6 and len(j["lf_eigen"]) == 12, (j["lf"].keys(), len(j["lf_eigen"]))
-else:
-    assert rc == 1, rc
-    assert j["lf"] is None and j["total"] == {}
-    assert not j["lf_status"]["converged"] and j["lf_status"]["message"], j["lf_status"]
+assert len(j["lf"]) == 6 and len(j["lf_eigen"]) == 12, (j["lf"].keys(), len(j["lf_eigen"]))
+for mode, lf in j["lf"].items():
+    assert math.isfinite(lf["std"]) and lf["std"] > 0, (mode, lf)
+    assert abs(lf["std"] ** 2 - lf["std_wave"] ** 2 - lf["std_wind"] ** 2) <= 1e-9 * lf["std"] ** 2, mode
 PY
 
 # An LF iteration cut short: exit 1, the WF report still printed.

@@ -48,6 +48,7 @@ TEST(ExampleVessel, ReadsWithEveryBlockItIsMeantToHave) {
                                             VesselBlock::added_mass,
                                             VesselBlock::hydrostatic,
                                             VesselBlock::current_quadratic,
+                                            VesselBlock::damping_linear,
                                             VesselBlock::wind,
                                             VesselBlock::motion,
                                             VesselBlock::drift};
@@ -55,6 +56,11 @@ TEST(ExampleVessel, ReadsWithEveryBlockItIsMeantToHave) {
     EXPECT_TRUE(warnings.empty()) << warnings.front().describe();
     // semisub.frc: 51 979 800 kg (= rho * 50 709 m^3).
     EXPECT_EQ((*v.mass)(0, 0), 51979800.0);
+    // semisub.frc's external roll damping, and heave and pitch damping only (6-DOF form).
+    EXPECT_EQ(v.damping.linear(3, 3), 2.0e9);
+    EXPECT_TRUE(v.damping.six_dof);
+    for (const int i : {0, 1, 5})
+        EXPECT_EQ(v.damping.linear.row(i).norm(), 0.0);
     EXPECT_EQ(v.current_quadratic.symmetry, vessel::Symmetry::port_starboard);
     EXPECT_EQ(v.wind.symmetry, vessel::Symmetry::port_starboard);
     EXPECT_EQ(v.drift->symmetry, vessel::Symmetry::port_starboard);

@@ -256,44 +256,37 @@ TEST(LfAnalysis, DriftResponseMatchesBruteForceIntegration) {
             << covariance(i, i);
 }
 
-/// The example vessel with linear damping of `ratio` of critical in heave, roll and pitch
-/// (M + A and the hydrostatic stiffness of its data), which its MOSSI file does not give.
-vessel::Vessel with_vertical_damping(vessel::Vessel v, double ratio) {
-    vessel::Damping d = v.damping;
-    const Mat6 M = *v.mass + v.added_mass.value_or(Mat6::Zero());
-    for (int i = 0; i < 3; ++i)
-        d.linear(2 + i, 2 + i) = 2.0 * ratio * std::sqrt((*v.hydrostatic)(i, i) * M(2 + i, 2 + i));
-    d.linear_given = true;
-    d.six_dof = true;
-    v.damping = d;
-    return v;
-}
-
 TEST(LfAnalysis, SixDofWithoutVerticalDampingSaysWhichDofNeedsIt) {
-    const ExampleCase e = example(true);
+    ExampleCase e = example(true);
+    vessel::Vessel undamped = *e.loaded.vessel;
+    undamped.damping.linear = Mat6::Zero(); // the example's heave, roll and pitch damping
+    loads::EnvironmentForceOptions options = e.loaded.file.force_options;
+    options.six_dof = true;
+    e.system =
+        mooring::make_static_system(e.loaded.mooring, &undamped, e.loaded.sea_state, options);
+    e.equilibrium = mooring::find_equilibrium(e.system);
     ASSERT_TRUE(e.equilibrium.ok()) << e.equilibrium.solution.message;
-    const LfAnalysis a = lf_analysis(e.system, *e.loaded.vessel, e.equilibrium.solution.pose);
+    const LfAnalysis a = lf_analysis(e.system, undamped, e.equilibrium.solution.pose);
     EXPECT_EQ(a.status, SolveStatus::numerical_failure);
     EXPECT_NE(a.message.find("has no damping"), std::string::npos) << a.message;
 }
 
-TEST(LfAnalysis, SixDofExampleIncludesTheHydrostatics) {
-    ExampleCase e = example(true);
-    const vessel::Vessel damped = with_vertical_damping(*e.loaded.vessel, 0.05);
-    loads::EnvironmentForceOptions options = e.loaded.file.force_options;
-    options.six_dof = true;
-    e.system = mooring::make_static_system(e.loaded.mooring, &damped, e.loaded.sea_state, options);
-    e.equilibrium = mooring::find_equilibrium(e.system);
+TEST(LfAnalysis, SixDofExampleIncludesTheHydrostaticsAndTheVerticalDamping) {
+    const ExampleCase e = example(true);
     ASSERT_TRUE(e.equilibrium.ok()) << e.equilibrium.solution.message;
-    const LfAnalysis a = lf_analysis(e.system, damped, e.equilibrium.solution.pose);
+    const vessel::Vessel& v = *e.loaded.vessel;
+    const LfAnalysis a = lf_analysis(e.system, v, e.equilibrium.solution.pose);
     ASSERT_TRUE(a.ok()) << a.message;
     ASSERT_EQ(a.model.K.rows(), 6);
-    const Mat3 H = *damped.hydrostatic;
     // Heave: the hydrostatic stiffness (2.32) is part of K. A body heave at the mean roll and
     // pitch (a few mrad here) lifts the vessel by cos(roll) cos(pitch) of it: 1e-4 relative.
-    EXPECT_TRUE(is_close(a.parts.hydrostatic(2, 2), H(0, 0), 1e-4, 0.0));
-    for (Eigen::Index i = 2; i < 5; ++i)
-        EXPECT_TRUE(is_close(a.parts.damping(i, i), damped.damping.linear(i, i), 1e-9, 0.0));
+    EXPECT_TRUE(is_close(a.parts.hydrostatic(2, 2), (*v.hydrostatic)(0, 0), 1e-4, 0.0));
+    // The linear damping of the vessel data (236xx) enters C as it is (a linear force is its
+    // own regression, to rounding).
+    for (Eigen::Index i = 2; i < 5; ++i) {
+        ASSERT_GT(v.damping.linear(i, i), 0.0);
+        EXPECT_TRUE(is_close(a.parts.damping(i, i), v.damping.linear(i, i), 1e-9, 0.0));
+    }
     for (Eigen::Index i = 0; i < 6; ++i)
         EXPECT_TRUE(std::isfinite(std::sqrt(a.covariance_x(i, i))));
 }
