@@ -40,8 +40,14 @@ line::LineSolution solve_at(const LineState& state,
         distance, fairlead_depth, state.anchor_depth.value_or(state.fairlead.z())};
     const auto& last = state.solution;
     std::optional<Vec2> start;
-    if (options.start_from_last_solution && last.ok() && last.regime != line::LineRegime::slack)
-        start = Vec2(last.fairlead_horizontal, last.fairlead_vertical);
+    if (options.start_from_last_solution && last.ok() && last.regime != line::LineRegime::slack) {
+        // First-order prediction from the last solution and its stiffness: the Newton iteration
+        // then starts a step closer (its error is second order in the move).
+        const Vec2 move(distance - last.horizontal_distance,
+                        ends.vertical_span() - last.vertical_span);
+        start = Vec2(last.fairlead_horizontal, last.fairlead_vertical) + last.stiffness * move;
+        if (!(start->x() > 0.0)) start = Vec2(last.fairlead_horizontal, last.fairlead_vertical);
+    }
     return line::solve_line_ends(state.model, ends, options.catenary, start);
 }
 

@@ -34,9 +34,10 @@ struct PositioningOptions {
     /// its horizontal direction is the initial azimuth and the geometric stiffness H/L is left
     /// out (it is 0/0 there) [m].
     double vertical_line_distance = 1e-9;
-    /// Begin each line's Newton iteration at its last solution (LineState::solution) instead of
-    /// the built-in estimate: faster when the lines were last solved close by (a time step
-    /// before), slower when far away. The answer is the same to the closure tolerance.
+    /// Begin each line's Newton iteration at its last solution (LineState::solution), moved to
+    /// first order by its stiffness to the new ends, instead of the built-in estimate: faster
+    /// when the lines were last solved close by (a time step before, the mean pose of a
+    /// linearisation), slower when far away. The answer is the same to the closure tolerance.
     bool start_from_last_solution = false;
 };
 
