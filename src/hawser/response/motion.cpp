@@ -35,12 +35,18 @@ Vec6 point_weights(const Vec3& r, int axis) {
     return point_response(r, axis).displacement;
 }
 
-/// c^T S c on the grid of the LF analysis for the wave force spectra kept there.
+/// The LF wave force seen by the response c^T x, for its bandwidth B_F (2.61): each DOF's force
+/// as the quasi-static displacement of its own stiffness, F_i / K_ii, combined by c (D-58). For a
+/// single DOF this is S_ii / K_ii^2, whose bandwidth is that of S_ii (theory.md: SISO, the
+/// couplings ignored); for a point it adds forces and moments in one unit.
 std::vector<double> projected_force(const LfAnalysis& lf, const VectorXd& c) {
+    VectorXd w = c;
+    for (Eigen::Index i = 0; i < c.size(); ++i)
+        if (lf.model.K(i, i) > 0.0) w(i) = c(i) / lf.model.K(i, i);
     std::vector<double> s;
     s.reserve(lf.wave_force.size());
     for (const auto& S : lf.wave_force)
-        s.push_back(std::max(0.0, c.dot(S * c)));
+        s.push_back(std::max(0.0, w.dot(S * w)));
     return s;
 }
 

@@ -318,6 +318,19 @@ TEST(MotionAnalysis, CombinesWfAndLfByTheManualsRules) {
                                       2.0 * r.wf->position.sigma + lf.max);
         EXPECT_TRUE(is_close(*r.total_max, total, 1e-14, 0.0));
     }
+    // B_F of a single DOF is the bandwidth (2.61) of its own force spectrum S_ii (SISO, D-58:
+    // the stiffness scaling of the projection leaves it unchanged), to rounding.
+    for (const int i : {0, 1, 2}) {
+        std::vector<double> S;
+        for (const auto& F : m.lf->wave_force)
+            S.push_back(F(i, i));
+        const int component = i == 2 ? 5 : i;
+        const auto& lf = *m.components[static_cast<std::size_t>(component)].lf;
+        if (lf.non_gaussian.method != LfExtremeMethod::stansberg) continue;
+        EXPECT_TRUE(
+            is_close(lf.force_bandwidth, spectrum_bandwidth(m.lf->response.omega, S), 1e-12, 0.0))
+            << "dof " << i;
+    }
     // 3 DOF: no LF heave, roll, pitch.
     EXPECT_FALSE(m.components[2].lf);
     // Point sway = sway + r1 yaw in the LF model.
