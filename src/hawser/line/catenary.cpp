@@ -907,11 +907,9 @@ LineSolution solve_line_ends(const LineModel& line,
         return s;
     }
     fill_solution(problem, H, V, s, converged ? &jacobian : nullptr);
+    // No message on success: iterations, residual and method carry the numbers, and formatting
+    // one per solve was a tenth of the mooring force's time.
     s.status = SolveStatus::converged;
-    s.message = fmt::format("converged in {} iterations ({}), closure error {:.3g} m",
-                            iterations,
-                            s.method == LineMethod::newton ? "Newton" : "bracketing",
-                            residual);
     return s;
 }
 
