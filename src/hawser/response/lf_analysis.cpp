@@ -313,9 +313,9 @@ LfAnalysis lf_analysis(const mooring::StaticSystem& system,
     const VectorXd lines_at_mean = line_force(VectorXd::Zero(n));
     const VectorXd damping_at_rest = damping_force(VectorXd::Zero(n));
     const auto G = [&](const VectorXd& q, const VectorXd& v) -> VectorXd {
-        const VectorXd lines = q.isZero(0.0) ? lines_at_mean : line_force(q);
+        const VectorXd restoring = q.isZero(0.0) ? lines_at_mean : line_force(q);
         const VectorXd damping = v.isZero(0.0) ? damping_at_rest : damping_force(v);
-        return lines + damping;
+        return restoring + damping;
     };
 
     a.model.K = fixed.lines_tangent + fixed.stiffness();

@@ -72,6 +72,21 @@ inline env::SeaState spread_sea(double mean_direction, double exponent, int dire
     return s;
 }
 
+/// A numerical spectrum of two columns, each its own Gaussian shape (10 and 200 degrees, peaks
+/// at 0.8 and 0.6 rad/s), on 0.3..1.5 rad/s.
+inline env::NumericalSpectrum two_column_spectrum() {
+    env::NumericalSpectrum table;
+    table.directions = {deg(10.0), deg(200.0)};
+    for (int i = 0; i <= 30; ++i)
+        table.omega.push_back(0.3 + 0.04 * i);
+    table.density.resize(2);
+    for (const double w : table.omega) {
+        table.density[0].push_back(std::exp(-std::pow((w - 0.8) / 0.2, 2)));
+        table.density[1].push_back(0.4 * std::exp(-std::pow((w - 0.6) / 0.15, 2)));
+    }
+    return table;
+}
+
 /// Central difference of a vector function of one variable.
 template <typename F> Vec6 central_difference(const F& f, double x, double h) {
     return (f(x + h) - f(x - h)) / (2.0 * h);

@@ -95,15 +95,7 @@ inline SlowDriftCase slow_drift_case(int which) {
         break;
     }
     default: { // a numerical spectrum: every column its own shape
-        env::NumericalSpectrum table;
-        table.directions = {deg(10.0), deg(200.0)};
-        for (int i = 0; i <= 30; ++i)
-            table.omega.push_back(0.3 + 0.04 * i);
-        table.density.resize(2);
-        for (const double w : table.omega) {
-            table.density[0].push_back(std::exp(-std::pow((w - 0.8) / 0.2, 2)));
-            table.density[1].push_back(0.4 * std::exp(-std::pow((w - 0.6) / 0.15, 2)));
-        }
+        const env::NumericalSpectrum table = two_column_spectrum();
         env::SeaState sea;
         sea.waves = env::Waves{table, {}};
         c.components = env::directional_components(sea);

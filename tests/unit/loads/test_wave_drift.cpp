@@ -79,15 +79,7 @@ TEST(MeanWaveDrift, ConstantCoefficientGivesTwiceCTimesM0) {
 TEST(MeanWaveDrift, LinearInFrequencyGivesTheFirstMoment) {
     // A numerical spectrum vanishes outside its table, which lies inside the drift table: the
     // hat-function weights must then integrate C = a + b w exactly, F = 2 (a m0 + b m1).
-    env::NumericalSpectrum table;
-    table.directions = {deg(10.0), deg(200.0)};
-    for (int i = 0; i <= 30; ++i)
-        table.omega.push_back(0.3 + 0.04 * i);
-    table.density.resize(2);
-    for (const double w : table.omega) {
-        table.density[0].push_back(std::exp(-std::pow((w - 0.8) / 0.2, 2)));
-        table.density[1].push_back(0.4 * std::exp(-std::pow((w - 0.6) / 0.15, 2)));
-    }
+    env::NumericalSpectrum table = two_column_spectrum();
     table.density[0].front() = table.density[0].back() = 0.0;
     table.density[1].front() = table.density[1].back() = 0.0;
     env::SeaState sea;

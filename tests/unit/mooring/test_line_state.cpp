@@ -7,6 +7,7 @@
 #include "hawser/mooring/line_state.hpp"
 
 #include "support/close.hpp"
+#include "support/spread_mooring.hpp"
 
 namespace hawser::mooring {
 namespace {
@@ -16,19 +17,8 @@ using test::is_close;
 MooringSystem one_characteristic() {
     MooringSystem system;
     system.vessel = VesselPosition{"test", 100.0, -50.0, 0.0, units::from_degrees(90.0), {}};
-    line::LineCharacteristic c;
-    c.number = 1;
-    c.fairlead_z = 20.0;
-    c.anchor_z = 420.0;
-    c.friction = 1.0;
-    line::Segment chain;
-    chain.length = 2000;
-    chain.diameter = 0.084;
-    chain.modulus = 5.4e10;
-    chain.elasticity_factor = 2.0;
-    chain.w = 1350;
-    chain.breaking_strength = 7.0e6;
-    c.segments = {chain};
+    // The spread-mooring chain: 2000 m of 84 mm chain, fairlead 20 m, anchor 420 m deep.
+    const line::LineCharacteristic c = test::chain_characteristic(1.0);
     system.characteristics = {c};
     return system;
 }
