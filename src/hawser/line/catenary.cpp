@@ -160,14 +160,21 @@ template <class T> T divided_hypot(const T& a, const T& b) {
     return (a + b) / (sqrt(1.0 + a * a) + sqrt(1.0 + b * b));
 }
 
-// Mean of sqrt(1+x^2) over [b, a]: (G(a) - G(b)) / (a - b) with G = (x S + asinh x)/2.
-double divided_mean_hypot(double a, double b) {
-    const double d = a - b;
-    const double m = 0.5 * (a + b);
-    const double s = std::sqrt(1.0 + m * m);
-    if (std::abs(d) < taylor_threshold * s) return s + d * d / (24.0 * s * s * s); // G''' = 1/S^3
-    const auto g = [](double x) { return 0.5 * (x * std::sqrt(1.0 + x * x) + std::asinh(x)); };
-    return (g(a) - g(b)) / d;
+// (a S(a) - b S(b)) / (a - b), S(x) = sqrt(1 + x^2), without cancellation: by the difference of
+// squares, (a S(a))^2 - (b S(b))^2 = (a^2 - b^2)(1 + a^2 + b^2), when a and b have the same sign;
+// directly when they do not, the two terms then adding.
+double divided_x_hypot(double a, double b) {
+    const double sa = std::sqrt(1.0 + a * a);
+    const double sb = std::sqrt(1.0 + b * b);
+    if (a == b) return (1.0 + 2.0 * a * a) / sa; // the derivative of x S(x)
+    if (a * b > 0.0) return (a + b) * (1.0 + a * a + b * b) / (a * sa + b * sb);
+    return (a * sa - b * sb) / (a - b);
+}
+
+// The magnitude of the tension (H, V): no over- or underflow at line tensions, and much cheaper
+// than std::hypot.
+double tension_of(double H, double V) {
+    return std::sqrt(H * H + V * V);
 }
 
 template <class T> T strain_of(const ElasticPiece& p, const T& tension) {
@@ -185,6 +192,10 @@ template <class T> T point_force(const Buoy& buoy, const T& z) {
 template <class T> struct Projection {
     T x{0.0};
     T z{0.0};
+    // For the reported arc length, values only: the inextensible part of x (a linear material's
+    // arc follows from it, linear_arc()) and, for a non-linear material, the stretched arc.
+    double rigid_x = 0.0;
+    double arc = 0.0;
 };
 
 template <class T>
@@ -195,6 +206,7 @@ Projection<T> suspended_projection(
     const T a_up = V_up / H;
     const T a_low = V_low / H;
     Projection<T> p{ell * divided_asinh(a_up, a_low), ell * divided_hypot(a_up, a_low)};
+    p.rigid_x = value_of(p.x);
     const auto pieces = elasticity.pieces();
     if (pieces.size() == 1) {
         const double k = pieces[0].slope;
@@ -210,6 +222,7 @@ Projection<T> suspended_projection(
         const auto& piece = pieces[elasticity.piece_index(value_of(tension))];
         p.x += ell * (piece.slope * H + piece.offset * H / tension);
         p.z += ell * (piece.slope * V_up + piece.offset * V_up / tension);
+        p.arc = value_of(ell) * (1.0 + piece.slope * value_of(tension) + piece.offset);
         return p;
     }
     const bool rising = value_of(V_up) > value_of(V_low);
@@ -239,8 +252,15 @@ Projection<T> suspended_projection(
             pieces[elasticity.piece_index(std::sqrt(square(value_of(H)) + v_mid * v_mid))];
         const T b1 = v1 / H;
         const T b2 = v2 / H;
-        p.x += length * (piece.slope * H + piece.offset * divided_asinh(b2, b1));
+        const T asinh_slope = divided_asinh(b2, b1);
+        p.x += length * (piece.slope * H + piece.offset * asinh_slope);
         p.z += length * (piece.slope * 0.5 * (v1 + v2) + piece.offset * divided_hypot(b2, b1));
+        // Stretched arc: the strain k T + c integrated exactly, the tension integral as in
+        // linear_arc().
+        const double h = value_of(H);
+        const double mean_tension =
+            0.5 * h * (divided_x_hypot(value_of(b2), value_of(b1)) + value_of(asinh_slope));
+        p.arc += value_of(length) * (1.0 + piece.slope * mean_tension + piece.offset);
     }
     return p;
 }
@@ -267,28 +287,26 @@ T linear_tension_stretch(const Elasticity& elasticity, const T& ell, const T& t1
     return stretch;
 }
 
-// Stretched arc length of a suspended piece (for reporting).
-double suspended_arc(const Elasticity& elasticity, double w, double H, double V_up, double ell) {
+// Stretched arc length of a suspended piece of a linear material (for reporting); `rigid_x` is
+// its inextensible horizontal projection (Projection::rigid_x). It stretches by k times the
+// tension integral (H^2/w)(G(a) - G(b)), G(x) = (x S(x) + asinh x)/2, a = V/H at the ends, whose
+// asinh part is H rigid_x: no transcendental function is left to evaluate
+// (docs/theory/catenary.md).
+double linear_arc(
+    const Elasticity& elasticity, double w, double H, double V_up, double ell, double rigid_x) {
     const double V_low = V_up - w * ell;
-    if (elasticity.is_linear()) {
-        const double mean_tension = H * divided_mean_hypot(V_up / H, V_low / H);
-        return ell * (1.0 + elasticity.pieces()[0].slope * mean_tension);
-    }
-    // Non-linear: fine midpoint sums are enough for a reported length.
-    constexpr int steps = 64;
-    double arc = 0.0;
-    for (int i = 0; i < steps; ++i) {
-        const double v = V_up - w * ell * (i + 0.5) / steps;
-        arc += (1.0 + elasticity.strain(std::hypot(H, v))) * ell / steps;
-    }
-    return arc;
+    const double tension_integral =
+        0.5 * H * (ell * divided_x_hypot(V_up / H, V_low / H) + rigid_x);
+    return ell + elasticity.pieces()[0].slope * tension_integral;
 }
 
 // Most lines have a handful of segments: keep the per-segment work arrays off the heap.
 constexpr std::size_t inline_segments = 8;
 template <class T> using SegmentArray = boost::container::small_vector<T, inline_segments>;
 
-// The state of a trial integration, filled with plain numbers for reporting.
+// The state of a trial integration, in plain numbers for reporting. A shot records what it
+// computes anyway; finish_trace() adds what only a report needs (arc lengths, the tensions of the
+// suspended part), once, for the solution.
 struct LineTrace {
     SegmentArray<double> V_top;       // virtual V at the top of each segment
     SegmentArray<double> V_bottom;    // virtual V at the lower end of each segment
@@ -296,7 +314,10 @@ struct LineTrace {
     SegmentArray<double> joint_above; // tension just above joint i (lower end of segment i)
     SegmentArray<double> joint_below; // tension just below joint i
     SegmentArray<double> segment_max; // largest tension in each segment
+    SegmentArray<double> rigid_x;     // Projection::rigid_x of each segment's suspended part
+    SegmentArray<double> arc;         // Projection::arc of the same (non-linear materials)
     int touchdown = -1;               // 0-based segment holding the touchdown, -1 = none
+    std::size_t first_suspended = 0;  // the lowest segment suspended over its whole length
     double touchdown_suspended = 0.0; // unstretched suspended length of that segment
     double suspended_x = 0.0;
     double suspended_z = 0.0;
@@ -305,6 +326,23 @@ struct LineTrace {
     double anchor_tension = 0.0;
     double anchor_horizontal = 0.0;
     double anchor_vertical = 0.0;
+
+    void reset(std::size_t n) {
+        for (auto* v : {&V_top, &V_bottom, &node_force, &joint_above, &joint_below, &segment_max,
+                        &rigid_x, &arc})
+            v->assign(n, 0.0);
+        touchdown = -1;
+        first_suspended = 0;
+        touchdown_suspended = suspended_x = suspended_z = suspended_arc = grounded_length = 0.0;
+        anchor_tension = anchor_horizontal = anchor_vertical = 0.0;
+    }
+
+    // The stretched arc of segment k's suspended part of unstretched length `ell`.
+    double arc_of(const CatenarySegment& seg, std::size_t k, double H, double ell) const {
+        return seg.elasticity.is_linear()
+                   ? linear_arc(seg.elasticity, seg.w, H, V_top[k], ell, rigid_x[k])
+                   : arc[k];
+    }
 };
 
 // Anchor relative to the fairlead for a trial (H, V) at the fairlead.
@@ -349,6 +387,7 @@ Landing<T> shoot(const Problem& problem,
     const std::size_t n = line.segments.size();
     if (n == 0) return {}; // refused before any solve (valid_line); keeps the indexing below safe
     const double tan_slope = problem.tan_slope;
+    if (trace) trace->reset(n);
 
     // Pass 1, downwards: virtual V along the whole line (as if nothing touched the seabed) and,
     // when a point force depends on depth, every segment's projection and joint depth.
@@ -404,6 +443,10 @@ Landing<T> shoot(const Problem& problem,
         }
         landing.x += projection[k].x;
         landing.z += projection[k].z;
+        if (trace) {
+            trace->rigid_x[k] = projection[k].rigid_x;
+            trace->arc[k] = projection[k].arc;
+        }
     }
     if (touchdown >= 0 && touchdown < static_cast<int>(n) &&
         value_of(suspended_in_touchdown) > 0.0) {
@@ -415,34 +458,20 @@ Landing<T> shoot(const Problem& problem,
                                                suspended_in_touchdown);
         landing.x += part.x;
         landing.z += part.z;
+        if (trace) {
+            trace->rigid_x[static_cast<std::size_t>(touchdown)] = part.rigid_x;
+            trace->arc[static_cast<std::size_t>(touchdown)] = part.arc;
+        }
     }
     if (trace) {
         trace->suspended_x = value_of(landing.x);
         trace->suspended_z = value_of(landing.z);
         trace->touchdown = touchdown < static_cast<int>(n) ? touchdown : static_cast<int>(n) - 1;
+        trace->first_suspended = first_suspended;
         trace->touchdown_suspended = value_of(suspended_in_touchdown);
         for (std::size_t k = 0; k < n; ++k) {
             trace->V_top[k] = value_of(V_top[k]);
             trace->V_bottom[k] = value_of(V_bottom[k]);
-        }
-        const double h = value_of(H);
-        for (std::size_t k = first_suspended; k < n; ++k) {
-            const auto& seg = line.segments[k];
-            trace->suspended_arc +=
-                suspended_arc(seg.elasticity, seg.w, h, trace->V_top[k], seg.length);
-            trace->segment_max[k] =
-                std::max(std::hypot(h, trace->V_top[k]), std::hypot(h, trace->V_bottom[k]));
-            if (k > 0) {
-                trace->joint_above[k] = std::hypot(h, trace->V_bottom[k]);
-                trace->joint_below[k] = std::hypot(h, trace->V_bottom[k] - trace->node_force[k]);
-            }
-        }
-        if (touchdown >= 0 && touchdown < static_cast<int>(n) && trace->touchdown_suspended > 0.0) {
-            const auto k = static_cast<std::size_t>(touchdown);
-            const auto& seg = line.segments[k];
-            trace->suspended_arc += suspended_arc(
-                seg.elasticity, seg.w, h, trace->V_top[k], trace->touchdown_suspended);
-            trace->segment_max[k] = std::hypot(h, trace->V_top[k]);
         }
     }
 
@@ -451,7 +480,7 @@ Landing<T> shoot(const Problem& problem,
             const double h = value_of(H);
             trace->anchor_horizontal = h;
             trace->anchor_vertical = trace->V_bottom[0];
-            trace->anchor_tension = std::hypot(h, trace->V_bottom[0]);
+            trace->anchor_tension = tension_of(h, trace->V_bottom[0]);
         }
         return landing;
     }
@@ -504,27 +533,67 @@ Landing<T> shoot(const Problem& problem,
     return landing;
 }
 
-LineTrace make_trace(std::size_t n) {
-    LineTrace t;
-    for (auto* v :
-         {&t.V_top, &t.V_bottom, &t.node_force, &t.joint_above, &t.joint_below, &t.segment_max})
-        v->assign(n, 0.0);
-    return t;
+// Adds to a shot's trace what only the report needs: the stretched arc of the suspended part, the
+// largest tension of each suspended segment and the tensions at the suspended joints.
+void finish_trace(const Problem& problem, double H, LineTrace& trace) {
+    const LineModel& line = *problem.line;
+    const std::size_t n = line.segments.size();
+    // Touchdown exactly at a joint: the tension below it is the grounded line's, set by the shot.
+    const bool grounded_joint = trace.touchdown >= 0 && trace.touchdown_suspended == 0.0;
+    for (std::size_t k = trace.first_suspended; k < n; ++k) {
+        const auto& seg = line.segments[k];
+        trace.suspended_arc += trace.arc_of(seg, k, H, seg.length);
+        trace.segment_max[k] =
+            std::max(tension_of(H, trace.V_top[k]), tension_of(H, trace.V_bottom[k]));
+        if (k > 0) {
+            trace.joint_above[k] = tension_of(H, trace.V_bottom[k]);
+            if (!(grounded_joint && k == trace.first_suspended))
+                trace.joint_below[k] = tension_of(H, trace.V_bottom[k] - trace.node_force[k]);
+        }
+    }
+    if (trace.touchdown >= 0 && trace.touchdown_suspended > 0.0) {
+        const auto k = static_cast<std::size_t>(trace.touchdown);
+        const auto& seg = line.segments[k];
+        trace.suspended_arc += trace.arc_of(seg, k, H, trace.touchdown_suspended);
+        trace.segment_max[k] = std::max(trace.segment_max[k], tension_of(H, trace.V_top[k]));
+    }
 }
 
-// Landing and its Jacobian with respect to (H, V).
+// A shot with its derivatives: the landing, its Jacobian with respect to (H, V) and, for a line
+// with depth-dependent point loads, to the fairlead's depth; the trace of the shot.
 struct Linearised {
     double x = 0.0, z = 0.0;
-    Mat2 jacobian = Mat2::Zero(); // rows (x, z), columns (H, V)
+    Mat2 jacobian = Mat2::Zero();          // rows (x, z), columns (H, V)
+    Vec2 depth_sensitivity = Vec2::Zero(); // d(x, z)/d(fairlead depth) at fixed (H, V)
+    LineTrace trace;
 };
 
-Linearised linearise(const Problem& problem, double H, double V) {
-    const auto landing = shoot(problem, D2(H, 0), D2(V, 1), D2(problem.fairlead_depth), nullptr);
-    Linearised r;
+template <std::size_t N>
+void take_derivatives(const Landing<Dual<N>>& landing, Linearised& r) {
     r.x = landing.x.v;
     r.z = landing.z.v;
     r.jacobian << landing.x.d[0], landing.x.d[1], landing.z.d[0], landing.z.d[1];
-    return r;
+}
+
+void linearise(const Problem& problem, double H, double V, Linearised& r) {
+    if (problem.depth_dependent) {
+        // Depth-dependent buoys move with the fairlead: a third direction for the line stiffness.
+        using D3 = Dual<3>;
+        const auto landing =
+            shoot(problem, D3(H, 0), D3(V, 1), D3(problem.fairlead_depth, 2), &r.trace);
+        take_derivatives(landing, r);
+        r.depth_sensitivity = Vec2(landing.x.d[2], landing.z.d[2]);
+    } else {
+        take_derivatives(
+            shoot(problem, D2(H, 0), D2(V, 1), D2(problem.fairlead_depth), &r.trace), r);
+    }
+}
+
+// The distance between where a shot lands and where the anchor is [m].
+double closure_error(const Linearised& shot, double X, double Z) {
+    const double dx = shot.x - X;
+    const double dz = shot.z - Z;
+    return std::sqrt(dx * dx + dz * dz);
 }
 
 double line_weight_scale(const LineModel& line) {
@@ -551,35 +620,29 @@ std::string describe(const Problem& problem, double X, double Z) {
                        Z);
 }
 
-// Fills the reported quantities of a solution from a converged (H, V).
-// `jacobian`, when given, is d(landing)/d(H, V) at (H, V) from the solve that found them.
+// Fills the reported quantities of a solution from a converged (H, V). `at`, when given, is the
+// shot at (H, V) of the solve that found them (its trace is completed here).
 void fill_solution(
-    const Problem& problem, double H, double V, LineSolution& s, const Mat2* jacobian = nullptr) {
-    const LineModel& line = *problem.line;
-    const std::size_t n = line.segments.size();
-    LineTrace trace = make_trace(n);
-    const auto landing = shoot(problem, H, V, problem.fairlead_depth, &trace);
-    // Jacobian of the anchor landing with respect to (H, V) and to the fairlead's depth (which
-    // moves depth-dependent buoys); the line stiffness follows by implicit differentiation with
-    // the anchor fixed: J dHV + (dL/dzf + e_z) dzf = 0 and dZ = -dzf.
-    Mat2 J;
-    Vec2 depth_sensitivity(0.0, 1.0);
-    if (problem.depth_dependent) {
-        const auto full = shoot(
-            problem, Dual<3>(H, 0), Dual<3>(V, 1), Dual<3>(problem.fairlead_depth, 2), nullptr);
-        J << full.x.d[0], full.x.d[1], full.z.d[0], full.z.d[1];
-        depth_sensitivity += Vec2(full.x.d[2], full.z.d[2]);
-    } else {
-        J = jacobian ? *jacobian : linearise(problem, H, V).jacobian;
+    const Problem& problem, double H, double V, LineSolution& s, Linearised* at = nullptr) {
+    Linearised shot;
+    if (at == nullptr) {
+        linearise(problem, H, V, shot);
+        at = &shot;
     }
+    LineTrace& trace = at->trace;
+    finish_trace(problem, H, trace);
+    // The line stiffness by implicit differentiation with the anchor fixed: J dHV + (dL/dzf +
+    // e_z) dzf = 0 and dZ = -dzf, dL/dzf from the depth-dependent buoys.
+    const Mat2& J = at->jacobian;
+    const Vec2 depth_sensitivity = Vec2(0.0, 1.0) + at->depth_sensitivity;
     s.fairlead_horizontal = H;
     s.fairlead_vertical = V;
-    s.fairlead_tension = std::hypot(H, V);
+    s.fairlead_tension = tension_of(H, V);
     s.anchor_tension = trace.anchor_tension;
     s.anchor_horizontal = trace.anchor_horizontal;
     s.anchor_vertical = trace.anchor_vertical;
-    s.horizontal_distance = landing.x;
-    s.vertical_span = landing.z;
+    s.horizontal_distance = at->x;
+    s.vertical_span = at->z;
     s.length_on_seabed = trace.grounded_length;
     s.suspended_length = trace.suspended_arc;
     s.suspended_horizontal = trace.suspended_x;
@@ -600,7 +663,8 @@ void fill_solution(
     }
 }
 
-// Newton on (ln H, V) with a backtracking line search on the closure error.
+// Newton on (ln H, V) with a backtracking line search on the closure error. `last`, when given,
+// receives the converged shot.
 bool newton_ends(const Problem& problem,
                  double X,
                  double Z,
@@ -609,7 +673,7 @@ bool newton_ends(const Problem& problem,
                  const CatenaryOptions& options,
                  int& iterations,
                  double& residual,
-                 Mat2* jacobian = nullptr) {
+                 Linearised* last = nullptr) {
     const double length = problem.line->total_length();
     const double tolerance = options.closure_tolerance * length;
     const double tan_slope = problem.tan_slope;
@@ -617,16 +681,21 @@ bool newton_ends(const Problem& problem,
     constexpr double max_log_step = 2.0; // at most a factor e^2 on H per step
     constexpr int max_backtracks = 40;
     constexpr double sufficient_decrease = 1e-4;
-    auto lin = linearise(problem, H, V);
-    residual = std::hypot(lin.x - X, lin.z - Z);
+    // Two shots, the current one and a trial, swapped on acceptance rather than copied.
+    Linearised first;
+    Linearised second;
+    Linearised* lin = last != nullptr ? last : &first;
+    Linearised* trial = &second;
+    linearise(problem, H, V, *lin);
+    residual = closure_error(*lin, X, Z);
     for (iterations = 0; iterations < options.max_newton_iterations; ++iterations) {
         if (residual <= tolerance) {
-            if (jacobian) *jacobian = lin.jacobian;
+            if (last != nullptr && lin != last) *last = std::move(*lin);
             return true;
         }
-        Mat2 J = lin.jacobian;
+        Mat2 J = lin->jacobian;
         J.col(0) *= H; // d/d(ln H)
-        const Vec2 r(lin.x - X, lin.z - Z);
+        const Vec2 r(lin->x - X, lin->z - Z);
         const double det = J.determinant();
         if (!std::isfinite(det) || det == 0.0) return false;
         Vec2 step = -J.inverse() * r;
@@ -639,12 +708,12 @@ bool newton_ends(const Problem& problem,
             double V_try = V + alpha * step[1];
             // Keep some line suspended: V at the fairlead above the seabed tangent.
             if (seabed && V_try <= H_try * tan_slope) continue;
-            const auto trial = linearise(problem, H_try, V_try);
-            const double res = std::hypot(trial.x - X, trial.z - Z);
+            linearise(problem, H_try, V_try, *trial);
+            const double res = closure_error(*trial, X, Z);
             if (std::isfinite(res) && res <= (1.0 - sufficient_decrease * alpha) * residual) {
                 H = H_try;
                 V = V_try;
-                lin = trial;
+                std::swap(lin, trial);
                 residual = res;
                 accepted = true;
                 break;
@@ -652,7 +721,9 @@ bool newton_ends(const Problem& problem,
         }
         if (!accepted) return false;
     }
-    return residual <= tolerance;
+    if (residual > tolerance) return false;
+    if (last != nullptr && lin != last) *last = std::move(*lin);
+    return true;
 }
 
 struct BracketResult {
@@ -801,7 +872,7 @@ slack_solution(const Problem& problem, double X, double Z, const CatenaryOptions
 // The regime of a trial (H, V), for failure messages.
 std::string regime_at(const Problem& problem, double H, double V) {
     if (!(H > 0.0) || !std::isfinite(H) || !std::isfinite(V)) return "no valid trial";
-    LineTrace trace = make_trace(problem.line->segments.size());
+    LineTrace trace;
     (void)shoot(problem, H, V, problem.fairlead_depth, &trace);
     if (trace.touchdown < 0) return "fully suspended";
     return fmt::format("touchdown in segment {}, {:.6g} m of it suspended",
@@ -855,13 +926,13 @@ LineSolution solve_line_ends(const LineModel& line,
     }
     int iterations = 0;
     double residual = 0.0;
-    Mat2 jacobian;
-    bool converged = newton_ends(problem, X, Z, H, V, options, iterations, residual, &jacobian);
+    Linearised last; // the converged shot
+    bool converged = newton_ends(problem, X, Z, H, V, options, iterations, residual, &last);
     if (!converged && usable_start) {
         // The given start was not close enough: begin again from the estimate.
         initial_guess(line, X, Z, H, V);
         int again = 0;
-        converged = newton_ends(problem, X, Z, H, V, options, again, residual, &jacobian);
+        converged = newton_ends(problem, X, Z, H, V, options, again, residual, &last);
         iterations += again;
     }
     s.method = LineMethod::newton;
@@ -906,7 +977,7 @@ LineSolution solve_line_ends(const LineModel& line,
                                 regime_at(problem, H, V));
         return s;
     }
-    fill_solution(problem, H, V, s, converged ? &jacobian : nullptr);
+    fill_solution(problem, H, V, s, converged ? &last : nullptr);
     // No message on success: iterations, residual and method carry the numbers, and formatting
     // one per solve was a tenth of the mooring force's time.
     s.status = SolveStatus::converged;
@@ -1070,7 +1141,7 @@ line_profile(const LineModel& line, const LineEnds& ends, const LineSolution& so
     if (!solution.ok()) return points;
     const Problem problem{&line, ends.fairlead_depth, ends.anchor_depth};
     const std::size_t n = line.segments.size();
-    LineTrace trace = make_trace(n);
+    LineTrace trace;
     (void)shoot(problem,
                 solution.fairlead_horizontal,
                 solution.fairlead_vertical,

@@ -14,6 +14,8 @@
 #include <string>
 #include <vector>
 
+#include <boost/container/small_vector.hpp>
+
 #include "hawser/core/solve_status.hpp"
 #include "hawser/core/vec.hpp"
 #include "hawser/line/line_type.hpp"
@@ -112,6 +114,10 @@ enum class LineMethod {
     table,         ///< interpolated in a characteristic table (LINPTY = 1)
 };
 
+/// Values per segment or per joint of a solution, kept inline for lines of up to eight segments:
+/// a mooring evaluation solves every line many times, and allocating these was a tenth of it.
+using SegmentValues = boost::container::small_vector<double, 8>;
+
 /// Everything the CAT analysis gives for one line at one position (manual 3.6.2), SI.
 struct LineSolution {
     double fairlead_tension = 0.0;        ///< [N]
@@ -129,10 +135,10 @@ struct LineSolution {
     double top_angle_from_vertical = 0.0; ///< [rad]
     /// Tension at the NSEG-1 joints, anchor side first, in the upper segment (just above a
     /// buoy or clump at the joint) [N].
-    std::vector<double> joint_tensions;
+    SegmentValues joint_tensions;
     /// The same just below the joint, in the lower segment [N].
-    std::vector<double> joint_tensions_below;
-    std::vector<double> segment_max_tensions; ///< largest tension in each segment [N]
+    SegmentValues joint_tensions_below;
+    SegmentValues segment_max_tensions; ///< largest tension in each segment [N]
     /// Line stiffness: rows (H, V) at the fairlead, columns (horizontal distance, vertical span):
     /// [[dH/dx, dH/dz], [dV/dx, dV/dz]] [N/m].
     Mat2 stiffness = Mat2::Zero();

@@ -352,7 +352,8 @@ TEST(LineSolutionJson, HasExactlyTheKeysInSI) {
                   {"residual", s.residual}};
     for (const auto& v : values)
         EXPECT_DOUBLE_EQ(j[v.key].get<double>(), v.value) << v.key;
-    EXPECT_EQ(j["joint_tensions"].get<std::vector<double>>(), s.joint_tensions);
+    EXPECT_EQ(j["joint_tensions"].get<std::vector<double>>(),
+              std::vector<double>(s.joint_tensions.begin(), s.joint_tensions.end()));
     EXPECT_EQ(j["iterations"].get<int>(), s.iterations);
     EXPECT_EQ(j["regime"], "touchdown");
     EXPECT_EQ(j["method"], "newton");
