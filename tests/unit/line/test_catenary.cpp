@@ -73,6 +73,50 @@ TEST(Catenary, FullySuspendedElasticMatchesClosedForm) {
     EXPECT_DOUBLE_EQ(s.length_on_seabed, 0.0);
 }
 
+// Stretched length of one elastic segment hanging from (H, V) at its top, the part of length
+// `suspended` (unstretched) below the top: L + (1/EA) * integral of T over the unstretched length,
+// T = H sqrt(1 + a^2), a = V/H, integrated in closed form with G(a) = (a sqrt(1+a^2) + asinh a)/2.
+double stretched_arc_closed_form(double suspended, double w, double EA, double H, double V) {
+    const auto G = [](double a) { return 0.5 * (a * std::sqrt(1.0 + a * a) + std::asinh(a)); };
+    const double a_top = V / H;
+    const double a_low = (V - w * suspended) / H;
+    return suspended + H * H / w * (G(a_top) - G(a_low)) / EA;
+}
+
+TEST(Catenary, StretchedSuspendedLengthMatchesClosedForm) {
+    // A soft line so that the stretch (about 1 %) dominates any error, with the lower end lifted
+    // (V > 0 all along) and pulled down (V changing sign along the line, seabed ignored).
+    const double L = 1200, EA = 1.5e8, H = 8.0e5;
+    for (const double V : {2.0e6, 0.9e6}) {
+        const auto span = suspended_closed_form(L, chain_w, EA, H, V);
+        const auto s = solve_line_ends(single(L, chain_w, EA, false), {span.x, 20.0, 20.0 + span.z});
+        ASSERT_TRUE(s.ok()) << s.message;
+        // The closed form at the solution's own (H, V): only the solve's closure error (1e-10
+        // of the length) and round-off separate them.
+        EXPECT_TRUE(is_close(s.suspended_length,
+                             stretched_arc_closed_form(
+                                 L, chain_w, EA, s.fairlead_horizontal, s.fairlead_vertical),
+                             1e-11,
+                             0.0))
+            << "V = " << V;
+        EXPECT_GT(s.suspended_length, L * 1.005); // the stretch is really there
+    }
+}
+
+TEST(Catenary, StretchedSuspendedLengthWithTouchdown) {
+    const double L = 2000, H = 6.0e5, V = 9.0e5;
+    const auto span = grounded_closed_form(L, chain_w, chain_EA, H, V);
+    const auto s = solve_line_ends(single(L, chain_w, chain_EA), {span.x, 15.0, 15.0 + span.z});
+    ASSERT_TRUE(s.ok()) << s.message;
+    ASSERT_EQ(s.regime, LineRegime::touchdown);
+    const double H_s = s.fairlead_horizontal, V_s = s.fairlead_vertical;
+    // The suspended part ends where V = 0 (flat seabed): V/w of unstretched line.
+    EXPECT_TRUE(is_close(s.suspended_length,
+                         stretched_arc_closed_form(V_s / chain_w, chain_w, chain_EA, H_s, V_s),
+                         1e-11,
+                         0.0));
+}
+
 TEST(Catenary, InextensibleSuspendedMatchesClosedForm) {
     const double L = 900, H = 3.0e5, V = 1.5e6;
     const auto span = suspended_closed_form(L, chain_w, inextensible, H, V);

@@ -74,6 +74,18 @@ Span integrate(const Elasticity& e, double L, double w, double H, double V_top) 
     return span;
 }
 
+// Stretched length of the same piece by the midpoint rule.
+double stretched_arc(const Elasticity& e, double L, double w, double H, double V_top) {
+    constexpr int steps = 400000; // error ~ (L/steps)^2 at each kink of the strain law: ~1e-11
+    double arc = 0.0;
+    const double ds = L / steps;
+    for (int i = 0; i < steps; ++i) {
+        const double V = V_top - w * ds * (i + 0.5);
+        arc += (1.0 + e.strain(std::hypot(H, V))) * ds;
+    }
+    return arc;
+}
+
 TEST(CatenaryNonlinear, LinearCurveEqualsLinearStiffness) {
     const double area = 0.01, E = 6.0e10; // EA = 6e8 N
     const auto curve = Elasticity::from_stress_strain({{0.0, 0.0}, {E * 0.01, 0.01}}, area);
@@ -106,6 +118,37 @@ TEST(CatenaryNonlinear, PolyesterCurveMatchesBruteForceIntegration) {
     // The brute force carries ~1e-8 relative error in the span; (H, V) amplify it ~100 times.
     EXPECT_TRUE(is_close(s.fairlead_horizontal, H, 1e-5, 0.0));
     EXPECT_TRUE(is_close(s.fairlead_vertical, V, 1e-5, 0.0));
+}
+
+TEST(CatenaryNonlinear, StretchedLengthMatchesBruteForce) {
+    // Three pieces of the strain law crossed along the line, fully suspended; then the same rope
+    // touching down, where only the suspended part counts.
+    const double area = 0.0177;
+    const auto e = Elasticity::from_stress_strain(
+        {{0.0, 0.0}, {5.0e7, 0.03}, {1.5e8, 0.06}, {3.0e8, 0.08}}, area);
+    const double L = 1200, w = 60.0;
+    LineModel line;
+    line.segments = {segment(L, w, e)};
+    line.seabed_contact = false;
+    const auto span = integrate(e, L, w, 1.2e6, 1.4e6);
+    const auto s = solve_line_ends(line, {span.x, 0.0, span.z});
+    ASSERT_TRUE(s.ok()) << s.message;
+    // At the solution's own (H, V) the brute force differs by its quadrature error only.
+    EXPECT_TRUE(is_close(s.suspended_length,
+                         stretched_arc(e, L, w, s.fairlead_horizontal, s.fairlead_vertical),
+                         1e-9,
+                         0.0));
+    EXPECT_GT(s.suspended_length, 1.03 * L); // stretched well into the second piece
+
+    line.seabed_contact = true;
+    const auto grounded = solve_line_ends(line, {1100.0, 0.0, 300.0});
+    ASSERT_TRUE(grounded.ok()) << grounded.message;
+    ASSERT_EQ(grounded.regime, LineRegime::touchdown);
+    const double V = grounded.fairlead_vertical;
+    EXPECT_TRUE(is_close(grounded.suspended_length,
+                         stretched_arc(e, V / w, w, grounded.fairlead_horizontal, V),
+                         1e-9,
+                         0.0));
 }
 
 TEST(CatenaryNonlinear, StiffnessMatchesFiniteDifferences) {
