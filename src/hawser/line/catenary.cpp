@@ -327,10 +327,14 @@ struct LineTrace {
     double anchor_horizontal = 0.0;
     double anchor_vertical = 0.0;
 
+    // Sized for n segments. Every entry a report reads is written by the shot or finish_trace()
+    // (the joint arrays from index 1), so a trace used before is not cleared.
     void reset(std::size_t n) {
-        for (auto* v : {&V_top, &V_bottom, &node_force, &joint_above, &joint_below, &segment_max,
-                        &rigid_x, &arc})
-            v->assign(n, 0.0);
+        if (V_top.size() != n) {
+            for (auto* v : {&V_top, &V_bottom, &node_force, &joint_above, &joint_below,
+                            &segment_max, &rigid_x, &arc})
+                v->assign(n, 0.0);
+        }
         touchdown = -1;
         first_suspended = 0;
         touchdown_suspended = suspended_x = suspended_z = suspended_arc = grounded_length = 0.0;
@@ -500,7 +504,7 @@ Landing<T> shoot(const Problem& problem,
         const T ell = k == static_cast<std::size_t>(touchdown)
                           ? T(seg.length) - suspended_in_touchdown
                           : T(seg.length);
-        if (trace) trace->segment_max[k] = std::max(trace->segment_max[k], value_of(tension));
+        if (trace) trace->segment_max[k] = value_of(tension); // the top of its grounded part
         const double rate = seg.w * drop_factor; // tension drop per unit length
         T end = tension - rate * ell;
         T stretch{0.0};
@@ -820,8 +824,43 @@ bool bracket_ends(const Problem& problem,
     return true;
 }
 
-// Starting point for Newton: an equivalent homogeneous line (Peyrot & Goulois' estimate for a
-// slack line, the straight stretched chord for a taut one).
+// The equivalent homogeneous line (weight w per metre, axial stiffness EA, length L) resting on a
+// flat seabed with its touchdown between the ends: the horizontal tension H at which it spans X,
+//     X(H) = L - Ls + (H/w) asinh(w Ls / H) + H L / EA,   Ls = sqrt(Z^2 + 2 Z H / w)
+// (Ls the suspended length of the inextensible catenary), and V = w Ls. None when the line is too
+// short to touch down (it lifts its anchor) or so long that it hangs slack.
+std::optional<Vec2> touchdown_estimate(double L, double w, double EA, double X, double Z) {
+    if (!(Z > 0.0) || !(L > Z) || !(w > 0.0)) return std::nullopt;
+    const auto suspended = [&](double H) { return std::sqrt(Z * Z + 2.0 * Z * H / w); };
+    const auto span = [&](double log_h) {
+        const double H = std::exp(log_h);
+        const double Ls = suspended(H);
+        return L - Ls + H / w * std::asinh(w * Ls / H) + H * L / EA - X;
+    };
+    // From a line hanging straight down (H -> 0) to the whole line suspended (Ls = L).
+    const double lo = std::log(1e-6 * w * L);
+    const double hi = std::log(w * (L * L - Z * Z) / (2.0 * Z));
+    if (!(hi > lo)) return std::nullopt;
+    const double f_lo = span(lo);
+    const double f_hi = span(hi);
+    if (!(f_lo < 0.0 && f_hi > 0.0)) return std::nullopt;
+    // A start for Newton needs no more than a few digits.
+    constexpr int estimate_bits = 20;
+    constexpr int estimate_iterations = 30;
+    auto iterations = static_cast<std::uintmax_t>(estimate_iterations);
+    try {
+        const auto [a, b] = boost::math::tools::toms748_solve(
+            span, lo, hi, f_lo, f_hi, boost::math::tools::eps_tolerance<double>(estimate_bits),
+            iterations);
+        const double H = std::exp(0.5 * (a + b));
+        return Vec2(H, w * suspended(H));
+    } catch (const std::exception&) {
+        return std::nullopt;
+    }
+}
+
+// Starting point for Newton: an equivalent homogeneous line (resting on the seabed when it can,
+// else Peyrot & Goulois' estimate for a slack line, the straight stretched chord for a taut one).
 void initial_guess(const LineModel& line, double X, double Z, double& H, double& V) {
     const double length = line.total_length();
     double weight = 0.0;
@@ -834,6 +873,13 @@ void initial_guess(const LineModel& line, double X, double Z, double& H, double&
     const double w = std::max(std::abs(weight) / length, 1e-6);
     const double EA = length / std::max(compliance, 1e-300);
     const double chord = std::hypot(X, Z);
+    if (line.seabed_contact && weight > 0.0) {
+        if (const auto resting = touchdown_estimate(length, w, EA, X, Z)) {
+            H = resting->x();
+            V = std::max(resting->y(), H * std::tan(line.seabed_slope) + 1e-6 * w * length);
+            return;
+        }
+    }
     if (length <= chord) {
         const double tension = std::max(EA * (chord / length - 1.0), w * length);
         H = tension * X / chord;

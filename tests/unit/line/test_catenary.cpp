@@ -117,6 +117,17 @@ TEST(Catenary, StretchedSuspendedLengthWithTouchdown) {
                          0.0));
 }
 
+TEST(Catenary, HomogeneousLineOnTheSeabedStartsAtItsSolution) {
+    // Newton starts from the touchdown catenary of the equivalent homogeneous line: for a line
+    // that is one, the start is the answer to a few digits and two steps close it.
+    const double L = 2000, H = 6.0e5, V = 9.0e5;
+    const auto span = grounded_closed_form(L, chain_w, chain_EA, H, V);
+    const auto s = solve_line_ends(single(L, chain_w, chain_EA), {span.x, 15.0, 15.0 + span.z});
+    ASSERT_TRUE(s.ok()) << s.message;
+    EXPECT_LE(s.iterations, 2);
+    EXPECT_TRUE(is_close(s.fairlead_horizontal, H, solve_rtol, 0.0));
+}
+
 TEST(Catenary, InextensibleSuspendedMatchesClosedForm) {
     const double L = 900, H = 3.0e5, V = 1.5e6;
     const auto span = suspended_closed_form(L, chain_w, inextensible, H, V);
