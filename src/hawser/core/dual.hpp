@@ -133,6 +133,9 @@ template <std::size_t N> Dual<N> asinh(const Dual<N>& x) {
 template <std::size_t N> Dual<N> log(const Dual<N>& x) {
     return chain(x, std::log(x.v), 1.0 / x.v);
 }
+template <std::size_t N> Dual<N> log1p(const Dual<N>& x) {
+    return chain(x, std::log1p(x.v), 1.0 / (1.0 + x.v));
+}
 template <std::size_t N> Dual<N> exp(const Dual<N>& x) {
     const double e = std::exp(x.v);
     return chain(x, e, e);

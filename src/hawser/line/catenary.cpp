@@ -128,7 +128,7 @@ namespace {
 using D2 = Dual<2>;
 
 // Relative separation below which divided differences switch to their Taylor series about the
-// midpoint; the neglected term is of order (separation)^4 ~ 1e-12.
+// midpoint; the first neglected term is of order (separation)^4 / 1920 ~ 1e-15.
 constexpr double taylor_threshold = 1e-3;
 // Weight change along a segment, relative to the tension, below which the segment is treated as
 // weightless (constant tension along it).
@@ -138,26 +138,41 @@ template <class T> T square(const T& x) {
     return x * x;
 }
 
-// (asinh(a) - asinh(b)) / (a - b), accurate for a close to b (a weightless segment).
-template <class T> T divided_asinh(const T& a, const T& b) {
-    using std::asinh;
+// The divided differences over [b, a] of asinh and of S(x) = sqrt(1 + x^2): the two integrals of
+// a catenary piece. They share the square roots, and the asinh difference is one logarithm,
+// asinh a - asinh b = log((a + S(a)) / (b + S(b))) for a, b >= 0 (by symmetry otherwise), its
+// argument's excess over 1 written without cancellation; close to a = b (a weightless segment)
+// the Taylor series.
+template <class T> struct Divided {
+    T asinh{0.0};
+    T hypot{0.0};
+};
+
+template <class T> Divided<T> divided_differences(const T& a, const T& b) {
+    using std::log;
+    using std::log1p;
     using std::sqrt;
+    const T sa = sqrt(1.0 + a * a);
+    const T sb = sqrt(1.0 + b * b);
+    Divided<T> r;
+    r.hypot = (a + b) / (sa + sb); // (S(a) - S(b)) / (a - b)
     const T d = a - b;
-    const T m = 0.5 * (a + b);
-    const double scale = std::sqrt(1.0 + square(value_of(m)));
-    if (std::abs(value_of(d)) < taylor_threshold * scale) {
+    const double av = value_of(a);
+    const double bv = value_of(b);
+    if (std::abs(value_of(d)) < taylor_threshold * (1.0 + std::abs(0.5 * (av + bv)))) {
+        const T m = 0.5 * (a + b);
         const T s2 = 1.0 + m * m;
         const T s = sqrt(s2);
-        // f' = 1/S, f''' = (2m^2 - 1)/S^5
-        return 1.0 / s + (2.0 * m * m - 1.0) / (s2 * s2 * s) * (d * d) / 24.0;
+        // f(1) = 1/S, f(3) = (2m^2 - 1)/S^5
+        r.asinh = 1.0 / s + (2.0 * m * m - 1.0) / (s2 * s2 * s) * (d * d) / 24.0;
+    } else if (av >= 0.0 && bv >= 0.0) {
+        r.asinh = log1p(d * (1.0 + r.hypot) / (b + sb)) / d;
+    } else if (av <= 0.0 && bv <= 0.0) {
+        r.asinh = log1p(d * (1.0 - r.hypot) / (sa - a)) / d;
+    } else { // opposite signs: the two terms add
+        r.asinh = (av > 0.0 ? log((a + sa) * (sb - b)) : -log((sa - a) * (b + sb))) / d;
     }
-    return (asinh(a) - asinh(b)) / d;
-}
-
-// (sqrt(1+a^2) - sqrt(1+b^2)) / (a - b), in the form without cancellation.
-template <class T> T divided_hypot(const T& a, const T& b) {
-    using std::sqrt;
-    return (a + b) / (sqrt(1.0 + a * a) + sqrt(1.0 + b * b));
+    return r;
 }
 
 // (a S(a) - b S(b)) / (a - b), S(x) = sqrt(1 + x^2), without cancellation: by the difference of
@@ -205,7 +220,8 @@ Projection<T> suspended_projection(
     const T V_low = V_up - w * ell;
     const T a_up = V_up / H;
     const T a_low = V_low / H;
-    Projection<T> p{ell * divided_asinh(a_up, a_low), ell * divided_hypot(a_up, a_low)};
+    const Divided<T> divided = divided_differences(a_up, a_low);
+    Projection<T> p{ell * divided.asinh, ell * divided.hypot};
     p.rigid_x = value_of(p.x);
     const auto pieces = elasticity.pieces();
     if (pieces.size() == 1) {
@@ -252,14 +268,14 @@ Projection<T> suspended_projection(
             pieces[elasticity.piece_index(std::sqrt(square(value_of(H)) + v_mid * v_mid))];
         const T b1 = v1 / H;
         const T b2 = v2 / H;
-        const T asinh_slope = divided_asinh(b2, b1);
-        p.x += length * (piece.slope * H + piece.offset * asinh_slope);
-        p.z += length * (piece.slope * 0.5 * (v1 + v2) + piece.offset * divided_hypot(b2, b1));
+        const Divided<T> divided = divided_differences(b2, b1);
+        p.x += length * (piece.slope * H + piece.offset * divided.asinh);
+        p.z += length * (piece.slope * 0.5 * (v1 + v2) + piece.offset * divided.hypot);
         // Stretched arc: the strain k T + c integrated exactly, the tension integral as in
         // linear_arc().
         const double h = value_of(H);
         const double mean_tension =
-            0.5 * h * (divided_x_hypot(value_of(b2), value_of(b1)) + value_of(asinh_slope));
+            0.5 * h * (divided_x_hypot(value_of(b2), value_of(b1)) + value_of(divided.asinh));
         p.arc += value_of(length) * (1.0 + piece.slope * mean_tension + piece.offset);
     }
     return p;
@@ -331,8 +347,14 @@ struct LineTrace {
     // (the joint arrays from index 1), so a trace used before is not cleared.
     void reset(std::size_t n) {
         if (V_top.size() != n) {
-            for (auto* v : {&V_top, &V_bottom, &node_force, &joint_above, &joint_below,
-                            &segment_max, &rigid_x, &arc})
+            for (auto* v : {&V_top,
+                            &V_bottom,
+                            &node_force,
+                            &joint_above,
+                            &joint_below,
+                            &segment_max,
+                            &rigid_x,
+                            &arc})
                 v->assign(n, 0.0);
         }
         touchdown = -1;
@@ -505,7 +527,7 @@ Landing<T> shoot(const Problem& problem,
                           ? T(seg.length) - suspended_in_touchdown
                           : T(seg.length);
         if (trace) trace->segment_max[k] = value_of(tension); // the top of its grounded part
-        const double rate = seg.w * drop_factor; // tension drop per unit length
+        const double rate = seg.w * drop_factor;              // tension drop per unit length
         T end = tension - rate * ell;
         T stretch{0.0};
         if (value_of(end) >= 0.0) {
@@ -572,8 +594,7 @@ struct Linearised {
     LineTrace trace;
 };
 
-template <std::size_t N>
-void take_derivatives(const Landing<Dual<N>>& landing, Linearised& r) {
+template <std::size_t N> void take_derivatives(const Landing<Dual<N>>& landing, Linearised& r) {
     r.x = landing.x.v;
     r.z = landing.z.v;
     r.jacobian << landing.x.d[0], landing.x.d[1], landing.z.d[0], landing.z.d[1];
@@ -588,8 +609,8 @@ void linearise(const Problem& problem, double H, double V, Linearised& r) {
         take_derivatives(landing, r);
         r.depth_sensitivity = Vec2(landing.x.d[2], landing.z.d[2]);
     } else {
-        take_derivatives(
-            shoot(problem, D2(H, 0), D2(V, 1), D2(problem.fairlead_depth), &r.trace), r);
+        take_derivatives(shoot(problem, D2(H, 0), D2(V, 1), D2(problem.fairlead_depth), &r.trace),
+                         r);
     }
 }
 
@@ -850,7 +871,12 @@ std::optional<Vec2> touchdown_estimate(double L, double w, double EA, double X, 
     auto iterations = static_cast<std::uintmax_t>(estimate_iterations);
     try {
         const auto [a, b] = boost::math::tools::toms748_solve(
-            span, lo, hi, f_lo, f_hi, boost::math::tools::eps_tolerance<double>(estimate_bits),
+            span,
+            lo,
+            hi,
+            f_lo,
+            f_hi,
+            boost::math::tools::eps_tolerance<double>(estimate_bits),
             iterations);
         const double H = std::exp(0.5 * (a + b));
         return Vec2(H, w * suspended(H));
@@ -958,6 +984,12 @@ LineSolution solve_line_ends(const LineModel& line,
                                 line.seabed_slope / std::numbers::pi * 180.0,
                                 X * std::tan(line.seabed_slope));
         return s;
+    }
+    // A line at least as long as the path along the seabed to below the fairlead and straight up
+    // is slack (hanging, it needs less than its height): Newton could only drive H to zero.
+    const double seabed_path = X / std::cos(line.seabed_slope);
+    if (line.seabed_contact && line.total_length() >= seabed_path + (Z - X * problem.tan_slope)) {
+        if (auto slack = slack_solution(problem, X, Z, options)) return *slack;
     }
     double H = 0.0;
     double V = 0.0;

@@ -89,15 +89,16 @@ TEST(Catenary, StretchedSuspendedLengthMatchesClosedForm) {
     const double L = 1200, EA = 1.5e8, H = 8.0e5;
     for (const double V : {2.0e6, 0.9e6}) {
         const auto span = suspended_closed_form(L, chain_w, EA, H, V);
-        const auto s = solve_line_ends(single(L, chain_w, EA, false), {span.x, 20.0, 20.0 + span.z});
+        const auto s =
+            solve_line_ends(single(L, chain_w, EA, false), {span.x, 20.0, 20.0 + span.z});
         ASSERT_TRUE(s.ok()) << s.message;
         // The closed form at the solution's own (H, V): only the solve's closure error (1e-10
         // of the length) and round-off separate them.
-        EXPECT_TRUE(is_close(s.suspended_length,
-                             stretched_arc_closed_form(
-                                 L, chain_w, EA, s.fairlead_horizontal, s.fairlead_vertical),
-                             1e-11,
-                             0.0))
+        EXPECT_TRUE(is_close(
+            s.suspended_length,
+            stretched_arc_closed_form(L, chain_w, EA, s.fairlead_horizontal, s.fairlead_vertical),
+            1e-11,
+            0.0))
             << "V = " << V;
         EXPECT_GT(s.suspended_length, L * 1.005); // the stretch is really there
     }
@@ -126,6 +127,20 @@ TEST(Catenary, HomogeneousLineOnTheSeabedStartsAtItsSolution) {
     ASSERT_TRUE(s.ok()) << s.message;
     EXPECT_LE(s.iterations, 2);
     EXPECT_TRUE(is_close(s.fairlead_horizontal, H, solve_rtol, 0.0));
+}
+
+TEST(Catenary, SuspendedPieceOfEitherVerticalSign) {
+    // V positive along the whole line (anchor lifted), changing sign (the anchor pulled down) and
+    // negative along it (the fairlead below the anchor): the three forms of the asinh difference.
+    const double L = 1200, H = 8.0e5;
+    for (const double V : {2.0e6, 0.9e6, -0.5e6}) {
+        const auto span = suspended_closed_form(L, chain_w, chain_EA, H, V);
+        const auto s =
+            solve_line_ends(single(L, chain_w, chain_EA, false), {span.x, 500.0, 500.0 + span.z});
+        ASSERT_TRUE(s.ok()) << s.message << " V = " << V;
+        EXPECT_TRUE(is_close(s.fairlead_horizontal, H, solve_rtol, 0.0)) << "V = " << V;
+        EXPECT_TRUE(is_close(s.fairlead_vertical, V, solve_rtol, 0.0)) << "V = " << V;
+    }
 }
 
 TEST(Catenary, InextensibleSuspendedMatchesClosedForm) {
