@@ -213,9 +213,10 @@ template <class T> struct Projection {
     double arc = 0.0;
 };
 
-template <class T>
+// `ell` is a plain number for a whole segment: no derivative to carry.
+template <class T, class Length>
 Projection<T> suspended_projection(
-    const Elasticity& elasticity, double w, const T& H, const T& V_up, const T& ell) {
+    const Elasticity& elasticity, double w, const T& H, const T& V_up, const Length& ell) {
     using std::sqrt;
     const T V_low = V_up - w * ell;
     const T a_up = V_up / H;
@@ -427,7 +428,7 @@ Landing<T> shoot(const Problem& problem,
         V_top[k] = V;
         V_bottom[k] = V - seg.w * seg.length;
         if (problem.depth_dependent) {
-            projection[k] = suspended_projection(seg.elasticity, seg.w, H, V, T(seg.length));
+            projection[k] = suspended_projection(seg.elasticity, seg.w, H, V, seg.length);
             depth = depth + projection[k].z;
             if (line.seabed_contact && value_of(depth) > problem.anchor_depth)
                 depth = T(problem.anchor_depth);
@@ -465,7 +466,7 @@ Landing<T> shoot(const Problem& problem,
     for (std::size_t k = first_suspended; k < n; ++k) {
         if (!problem.depth_dependent) {
             const auto& seg = line.segments[k];
-            projection[k] = suspended_projection(seg.elasticity, seg.w, H, V_top[k], T(seg.length));
+            projection[k] = suspended_projection(seg.elasticity, seg.w, H, V_top[k], seg.length);
         }
         landing.x += projection[k].x;
         landing.z += projection[k].z;

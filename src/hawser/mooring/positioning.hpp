@@ -19,6 +19,8 @@
 #include <string>
 #include <vector>
 
+#include <boost/container/small_vector.hpp>
+
 #include "hawser/core/solve_status.hpp"
 #include "hawser/core/vec.hpp"
 #include "hawser/line/catenary.hpp"
@@ -62,7 +64,7 @@ struct LineForce {
     std::optional<double> safety_factor; ///< breaking strength / fairlead tension [-]
     /// Per segment (anchor first): breaking strength / largest tension in the segment; none when
     /// either is unknown or zero (direct-table lines have no segments) [-].
-    std::vector<std::optional<double>> segment_safety_factors;
+    boost::container::small_vector<std::optional<double>, 8> segment_safety_factors;
 
     /// A broken line is fine (it carries no force); an intact one needs a converged solution.
     [[nodiscard]] bool ok() const noexcept { return !intact || solution.ok(); }
