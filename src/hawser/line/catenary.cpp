@@ -977,18 +977,18 @@ LineSolution solve_line_ends(const LineModel& line,
                         : why;
         return s;
     }
-    if (line.seabed_contact && Z <= X * std::tan(line.seabed_slope)) {
+    if (line.seabed_contact && Z <= X * problem.tan_slope) {
         s.status = SolveStatus::invalid_input;
         s.message = fmt::format("the fairlead lies in or below the seabed: {:.6g} m above the "
                                 "anchor where the seabed, sloping {:.3g} deg, is {:.6g} m above it",
                                 Z,
                                 line.seabed_slope / std::numbers::pi * 180.0,
-                                X * std::tan(line.seabed_slope));
+                                X * problem.tan_slope);
         return s;
     }
     // A line at least as long as the path along the seabed to below the fairlead and straight up
     // is slack (hanging, it needs less than its height): Newton could only drive H to zero.
-    const double seabed_path = X / std::cos(line.seabed_slope);
+    const double seabed_path = X / problem.cos_slope;
     if (line.seabed_contact && line.total_length() >= seabed_path + (Z - X * problem.tan_slope)) {
         if (auto slack = slack_solution(problem, X, Z, options)) return *slack;
     }
@@ -996,7 +996,7 @@ LineSolution solve_line_ends(const LineModel& line,
     double V = 0.0;
     const bool usable_start =
         start && start->x() > 0.0 && std::isfinite(start->x()) && std::isfinite(start->y()) &&
-        (!line.seabed_contact || start->y() > start->x() * std::tan(line.seabed_slope));
+        (!line.seabed_contact || start->y() > start->x() * problem.tan_slope);
     if (usable_start) {
         H = start->x();
         V = start->y();
