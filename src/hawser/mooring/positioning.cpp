@@ -89,6 +89,11 @@ struct Sums {
 
 // Adds one line whose fairlead is at p + a (a = T r, the lever arm in global axes). The fairlead
 // moves by dp + dtheta x a (P.5); in the 3-DOF model it keeps its depth and turns about X3 only.
+void add_force(Sums& sums, const Vec3& a, const Vec3& F) {
+    sums.F += F;
+    sums.M += a.cross(F);
+}
+
 void add_line(Sums& sums, const Vec3& a, const Vec3& F, const Mat3& G, bool six_dof) {
     Mat36 J = Mat36::Zero(); // d fairlead / d(dp, dtheta)
     J.leftCols<3>().setIdentity();
@@ -106,8 +111,7 @@ void add_line(Sums& sums, const Vec3& a, const Vec3& F, const Mat3& G, bool six_
     } else {
         dM.col(yaw) += (cross_matrix(F) * cross_matrix(a)).col(2);
     }
-    sums.F += F;
-    sums.M += a.cross(F);
+    add_force(sums, a, F);
     sums.dF += dF;
     sums.dM += dM;
 }
@@ -213,8 +217,12 @@ MooringForce mooring_force(const std::vector<LineState>& lines,
         const double V = lf.solution.fairlead_vertical;
         lf.force_global = Vec3(H * e.x(), H * e.y(), V); // V pulls the vessel down (X3)
         lf.force_local = T.transpose() * lf.force_global;
-        const Mat3 G = force_gradient(e, H, L, lf.solution.stiffness, vertical_line);
-        add_line(sums, a, lf.force_global, G, six_dof);
+        if (options.stiffness) {
+            const Mat3 G = force_gradient(e, H, L, lf.solution.stiffness, vertical_line);
+            add_line(sums, a, lf.force_global, G, six_dof);
+        } else {
+            add_force(sums, a, lf.force_global);
+        }
     }
 
     // Global axes (P.7), then vessel axes: F_l = T^T F, M_l = T^T M; a body perturbation
@@ -225,10 +233,12 @@ MooringForce mooring_force(const std::vector<LineState>& lines,
     Ad.topLeftCorner<3, 3>() = T;
     Ad.bottomRightCorner<3, 3>() = T;
     result.force = Ad.transpose() * result.force_global;
-    result.stiffness = Ad.transpose() * result.stiffness_global * Ad;
-    result.stiffness.topRightCorner<3, 3>() -= cross_matrix(result.force.head<3>());
-    result.stiffness.bottomRightCorner<3, 3>() -= cross_matrix(result.force.tail<3>());
-    result.d_pose = -result.stiffness * body_rates(pose, six_dof);
+    if (options.stiffness) {
+        result.stiffness = Ad.transpose() * result.stiffness_global * Ad;
+        result.stiffness.topRightCorner<3, 3>() -= cross_matrix(result.force.head<3>());
+        result.stiffness.bottomRightCorner<3, 3>() -= cross_matrix(result.force.tail<3>());
+        result.d_pose = -result.stiffness * body_rates(pose, six_dof);
+    }
     if (!six_dof) {
         loads::restrict_to_plane(result.force);
         loads::restrict_to_plane(result.force_global);

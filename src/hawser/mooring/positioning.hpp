@@ -41,6 +41,10 @@ struct PositioningOptions {
     /// when the lines were last solved close by (a time step before, the mean pose of a
     /// linearisation), slower when far away. The answer is the same to the closure tolerance.
     bool start_from_last_solution = false;
+    /// Assemble the stiffness matrices and d_pose (each line's own 2x2 stiffness is always
+    /// solved for). Off where only the force is wanted, as in the explicit time integration of
+    /// the transient; MooringForce's matrices are then zero.
+    bool stiffness = true;
 };
 
 /// The initial pose of the mooring file: VESSEL POSITION (x1, x2, x3, heading), roll = pitch = 0;

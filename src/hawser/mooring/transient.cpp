@@ -77,6 +77,8 @@ TransientResult simulate_transient(const StaticSystem& intact,
     StaticSystem system = intact;
     // Each step's line solves start from the last step's (updated by the observer).
     system.positioning.start_from_last_solution = true;
+    // The explicit integration needs the forces only, not their derivatives.
+    system.positioning.stiffness = false;
     set_lines_intact(system.lines, options.broken_lines, false);
     const bool six = system.six_dof;
     Mat6 m = mass;

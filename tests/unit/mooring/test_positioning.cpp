@@ -522,5 +522,23 @@ TEST(Positioning, YawRestoringCurveIsMonotonicAndAntisymmetric) {
     EXPECT_TRUE(is_close(-slope, f.stiffness(5, 5), 2e-3, 0.0));
 }
 
+TEST(Positioning, ForceWithoutStiffnessIsTheSameForce) {
+    // The transient asks for the force only: the same sums, no matrices.
+    const auto system = semi_example();
+    const auto lines = initialise_lines(system);
+    for (const bool six : {false, true}) {
+        auto options = dof(six);
+        const auto full = mooring_force(lines, displaced(initial_pose(system)), options);
+        options.stiffness = false;
+        const auto bare = mooring_force(lines, displaced(initial_pose(system)), options);
+        ASSERT_TRUE(full.ok() && bare.ok()) << full.message << bare.message;
+        EXPECT_EQ(bare.force, full.force); // the same line solves, the same additions
+        EXPECT_EQ(bare.force_global, full.force_global);
+        EXPECT_TRUE(bare.stiffness.isZero(0.0));
+        EXPECT_TRUE(bare.d_pose.isZero(0.0));
+        EXPECT_FALSE(full.stiffness.isZero(0.0));
+    }
+}
+
 } // namespace
 } // namespace hawser::mooring
