@@ -2,7 +2,8 @@
 // units and 2 fixed bow tunnels, 14 DOFs) of a drill ship, all three components controlled.
 // Each benchmark cycles through 8 demands; the time is per allocation. `BM_Allocation8`
 // covers the unsaturated case, the heading-priority saturation (step 2 and step 3) and the
-// common factor; `BM_Ata8` adds the demand (2.93) and the pose/velocity derivatives.
+// common factor; `BM_Ata8` adds the demand (2.93) and the pose/velocity derivatives. The
+// `Planned` variants build the allocation plan once and time only its application.
 
 #include <array>
 #include <cmath>
@@ -56,11 +57,14 @@ std::array<Vec3, 8> demands(double scale) {
     return d;
 }
 
-void BM_Allocation8(benchmark::State& state) {
+// `planned`: the plan built once (make_allocation_plan) and applied per demand, as the static
+// system does for the equilibrium and transient solvers; otherwise the wrapper plans every call.
+void run_allocation(benchmark::State& state, bool planned) {
     const ThrusterSystem system = drill_ship();
     const bool saturate = state.range(0) != 0;
     const bool priority = state.range(1) != 0;
     const auto F = demands(saturate ? 25.0 : 1.0);
+    const AllocationPlan plan = make_allocation_plan(system, {true, true, true});
     std::array<int, 4> steps{}; // how many cases end in each SaturationStep
     for (const Vec3& f : F) {   // every case must be in the regime it claims to time
         const auto r = allocate_thrust(system, f, {true, true, true}, priority);
@@ -75,23 +79,37 @@ void BM_Allocation8(benchmark::State& state) {
     state.counters["common_factor"] = steps[3];
     std::size_t i = 0;
     for (auto _ : state) {
-        auto r = allocate_thrust(system, F[i], {true, true, true}, priority);
+        auto r = planned ? allocate_thrust(plan, F[i], priority)
+                         : allocate_thrust(system, F[i], {true, true, true}, priority);
         benchmark::DoNotOptimize(r);
         i = (i + 1) % F.size();
     }
+}
+void BM_Allocation8(benchmark::State& state) {
+    run_allocation(state, false);
+}
+void BM_AllocationPlanned8(benchmark::State& state) {
+    run_allocation(state, true);
 }
 BENCHMARK(BM_Allocation8)
     ->ArgNames({"saturated", "heading_priority"})
     ->Args({0, 1})
     ->Args({1, 1})
     ->Args({1, 0});
+BENCHMARK(BM_AllocationPlanned8)
+    ->ArgNames({"saturated", "heading_priority"})
+    ->Args({0, 1})
+    ->Args({1, 1})
+    ->Args({1, 0});
 
-void BM_Ata8(benchmark::State& state) {
+void run_ata(benchmark::State& state, bool planned) {
     const ThrusterSystem system = drill_ship();
     ThrusterAssistance ata;
     ata.position_gain.diagonal() << 2.0e5, 2.0e5, 5.0e8;
     ata.velocity_gain.diagonal() << 4.0e6, 4.0e6, 1.0e10;
     ata.heading_priority = true;
+    const AllocationPlan plan = make_allocation_plan(system, ata.mask);
+    const AllocationPlan* p = planned ? &plan : nullptr;
     const auto offset = static_cast<double>(state.range(0)); // [m]
     std::array<Vec6, 8> poses;
     for (std::size_t k = 0; k < poses.size(); ++k) {
@@ -105,12 +123,19 @@ void BM_Ata8(benchmark::State& state) {
     state.counters["saturated"] = saturated;
     std::size_t i = 0;
     for (auto _ : state) {
-        auto r = automatic_thrust(ata, &system, poses[i], velocity);
+        auto r = automatic_thrust(ata, &system, poses[i], velocity, {}, p);
         benchmark::DoNotOptimize(r);
         i = (i + 1) % poses.size();
     }
 }
+void BM_Ata8(benchmark::State& state) {
+    run_ata(state, false);
+}
+void BM_AtaPlanned8(benchmark::State& state) {
+    run_ata(state, true);
+}
 // Offsets of 30 m stay within the capacity, 50 m saturate every case (heading priority on).
 BENCHMARK(BM_Ata8)->ArgName("offset_m")->Arg(30)->Arg(50);
+BENCHMARK(BM_AtaPlanned8)->ArgName("offset_m")->Arg(30)->Arg(50);
 
 } // namespace

@@ -21,7 +21,8 @@ ThrustForces thrust_at(const StaticSystem& system, const Vec6& pose, const Vec6&
                          system.assistance ? &*system.assistance : nullptr,
                          pose,
                          velocity,
-                         system.thrust);
+                         system.thrust,
+                         system.allocation ? &*system.allocation : nullptr);
 }
 
 } // namespace
@@ -36,6 +37,12 @@ StaticSystem make_static_system(const MooringSystem& system,
     s.lines = initialise_lines(system, catenary);
     s.thrusters = system.thrusters;
     s.assistance = system.assistance;
+    if (s.assistance) {
+        // The allocation does not depend on the demand: planned once for every evaluation.
+        const ThrusterSystem no_thrusters;
+        s.allocation = make_allocation_plan(
+            s.thrusters ? *s.thrusters : no_thrusters, s.assistance->mask, s.thrust.allocation);
+    }
     s.load_options = load_options;
     s.sea_state = sea_state;
     s.positioning.six_dof = s.six_dof;

@@ -27,6 +27,11 @@ struct StaticSystem {
     std::optional<ThrusterSystem> thrusters;
     std::optional<ThrusterAssistance> assistance;
     ThrustOptions thrust; ///< ATA on/off, allocation parameters
+    /// The ATA's allocation plan (make_allocation_plan of thrusters, assistance->mask and
+    /// thrust.allocation), built once by make_static_system when there is ATA data: every
+    /// thrust evaluation reuses it. Reset (or rebuild) it when thrusters, assistance->mask or
+    /// thrust.allocation are changed afterwards; without it each evaluation builds its own.
+    std::optional<AllocationPlan> allocation;
     loads::VesselLoadModel loads;
     loads::EnvironmentForceOptions load_options;
     env::SeaState sea_state;

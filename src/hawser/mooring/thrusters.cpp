@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <limits>
+#include <stdexcept>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -37,26 +40,6 @@ void set_vector(ThrusterOutput& out, const Vec2& f, double fallback_direction, d
     out.direction =
         out.force > 0.0 ? std::atan2(f.y(), f.x()) : loads::wrapped_angle(fallback_direction);
     out.utilisation = capacity > 0.0 ? out.force / capacity : 0.0;
-}
-
-/// One ATA-controlled thruster: one column of A (fixed) or two (azimuth: along x1 and x2).
-struct Unit {
-    const Thruster* thruster = nullptr;
-    Eigen::Index first = 0; ///< its first column
-    int columns = 1;
-    double capacity = 0.0; ///< [N], >= 0
-};
-
-/// The unit's force components in its columns' frame (fixed: (T, 0)); |.| is its force.
-Vec2 components(const Unit& unit, const VecX& T) {
-    return unit.columns == 2 ? Vec2(T(unit.first), T(unit.first + 1)) : Vec2(T(unit.first), 0.0);
-}
-/// Rows of the same for a matrix with N rows (d T / d F): 2 x 3.
-Eigen::Matrix<double, 2, 3> component_rows(const Unit& unit, const MatX3& dT) {
-    Eigen::Matrix<double, 2, 3> rows = Eigen::Matrix<double, 2, 3>::Zero();
-    rows.row(0) = dT.row(unit.first);
-    if (unit.columns == 2) rows.row(1) = dT.row(unit.first + 1);
-    return rows;
 }
 
 bool within(const Vec2& q, double capacity, const AllocationOptions& options) {
@@ -169,55 +152,54 @@ double AllocationResult::max_utilisation() const {
     return u;
 }
 
-AllocationResult allocate_thrust(const ThrusterSystem& system,
-                                 const Vec3& demand,
-                                 const std::array<bool, 3>& mask,
-                                 bool heading_priority,
-                                 const AllocationOptions& options) {
-    AllocationResult result;
-    std::vector<Eigen::Index> rows; // the controlled components
+AllocationPlan make_allocation_plan(const ThrusterSystem& system,
+                                    const std::array<bool, 3>& mask,
+                                    const AllocationOptions& options) {
+    AllocationPlan plan;
+    plan.mask = mask;
+    plan.rank_tolerance = options.rank_tolerance;
+    Eigen::Index m = 0; // the controlled components
     for (Eigen::Index i = 0; i < 3; ++i) {
-        if (mask[static_cast<std::size_t>(i)]) {
-            rows.push_back(i);
-            result.demand(i) = demand(i);
-        }
+        if (mask[static_cast<std::size_t>(i)]) plan.rows[static_cast<std::size_t>(m++)] = i;
     }
-    const auto m = static_cast<Eigen::Index>(rows.size());
-    result.controlled = static_cast<int>(m);
+    plan.controlled = static_cast<int>(m);
 
-    std::vector<Unit> units;
     Eigen::Index n = 0;
     for (const Thruster& thruster : system.thrusters) {
         if (thruster.control != ThrusterControl::automatic) continue;
-        const int columns = thruster.kind == ThrusterKind::azimuth ? 2 : 1;
-        units.push_back({&thruster, n, columns, std::max(thruster.capacity, 0.0)});
-        n += columns;
-    }
-    result.dofs = static_cast<int>(n);
-
-    // Outputs at zero force; filled below.
-    for (const Unit& unit : units) {
+        AllocationUnit unit;
+        unit.number = thruster.number;
+        unit.first = n;
+        unit.columns = thruster.kind == ThrusterKind::azimuth ? 2 : 1;
+        unit.capacity = std::max(thruster.capacity, 0.0);
+        unit.direction = thruster.direction;
+        unit.axis = unit_vector(thruster.direction);
+        plan.units.push_back(unit);
+        n += unit.columns;
+        // Its output at zero force; allocate_thrust fills in the force.
         ThrusterOutput out;
-        out.number = unit.thruster->number;
-        out.kind = unit.thruster->kind;
-        out.control = unit.thruster->control;
-        out.position = unit.thruster->position;
-        set_vector(out, Vec2::Zero(), unit.thruster->direction, unit.capacity);
-        result.thrusters.push_back(out);
+        out.number = thruster.number;
+        out.kind = thruster.kind;
+        out.control = thruster.control;
+        out.position = thruster.position;
+        set_vector(out, Vec2::Zero(), thruster.direction, unit.capacity);
+        plan.idle.push_back(out);
     }
+    plan.dofs = static_cast<int>(n);
 
     if (m == 0) {
-        result.status = AllocationStatus::no_demand;
-        result.message = "the control mask controls no component: no ATA force";
-        return result;
+        plan.status = AllocationStatus::no_demand;
+        plan.message = "the control mask controls no component: no ATA force";
+        return plan;
     }
-    if (units.empty()) {
-        result.status = AllocationStatus::unlimited;
-        result.delivered = result.demand;
-        for (const Eigen::Index i : rows)
-            result.d_delivered_d_demand(i, i) = 1.0;
-        result.message = "no ATA-controlled thruster (ITHRDP = 2): demand delivered without limits";
-        return result;
+    if (plan.units.empty()) {
+        plan.status = AllocationStatus::unlimited;
+        for (Eigen::Index k = 0; k < m; ++k) {
+            const Eigen::Index i = plan.rows[static_cast<std::size_t>(k)];
+            plan.AP(i, i) = 1.0;
+        }
+        plan.message = "no ATA-controlled thruster (ITHRDP = 2): demand delivered without limits";
+        return plan;
     }
 
     // Full allocation matrix (3 x N), column [e1, e2, r1 e2 - r2 e1] per thruster DOF, and the
@@ -225,27 +207,29 @@ AllocationResult allocate_thrust(const ThrusterSystem& system,
     Mat3X A(3, n);
     VecX sqrt_w(n);
     double length = 0.0;
-    for (const Unit& unit : units) {
-        const Vec2& r = unit.thruster->position;
+    for (std::size_t k = 0; k < plan.units.size(); ++k) {
+        const AllocationUnit& unit = plan.units[k];
+        const Vec2& r = plan.idle[k].position;
         length = std::max(length, r.norm());
         if (unit.columns == 2) {
             A.col(unit.first) = planar_of(r, Vec2::UnitX());
             A.col(unit.first + 1) = planar_of(r, Vec2::UnitY());
             sqrt_w.segment(unit.first, 2).setConstant(unit.capacity);
         } else {
-            A.col(unit.first) = planar_of(r, unit_vector(unit.thruster->direction));
+            A.col(unit.first) = planar_of(r, unit.axis);
             sqrt_w(unit.first) = unit.capacity;
         }
     }
-    result.length_scale = length > 0.0 ? length : fallback_length_scale;
+    plan.length_scale = length > 0.0 ? length : fallback_length_scale;
+    plan.row_scale(planar::yaw) = 1.0 / plan.length_scale;
 
     // Controlled rows, the moment row divided by L so that the rank test compares like with like.
     MatX Ac(m, n);
     VecX row_scale(m);
     for (Eigen::Index k = 0; k < m; ++k) {
-        Ac.row(k) = A.row(rows[static_cast<std::size_t>(k)]);
-        row_scale(k) =
-            rows[static_cast<std::size_t>(k)] == planar::yaw ? 1.0 / result.length_scale : 1.0;
+        const Eigen::Index i = plan.rows[static_cast<std::size_t>(k)];
+        Ac.row(k) = A.row(i);
+        row_scale(k) = plan.row_scale(i);
     }
     const MatX B = row_scale.asDiagonal() * Ac * sqrt_w.asDiagonal();
     const Eigen::JacobiSVD<MatX> svd(B, Eigen::ComputeThinU | Eigen::ComputeThinV);
@@ -255,16 +239,15 @@ AllocationResult allocate_thrust(const ThrusterSystem& system,
     for (Eigen::Index k = 0; k < sigma.size(); ++k) {
         if (sigma_max > 0.0 && sigma(k) > options.rank_tolerance * sigma_max) ++rank;
     }
-    result.rank = rank;
+    plan.rank = rank;
 
     // Pc: N x m, T = Pc Fc.
     MatX Pc;
     if (rank == m && n == m) {
-        result.status = AllocationStatus::direct;
+        plan.status = AllocationStatus::direct;
         Pc = Ac.partialPivLu().inverse();
     } else {
-        result.status =
-            rank == m ? AllocationStatus::minimum_norm : AllocationStatus::least_squares;
+        plan.status = rank == m ? AllocationStatus::minimum_norm : AllocationStatus::least_squares;
         VecX sigma_inv = VecX::Zero(sigma.size());
         for (Eigen::Index k = 0; k < rank; ++k)
             sigma_inv(k) = 1.0 / sigma(k);
@@ -273,157 +256,213 @@ AllocationResult allocate_thrust(const ThrusterSystem& system,
     }
     MatX3 P = MatX3::Zero(n, 3); // N x 3 on the full demand; masked columns zero
     for (Eigen::Index k = 0; k < m; ++k)
-        P.col(rows[static_cast<std::size_t>(k)]) = Pc.col(k);
+        P.col(plan.rows[static_cast<std::size_t>(k)]) = Pc.col(k);
+    for (AllocationUnit& unit : plan.units)
+        unit.map.topRows(unit.columns) = P.middleRows(unit.first, unit.columns);
+    plan.AP = A * P;
+    plan.A = std::move(A);
+    plan.P = std::move(P);
 
-    const Vec3& F = result.demand;
-    const VecX T_full = P * F;
-    if (result.status == AllocationStatus::least_squares) {
-        VecX fc(m);
-        for (Eigen::Index k = 0; k < m; ++k)
-            fc(k) = F(rows[static_cast<std::size_t>(k)]);
-        result.residual = (row_scale.asDiagonal() * (Ac * T_full - fc)).norm();
+    std::string controlled;
+    for (Eigen::Index k = 0; k < m; ++k) {
+        if (k > 0) controlled += '+';
+        controlled += component_name(plan.rows[static_cast<std::size_t>(k)]);
+    }
+    plan.message = fmt::format("{} controlled component(s) ({}), {} thruster DOF(s), rank {}: {}",
+                               m,
+                               controlled,
+                               n,
+                               rank,
+                               to_string(plan.status));
+    return plan;
+}
+
+AllocationResult allocate_thrust(const AllocationPlan& plan,
+                                 const Vec3& demand,
+                                 bool heading_priority,
+                                 const AllocationOptions& options) {
+    AllocationResult result;
+    result.status = plan.status;
+    result.controlled = plan.controlled;
+    result.dofs = plan.dofs;
+    result.rank = plan.rank;
+    result.length_scale = plan.length_scale;
+    for (Eigen::Index i = 0; i < 3; ++i) {
+        if (plan.mask[static_cast<std::size_t>(i)]) result.demand(i) = demand(i);
+    }
+    result.thrusters = plan.idle;
+    if (plan.status == AllocationStatus::no_demand || plan.status == AllocationStatus::unlimited) {
+        if (plan.status == AllocationStatus::unlimited) result.delivered = result.demand;
+        result.d_delivered_d_demand = plan.AP;
+        result.message = plan.message;
+        return result;
     }
 
-    // Saturation (theory.md 2.6.4): T = t T_m + s T_h.
-    const auto all_within = [&](const VecX& T) {
-        return std::all_of(units.begin(), units.end(), [&](const Unit& u) {
-            return within(components(u, T), u.capacity, options);
+    const Vec3& F = result.demand;
+    const std::vector<AllocationUnit>& units = plan.units;
+    if (plan.status == AllocationStatus::least_squares) {
+        // |S (A_c T - F_c)| over the controlled rows, before saturation.
+        const Vec3 error = plan.AP * F - F;
+        Vec3 scaled = Vec3::Zero();
+        for (Eigen::Index k = 0; k < plan.controlled; ++k) {
+            const Eigen::Index i = plan.rows[static_cast<std::size_t>(k)];
+            scaled(i) = plan.row_scale(i) * error(i);
+        }
+        result.residual = scaled.norm();
+    }
+
+    // Saturation (theory.md 2.6.4): T = t T_m + s T_h = P (k .* F) with k = (s, s, t); each
+    // unit's force components are map (k .* F). The free factor phi of the active branch (s, t
+    // or c) scales the part g of the demand: dT/dphi = P g.
+    const auto all_within = [&](const Vec3& f) {
+        return std::all_of(units.begin(), units.end(), [&](const AllocationUnit& u) {
+            return within(u.map * f, u.capacity, options);
         });
     };
-    VecX T = T_full;
-    MatX3 dT = P;
+    Vec3 k = Vec3::Ones();
+    Vec3 g = Vec3::Zero();
     std::size_t active = units.size();
-    if (!all_within(T_full)) {
-        Vec3 F_h = F, F_m = Vec3::Zero();
-        F_h(planar::yaw) = 0.0;
-        F_m(planar::yaw) = F(planar::yaw);
-        const VecX T_h = P * F_h, T_m = P * F_m;
-        MatX3 P_h = P, P_m = MatX3::Zero(n, 3);
-        P_h.col(planar::yaw).setZero();
-        P_m.col(planar::yaw) = P.col(planar::yaw);
-        // The limiting unit's free factor phi (s, t or c) follows from |q| = capacity with
-        // q = t a + s b: d phi / dF = -q^T dq/dF / (q^T dq/dphi). `dq_dphi` is dq/dphi.
-        const auto factor_rate = [&](const Unit& u, const MatX3& dq_dF, const Vec2& dq_dphi) {
-            const Vec2 q = components(u, T);
-            const Eigen::Matrix<double, 2, 3> rows_q = component_rows(u, dq_dF);
-            const double denominator = q.dot(dq_dphi);
-            return denominator != 0.0 ? Eigen::RowVector3d(-(q.transpose() * rows_q) / denominator)
-                                      : Eigen::RowVector3d::Zero().eval();
-        };
-        if (heading_priority && all_within(T_m)) {
+    if (!all_within(F)) {
+        const Vec3 F_h(F(planar::surge), F(planar::sway), 0.0);
+        const Vec3 F_m(0.0, 0.0, F(planar::yaw));
+        if (heading_priority && all_within(F_m)) {
             // Step 2: keep the moment, the largest feasible s in [0, 1].
             double s = 1.0;
-            for (std::size_t k = 0; k < units.size(); ++k) {
-                const Unit& u = units[k];
-                const double s_k =
-                    largest_factor(components(u, T_m), components(u, T_h), u.capacity);
-                if (s_k < s) {
-                    s = s_k;
-                    active = k;
+            for (std::size_t j = 0; j < units.size(); ++j) {
+                const AllocationUnit& u = units[j];
+                const double s_j = largest_factor(u.map * F_m, u.map * F_h, u.capacity);
+                if (s_j < s) {
+                    s = s_j;
+                    active = j;
                 }
             }
             s = std::clamp(s, 0.0, 1.0);
             result.saturation = SaturationStep::force_scaled;
             result.s = s;
-            T = T_m + s * T_h;
-            dT = P_m + s * P_h;
-            if (active < units.size()) {
-                const Unit& u = units[active];
-                dT += T_h * factor_rate(u, dT, components(u, T_h));
-            }
+            k << s, s, 1.0;
+            g = F_h;
         } else if (heading_priority) {
             // Step 3: even s = 0 is infeasible; scale the moment, drop F_h.
             double t = 1.0;
-            for (std::size_t k = 0; k < units.size(); ++k) {
-                const Unit& u = units[k];
-                const double q = components(u, T_m).norm();
+            for (std::size_t j = 0; j < units.size(); ++j) {
+                const AllocationUnit& u = units[j];
+                const double q = (u.map * F_m).norm();
                 if (q > 0.0 && u.capacity / q < t) {
                     t = u.capacity / q;
-                    active = k;
+                    active = j;
                 }
             }
             result.saturation = SaturationStep::moment_scaled;
             result.s = 0.0;
             result.t = t;
-            T = t * T_m;
-            dT = t * P_m;
-            if (active < units.size()) {
-                const Unit& u = units[active];
-                dT += T_m * factor_rate(u, dT, components(u, T_m));
-            }
+            k << 0.0, 0.0, t;
+            g = F_m;
         } else {
             // No heading priority: one common factor keeps the direction of the force vector.
             double c = 1.0;
-            for (std::size_t k = 0; k < units.size(); ++k) {
-                const Unit& u = units[k];
-                const double q = components(u, T_full).norm();
+            for (std::size_t j = 0; j < units.size(); ++j) {
+                const AllocationUnit& u = units[j];
+                const double q = (u.map * F).norm();
                 if (q > 0.0 && u.capacity / q < c) {
                     c = u.capacity / q;
-                    active = k;
+                    active = j;
                 }
             }
             result.saturation = SaturationStep::common_factor;
             result.s = c;
             result.t = c;
-            T = c * T_full;
-            dT = c * P;
-            if (active < units.size()) {
-                const Unit& u = units[active];
-                dT += T_full * factor_rate(u, dT, components(u, T_full));
-            }
+            k.setConstant(c);
+            g = F;
         }
         result.saturated = true;
     }
+    const Vec3 kF = k.cwiseProduct(F);
 
-    for (std::size_t k = 0; k < units.size(); ++k) {
-        const Unit& u = units[k];
-        const Vec2 q = components(u, T);
-        const Vec2 f = u.columns == 2 ? q : q.x() * unit_vector(u.thruster->direction);
-        set_vector(result.thrusters[k], f, u.thruster->direction, u.capacity);
-        result.thrusters[k].limited = k == active;
+    // d delivered / dF = A dT/dF with dT/dF = P diag(k) + (P g) dphi/dF. The limiting unit's
+    // factor follows from |q| = capacity, q = map (k .* F): dphi/dF = -q^T dq/dF / (q^T dq/dphi).
+    result.d_delivered_d_demand = plan.AP * k.asDiagonal();
+    if (active < units.size()) {
+        const AllocationUnit& u = units[active];
+        const Vec2 q = u.map * kF;
+        const double denominator = q.dot(u.map * g);
+        if (denominator != 0.0) {
+            const Eigen::RowVector3d rate = -(q.transpose() * u.map * k.asDiagonal()) / denominator;
+            result.d_delivered_d_demand += (plan.AP * g) * rate;
+        }
     }
-    result.delivered = A * T;
-    result.d_delivered_d_demand = A * dT;
+    result.delivered = plan.AP * kF;
+    for (std::size_t j = 0; j < units.size(); ++j) {
+        const AllocationUnit& u = units[j];
+        const Vec2 q = u.map * kF;
+        const Vec2 f = u.columns == 2 ? q : Vec2(q.x() * u.axis);
+        set_vector(result.thrusters[j], f, u.direction, u.capacity);
+        result.thrusters[j].limited = j == active;
+    }
 
-    std::string controlled;
-    for (const Eigen::Index i : rows)
-        controlled += fmt::format("{}{}", controlled.empty() ? "" : "+", component_name(i));
-    result.message = fmt::format("{} controlled component(s) ({}), {} thruster DOF(s), rank {}: {}",
-                                 m,
-                                 controlled,
-                                 n,
-                                 rank,
-                                 to_string(result.status));
-    if (result.status == AllocationStatus::least_squares) {
-        result.message += fmt::format(
+    // The plan's part of the message, then the demand's: one allocation of the string.
+    constexpr std::size_t tail = 96; // room for either addition below
+    const bool least_squares = plan.status == AllocationStatus::least_squares;
+    result.message.reserve(plan.message.size() + (least_squares ? tail : 0) +
+                           (result.saturated ? tail : 0));
+    result.message = plan.message;
+    auto out = std::back_inserter(result.message);
+    if (least_squares) {
+        fmt::format_to(
+            out,
             " (demand out of reach, residual {:.4g} N with the moment over L = {:.4g} m)",
             result.residual,
             result.length_scale);
     }
     if (result.saturated) {
-        result.message +=
-            fmt::format("; saturated ({}): s = {:.6g}, t = {:.6g}, thruster {} limits",
-                        to_string(result.saturation),
-                        result.s,
-                        result.t,
-                        active < units.size() ? units[active].thruster->number : 0);
+        fmt::format_to(out,
+                       "; saturated ({}): s = {:.6g}, t = {:.6g}, thruster {} limits",
+                       to_string(result.saturation),
+                       result.s,
+                       result.t,
+                       active < units.size() ? units[active].number : 0);
     }
     return result;
+}
+
+AllocationResult allocate_thrust(const ThrusterSystem& system,
+                                 const Vec3& demand,
+                                 const std::array<bool, 3>& mask,
+                                 bool heading_priority,
+                                 const AllocationOptions& options) {
+    return allocate_thrust(
+        make_allocation_plan(system, mask, options), demand, heading_priority, options);
 }
 
 AtaResult automatic_thrust(const ThrusterAssistance& assistance,
                            const ThrusterSystem* thrusters,
                            const Vec6& pose,
                            const Vec6& velocity,
-                           const AllocationOptions& options) {
+                           const AllocationOptions& options,
+                           const AllocationPlan* plan) {
+    if (plan != nullptr && plan->mask != assistance.mask) {
+        throw std::invalid_argument(
+            fmt::format("the allocation plan is for the mask {:d} {:d} {:d}, the ATA's is "
+                        "{:d} {:d} {:d}",
+                        plan->mask[0],
+                        plan->mask[1],
+                        plan->mask[2],
+                        assistance.mask[0],
+                        assistance.mask[1],
+                        assistance.mask[2]));
+    }
     AtaResult result;
     result.demand = ata_demand(assistance, pose, velocity);
-    const ThrusterSystem no_thrusters;
-    result.allocation = allocate_thrust(thrusters != nullptr ? *thrusters : no_thrusters,
-                                        result.demand.demand,
-                                        assistance.mask,
-                                        assistance.heading_priority,
-                                        options);
+    if (plan != nullptr) {
+        result.allocation =
+            allocate_thrust(*plan, result.demand.demand, assistance.heading_priority, options);
+    } else {
+        const ThrusterSystem no_thrusters;
+        result.allocation = allocate_thrust(thrusters != nullptr ? *thrusters : no_thrusters,
+                                            result.demand.demand,
+                                            assistance.mask,
+                                            assistance.heading_priority,
+                                            options);
+    }
     if (thrusters == nullptr && result.allocation.status == AllocationStatus::unlimited) {
         result.allocation.message = "no THRUSTER DATA: demand delivered without limits";
     }
@@ -450,7 +489,8 @@ ThrustForces thrust_forces(const ThrusterSystem* thrusters,
                            const ThrusterAssistance* assistance,
                            const Vec6& pose,
                            const Vec6& velocity,
-                           const ThrustOptions& options) {
+                           const ThrustOptions& options,
+                           const AllocationPlan* plan) {
     ThrustForces result;
     Vec3 planar_force = Vec3::Zero();
     if (thrusters != nullptr) {
@@ -459,7 +499,8 @@ ThrustForces thrust_forces(const ThrusterSystem* thrusters,
     }
     result.ata_active = assistance != nullptr && options.ata_on;
     if (result.ata_active) {
-        result.ata = automatic_thrust(*assistance, thrusters, pose, velocity, options.allocation);
+        result.ata =
+            automatic_thrust(*assistance, thrusters, pose, velocity, options.allocation, plan);
         planar_force += result.ata.delivered;
         result.d_pose = result.ata.d_pose;
         result.d_velocity = result.ata.d_velocity;

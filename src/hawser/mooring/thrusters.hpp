@@ -14,7 +14,9 @@
 //   saturation:        T = t T_m + s T_h (theory.md's closed-form heading-priority algorithm), or
 //                      one common factor s = t without heading priority
 //
-// Pure functions; no state. The ATA on/off switch and the choice of model are the caller's.
+// Pure functions; no state. The ATA on/off switch and the choice of model are the caller's. The
+// allocation splits into a plan (everything but the demand: make_allocation_plan) and its
+// application to one demand, so that repeated evaluations build the plan once.
 
 #include <array>
 #include <string>
@@ -136,10 +138,69 @@ struct AllocationResult {
     [[nodiscard]] double max_utilisation() const; ///< over `thrusters` [-]
 };
 
+/// One ATA-controlled thruster of an allocation plan: a copy of what the per-demand step needs
+/// (no reference to the thruster system, so a plan may outlive or be copied apart from it).
+struct AllocationUnit {
+    int number = 0;         ///< ITHRUS
+    Eigen::Index first = 0; ///< its first column of A and first row of P
+    int columns = 1;        ///< 1: fixed, signed thrust along `axis`; 2: azimuth, along x1 and x2
+    double capacity = 0.0;  ///< FTMAX, >= 0 [N]
+    double direction = 0.0; ///< TDIR, from vessel x1, clockwise [rad]
+    Vec2 axis{1.0, 0.0};    ///< e(TDIR), vessel axes [-]
+    /// Its rows of P: its force components, (T_i, 0) for a fixed unit and (T_i, T_i+1) for an
+    /// azimuth one, are `map * F` (the second row is zero for a fixed unit) [-, -, 1/m].
+    Eigen::Matrix<double, 2, 3> map = Eigen::Matrix<double, 2, 3>::Zero();
+};
+
+/// The part of the allocation (2.94)-(2.97) that does not depend on the demand: the
+/// ATA-controlled units of a thruster system, the allocation matrix A, the rank test of the
+/// scaled, masked matrix and the linear map T = P F. Built once by make_allocation_plan and
+/// applied to any number of demands by allocate_thrust(plan, ...).
+struct AllocationPlan {
+    std::array<bool, 3> mask{true, true, true}; ///< the control mask the plan was built for
+    double rank_tolerance = 0.0;                ///< AllocationOptions::rank_tolerance used [-]
+    AllocationStatus status = AllocationStatus::no_demand;
+    int controlled = 0; ///< m: components the mask controls
+    int dofs = 0;       ///< N: thruster DOFs (fixed 1, azimuth 2)
+    int rank = 0;       ///< rank of the scaled, controlled allocation matrix
+    /// The controlled components (planar indices), the first `controlled` entries.
+    std::array<Eigen::Index, 3> rows{0, 0, 0};
+    /// S per planar component: 1, 1, 1/L (the moment row over the length scale) [-, -, 1/m].
+    Vec3 row_scale = Vec3::Ones();
+    /// L: the largest distance of an ATA thruster from the origin (1 m when all sit there, and
+    /// for no_demand and unlimited) [m].
+    double length_scale = 1.0;
+    std::vector<AllocationUnit> units;          ///< the ATA-controlled thrusters, in file order
+    Eigen::Matrix<double, 3, Eigen::Dynamic> A; ///< 3 x N, all three rows [-, -, m]
+    /// N x 3: T = P F on the full demand, zero columns for masked components [-, -, 1/m].
+    Eigen::Matrix<double, Eigen::Dynamic, 3> P;
+    /// A P = d delivered / d demand of an unsaturated allocation; it delivers AP F.
+    Mat3 AP = Mat3::Zero();
+    std::vector<ThrusterOutput> idle; ///< the units' outputs at zero force, in file order
+    /// The demand-independent part of AllocationResult::message (all of it for no_demand and
+    /// unlimited).
+    std::string message;
+};
+
+/// The allocation plan of the ATA-controlled thrusters (ITHRDP = 2) of `system` under `mask`
+/// (uses options.rank_tolerance; the rest of the options act per demand).
+[[nodiscard]] AllocationPlan make_allocation_plan(const ThrusterSystem& system,
+                                                  const std::array<bool, 3>& mask,
+                                                  const AllocationOptions& options = {});
+
+/// Allocates `demand` by a prebuilt plan (masked components are removed from the allocation,
+/// not only zeroed), then resolves saturation with or without heading priority. The same
+/// result as allocate_thrust(system, demand, plan.mask, ...) for the plan's system, to rounding.
+[[nodiscard]] AllocationResult allocate_thrust(const AllocationPlan& plan,
+                                               const Vec3& demand,
+                                               bool heading_priority,
+                                               const AllocationOptions& options = {});
+
 /// Allocates `demand` (masked components are removed from the allocation, not only zeroed) to
 /// the ATA-controlled thrusters (ITHRDP = 2) of `system`, then resolves saturation with or
 /// without heading priority. A system without ATA-controlled thrusters delivers the masked
-/// demand unlimited (manual 2.6.4.2).
+/// demand unlimited (manual 2.6.4.2). Builds the plan and applies it: for repeated
+/// evaluations, build the plan once with make_allocation_plan.
 [[nodiscard]] AllocationResult allocate_thrust(const ThrusterSystem& system,
                                                const Vec3& demand,
                                                const std::array<bool, 3>& mask,
@@ -161,12 +222,15 @@ struct AtaResult {
 };
 
 /// The ATA at `pose` and `velocity`. `thrusters` null: no THRUSTER DATA, the demand is delivered
-/// unlimited (manual 2.6.4.2).
+/// unlimited (manual 2.6.4.2). `plan`, when given, is make_allocation_plan(*thrusters (an empty
+/// system when null), assistance.mask, options), built once by the caller; null: built here.
+/// Throws std::invalid_argument when the plan's mask is not assistance.mask.
 [[nodiscard]] AtaResult automatic_thrust(const ThrusterAssistance& assistance,
                                          const ThrusterSystem* thrusters,
                                          const Vec6& pose,
                                          const Vec6& velocity,
-                                         const AllocationOptions& options = {});
+                                         const AllocationOptions& options = {},
+                                         const AllocationPlan* plan = nullptr);
 
 struct ThrustOptions {
     bool ata_on = true; ///< ATA SYSTEM ON/OFF (manual 3.4.3.5): off = ATA thrusters give zero
@@ -186,10 +250,12 @@ struct ThrustForces {
 
 /// Manual thrusters plus the ATA. Either pointer may be null (no THRUSTER DATA, no AUTOMATIC
 /// THRUSTER ASSISTANCE DATA); ATA-controlled thrusters give zero when the ATA is absent or off.
+/// `plan`: the ATA's allocation plan as for automatic_thrust (options.allocation), or null.
 [[nodiscard]] ThrustForces thrust_forces(const ThrusterSystem* thrusters,
                                          const ThrusterAssistance* assistance,
                                          const Vec6& pose,
                                          const Vec6& velocity,
-                                         const ThrustOptions& options = {});
+                                         const ThrustOptions& options = {},
+                                         const AllocationPlan* plan = nullptr);
 
 } // namespace hawser::mooring

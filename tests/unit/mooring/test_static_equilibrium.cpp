@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <utility>
 
 #include <gtest/gtest.h>
 
@@ -154,6 +155,93 @@ TEST(StaticEquilibrium, ThrustersAloneThatCannotHoldTheLoadAreReported) {
     const auto e = find_equilibrium(s);
     EXPECT_FALSE(e.ok());
     EXPECT_NE(e.solution.message.find("no equilibrium"), std::string::npos) << e.solution.message;
+}
+
+TEST(StaticEquilibrium, CachedAllocationPlanGivesTheSameThrustAsAFreshOne) {
+    // The spread with four 100 kN ATA azimuths and a manual tunnel: make_static_system plans the
+    // allocation once; without the cached plan every evaluation plans its own.
+    MooringSystem system = test::spread(8);
+    ThrusterSystem thrusters;
+    for (int k = 0; k < 5; ++k) {
+        Thruster t;
+        t.number = k + 1;
+        t.position = Vec2(k < 2 ? 40.0 : -40.0, k % 2 == 0 ? 20.0 : -20.0);
+        t.kind = k < 4 ? ThrusterKind::azimuth : ThrusterKind::fixed;
+        t.control = k < 4 ? ThrusterControl::automatic : ThrusterControl::manual;
+        t.direction = units::from_degrees(90.0);
+        t.capacity = 1.0e5;
+        t.force = 5.0e4;
+        thrusters.thrusters.push_back(t);
+    }
+    system.thrusters = thrusters;
+    ThrusterAssistance ata;
+    ata.position_gain.diagonal() << 1.0e5, 1.0e5, 1.0e8;
+    ata.velocity_gain.diagonal() << 1.0e6, 1.0e6, 1.0e9;
+    ata.target = test::SpreadLayout{}.position;
+    ata.target_heading = units::from_degrees(test::SpreadLayout{}.heading_deg);
+    system.assistance = ata;
+    const StaticSystem cached = make_static_system(system, nullptr, env::SeaState{}, {});
+    ASSERT_TRUE(cached.allocation.has_value());
+    EXPECT_EQ(cached.allocation->status, AllocationStatus::minimum_norm);
+    StaticSystem fresh = cached;
+    fresh.allocation.reset();
+
+    // The same arithmetic on the same numbers, so in practice bit for bit; 1e-14 relative (with
+    // 1e-14 of the largest entry as the floor near zero) admits only a compiler's different
+    // fusing or ordering of the same sums.
+    constexpr double same = 1e-14;
+    const auto expect_same = [&](const auto& a, const auto& b, const char* what) {
+        const double scale = b.cwiseAbs().maxCoeff();
+        for (Eigen::Index i = 0; i < b.size(); ++i)
+            EXPECT_TRUE(is_close(a(i), b(i), same, same * scale)) << what << " entry " << i;
+    };
+    Vec6 velocity = Vec6::Zero();
+    velocity << 0.2, -0.1, 0.0, 0.0, 0.0, 0.002;
+    int saturated = 0;
+    // 0.3 m off: within the 400 kN; 10 m off and turned 5 deg: 1 MN and 8.7 MN m, saturated.
+    for (const auto& [offset, turn] : {std::pair{0.3, 0.0}, std::pair{10.0, 5.0}}) {
+        Vec6 pose = cached.initial_pose;
+        pose.head<2>() += offset * Vec2(0.6, 0.8);
+        pose[5] += units::from_degrees(turn);
+        const StaticForces a = static_forces(cached, pose, velocity);
+        const StaticForces b = static_forces(fresh, pose, velocity);
+        ASSERT_TRUE(a.thrust.ata_active);
+        SCOPED_TRACE(b.thrust.ata.allocation.message);
+        EXPECT_EQ(a.thrust.ata.allocation.message, b.thrust.ata.allocation.message);
+        EXPECT_EQ(a.thrust.ata.allocation.saturation, b.thrust.ata.allocation.saturation);
+        expect_same(a.thrust.force, b.thrust.force, "force");
+        expect_same(a.thrust.d_pose, b.thrust.d_pose, "d_pose");
+        expect_same(a.thrust.d_velocity, b.thrust.d_velocity, "d_velocity");
+        expect_same(positioning_stiffness(cached, pose), positioning_stiffness(fresh, pose), "K");
+        saturated += a.thrust.ata.allocation.saturated ? 1 : 0;
+    }
+    EXPECT_EQ(saturated, 1);
+
+    // ATA switched off after the plan was made: only the manual tunnel, either way.
+    StaticSystem off = cached;
+    off.thrust.ata_on = false;
+    const StaticForces manual = static_forces(off, cached.initial_pose);
+    EXPECT_FALSE(manual.thrust.ata_active);
+    EXPECT_TRUE(is_close(manual.thrust.force(1), 5.0e4, 1e-12, 0.0));
+
+    // ATA data without thrusters: a plan that delivers the demand unlimited; no ATA: no plan.
+    MooringSystem unlimited = system;
+    unlimited.thrusters.reset();
+    const StaticSystem u = make_static_system(unlimited, nullptr, env::SeaState{}, {});
+    ASSERT_TRUE(u.allocation.has_value());
+    EXPECT_EQ(u.allocation->status, AllocationStatus::unlimited);
+    StaticSystem u_fresh = u;
+    u_fresh.allocation.reset();
+    Vec6 pose = u.initial_pose;
+    pose[0] += 10.0;
+    const StaticForces a = static_forces(u, pose, velocity);
+    const StaticForces b = static_forces(u_fresh, pose, velocity);
+    EXPECT_EQ(a.thrust.ata.allocation.message, b.thrust.ata.allocation.message);
+    EXPECT_EQ(a.thrust.force, b.thrust.force);
+    EXPECT_EQ(a.thrust.d_pose, b.thrust.d_pose);
+    MooringSystem without_ata = system;
+    without_ata.assistance.reset();
+    EXPECT_FALSE(make_static_system(without_ata, nullptr, env::SeaState{}, {}).allocation);
 }
 
 TEST(StaticEquilibrium, ExampleSemiInItsStormConverges) {

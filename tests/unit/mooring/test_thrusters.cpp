@@ -5,7 +5,10 @@
 #include <cmath>
 #include <numbers>
 #include <ostream>
+#include <set>
+#include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -566,6 +569,205 @@ TEST(ThrustForces, ManualPlusAtaAndTheSwitch) {
     EXPECT_EQ(on.d_pose, on.ata.d_pose);
     const ThrustForces none = thrust_forces(&s, nullptr, pose, Vec6::Zero());
     EXPECT_EQ(none.force, off.force); // no ATA data: the ATA thrusters give nothing
+}
+
+// The plan-based allocation against the wrapper, which builds the plan and applies it at every
+// call. Both run the same arithmetic on the same numbers, so they agree bit for bit in practice;
+// the tolerance, 1e-14 relative with 1e-14 of the largest entry of the same vector or matrix as
+// the absolute floor (for entries that round to about zero), only admits a compiler fusing or
+// reordering the same few sums differently in the two inlined copies (a few ulps).
+constexpr double same_rounding = 1e-14;
+
+template <typename Matrix>
+void expect_same(const Matrix& actual, const Matrix& expected, const std::string& what) {
+    const double scale = expected.cwiseAbs().maxCoeff();
+    for (Eigen::Index i = 0; i < expected.size(); ++i) {
+        EXPECT_TRUE(is_close(actual(i), expected(i), same_rounding, same_rounding * scale))
+            << what << " entry " << i;
+    }
+}
+
+void expect_same_allocation(const AllocationResult& actual, const AllocationResult& expected) {
+    EXPECT_EQ(actual.status, expected.status);
+    EXPECT_EQ(actual.saturation, expected.saturation);
+    EXPECT_EQ(actual.saturated, expected.saturated);
+    EXPECT_EQ(actual.controlled, expected.controlled);
+    EXPECT_EQ(actual.dofs, expected.dofs);
+    EXPECT_EQ(actual.rank, expected.rank);
+    EXPECT_EQ(actual.message, expected.message);
+    EXPECT_TRUE(is_close(actual.s, expected.s, same_rounding, same_rounding));
+    EXPECT_TRUE(is_close(actual.t, expected.t, same_rounding, same_rounding));
+    EXPECT_EQ(actual.length_scale, expected.length_scale);
+    EXPECT_EQ(actual.demand, expected.demand); // masked, not computed
+    expect_same(actual.delivered, expected.delivered, "delivered");
+    expect_same(actual.d_delivered_d_demand, expected.d_delivered_d_demand, "d delivered");
+    const double force_scale = scaled_norm(expected.demand, expected.length_scale);
+    EXPECT_TRUE(
+        is_close(actual.residual, expected.residual, same_rounding, same_rounding * force_scale));
+    ASSERT_EQ(actual.thrusters.size(), expected.thrusters.size());
+    for (std::size_t k = 0; k < expected.thrusters.size(); ++k) {
+        const ThrusterOutput& a = actual.thrusters[k];
+        const ThrusterOutput& e = expected.thrusters[k];
+        EXPECT_EQ(a.number, e.number);
+        EXPECT_EQ(a.kind, e.kind);
+        EXPECT_EQ(a.control, e.control);
+        EXPECT_EQ(a.position, e.position);
+        EXPECT_EQ(a.limited, e.limited);
+        const double capacity = e.utilisation > 0.0 ? e.force / e.utilisation : e.force;
+        for (Eigen::Index i = 0; i < 2; ++i) {
+            EXPECT_TRUE(is_close(
+                a.force_vector(i), e.force_vector(i), same_rounding, same_rounding * capacity))
+                << "thruster " << e.number;
+        }
+        EXPECT_TRUE(is_close(a.force, e.force, same_rounding, same_rounding * capacity));
+        EXPECT_TRUE(is_close(a.direction, e.direction, same_rounding, same_rounding * pi));
+        EXPECT_TRUE(is_close(a.utilisation, e.utilisation, same_rounding, same_rounding));
+    }
+}
+
+TEST(AllocationPlan, OnePlanForManyDemandsEqualsTheWrapperInEveryCase) {
+    // One plan per thruster set and mask, applied to every demand in turn: the plan does not
+    // depend on the demand, and applying it leaves nothing behind for the next one.
+    ThrusterSystem by_hand; // 3 DOFs for 3 components: direct
+    by_hand.thrusters = {thruster(1, -40.0, 0.0, 90.0, fixed, 200.0),
+                         thruster(2, 40.0, 0.0, 90.0, fixed, 200.0),
+                         thruster(3, 0.0, 0.0, 0.0, fixed, 500.0)};
+    ThrusterSystem in_line; // rank 1: least squares
+    in_line.thrusters = {thruster(1, -50.0, 0.0, 0.0, fixed, 500.0),
+                         thruster(2, 0.0, 0.0, 0.0, fixed, 500.0),
+                         thruster(3, 50.0, 0.0, 0.0, fixed, 500.0)};
+    ThrusterSystem two_tunnels; // 2 DOFs for 3 components: least squares
+    two_tunnels.thrusters = {thruster(1, -40.0, 0.0, 90.0, fixed, 200.0),
+                             thruster(2, 40.0, 0.0, 90.0, fixed, 200.0)};
+    ThrusterSystem stern; // heading control only: direct
+    stern.thrusters = {thruster(1, -100.0, 0.0, 90.0, fixed, 300.0)};
+    struct Case {
+        std::string name;
+        ThrusterSystem system;
+        std::array<bool, 3> mask;
+    };
+    const std::vector<Case> cases = {{"by_hand", by_hand, all_three},
+                                     {"fixed", fixed_set(), all_three},
+                                     {"azimuth", azimuth_set(), all_three},
+                                     {"mixed", mixed_set(), all_three},
+                                     {"mixed_surge_sway", mixed_set(), {true, true, false}},
+                                     {"in_line", in_line, all_three},
+                                     {"two_tunnels", two_tunnels, all_three},
+                                     {"stern_yaw", stern, {false, false, true}},
+                                     {"no_thrusters", ThrusterSystem{}, all_three},
+                                     {"nothing_controlled", azimuth_set(), {false, false, false}}};
+    // Feasible ones, the demands that saturate in the heading-priority steps 2 and 3 above, and
+    // a ring of large ones.
+    std::vector<Vec3> demands = {Vec3(1.0e5, 6.0e4, 1.2e6),
+                                 Vec3(-3.0e5, 1.0e5, 2.0e6),
+                                 Vec3(2.5e6, 1.0e6, 3.0e7),
+                                 Vec3(2.0e5, 1.0e5, 2.5e8),
+                                 Vec3::Zero()};
+    for (int k = 0; k < 8; ++k) {
+        const double a = deg(45.0 * k);
+        demands.emplace_back(4.0e6 * std::cos(a), 3.0e6 * std::sin(a), 2.0e8 * std::sin(2.7 * a));
+    }
+    std::set<std::pair<AllocationStatus, SaturationStep>> met;
+    for (const Case& c : cases) {
+        const AllocationPlan plan = make_allocation_plan(c.system, c.mask);
+        for (std::size_t k = 0; k < demands.size(); ++k) {
+            for (const bool priority : {true, false}) {
+                SCOPED_TRACE(c.name + ", demand " + std::to_string(k) +
+                             (priority ? ", heading priority" : ", no priority"));
+                const AllocationResult planned = allocate_thrust(plan, demands[k], priority);
+                const AllocationResult fresh =
+                    allocate_thrust(c.system, demands[k], c.mask, priority);
+                expect_same_allocation(planned, fresh);
+                met.emplace(planned.status, planned.saturation);
+            }
+        }
+    }
+    using enum AllocationStatus;
+    using enum SaturationStep;
+    for (const auto& expected : {std::pair{direct, none},
+                                 std::pair{minimum_norm, none},
+                                 std::pair{least_squares, none},
+                                 std::pair{minimum_norm, force_scaled},
+                                 std::pair{minimum_norm, moment_scaled},
+                                 std::pair{minimum_norm, common_factor},
+                                 std::pair{least_squares, common_factor},
+                                 std::pair{unlimited, none},
+                                 std::pair{no_demand, none}}) {
+        EXPECT_EQ(met.count(expected), 1U)
+            << to_string(expected.first) << " with " << to_string(expected.second) << " not met";
+    }
+}
+
+TEST(AllocationPlan, HoldsTheLinearMapOfTheDemand) {
+    // The mixed set under surge and sway: 2 azimuths (4 DOFs) and 2 fixed units, 6 DOFs.
+    const AllocationPlan plan = make_allocation_plan(mixed_set(), {true, true, false});
+    EXPECT_EQ(plan.status, AllocationStatus::minimum_norm);
+    EXPECT_EQ(plan.controlled, 2);
+    EXPECT_EQ(plan.dofs, 6);
+    EXPECT_EQ(plan.rank, 2);
+    ASSERT_EQ(plan.units.size(), 4U); // the manual thruster takes no part
+    ASSERT_EQ(plan.P.rows(), 6);
+    EXPECT_EQ(plan.P.col(planar::yaw).cwiseAbs().maxCoeff(), 0.0); // the masked column
+    // A P is the identity on the controlled rows (SVD rounding, cond ~ 10, as above).
+    const Mat3 AP = plan.A * plan.P;
+    EXPECT_EQ(plan.AP, AP);
+    for (Eigen::Index i = 0; i < 2; ++i) {
+        for (Eigen::Index j = 0; j < 2; ++j)
+            EXPECT_TRUE(is_close(plan.AP(i, j), i == j ? 1.0 : 0.0, 0.0, 1e-12)) << i << j;
+    }
+    // Each unit's map is its rows of P; a fixed unit's second row is zero.
+    for (const AllocationUnit& u : plan.units) {
+        EXPECT_TRUE(
+            (u.map.topRows(u.columns).array() == plan.P.middleRows(u.first, u.columns).array())
+                .all())
+            << u.number;
+        if (u.columns == 1) {
+            EXPECT_EQ(u.map.row(1).cwiseAbs().maxCoeff(), 0.0) << u.number;
+        }
+    }
+    EXPECT_EQ(plan.message.find("2 controlled component(s) (surge+sway), 6 thruster DOF(s)"), 0U)
+        << plan.message;
+}
+
+TEST(AllocationPlan, AutomaticThrustWithAPlanEqualsWithout) {
+    const ThrusterSystem s = azimuth_set();
+    Vec6 velocity = Vec6::Zero();
+    velocity << 0.1, -0.05, 0.0, 0.0, 0.0, 0.001;
+    Vec6 near = Vec6::Zero(), far = Vec6::Zero(), turned = Vec6::Zero();
+    near << 11.0, -4.0, 0.0, 0.0, 0.0, deg(32.0);    // unsaturated
+    far << 40.0, -25.0, 0.0, 0.0, 0.0, deg(33.0);    // steps 2 / common factor
+    turned << 11.0, -4.0, 0.0, 0.0, 0.0, deg(100.0); // step 3
+    for (const bool priority : {true, false}) {
+        ThrusterAssistance a = assistance();
+        a.heading_priority = priority;
+        const AllocationPlan plan = make_allocation_plan(s, a.mask);
+        const AllocationPlan none = make_allocation_plan(ThrusterSystem{}, a.mask);
+        for (const Vec6& pose : {near, far, turned}) {
+            for (const bool with_thrusters : {true, false}) {
+                const ThrusterSystem* thrusters = with_thrusters ? &s : nullptr;
+                const AllocationPlan* p = with_thrusters ? &plan : &none;
+                const AtaResult planned = automatic_thrust(a, thrusters, pose, velocity, {}, p);
+                const AtaResult fresh = automatic_thrust(a, thrusters, pose, velocity);
+                SCOPED_TRACE(fresh.allocation.message);
+                expect_same_allocation(planned.allocation, fresh.allocation);
+                EXPECT_EQ(planned.delivered, planned.allocation.delivered);
+                expect_same(planned.d_pose, fresh.d_pose, "d_pose");
+                expect_same(planned.d_velocity, fresh.d_velocity, "d_velocity");
+                EXPECT_EQ(planned.derivatives_exact, fresh.derivatives_exact);
+                // thrust_forces passes the plan on.
+                const ThrustForces forces = thrust_forces(thrusters, &a, pose, velocity, {}, p);
+                expect_same(forces.force, thrust_forces(thrusters, &a, pose, velocity).force, "F");
+            }
+        }
+    }
+}
+
+TEST(AllocationPlan, APlanForAnotherMaskIsRejected) {
+    const ThrusterSystem s = azimuth_set();
+    const ThrusterAssistance a = assistance(); // all three components
+    const AllocationPlan plan = make_allocation_plan(s, {true, true, false});
+    EXPECT_THROW((void)automatic_thrust(a, &s, Vec6::Zero(), Vec6::Zero(), {}, &plan),
+                 std::invalid_argument);
 }
 
 TEST(ExampleDeck, SemiThrustersAndAssistance) {
