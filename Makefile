@@ -23,11 +23,12 @@ run: build
 test: build fuzz
 	@ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS) -LE long
 
-# Short libFuzzer runs of every reader (seeded with the example decks); FUZZ_SECONDS each.
+# Short libFuzzer runs of every reader (seeded with the example decks); FUZZ_SECONDS each, JOBS
+# readers at a time (each run is one process on one core).
 fuzz: deps
 	@cmake --preset fuzz > /dev/null
 	@cmake --build --preset fuzz -j $(JOBS)
-	@scripts/run-fuzz.sh $(FUZZ_BUILD) $(FUZZ_SECONDS)
+	@scripts/run-fuzz.sh $(FUZZ_BUILD) $(FUZZ_SECONDS) $(JOBS)
 
 bench: build
 	@$(BUILD)/bench/hawser_bench --benchmark_min_time=0.2
