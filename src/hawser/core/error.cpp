@@ -5,7 +5,9 @@
 namespace hawser {
 
 std::string SourceLocation::to_string() const {
-    std::string text = file.empty() ? std::string("<input>") : file;
+    if (file.empty())
+        return field.empty() ? std::string("<input>") : fmt::format("field '{}'", field);
+    std::string text = file;
     if (line > 0) {
         text += fmt::format(":{}", line);
         if (column > 0) text += fmt::format(":{}", column);
@@ -20,6 +22,10 @@ std::string InputError::describe() const {
     return fmt::format("{}: error: {}", where_.to_string(), what());
 }
 
+InputError invalid_value(std::string_view field, const std::string& message) {
+    return InputError(SourceLocation({}, 0, 0, std::string(field)), message);
+}
+
 ConvergenceError::ConvergenceError(std::string solver,
                                    int iterations,
                                    double residual,
@@ -28,5 +34,14 @@ ConvergenceError::ConvergenceError(std::string solver,
       residual_(residual) {}
 
 NotApplicable::NotApplicable(const std::string& reason) : std::runtime_error(reason) {}
+
+InternalError::InternalError(const std::string& message) : std::logic_error(message) {}
+
+namespace detail {
+void assertion_failed(const char* condition, const char* file, int line, std::string_view message) {
+    throw InternalError(
+        fmt::format("internal error at {}:{}: {} ({} is false)", file, line, message, condition));
+}
+} // namespace detail
 
 } // namespace hawser
