@@ -70,3 +70,22 @@ add_test(NAME cli_motion_command
                  ${PROJECT_SOURCE_DIR}/examples/semi-400m/case.toml
                  ${CMAKE_CURRENT_BINARY_DIR}/motion-out)
 set_tests_properties(cli_motion_command PROPERTIES LABELS regression)
+
+# Golden files of whole analyses (tests/regression/README.md): one test per file, picked up by the
+# glob, so a new golden file needs no edit here (CONFIGURE_DEPENDS re-globs at build time).
+file(GLOB hawser_golden_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/regression/*/*.json)
+foreach(golden ${hawser_golden_files})
+    get_filename_component(golden_name ${golden} NAME_WE)
+    get_filename_component(golden_case ${golden} DIRECTORY)
+    get_filename_component(golden_case ${golden_case} NAME)
+    add_test(NAME golden_${golden_case}_${golden_name}
+             COMMAND ${PROJECT_SOURCE_DIR}/scripts/golden.py compare ${golden}
+                     --hawser $<TARGET_FILE:hawser>)
+    set_tests_properties(golden_${golden_case}_${golden_name} PROPERTIES LABELS regression)
+endforeach()
+
+# The comparator itself, on saved outputs: a 1 % change of an LF standard deviation or of a line
+# tension fails and is named, an unchanged copy passes.
+add_test(NAME golden_comparator_self_test
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regression/test_golden.py)
+set_tests_properties(golden_comparator_self_test PROPERTIES LABELS unit)
