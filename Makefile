@@ -6,7 +6,7 @@ HAWSER := $(BUILD)/hawser
 EXAMPLE := examples/semi-400m
 FUZZ_SECONDS ?= 10
 
-.PHONY: all deps build run test fuzz bench format clean
+.PHONY: all deps build run test regold fuzz bench format clean
 
 all: build
 
@@ -22,6 +22,13 @@ run: build
 
 test: build fuzz
 	@ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS) -LE long
+
+# Rewrites the expected part of every golden file (tests/regression/) from the current executable,
+# keeping the tolerances; review the diff (`git diff tests/regression`) like code.
+regold:
+	@cmake --preset release > /dev/null
+	@cmake --build --preset release -j $(JOBS) --target hawser
+	@scripts/golden.py regen --hawser $(HAWSER)
 
 # Short libFuzzer runs of every reader (seeded with the example decks); FUZZ_SECONDS each, JOBS
 # readers at a time (each run is one process on one core).
