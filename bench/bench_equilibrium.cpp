@@ -14,19 +14,26 @@ namespace {
 
 using namespace hawser;
 
-mooring::StaticSystem example(bool six_dof) {
+struct Example {
+    mooring::PositioningSystem system;
+    mooring::SeaStateLoads loads;
+};
+
+Example example(bool six_dof) {
     const auto c = io::load_case(std::filesystem::path(HAWSER_SOURCE_DIR) / "examples" /
                                  "semi-400m" / "case.toml");
     auto options = c.file.force_options;
-    options.six_dof = six_dof;
-    return mooring::make_static_system(c.mooring, &*c.vessel, c.sea_state, options);
+    options.dof = DofModel::with_six_dof(six_dof);
+    Example e{mooring::make_positioning_system(c.mooring, &*c.vessel, options), {}};
+    e.loads = mooring::SeaStateLoads(e.system, c.sea_state);
+    return e;
 }
 
 void equilibrium(benchmark::State& state, bool six_dof) {
-    const auto system = example(six_dof);
+    const auto [system, loads] = example(six_dof);
     int iterations = 0;
     for (auto _ : state) {
-        const auto e = mooring::find_equilibrium(system);
+        const auto e = mooring::find_equilibrium(system, loads);
         iterations = e.solution.iterations;
         benchmark::DoNotOptimize(e.solution.pose);
     }

@@ -18,18 +18,20 @@ using namespace hawser;
 
 struct Example {
     vessel::Vessel vessel;
-    mooring::StaticSystem system;
+    mooring::PositioningSystem system;
+    mooring::SeaStateLoads loads;
     Vec6 mean_pose;
 };
 
 Example example(bool six_dof) {
     const auto c = io::load_case(std::filesystem::path(HAWSER_SOURCE_DIR) / "examples" /
                                  "semi-400m" / "case.toml");
-    Example e{*c.vessel, {}, Vec6::Zero()};
+    Example e{*c.vessel, {}, {}, Vec6::Zero()};
     auto options = c.file.force_options;
-    options.six_dof = six_dof;
-    e.system = mooring::make_static_system(c.mooring, &e.vessel, c.sea_state, options);
-    e.mean_pose = mooring::find_equilibrium(e.system).solution.pose;
+    options.dof = DofModel::with_six_dof(six_dof);
+    e.system = mooring::make_positioning_system(c.mooring, &e.vessel, options);
+    e.loads = mooring::SeaStateLoads(e.system, c.sea_state);
+    e.mean_pose = mooring::find_equilibrium(e.system, e.loads).solution.pose;
     return e;
 }
 
@@ -38,8 +40,8 @@ void motion(benchmark::State& state, bool six_dof, bool with_equilibrium) {
     int iterations = 0;
     for (auto _ : state) {
         Vec6 pose = e.mean_pose;
-        if (with_equilibrium) pose = mooring::find_equilibrium(e.system).solution.pose;
-        const auto m = response::motion_analysis(e.system, e.vessel, pose);
+        if (with_equilibrium) pose = mooring::find_equilibrium(e.system, e.loads).solution.pose;
+        const auto m = response::motion_analysis(e.system, e.loads, e.vessel, pose);
         iterations = m.lf ? m.lf->iterations : -1;
         benchmark::DoNotOptimize(m.components);
     }

@@ -21,21 +21,23 @@ using namespace hawser;
 
 struct Example {
     io::LoadedCase c;
-    mooring::StaticSystem system;
+    mooring::PositioningSystem system;
+    mooring::SeaStateLoads loads;
 };
 
 Example example() {
     Example e{io::load_case(std::filesystem::path(HAWSER_SOURCE_DIR) / "examples" / "semi-400m" /
                             "case.toml"),
+              {},
               {}};
-    e.system = mooring::make_static_system(
-        e.c.mooring, &*e.c.vessel, e.c.sea_state, e.c.file.force_options);
+    e.system = mooring::make_positioning_system(e.c.mooring, &*e.c.vessel, e.c.file.force_options);
+    e.loads = mooring::SeaStateLoads(e.system, e.c.sea_state);
     return e;
 }
 
 void BM_TransientBreakMostLoaded200s(benchmark::State& state) {
     const auto e = example();
-    const auto intact = mooring::find_equilibrium(e.system);
+    const auto intact = mooring::find_equilibrium(e.system, e.loads);
     if (!intact.ok()) {
         state.SkipWithError("no intact equilibrium");
         return;
@@ -54,7 +56,8 @@ void BM_TransientBreakMostLoaded200s(benchmark::State& state) {
     const Mat6 mass = mooring::virtual_mass(*e.c.vessel);
     int steps = 0;
     for (auto _ : state) {
-        const auto r = mooring::simulate_transient(e.system, mass, intact.solution.pose, o);
+        const auto r =
+            mooring::simulate_transient(e.system, e.loads, mass, intact.solution.pose, o);
         if (!r.ok()) {
             state.SkipWithError(r.message.c_str());
             return;

@@ -46,7 +46,7 @@ void force_and_stiffness(benchmark::State& state, bool six_dof) {
     const auto lines = example_lines(initial);
     const auto cases = poses(initial);
     mooring::PositioningOptions options;
-    options.six_dof = six_dof;
+    options.dof = DofModel::with_six_dof(six_dof);
     for (const auto& pose : cases) { // every case must solve, or the timing means nothing
         const auto f = mooring::mooring_force(lines, pose, options);
         if (!f.ok()) {

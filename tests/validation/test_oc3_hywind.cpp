@@ -110,7 +110,7 @@ TEST(Oc3Hywind, SixBySixMooringStiffness) {
     const auto system = oc3_system();
     const auto lines = mooring::initialise_lines(system);
     mooring::PositioningOptions options;
-    options.six_dof = true;
+    options.dof = DofModel::full();
     const auto f = mooring::mooring_force(lines, mooring::initial_pose(system), options);
     ASSERT_TRUE(f.ok()) << f.message;
     // Ours (x forward, y starboard, z down) is the published frame turned 180 deg about x:

@@ -12,14 +12,13 @@ namespace hawser::cli {
 
 LoadedSystem
 load_system(const std::string& case_file, bool ata_off, const std::vector<int>& broken) {
-    LoadedSystem l{io::load_case(case_file), {}};
+    LoadedSystem l{io::load_case(case_file), {}, {}};
     for (const auto& w : l.c.warnings)
         fmt::print(stderr, "{}\n", w.describe());
     try {
-        l.system = mooring::make_static_system(l.c.mooring,
-                                               l.c.vessel ? &*l.c.vessel : nullptr,
-                                               l.c.sea_state,
-                                               l.c.file.force_options);
+        l.system = mooring::make_positioning_system(
+            l.c.mooring, l.c.vessel ? &*l.c.vessel : nullptr, l.c.file.force_options);
+        l.loads = mooring::SeaStateLoads(l.system, l.c.sea_state);
     } catch (const std::invalid_argument& e) {
         throw InputError({l.c.file.path.string(), 0, 0}, e.what());
     }

@@ -17,7 +17,8 @@ namespace hawser::cli {
 
 struct LoadedSystem {
     io::LoadedCase c;
-    mooring::StaticSystem system;
+    mooring::PositioningSystem system;
+    mooring::SeaStateLoads loads;
 };
 
 /// Reads `case_file` (its warnings to stderr), builds the static system, switches the ATA off on

@@ -49,7 +49,7 @@ int run_forces(const ForcesArgs& args) {
                                         Vec6::Zero())
                      .force;
     }
-    auto table = report::external_forces(forces, pose, c.file.force_options.six_dof, thrust);
+    auto table = report::external_forces(forces, pose, c.file.force_options.dof.six(), thrust);
     if (!c.vessel)
         table.warnings.insert(
             table.warnings.begin(),

@@ -54,8 +54,8 @@ LoadedSystem load(const CaseArgs& args) {
 
 int run_equilibrium(const CaseArgs& args) {
     const auto l = load(args);
-    const bool six = l.system.six_dof;
-    const auto e = mooring::find_equilibrium(l.system);
+    const bool six = l.system.dof.six();
+    const auto e = mooring::find_equilibrium(l.system, l.loads);
     const auto point = reference_point(l, args.reference);
     std::optional<mooring::ReferencePointForce> at_point;
     if (point)
@@ -85,9 +85,7 @@ int run_equilibrium(const CaseArgs& args) {
 int run_stiffness(const CaseArgs& args) {
     const auto l = load(args);
     const Mat6 k = mooring::positioning_stiffness(l.system, l.system.initial_pose);
-    const std::vector<Eigen::Index> order = l.system.six_dof
-                                                ? std::vector<Eigen::Index>{0, 1, 2, 3, 4, 5}
-                                                : std::vector<Eigen::Index>{0, 1, 5};
+    const auto order = l.system.dof.components();
     constexpr std::array<const char*, 6> names = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
     if (args.json) {
         nlohmann::json j;
@@ -294,14 +292,14 @@ int run_transient(const CaseArgs& args) {
     o.offset_direction = units::from_degrees(args.direction_deg);
     if (!args.fixed_point.empty()) o.fixed_point = vector_option("--fixed-point", args.fixed_point);
     // The lines break with the vessel at rest in its intact equilibrium (manual 2.5.2).
-    const auto intact = mooring::find_equilibrium(l.system);
+    const auto intact = mooring::find_equilibrium(l.system, l.loads);
     if (!intact.ok()) {
         fmt::print(stderr, "*** Equilibrium position not found ***\n{}\n", intact.solution.message);
         return 1;
     }
     mooring::TransientResult r;
     try {
-        r = mooring::simulate_transient(l.system, mass, intact.solution.pose, o);
+        r = mooring::simulate_transient(l.system, l.loads, mass, intact.solution.pose, o);
     } catch (const std::invalid_argument& e) {
         throw InputError({}, e.what());
     }

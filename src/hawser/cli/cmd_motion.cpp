@@ -72,7 +72,7 @@ Vec3 parse_point(const std::string& text) {
 int run_motion(const MotionArgs& args) {
     const LoadedSystem l = load_system(args.case_file, args.ata_off, args.broken);
     const io::LoadedCase& c = l.c;
-    const mooring::StaticSystem& system = l.system;
+    const mooring::PositioningSystem& system = l.system;
     const SourceLocation at{c.file.path.string(), 0, 0};
     if (!c.vessel) throw InputError(at, "the motion needs a vessel (its RAOs and mass)");
 
@@ -95,7 +95,7 @@ int run_motion(const MotionArgs& args) {
         options.direction = units::from_degrees(*args.direction_deg);
     }
 
-    const auto equilibrium = mooring::find_equilibrium(system);
+    const auto equilibrium = mooring::find_equilibrium(system, l.loads);
     if (!equilibrium.ok()) {
         fmt::print(stderr,
                    "*** Equilibrium position not found ***\n{}\n",
@@ -106,7 +106,8 @@ int run_motion(const MotionArgs& args) {
 
     response::MotionResult result;
     try {
-        result = response::motion_analysis(system, *c.vessel, equilibrium.solution.pose, options);
+        result = response::motion_analysis(
+            system, l.loads, *c.vessel, equilibrium.solution.pose, options);
     } catch (const std::invalid_argument& e) {
         throw InputError(at, e.what());
     }

@@ -68,11 +68,11 @@ int run_move(const MoveArgs& args) {
         throw InputError({"move", 0, 0}, "give the new position with --to or the move with --by");
     auto l = load_system(args.case_file, args.ata_off, args.broken);
     auto& system = l.system;
-    const bool six = system.six_dof;
+    const bool six = system.dof.six();
 
     Vec6 from = system.initial_pose;
     if (args.from_equilibrium) {
-        const auto e = mooring::find_equilibrium(system);
+        const auto e = mooring::find_equilibrium(system, l.loads);
         if (!e.ok()) {
             fmt::print(stderr,
                        "*** Equilibrium position not found ***\n{}\n",
@@ -106,9 +106,9 @@ int run_move(const MoveArgs& args) {
     std::optional<mooring::Equilibrium> e;
     if (args.equilibrium && move.ok()) {
         // The moved system: its lines as the move left them, from where the move put the vessel.
-        mooring::StaticSystem moved = system;
+        mooring::PositioningSystem moved = system;
         moved.lines = move.lines;
-        e = mooring::find_equilibrium(moved, move.pose_after);
+        e = mooring::find_equilibrium(moved, l.loads, move.pose_after);
     }
 
     if (args.json) {

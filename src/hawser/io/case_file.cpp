@@ -328,7 +328,7 @@ CaseFile read_case_text(std::string_view text, const std::filesystem::path& path
         read_statistics(sub_table(*node, "statistics", path), c.motion_options, path);
     if (const auto* node = root.get("motion"))
         read_motion(sub_table(*node, "motion", path), c.motion_options, path);
-    c.force_options.six_dof = c.dof == six_dof;
+    c.force_options.dof = DofModel::with_six_dof(c.dof == six_dof);
     c.force_options.gravity = c.constants.gravity;
     return c;
 }

@@ -56,7 +56,8 @@ DampingForce original_damping(const vessel::Damping& damping, const Vec6& v) {
     return result;
 }
 
-DampingForce extended_damping(const vessel::Damping& damping, const Vec6& v, bool six_dof) {
+DampingForce extended_damping(const vessel::Damping& damping, const Vec6& v, DofModel dof) {
+    const bool six_dof = dof.six();
     using namespace component;
     DampingForce result;
     if (six_dof) {
@@ -94,10 +95,8 @@ DampingForce extended_damping(const vessel::Damping& damping, const Vec6& v, boo
         const Vec3 dF = d_translational.block<3, 1>(0, j);
         result.d_velocity.block<3, 1>(3, j) += r.cross(dF);
     }
-    if (!six_dof) {
-        restrict_to_plane(result.force);
-        restrict_to_plane(result.d_velocity);
-    }
+    dof.restrict(result.force);
+    dof.restrict(result.d_velocity);
     return result;
 }
 
@@ -148,9 +147,9 @@ CurrentForce current_force(const CurrentCoefficients& coefficients,
 DampingForce damping_force(const vessel::Damping& damping,
                            const Vec6& velocity,
                            DampingModel model,
-                           bool six_dof) {
+                           DofModel dof) {
     if (model == DampingModel::original) return original_damping(damping, velocity);
-    return extended_damping(damping, velocity, six_dof);
+    return extended_damping(damping, velocity, dof);
 }
 
 StiffnessForce hydrostatic_force(const Mat3& hydrostatic, const Vec6& pose) {

@@ -10,6 +10,7 @@
 
 #include <optional>
 
+#include "hawser/core/dof.hpp"
 #include "hawser/core/vec.hpp"
 #include "hawser/vessel/interpolation.hpp"
 #include "hawser/vessel/vessel.hpp"
@@ -62,7 +63,7 @@ struct DampingForce {
 [[nodiscard]] DampingForce damping_force(const vessel::Damping& damping,
                                          const Vec6& velocity,
                                          DampingModel model,
-                                         bool six_dof);
+                                         DofModel dof);
 
 /// Force that depends on pose only.
 struct StiffnessForce {

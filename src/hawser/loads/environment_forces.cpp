@@ -11,11 +11,10 @@ namespace hawser::loads {
 
 namespace {
 
-void restrict(SourceForce& source, bool six_dof) {
-    if (six_dof) return;
-    restrict_to_plane(source.force);
-    restrict_to_plane(source.d_pose);
-    restrict_to_plane(source.d_velocity);
+void restrict(SourceForce& source, DofModel dof) {
+    dof.restrict(source.force);
+    dof.restrict(source.d_pose);
+    dof.restrict(source.d_velocity);
 }
 
 } // namespace
@@ -83,7 +82,7 @@ EnvironmentForces environment_forces(const VesselLoadModel& model,
                                      const Vec6& velocity,
                                      const EnvironmentForceOptions& options) {
     EnvironmentForces result;
-    const bool six = options.six_dof;
+    const DofModel dof = options.dof;
 
     if (sea_state.wind && sea_state.wind->speed > 0.0) {
         if (model.wind) {
@@ -124,7 +123,7 @@ EnvironmentForces environment_forces(const VesselLoadModel& model,
                 mean_wave_drift(*weights, *model.drift, current, pose, velocity, drift_options);
             result.wave_drift = {true, d.force, d.d_pose, d.d_velocity};
             result.wave_drift_damping = d.damping;
-            if (!six) restrict_to_plane(result.wave_drift_damping);
+            dof.restrict(result.wave_drift_damping);
             for (auto& w : d.warnings)
                 result.warnings.push_back(std::move(w));
         } else {
@@ -134,16 +133,16 @@ EnvironmentForces environment_forces(const VesselLoadModel& model,
     }
 
     if (options.fixed) {
-        const FixedForceResult f = fixed_force(*options.fixed, pose, six);
+        const FixedForceResult f = fixed_force(*options.fixed, pose, dof);
         result.fixed = {true, f.local, f.d_pose_local, Mat6::Zero()};
     }
 
     if (model.damping) {
-        const DampingForce d = damping_force(*model.damping, velocity, options.damping_model, six);
+        const DampingForce d = damping_force(*model.damping, velocity, options.damping_model, dof);
         result.damping = {true, d.force, Mat6::Zero(), d.d_velocity};
     }
 
-    if (six && model.hydrostatic) {
+    if (dof.six() && model.hydrostatic) {
         const StiffnessForce h = hydrostatic_force(*model.hydrostatic, pose);
         result.hydrostatic = {true, h.force, h.d_pose, Mat6::Zero()};
     }
@@ -154,7 +153,7 @@ EnvironmentForces environment_forces(const VesselLoadModel& model,
                            &result.fixed,
                            &result.damping,
                            &result.hydrostatic})
-        restrict(*s, six);
+        restrict(*s, dof);
     return result;
 }
 

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "hawser/core/constants.hpp"
+#include "hawser/core/dof.hpp"
 #include "hawser/core/vec.hpp"
 #include "hawser/env/sea_state.hpp"
 #include "hawser/loads/current_load.hpp"
@@ -27,7 +28,7 @@ enum class DriftDampingSource {
 };
 
 struct EnvironmentForceOptions {
-    bool six_dof = false; ///< 6-DOF model (else surge, sway, yaw; heave, roll, pitch zero)
+    DofModel dof; ///< 3-DOF (surge, sway, yaw; heave, roll, pitch zero) or 6-DOF
     WindLoadOptions wind;
     DampingModel damping_model = DampingModel::extended;
     WaveCurrentInteraction interaction;

@@ -1,12 +1,13 @@
 #pragma once
 // Fixed force (theory.md 2.4, manual 2.4; docs/theory/loads.md "Fixed force"): a force Fc
 // constant in global axes, a moment Mc constant in vessel axes and the point of attack rc of Fc
-// in vessel axes. T(gamma) turns vessel axes into global axes: 3-DOF T = Rz(x6); 6-DOF
-// T = Rz(x6) Ry(x5) Rx(x4) (project convention).
+// in vessel axes. T(gamma) = DofModel::rotation turns vessel axes into global axes: 3-DOF
+// T = Rz(x6); 6-DOF T = Rz(x6) Ry(x5) Rx(x4) (project convention).
 //   global: F = Fc,          M = T Mc + (T rc) x Fc        (2.42)
 //   local:  F = T^-1 Fc,     M = Mc + rc x (T^-1 Fc)       (2.43)
 // Moments are about the vessel origin.
 
+#include "hawser/core/dof.hpp"
 #include "hawser/core/vec.hpp"
 
 namespace hawser::loads {
@@ -25,11 +26,8 @@ struct FixedForceResult {
     Mat6 d_pose_local = Mat6::Zero();  ///< d local / d pose (angle columns only)
 };
 
-/// T(gamma): vessel axes -> global axes. 3-DOF: Rz(x6); 6-DOF: Rz(x6) Ry(x5) Rx(x4).
-[[nodiscard]] Mat3 local_to_global(const Vec6& pose, bool six_dof);
-
 /// The fixed force at pose `pose`. In the 3-DOF model only surge, sway and the yaw moment
 /// M6 = Mc3 + rc1 F2 - rc2 F1 (vessel axes; the same in global axes) are non-zero.
-[[nodiscard]] FixedForceResult fixed_force(const FixedForce& fixed, const Vec6& pose, bool six_dof);
+[[nodiscard]] FixedForceResult fixed_force(const FixedForce& fixed, const Vec6& pose, DofModel dof);
 
 } // namespace hawser::loads

@@ -19,9 +19,9 @@ constexpr Index heave = 2;
 constexpr Index first_rotation = 3;
 constexpr double infinite = std::numeric_limits<double>::infinity();
 
-std::vector<Index> active_components(bool six_dof) {
-    if (six_dof) return {0, 1, 2, 3, 4, 5};
-    return {0, 1, 5};
+std::vector<Index> active_components(DofModel dof) {
+    const auto c = dof.components();
+    return {c.begin(), c.end()};
 }
 
 bool is_rotation(Index component) {
@@ -41,9 +41,10 @@ class Solver {
 public:
     Solver(const StaticForceModel& model,
            const Vec6& initial,
-           bool six_dof,
+           DofModel dof,
            const EquilibriumOptions& o)
-        : model_(model), initial_(initial), active_(active_components(six_dof)), options_(o) {}
+        : model_(model), initial_(initial), dof_(dof), active_(active_components(dof)),
+          options_(o) {}
 
     EquilibriumResult run();
 
@@ -60,6 +61,7 @@ private:
 
     const StaticForceModel& model_;
     Vec6 initial_;
+    DofModel dof_;
     std::vector<Index> active_;
     EquilibriumOptions options_;
     VectorXd last_step_;
@@ -163,16 +165,15 @@ Solver::result(const State& s, SolveStatus status, int iterations, std::string m
     return r;
 }
 
-std::string describe(const Vec6& pose, bool six_dof) {
+std::string describe(const Vec6& pose, DofModel dof) {
     const std::string plane =
         fmt::format("X1 {:.3f} m, X2 {:.3f} m, heading {:.4f} rad", pose[0], pose[1], pose[5]);
-    if (!six_dof) return plane;
+    if (!dof.six()) return plane;
     return fmt::format(
         "{}, X3 {:.3f} m, roll {:.4f} rad, pitch {:.4f} rad", plane, pose[heave], pose[3], pose[4]);
 }
 
 EquilibriumResult Solver::run() {
-    const bool six_dof = active_.size() == static_cast<std::size_t>(Vec6::SizeAtCompileTime);
     State s = evaluate(initial_);
     if (!std::isfinite(s.merit))
         return result(
@@ -180,7 +181,7 @@ EquilibriumResult Solver::run() {
             SolveStatus::invalid_input,
             0,
             fmt::format("the forces cannot be evaluated at the initial pose ({}): {}",
-                        describe(initial_, six_dof),
+                        describe(initial_, dof_),
                         s.evaluation.ok ? "non-finite force or derivative" : s.evaluation.message));
     for (int iteration = 1; iteration <= options_.max_iterations; ++iteration) {
         const VectorXd newton = newton_step(s);
@@ -207,7 +208,7 @@ EquilibriumResult Solver::run() {
                             "residual {:.3e} N at {}; the environment may exceed what the "
                             "positioning system can hold",
                             s.merit,
-                            describe(s.pose, six_dof)));
+                            describe(s.pose, dof_)));
         last_step_.resize(0);
         for (Index a = 0; a < static_cast<Index>(active_.size()); ++a) {
             last_step_.conservativeResize(a + 1);
@@ -223,7 +224,7 @@ EquilibriumResult Solver::run() {
                 fmt::format("no equilibrium within {:.0f} m of the start: the vessel drifted to {} "
                             "with residual {:.3e} N",
                             options_.max_offset,
-                            describe(s.pose, six_dof),
+                            describe(s.pose, dof_),
                             s.merit));
     }
     return result(s,
@@ -232,16 +233,16 @@ EquilibriumResult Solver::run() {
                   fmt::format("no equilibrium after {} iterations: residual {:.3e} N at {}",
                               options_.max_iterations,
                               s.merit,
-                              describe(s.pose, six_dof)));
+                              describe(s.pose, dof_)));
 }
 
 } // namespace
 
 EquilibriumResult solve_equilibrium(const StaticForceModel& model,
                                     const Vec6& initial,
-                                    bool six_dof,
+                                    DofModel dof,
                                     const EquilibriumOptions& options) {
-    return Solver(model, initial, six_dof, options).run();
+    return Solver(model, initial, dof, options).run();
 }
 
 } // namespace hawser::mooring

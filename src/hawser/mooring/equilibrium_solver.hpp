@@ -14,6 +14,7 @@
 #include <functional>
 #include <string>
 
+#include "hawser/core/dof.hpp"
 #include "hawser/core/solve_status.hpp"
 #include "hawser/core/vec.hpp"
 
@@ -62,7 +63,7 @@ struct EquilibriumResult {
 /// (the other pose components stay as given and their forces are ignored).
 [[nodiscard]] EquilibriumResult solve_equilibrium(const StaticForceModel& model,
                                                   const Vec6& initial,
-                                                  bool six_dof,
+                                                  DofModel dof,
                                                   const EquilibriumOptions& options = {});
 
 } // namespace hawser::mooring

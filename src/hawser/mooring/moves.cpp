@@ -7,8 +7,6 @@
 
 #include <fmt/format.h>
 
-#include "hawser/loads/fixed_force.hpp"
-
 namespace hawser::mooring {
 
 namespace {
@@ -18,9 +16,9 @@ constexpr double full_circle = 2.0 * std::numbers::pi;
 
 /// Where the fairlead of `state` is with the vessel at `pose`; in 3-DOF it keeps the depth at
 /// which the line was placed (as mooring_force does).
-Vec3 fairlead_at(const LineState& state, const Vec6& pose, bool six_dof) {
-    Vec3 f = pose.head<3>() + loads::local_to_global(pose, six_dof) * state.fairlead_local;
-    if (!six_dof) f.z() = state.fairlead.z();
+Vec3 fairlead_at(const LineState& state, const Vec6& pose, DofModel dof) {
+    Vec3 f = dof.to_global(pose, state.fairlead_local);
+    if (!dof.six()) f.z() = state.fairlead.z();
     return f;
 }
 
@@ -35,7 +33,7 @@ double horizontal_distance(const LineState& state, const Vec3& fairlead) {
 /// The line put at `pose` with its anchor and length as they are: fairlead, azimuth, solution.
 LineState placed_at(const LineState& state, const Vec6& pose, const PositioningOptions& options) {
     LineState placed = state;
-    placed.fairlead = fairlead_at(state, pose, options.six_dof);
+    placed.fairlead = fairlead_at(state, pose, options.dof);
     const Vec2 d = state.anchor - placed.fairlead.head<2>();
     const double L = d.norm();
     if (L > options.vertical_line_distance) placed.azimuth = std::atan2(d.y(), d.x());
@@ -201,7 +199,7 @@ MoveResult move_by_winches(const std::vector<LineState>& lines,
     to(0) += by(0);
     to(1) += by(1);
     to(heading) += by(2);
-    if (options.six_dof) {
+    if (options.dof.six()) {
         r.pose_after = to;
         r.lines = lines;
         r.status = SolveStatus::invalid_input;
@@ -214,7 +212,7 @@ MoveResult move_by_winches(const std::vector<LineState>& lines,
         LineState& state = moved[i];
         LineMove& m = r.moves[i];
         const Vec2 e(std::cos(m.azimuth_before), std::sin(m.azimuth_before));
-        const Vec3 f_after = fairlead_at(state, to, false);
+        const Vec3 f_after = fairlead_at(state, to, DofModel::planar());
         m.projection = (f_after - r.force_before.lines[i].fairlead).head<2>().dot(e);
         if (!state.intact || !state.winch_operable) continue;
         // The fairlead came s closer to the anchor: hauling in s keeps the suspended part as it
@@ -265,7 +263,7 @@ MoveResult reset_vessel_position(const std::vector<LineState>& lines,
         const double distance = r.moves[i].distance_before;
         const double angle = before.azimuth - from(heading); // relative to the vessel
         LineState s = state;
-        s.fairlead = fairlead_at(state, to, options.six_dof);
+        s.fairlead = fairlead_at(state, to, options.dof);
         const Vec2 f = s.fairlead.head<2>();
         switch (state.initialisation) {
         case LineInitialisation::fairlead_tension:
@@ -328,8 +326,10 @@ void set_lines_intact(std::vector<LineState>& lines, std::span<const int> number
         const auto it = std::find_if(
             lines.begin(), lines.end(), [&](const LineState& l) { return l.number == number; });
         if (it == lines.end())
-            throw std::invalid_argument(fmt::format(
-                "cannot {} line {}: there is no such line", intact ? "restore" : "break", number));
+            throw invalid_value(intact ? "restored lines" : "broken lines",
+                                fmt::format("cannot {} line {}: there is no such line",
+                                            intact ? "restore" : "break",
+                                            number));
         it->intact = intact;
     }
 }

@@ -81,7 +81,7 @@ struct MoveResult {
 
 /// Forces the vessel from `from` to `to` with the winches locked: the anchors stay, the lines
 /// keep their lengths, and their tensions follow from the new geometry (the force is
-/// mooring_force(lines, to)). In 6-DOF (options.six_dof) heave, roll and pitch of `to` move the
+/// mooring_force(lines, to)). In 6-DOF (options.dof.six()) heave, roll and pitch of `to` move the
 /// fairleads too; in 3-DOF they are ignored.
 [[nodiscard]] MoveResult move_with_winches_locked(const std::vector<LineState>& lines,
                                                   const Vec6& from,
@@ -89,7 +89,7 @@ struct MoveResult {
                                                   const PositioningOptions& options = {});
 
 /// Moves the vessel from `from` by `by` = (dx1 north, dx2 east [m], dpsi [rad]) by running the
-/// winches (manual 3.7.4; 3-DOF only: status invalid_input with options.six_dof). Each intact
+/// winches (manual 3.7.4; 3-DOF only: status invalid_input with options.dof.six()). Each intact
 /// line whose winch may be operated hauls in the projection s = (f' - f) . e of its fairlead's
 /// horizontal move on its direction e (fairlead -> anchor) before the move (pays out -s when the
 /// fairlead moved away from the anchor): its winch run (line hauled in, taken off the top
@@ -120,7 +120,7 @@ struct MoveResult {
 
 /// Marks the lines `numbers` broken (intact = false) or restored (true). Every analysis given
 /// these lines afterwards (mooring_force, the equilibrium, the stiffness, restoring curves, the
-/// transient) treats a broken line as carrying no force. Throws std::invalid_argument naming a
+/// transient) treats a broken line as carrying no force. Throws InputError naming a
 /// number that is not a line.
 void set_lines_intact(std::vector<LineState>& lines, std::span<const int> numbers, bool intact);
 

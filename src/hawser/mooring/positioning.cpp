@@ -6,16 +6,13 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
-#include "hawser/loads/fixed_force.hpp"
-#include "hawser/loads/frames.hpp"
-
 namespace hawser::mooring {
 
 namespace {
 
 using Mat36 = Eigen::Matrix<double, 3, 6>;
-using loads::component::heave;
-using loads::component::yaw;
+using component::heave;
+using component::yaw;
 
 // [v]x: the matrix of the cross product, [v]x u = v x u.
 Mat3 cross_matrix(const Vec3& v) {
@@ -94,19 +91,19 @@ void add_force(Sums& sums, const Vec3& a, const Vec3& F) {
     sums.M += a.cross(F);
 }
 
-void add_line(Sums& sums, const Vec3& a, const Vec3& F, const Mat3& G, bool six_dof) {
+void add_line(Sums& sums, const Vec3& a, const Vec3& F, const Mat3& G, DofModel dof) {
     Mat36 J = Mat36::Zero(); // d fairlead / d(dp, dtheta)
     J.leftCols<3>().setIdentity();
     J.rightCols<3>() = -cross_matrix(a);
-    if (!six_dof) {
+    if (!dof.six()) {
         J.row(2).setZero();
         J.col(heave).setZero();
-        J.middleCols<2>(loads::component::roll).setZero();
+        J.middleCols<2>(component::roll).setZero();
     }
     const Mat36 dF = G * J;
     Mat36 dM = cross_matrix(a) * dF; // a x dF
     // The lever arm turns too: (dtheta x a) x F = [F]x [a]x dtheta (P.6).
-    if (six_dof) {
+    if (dof.six()) {
         dM.rightCols<3>() += cross_matrix(F) * cross_matrix(a);
     } else {
         dM.col(yaw) += (cross_matrix(F) * cross_matrix(a)).col(2);
@@ -148,9 +145,9 @@ Vec6 initial_pose(const MooringSystem& system) {
     return pose;
 }
 
-Mat6 body_rates(const Vec6& pose, bool six_dof) {
+Mat6 body_rates(const Vec6& pose, DofModel dof) {
     // The body perturbation per pose rate is (T^T, T^T E) (P.9).
-    const Mat3 T = loads::local_to_global(pose, six_dof);
+    const Mat3 T = dof.rotation(pose);
     Mat6 rates = Mat6::Zero();
     rates.topLeftCorner<3, 3>() = T.transpose();
     rates.bottomRightCorner<3, 3>() = T.transpose() * euler_rates(T, pose(yaw));
@@ -162,19 +159,19 @@ Mat3 MooringForce::planar_stiffness() const {
     for (std::size_t i = 0; i < 3; ++i)
         for (std::size_t j = 0; j < 3; ++j)
             K(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) =
-                stiffness(loads::planar_components[i], loads::planar_components[j]);
+                stiffness(planar_components[i], planar_components[j]);
     return K;
 }
 
 MooringForce mooring_force(const std::vector<LineState>& lines,
                            const Vec6& pose,
                            const PositioningOptions& options) {
-    const bool six_dof = options.six_dof;
+    const DofModel dof = options.dof;
     MooringForce result;
-    result.six_dof = six_dof;
+    result.dof = dof;
     result.pose = pose;
     result.lines.reserve(lines.size());
-    const Mat3 T = loads::local_to_global(pose, six_dof);
+    const Mat3 T = dof.rotation(pose);
     const Vec3 p = pose.head<3>();
     Sums sums;
     int broken = 0;
@@ -188,7 +185,8 @@ MooringForce mooring_force(const std::vector<LineState>& lines,
         lf.breaking_strength = state.breaking_strength;
         const Vec3 a = T * state.fairlead_local;
         lf.fairlead = p + a;
-        if (!six_dof) lf.fairlead.z() = state.fairlead.z(); // 3-DOF: depth of the initial position
+        if (!dof.six())
+            lf.fairlead.z() = state.fairlead.z(); // 3-DOF: depth of the initial position
         if (!state.intact) {
             ++broken;
             lf.azimuth = state.azimuth;
@@ -209,7 +207,7 @@ MooringForce mooring_force(const std::vector<LineState>& lines,
             continue;
         }
         if (state.table) {
-            if (six_dof) table_lines_6dof.push_back(state.number);
+            if (dof.six()) table_lines_6dof.push_back(state.number);
             if (!state.table->in_range(L + state.winch_run)) extrapolated.push_back(state.number);
         }
         fill_safety_factors(lf, state);
@@ -219,7 +217,7 @@ MooringForce mooring_force(const std::vector<LineState>& lines,
         lf.force_local = T.transpose() * lf.force_global;
         if (options.stiffness) {
             const Mat3 G = force_gradient(e, H, L, lf.solution.stiffness, vertical_line);
-            add_line(sums, a, lf.force_global, G, six_dof);
+            add_line(sums, a, lf.force_global, G, dof);
         } else {
             add_force(sums, a, lf.force_global);
         }
@@ -237,15 +235,13 @@ MooringForce mooring_force(const std::vector<LineState>& lines,
         result.stiffness = Ad.transpose() * result.stiffness_global * Ad;
         result.stiffness.topRightCorner<3, 3>() -= cross_matrix(result.force.head<3>());
         result.stiffness.bottomRightCorner<3, 3>() -= cross_matrix(result.force.tail<3>());
-        result.d_pose = -result.stiffness * body_rates(pose, six_dof);
+        result.d_pose = -result.stiffness * body_rates(pose, dof);
     }
-    if (!six_dof) {
-        loads::restrict_to_plane(result.force);
-        loads::restrict_to_plane(result.force_global);
-        loads::restrict_to_plane(result.d_pose);
-        loads::restrict_to_plane(result.stiffness);
-        loads::restrict_to_plane(result.stiffness_global);
-    }
+    dof.restrict(result.force);
+    dof.restrict(result.force_global);
+    dof.restrict(result.d_pose);
+    dof.restrict(result.stiffness);
+    dof.restrict(result.stiffness_global);
 
     if (!table_lines_6dof.empty())
         result.warnings.push_back(fmt::format(
@@ -272,9 +268,9 @@ reference_point_force(const MooringForce& force, const Vec3& point, const Vec6& 
     result.point = point;
     // 3-DOF: heave, roll and pitch are those of the initial pose (the pose's are ignored).
     Vec6 pose = force.pose;
-    if (!force.six_dof) pose.segment<3>(heave) = initial_pose.segment<3>(heave);
-    const Mat3 T = loads::local_to_global(pose, force.six_dof);
-    const Mat3 T0 = loads::local_to_global(initial_pose, force.six_dof);
+    if (!force.dof.six()) pose.segment<3>(heave) = initial_pose.segment<3>(heave);
+    const Mat3 T = force.dof.rotation(pose);
+    const Mat3 T0 = force.dof.rotation(initial_pose);
     result.position = pose.head<3>() + T * point;
     result.offset = result.position - (initial_pose.head<3>() + T0 * point);
     // M_P = M_O - r_P x F (P.10).
@@ -282,10 +278,8 @@ reference_point_force(const MooringForce& force, const Vec3& point, const Vec6& 
     const Vec3 F_g = force.force_global.head<3>();
     result.force << F_l, force.force.tail<3>() - point.cross(F_l);
     result.force_global << F_g, force.force_global.tail<3>() - (T * point).cross(F_g);
-    if (!force.six_dof) {
-        loads::restrict_to_plane(result.force);
-        loads::restrict_to_plane(result.force_global);
-    }
+    force.dof.restrict(result.force);
+    force.dof.restrict(result.force_global);
     return result;
 }
 

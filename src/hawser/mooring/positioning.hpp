@@ -4,7 +4,7 @@
 //
 // A pose is the 6-vector (X1 north, X2 east, X3 down [m], x4 roll, x5 pitch, x6 heading [rad])
 // in global axes, as in loads/. T(pose) turns vessel axes into global axes: 3-DOF T = Rz(x6),
-// 6-DOF T = Rz(x6) Ry(x5) Rx(x4) (loads::local_to_global). A fairlead at r (vessel axes) is at
+// 6-DOF T = Rz(x6) Ry(x5) Rx(x4) (DofModel::rotation). A fairlead at r (vessel axes) is at
 // p + T r. In the 3-DOF model the fairleads keep the depth of the initial position and heave,
 // roll and pitch of the pose are ignored; forces, moments and matrices have their heave, roll
 // and pitch entries zero (as loads/).
@@ -21,6 +21,7 @@
 
 #include <boost/container/small_vector.hpp>
 
+#include "hawser/core/dof.hpp"
 #include "hawser/core/solve_status.hpp"
 #include "hawser/core/vec.hpp"
 #include "hawser/line/catenary.hpp"
@@ -30,7 +31,7 @@
 namespace hawser::mooring {
 
 struct PositioningOptions {
-    bool six_dof = false; ///< 6-DOF model (else surge, sway, yaw; fairlead depths fixed)
+    DofModel dof; ///< 3-DOF: surge, sway, yaw, fairlead depths fixed; or 6-DOF
     line::CatenaryOptions catenary;
     /// Below this horizontal distance between fairlead and anchor the line is taken as vertical:
     /// its horizontal direction is the initial azimuth and the geometric stiffness H/L is left
@@ -77,7 +78,7 @@ struct LineForce {
 /// The positioning-system force on the vessel at one pose (manual 3.7.2) and its derivatives.
 /// Moments are about the vessel origin. Vectors are (F1, F2, F3, M4, M5, M6).
 struct MooringForce {
-    bool six_dof = false;
+    DofModel dof;
     Vec6 pose = Vec6::Zero();
     Vec6 force = Vec6::Zero();        ///< vessel axes [N, N m]
     Vec6 force_global = Vec6::Zero(); ///< global axes [N, N m]
@@ -120,7 +121,7 @@ struct MooringForce {
 /// The body perturbation per unit change of the pose (P.9): d(u, phi) = R d(pose), u a translation
 /// along the vessel axes and phi a small rotation about them, at `pose` (3-DOF: the heading
 /// only turns the translations). MooringForce::stiffness = -d_pose R^-1.
-[[nodiscard]] Mat6 body_rates(const Vec6& pose, bool six_dof);
+[[nodiscard]] Mat6 body_rates(const Vec6& pose, DofModel dof);
 
 /// Throws ConvergenceError ("mooring force", naming every failed line) unless all intact lines
 /// converged.

@@ -5,7 +5,7 @@
 
 #include <fmt/format.h>
 
-#include "hawser/loads/frames.hpp"
+#include "hawser/mooring/moves.hpp"
 
 namespace hawser::mooring {
 
@@ -16,7 +16,7 @@ constexpr Eigen::Index vertical_components = 3; ///< heave, roll, pitch
 constexpr double full_circle = 2.0 * std::numbers::pi;
 
 /// The thrusters' and the ATA's force on the vessel of `system` at `pose` and `velocity`.
-ThrustForces thrust_at(const StaticSystem& system, const Vec6& pose, const Vec6& velocity) {
+ThrustForces thrust_at(const PositioningSystem& system, const Vec6& pose, const Vec6& velocity) {
     return thrust_forces(system.thrusters ? &*system.thrusters : nullptr,
                          system.assistance ? &*system.assistance : nullptr,
                          pose,
@@ -27,13 +27,12 @@ ThrustForces thrust_at(const StaticSystem& system, const Vec6& pose, const Vec6&
 
 } // namespace
 
-StaticSystem make_static_system(const MooringSystem& system,
-                                const vessel::Vessel* vessel,
-                                const env::SeaState& sea_state,
-                                const loads::EnvironmentForceOptions& load_options,
-                                const line::CatenaryOptions& catenary) {
-    StaticSystem s;
-    s.six_dof = load_options.six_dof;
+PositioningSystem make_positioning_system(const MooringSystem& system,
+                                          const vessel::Vessel* vessel,
+                                          const loads::EnvironmentForceOptions& load_options,
+                                          const line::CatenaryOptions& catenary) {
+    PositioningSystem s;
+    s.dof = load_options.dof;
     s.lines = initialise_lines(system, catenary);
     s.thrusters = system.thrusters;
     s.assistance = system.assistance;
@@ -44,19 +43,18 @@ StaticSystem make_static_system(const MooringSystem& system,
             s.thrusters ? *s.thrusters : no_thrusters, s.assistance->mask, s.thrust.allocation);
     }
     s.load_options = load_options;
-    s.sea_state = sea_state;
-    s.positioning.six_dof = s.six_dof;
+    s.positioning.dof = s.dof;
     s.positioning.catenary = catenary;
     s.initial_pose = initial_pose(system);
     if (vessel) {
+        s.has_vessel = true;
         s.loads = loads::load_model(*vessel, load_options);
         // The hydrostatics act about the ballasted initial position (D-19), not about the
         // still-water origin that loads::environment_forces assumes: handled here.
         s.hydrostatic = s.loads.hydrostatic;
         s.loads.hydrostatic.reset();
-        s.drift_weights = loads::drift_weights(s.loads, s.sea_state, s.load_options);
     }
-    if (s.six_dof) {
+    if (s.dof.six()) {
         const MooringForce initial =
             require_converged(mooring_force(s.lines, s.initial_pose, s.positioning));
         s.ballast.segment<vertical_components>(heave) =
@@ -65,20 +63,41 @@ StaticSystem make_static_system(const MooringSystem& system,
     return s;
 }
 
-StaticForces static_forces(const StaticSystem& system, const Vec6& pose, const Vec6& velocity) {
+PositioningSystem
+with_lines_intact(const PositioningSystem& system, const std::vector<int>& numbers, bool intact) {
+    PositioningSystem s = system;
+    set_lines_intact(s.lines, numbers, intact);
+    return s;
+}
+
+PositioningSystem with_ata(const PositioningSystem& system, bool on) {
+    PositioningSystem s = system;
+    s.thrust.ata_on = on;
+    return s;
+}
+
+SeaStateLoads::SeaStateLoads(const PositioningSystem& system, env::SeaState sea_state)
+    : sea_state_(std::move(sea_state)) {
+    if (system.has_vessel)
+        drift_weights_ = loads::drift_weights(system.loads, sea_state_, system.load_options);
+}
+
+StaticForces static_forces(const PositioningSystem& system,
+                           const SeaStateLoads& loads,
+                           const Vec6& pose,
+                           const Vec6& velocity) {
     StaticForces f;
     f.pose = pose;
     f.mooring = mooring_force(system.lines, pose, system.positioning);
     f.thrust = thrust_at(system, pose, velocity);
-    f.environment =
-        loads::environment_forces(system.loads,
-                                  system.sea_state,
-                                  system.drift_weights ? &*system.drift_weights : nullptr,
-                                  pose,
-                                  velocity,
-                                  system.load_options);
+    f.environment = loads::environment_forces(system.loads,
+                                              loads.sea_state(),
+                                              loads.drift_weights(),
+                                              pose,
+                                              velocity,
+                                              system.load_options);
     Mat6 d_hydrostatic = Mat6::Zero();
-    if (system.six_dof) {
+    if (system.dof.six()) {
         f.hydrostatic = system.ballast;
         if (system.hydrostatic) {
             const Vec3 displacement =
@@ -95,17 +114,17 @@ StaticForces static_forces(const StaticSystem& system, const Vec6& pose, const V
     return f;
 }
 
-Equilibrium find_equilibrium(const StaticSystem& system,
+Equilibrium find_equilibrium(const PositioningSystem& system,
+                             const SeaStateLoads& loads,
                              const std::optional<Vec6>& start,
                              const EquilibriumOptions& options) {
-    const StaticForceModel model = [&system](const Vec6& pose) {
-        const StaticForces f = static_forces(system, pose);
+    const StaticForceModel model = [&system, &loads](const Vec6& pose) {
+        const StaticForces f = static_forces(system, loads, pose);
         return StaticEvaluation{f.total, f.d_pose, f.ok, f.message};
     };
     Equilibrium e;
-    e.solution =
-        solve_equilibrium(model, start.value_or(system.initial_pose), system.six_dof, options);
-    e.forces = static_forces(system, e.solution.pose);
+    e.solution = solve_equilibrium(model, start.value_or(system.initial_pose), system.dof, options);
+    e.forces = static_forces(system, loads, e.solution.pose);
     e.offset = e.solution.pose.head<2>() - system.initial_pose.head<2>();
     e.offset_distance = e.offset.norm();
     if (e.offset_distance > 0.0) {
@@ -115,7 +134,7 @@ Equilibrium find_equilibrium(const StaticSystem& system,
     return e;
 }
 
-Mat6 positioning_stiffness(const StaticSystem& system, const Vec6& pose) {
+Mat6 positioning_stiffness(const PositioningSystem& system, const Vec6& pose) {
     const MooringForce lines =
         require_converged(mooring_force(system.lines, pose, system.positioning));
     const ThrustForces thrust = thrust_at(system, pose, Vec6::Zero());
@@ -126,13 +145,14 @@ Mat6 positioning_stiffness(const StaticSystem& system, const Vec6& pose) {
     const double s = std::sin(pose[5]);
     to_body.block<2, 2>(0, 0) << c, -s, s, c;
     Mat6 k = lines.stiffness - thrust.d_pose * to_body;
-    if (!system.six_dof) loads::restrict_to_plane(k);
+    system.dof.restrict(k);
     return k;
 }
 
 namespace {
 
-PositioningPoint positioning_point(const StaticSystem& system, double offset, const Vec6& pose) {
+PositioningPoint
+positioning_point(const PositioningSystem& system, double offset, const Vec6& pose) {
     PositioningPoint p;
     p.offset = offset;
     p.pose = pose;
@@ -148,7 +168,7 @@ PositioningPoint positioning_point(const StaticSystem& system, double offset, co
 
 } // namespace
 
-std::vector<PositioningPoint> positioning_restoring(const StaticSystem& system,
+std::vector<PositioningPoint> positioning_restoring(const PositioningSystem& system,
                                                     double direction,
                                                     const std::vector<double>& offsets) {
     std::vector<PositioningPoint> points;
@@ -161,7 +181,7 @@ std::vector<PositioningPoint> positioning_restoring(const StaticSystem& system,
     return points;
 }
 
-std::vector<PositioningPoint> positioning_yaw_restoring(const StaticSystem& system,
+std::vector<PositioningPoint> positioning_yaw_restoring(const PositioningSystem& system,
                                                         const std::vector<double>& rotations) {
     std::vector<PositioningPoint> points;
     for (const double rotation : rotations) {

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "hawser/core/dof.hpp"
 #include "hawser/core/vec.hpp"
 #include "hawser/env/sea_state.hpp"
 #include "hawser/loads/environment_forces.hpp"
@@ -20,25 +21,24 @@
 
 namespace hawser::mooring {
 
-/// Everything the static forces depend on besides the pose.
-struct StaticSystem {
-    bool six_dof = false;
+/// The positioning system as loaded (manual 2.5): the vessel's DOF model and load data, the lines
+/// placed at the initial pose, the thrusters and the ATA, and the options that fix how their
+/// forces are computed. Built once by make_positioning_system and not changed afterwards: every
+/// analysis takes it by const reference, so one system serves many sea states and threads. A
+/// variant (lines broken, ATA off) is a new system (with_lines_intact, with_ata).
+struct PositioningSystem {
+    DofModel dof;
     std::vector<LineState> lines; ///< placed at the initial pose; broken ones carry no force
     std::optional<ThrusterSystem> thrusters;
     std::optional<ThrusterAssistance> assistance;
     ThrustOptions thrust; ///< ATA on/off, allocation parameters
     /// The ATA's allocation plan (make_allocation_plan of thrusters, assistance->mask and
-    /// thrust.allocation), built once by make_static_system when there is ATA data: every
-    /// thrust evaluation reuses it. Reset (or rebuild) it when thrusters, assistance->mask or
-    /// thrust.allocation are changed afterwards; without it each evaluation builds its own.
+    /// thrust.allocation), built with the system when there is ATA data: every thrust evaluation
+    /// reuses it.
     std::optional<AllocationPlan> allocation;
+    bool has_vessel = false; ///< built with vessel data (else no environment force but the fixed)
     loads::VesselLoadModel loads;
     loads::EnvironmentForceOptions load_options;
-    env::SeaState sea_state;
-    /// The wave-drift spectral weights of sea_state (loads::drift_weights), computed once by
-    /// make_static_system: every static_forces evaluation reuses them. Reset (or recompute) it
-    /// when sea_state is changed afterwards.
-    std::optional<loads::DriftSpectralWeights> drift_weights;
     PositioningOptions positioning;
     Vec6 initial_pose = Vec6::Zero(); ///< the ballasted position of the 6-DOF model
     /// Heave, roll and pitch: the hydrostatic stiffness about initial_pose (6-DOF) [N/m, N m/rad].
@@ -49,15 +49,43 @@ struct StaticSystem {
     Vec6 ballast = Vec6::Zero();
 };
 
-/// The static system of a mooring system, a vessel (optional: without one there are no
-/// environment forces but the fixed force) and a sea state. Places every line at the initial
-/// pose (throws as initialise_lines), builds the load model (throws std::invalid_argument as
+/// The positioning system of a mooring system and a vessel (optional: without one there are no
+/// environment forces but the fixed force) in the DOF model of `load_options`. Places every line
+/// at the initial pose (throws as initialise_lines), builds the load model (InputError as
 /// loads::load_model) and, in 6-DOF, the ballast.
-[[nodiscard]] StaticSystem make_static_system(const MooringSystem& system,
-                                              const vessel::Vessel* vessel,
-                                              const env::SeaState& sea_state,
-                                              const loads::EnvironmentForceOptions& load_options,
-                                              const line::CatenaryOptions& catenary = {});
+[[nodiscard]] PositioningSystem
+make_positioning_system(const MooringSystem& system,
+                        const vessel::Vessel* vessel,
+                        const loads::EnvironmentForceOptions& load_options,
+                        const line::CatenaryOptions& catenary = {});
+
+/// `system` with the lines `numbers` broken (intact = false) or restored; InputError naming a
+/// line number the system does not have.
+[[nodiscard]] PositioningSystem
+with_lines_intact(const PositioningSystem& system, const std::vector<int>& numbers, bool intact);
+
+/// `system` with the automatic thruster assistance switched on or off.
+[[nodiscard]] PositioningSystem with_ata(const PositioningSystem& system, bool on);
+
+/// The loads of one sea state on a positioning system's vessel: the environment and what it
+/// costs to prepare for every pose (the wave-drift spectral weights), computed once when the
+/// object is made. A new sea state is a new object, so nothing can go stale.
+class SeaStateLoads {
+public:
+    SeaStateLoads() = default; ///< calm water: no waves, wind or current
+    SeaStateLoads(const PositioningSystem& system, env::SeaState sea_state);
+
+    [[nodiscard]] const env::SeaState& sea_state() const noexcept { return sea_state_; }
+    /// The wave-drift spectral weights of the sea state on the vessel's drift table; null without
+    /// waves, drift data or vessel.
+    [[nodiscard]] const loads::DriftSpectralWeights* drift_weights() const noexcept {
+        return drift_weights_ ? &*drift_weights_ : nullptr;
+    }
+
+private:
+    env::SeaState sea_state_;
+    std::optional<loads::DriftSpectralWeights> drift_weights_;
+};
 
 /// Every force at one pose, at rest.
 struct StaticForces {
@@ -72,11 +100,14 @@ struct StaticForces {
     std::string message;
 };
 
-/// The forces of `system` at `pose`, with the vessel moving at `velocity` (over ground, vessel
-/// axes; zero for statics): the current force then acts on the relative velocity, and the
-/// damping models and the ATA's velocity feedback act. Lines are quasi-static.
-[[nodiscard]] StaticForces
-static_forces(const StaticSystem& system, const Vec6& pose, const Vec6& velocity = Vec6::Zero());
+/// The forces of `system` in the sea state of `loads` at `pose`, with the vessel moving at
+/// `velocity` (over ground, vessel axes; zero for statics): the current force then acts on the
+/// relative velocity, and the damping models and the ATA's velocity feedback act. Lines are
+/// quasi-static.
+[[nodiscard]] StaticForces static_forces(const PositioningSystem& system,
+                                         const SeaStateLoads& loads,
+                                         const Vec6& pose,
+                                         const Vec6& velocity = Vec6::Zero());
 
 /// The equilibrium and the forces there.
 struct Equilibrium {
@@ -88,15 +119,17 @@ struct Equilibrium {
     [[nodiscard]] bool ok() const { return solution.ok() && forces.ok; }
 };
 
-/// Solves the force balance of `system` from `start` (its initial pose when absent).
-[[nodiscard]] Equilibrium find_equilibrium(const StaticSystem& system,
+/// Solves the force balance of `system` in the sea state of `loads` from `start` (its initial pose
+/// when absent).
+[[nodiscard]] Equilibrium find_equilibrium(const PositioningSystem& system,
+                                           const SeaStateLoads& loads,
                                            const std::optional<Vec6>& start = std::nullopt,
                                            const EquilibriumOptions& options = {});
 
 /// The positioning system's stiffness at `pose`: the lines' vessel-axes stiffness
 /// (MooringForce::stiffness) plus the ATA's, -d F_ATA / d(body translation, rotation); no
 /// hydrostatics. 3x3 entries (surge, sway, yaw) only in 3-DOF.
-[[nodiscard]] Mat6 positioning_stiffness(const StaticSystem& system, const Vec6& pose);
+[[nodiscard]] Mat6 positioning_stiffness(const PositioningSystem& system, const Vec6& pose);
 
 /// One point of a restoring curve of the whole positioning system (lines and thrusters).
 struct PositioningPoint {
@@ -112,12 +145,12 @@ struct PositioningPoint {
 /// `offsets` [m] along the global direction `direction` (from north, clockwise [rad]), heading
 /// unchanged (manual 3.7.1).
 [[nodiscard]] std::vector<PositioningPoint> positioning_restoring(
-    const StaticSystem& system, double direction, const std::vector<double>& offsets);
+    const PositioningSystem& system, double direction, const std::vector<double>& offsets);
 
 /// The force (chiefly the yaw moment about the vessel origin) of the positioning system with the
 /// vessel turned from its initial pose by each of `rotations` [rad], position unchanged (manual
 /// 3.7.1, "Restoring ... moment"). PositioningPoint::offset holds the rotation.
 [[nodiscard]] std::vector<PositioningPoint>
-positioning_yaw_restoring(const StaticSystem& system, const std::vector<double>& rotations);
+positioning_yaw_restoring(const PositioningSystem& system, const std::vector<double>& rotations);
 
 } // namespace hawser::mooring

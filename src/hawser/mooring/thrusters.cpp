@@ -9,7 +9,7 @@
 
 #include <fmt/format.h>
 
-#include "hawser/loads/frames.hpp"
+#include "hawser/core/dof.hpp"
 
 namespace hawser::mooring {
 
@@ -37,8 +37,7 @@ Vec3 planar_of(const Vec2& r, const Vec2& f) {
 void set_vector(ThrusterOutput& out, const Vec2& f, double fallback_direction, double capacity) {
     out.force_vector = f;
     out.force = f.norm();
-    out.direction =
-        out.force > 0.0 ? std::atan2(f.y(), f.x()) : loads::wrapped_angle(fallback_direction);
+    out.direction = out.force > 0.0 ? std::atan2(f.y(), f.x()) : wrapped_angle(fallback_direction);
     out.utilisation = capacity > 0.0 ? out.force / capacity : 0.0;
 }
 
@@ -95,16 +94,16 @@ ManualThrust manual_thrust(const ThrusterSystem& system) {
 }
 
 AtaDemand ata_demand(const ThrusterAssistance& assistance, const Vec6& pose, const Vec6& velocity) {
-    using namespace loads::component;
+    using namespace component;
     AtaDemand result;
     const double heading = pose(yaw);
     const double c = std::cos(heading), s = std::sin(heading);
     // Reference point P = origin + R r_P; its error from the target resolved in vessel axes is
     // R^T (origin - target) + r_P: the lever arm is constant in vessel axes.
     const Vec2 origin_error =
-        loads::to_vessel_axes(Vec2(pose(surge), pose(sway)) - assistance.target, heading);
+        to_vessel_axes(Vec2(pose(surge), pose(sway)) - assistance.target, heading);
     result.error.head<2>() = origin_error + assistance.reference_point;
-    result.error(planar::yaw) = loads::wrapped_angle(heading - assistance.target_heading);
+    result.error(planar::yaw) = wrapped_angle(heading - assistance.target_heading);
     result.velocity = Vec3(velocity(surge), velocity(sway), velocity(yaw));
     result.unmasked = -assistance.position_gain * result.error -
                       assistance.velocity_gain * result.velocity + assistance.constant_force;
@@ -475,8 +474,8 @@ AtaResult automatic_thrust(const ThrusterAssistance& assistance,
     const Mat3 d_velocity = D * mask * (-assistance.velocity_gain);
     for (Eigen::Index i = 0; i < 3; ++i) {
         for (Eigen::Index j = 0; j < 3; ++j) {
-            const Eigen::Index row = loads::planar_components[static_cast<std::size_t>(i)];
-            const Eigen::Index col = loads::planar_components[static_cast<std::size_t>(j)];
+            const Eigen::Index row = planar_components[static_cast<std::size_t>(i)];
+            const Eigen::Index col = planar_components[static_cast<std::size_t>(j)];
             result.d_pose(row, col) = d_pose(i, j);
             result.d_velocity(row, col) = d_velocity(i, j);
         }
@@ -507,7 +506,7 @@ ThrustForces thrust_forces(const ThrusterSystem* thrusters,
         result.derivatives_exact = result.ata.derivatives_exact;
     }
     for (std::size_t i = 0; i < 3; ++i)
-        result.force(loads::planar_components[i]) = planar_force(static_cast<Eigen::Index>(i));
+        result.force(planar_components[i]) = planar_force(static_cast<Eigen::Index>(i));
     return result;
 }
 

@@ -7,8 +7,6 @@
 
 #include <fmt/format.h>
 
-#include "hawser/loads/fixed_force.hpp"
-#include "hawser/loads/frames.hpp"
 #include "hawser/mooring/moves.hpp"
 
 namespace hawser::mooring {
@@ -19,8 +17,8 @@ constexpr Eigen::Index translations = 3;
 
 /// Block rotation of a 6-vector between vessel and global axes (small-angle kinematics: the
 /// Euler-angle rates are taken as the body rotation rates).
-Mat6 frame(const Vec6& pose, bool six_dof) {
-    const Mat3 t = loads::local_to_global(pose, six_dof);
+Mat6 frame(const Vec6& pose, DofModel dof) {
+    const Mat3 t = dof.rotation(pose);
     Mat6 r = Mat6::Zero();
     r.block<3, 3>(0, 0) = t;
     r.block<3, 3>(translations, translations) = t;
@@ -70,23 +68,25 @@ Mat6 virtual_mass(const vessel::Vessel& vessel) {
     return *vessel.mass + vessel.added_mass.value_or(Mat6::Zero());
 }
 
-TransientResult simulate_transient(const StaticSystem& intact,
+TransientResult simulate_transient(const PositioningSystem& intact,
+                                   const SeaStateLoads& loads,
                                    const Mat6& mass,
                                    const Vec6& start,
                                    const TransientOptions& options) {
-    StaticSystem system = intact;
+    // A private copy: its lines break and carry the warm starts of the line solves.
+    PositioningSystem system = intact;
     // Each step's line solves start from the last step's (updated by the observer).
     system.positioning.start_from_last_solution = true;
     // The explicit integration needs the forces only, not their derivatives.
     system.positioning.stiffness = false;
     set_lines_intact(system.lines, options.broken_lines, false);
-    const bool six = system.six_dof;
+    const DofModel dof = system.dof;
     Mat6 m = mass;
-    if (!six) {
+    if (!dof.six()) {
         // Heave, roll and pitch are not degrees of freedom: keep them fixed by a unit diagonal
         // and zero forces there.
-        loads::restrict_to_plane(m);
-        for (const Eigen::Index i : {Eigen::Index{2}, Eigen::Index{3}, Eigen::Index{4}})
+        dof.restrict(m);
+        for (const Eigen::Index i : out_of_plane_components)
             m(i, i) = 1.0;
     }
     const Eigen::FullPivLU<Mat6> inverse(m);
@@ -107,27 +107,26 @@ TransientResult simulate_transient(const StaticSystem& intact,
     } last;
     const auto forces_at = [&](const MotionState& s) -> const StaticForces& {
         if (!last.valid || s.pose != last.state.pose || s.rate != last.state.rate) {
-            last.forces = static_forces(system, s.pose, frame(s.pose, six).transpose() * s.rate);
+            last.forces =
+                static_forces(system, loads, s.pose, frame(s.pose, dof).transpose() * s.rate);
             last.state = s;
             last.valid = true;
         }
         return last.forces;
     };
     const AccelerationModel acceleration = [&](double, const MotionState& s) {
-        const Mat6 to_global = frame(s.pose, six);
+        const Mat6 to_global = frame(s.pose, dof);
         const StaticForces& f = forces_at(s);
         if (!f.ok) throw StepFailure{f.message};
         Vec6 force = f.total;
-        if (!six) loads::restrict_to_plane(force);
+        dof.restrict(force);
         return Vec6(to_global * inverse.solve(force));
     };
     const StepObserver record = [&](double t, const MotionState& s) {
         const StaticForces& f = forces_at(s);
         r.time.push_back(t);
         r.pose.push_back(s.pose);
-        const Vec3 point =
-            s.pose.head<translations>() + loads::local_to_global(s.pose, six) * options.point;
-        r.point.push_back(point);
+        r.point.push_back(dof.to_global(s.pose, options.point));
         for (std::size_t n = 0; n < f.mooring.lines.size(); ++n) {
             const auto& line = f.mooring.lines[n];
             // The next step's line solves start from here (a fraction of a metre away).

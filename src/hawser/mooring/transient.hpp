@@ -83,8 +83,10 @@ struct TransientResult {
 /// std::invalid_argument when the vessel has no mass.
 [[nodiscard]] Mat6 virtual_mass(const vessel::Vessel& vessel);
 
-/// The motion of `system` (with options.broken_lines removed) from `start` at rest.
-[[nodiscard]] TransientResult simulate_transient(const StaticSystem& system,
+/// The motion of `system` (with options.broken_lines removed) in the sea state of `loads` from
+/// `start` at rest.
+[[nodiscard]] TransientResult simulate_transient(const PositioningSystem& system,
+                                                 const SeaStateLoads& loads,
                                                  const Mat6& mass,
                                                  const Vec6& start,
                                                  const TransientOptions& options = {});

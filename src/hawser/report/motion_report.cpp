@@ -353,7 +353,7 @@ std::string motion_options_block(const MotionResult& r, const MotionReportOption
     const auto& o = r.options;
     const auto& s = o.statistics;
     std::string text = title_block("MOTION ANALYSIS");
-    text += labelled_line("Degrees of freedom", r.six_dof ? "6" : "3 (surge, sway, yaw)");
+    text += labelled_line("Degrees of freedom", r.dof.six() ? "6" : "3 (surge, sway, yaw)");
     text += labelled_line("Motion computed",
                           o.wf && o.lf ? "WF + LF"
                           : o.wf       ? "WF"
@@ -424,7 +424,7 @@ std::string motion_options_block(const MotionResult& r, const MotionReportOption
     const Vec6& p = r.mean_pose;
     text += labelled_value("Position X1 (north)", p[0], "m");
     text += labelled_value("Position X2 (east)", p[1], "m");
-    if (r.six_dof) {
+    if (r.dof.six()) {
         text += labelled_value("Position X3 (down)", p[2], "m");
         text += labelled_value("Roll", units::to_degrees(p[3]), "deg");
         text += labelled_value("Pitch", units::to_degrees(p[4]), "deg");
@@ -763,7 +763,7 @@ nlohmann::json motion_json(const MotionResult& r, const MotionReportOptions& opt
          options.wave_drift_damping.empty() ? nlohmann::json(nullptr)
                                             : nlohmann::json(options.wave_drift_damping)},
         {"gravity", r.gravity}};
-    j["six_dof"] = r.six_dof;
+    j["six_dof"] = r.dof.six();
     const Vec6& p = r.mean_pose;
     j["mean_pose"] = {{"x1", p[0]},
                       {"x2", p[1]},

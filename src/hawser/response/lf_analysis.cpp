@@ -20,10 +20,12 @@ namespace {
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
 
-/// The model's DOFs: surge, sway, yaw in 3 DOF; all six in 6 DOF.
-std::vector<int> model_dofs(bool six_dof) {
-    if (six_dof) return {0, 1, 2, 3, 4, 5};
-    return {0, 1, 5};
+/// The model's DOFs as ints: surge, sway, yaw in 3 DOF; all six in 6 DOF.
+std::vector<int> model_dofs(DofModel dof) {
+    std::vector<int> dofs;
+    for (const Eigen::Index i : dof.components())
+        dofs.push_back(static_cast<int>(i));
+    return dofs;
 }
 
 /// The rows and columns `dofs` of a 6x6 matrix.
@@ -90,7 +92,7 @@ struct FixedParts {
     [[nodiscard]] MatrixXd damping() const { return wave_drift_damping + ata_damping; }
 };
 
-FixedParts fixed_parts(const mooring::StaticSystem& system,
+FixedParts fixed_parts(const mooring::PositioningSystem& system,
                        const mooring::StaticForces& f,
                        const Mat6& to_pose,
                        const std::vector<int>& dofs,
@@ -214,7 +216,8 @@ int LfAnalysis::index_of(int component) const {
     return it == dofs.end() ? -1 : static_cast<int>(it - dofs.begin());
 }
 
-LfAnalysis lf_analysis(const mooring::StaticSystem& system,
+LfAnalysis lf_analysis(const mooring::PositioningSystem& system,
+                       const mooring::SeaStateLoads& loads,
                        const vessel::Vessel& vessel,
                        const Vec6& mean_pose,
                        const LfAnalysisOptions& options) {
@@ -223,18 +226,18 @@ LfAnalysis lf_analysis(const mooring::StaticSystem& system,
         throw std::invalid_argument(
             fmt::format("LF analysis needs the vessel mass; {} has none", vessel.name));
     LfAnalysis a;
-    a.six_dof = system.six_dof;
-    a.dofs = model_dofs(system.six_dof);
+    a.dof = system.dof;
+    a.dofs = model_dofs(system.dof);
     a.mean_pose = mean_pose;
     a.gauss_hermite_points = options.linearisation.quadrature.points;
     const auto& dofs = a.dofs;
     const auto n = static_cast<Eigen::Index>(dofs.size());
-    const Mat6 to_pose = mooring::body_rates(mean_pose, system.six_dof).inverse();
+    const Mat6 to_pose = mooring::body_rates(mean_pose, system.dof).inverse();
 
     a.parts.mass = restrict(*vessel.mass, dofs);
     a.parts.added_mass = restrict(vessel.added_mass.value_or(Mat6::Zero()), dofs);
     a.model.M = a.parts.mass + a.parts.added_mass;
-    const mooring::StaticForces at_mean = mooring::static_forces(system, mean_pose);
+    const mooring::StaticForces at_mean = mooring::static_forces(system, loads, mean_pose);
     const FixedParts fixed = fixed_parts(system, at_mean, to_pose, dofs, a.warnings);
     a.parts.environment = fixed.environment;
     a.parts.hydrostatic = fixed.hydrostatic;
@@ -246,7 +249,7 @@ LfAnalysis lf_analysis(const mooring::StaticSystem& system,
 
     // Force spectra.
     const auto components =
-        env::directional_components(system.sea_state, system.load_options.spectrum_quadrature);
+        env::directional_components(loads.sea_state(), system.load_options.spectrum_quadrature);
     std::vector<ForceSpectrum> spectra;
     if (!components.empty() && system.loads.drift) {
         loads::SlowDriftOptions drift = options.drift;
@@ -254,7 +257,7 @@ LfAnalysis lf_analysis(const mooring::StaticSystem& system,
         DriftForceSpectrum wave(
             loads::slow_drift_spectra(components,
                                       *system.loads.drift,
-                                      env::vessel_current(system.sea_state.current),
+                                      env::vessel_current(loads.sea_state().current),
                                       mean_pose,
                                       drift),
             dofs);
@@ -266,8 +269,9 @@ LfAnalysis lf_analysis(const mooring::StaticSystem& system,
                                     "no LF wave force");
         spectra.emplace_back([n](double) { return Eigen::MatrixXcd::Zero(n, n).eval(); });
     }
-    if (system.sea_state.wind && system.sea_state.wind->speed > 0.0 && system.loads.wind) {
-        const env::Wind wind = *system.sea_state.wind;
+    const env::SeaState& sea_state = loads.sea_state();
+    if (sea_state.wind && sea_state.wind->speed > 0.0 && system.loads.wind) {
+        const env::Wind wind = *sea_state.wind;
         const loads::WindForce mean =
             loads::wind_force(*system.loads.wind, wind, mean_pose, system.load_options.wind);
         spectra.emplace_back([mean, wind, dofs](double w) {
@@ -282,7 +286,7 @@ LfAnalysis lf_analysis(const mooring::StaticSystem& system,
     // The restoring and damping force G(q, v) the linear model replaces; the lines at the mean
     // pose and the damping at rest are kept, so that the separate expectations over q and over v
     // each solve only what varies.
-    const env::SeaState calm = current_only(system.sea_state);
+    const env::SeaState calm = current_only(sea_state);
     // The quadrature poses lie within a few sigma of the mean: each line's Newton iteration
     // starts from its solution there.
     std::vector<mooring::LineState> lines = system.lines;

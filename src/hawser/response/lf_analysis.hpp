@@ -24,6 +24,7 @@
 
 #include <Eigen/Dense>
 
+#include "hawser/core/dof.hpp"
 #include "hawser/core/solve_status.hpp"
 #include "hawser/core/vec.hpp"
 #include "hawser/loads/wave_drift.hpp"
@@ -105,8 +106,8 @@ struct LfModelParts {
 
 /// The LF model at the fixed point and its response.
 struct LfAnalysis {
-    bool six_dof = false;
-    std::vector<int> dofs; ///< the model's DOFs as indices 0..5 (3-DOF: 0, 1, 5)
+    DofModel dof;
+    std::vector<int> dofs; ///< dof.components() as ints (3-DOF: 0, 1, 5)
     Vec6 mean_pose = Vec6::Zero();
     LfModel model;      ///< M, C, K of the last iteration
     LfModelParts parts; ///< K and C split by source
@@ -134,10 +135,11 @@ struct LfAnalysis {
     [[nodiscard]] int index_of(int component) const;
 };
 
-/// The LF analysis of `system` about `mean_pose` (its static equilibrium) for `vessel` (mass and
-/// added mass; throws std::invalid_argument without a mass). A failure of the response or a
-/// line is returned with its status and message, never thrown.
-[[nodiscard]] LfAnalysis lf_analysis(const mooring::StaticSystem& system,
+/// The LF analysis of `system` in the sea state of `loads` about `mean_pose` (its static
+/// equilibrium) for `vessel` (mass and added mass; throws std::invalid_argument without a mass). A
+/// failure of the response or a line is returned with its status and message, never thrown.
+[[nodiscard]] LfAnalysis lf_analysis(const mooring::PositioningSystem& system,
+                                     const mooring::SeaStateLoads& loads,
                                      const vessel::Vessel& vessel,
                                      const Vec6& mean_pose,
                                      const LfAnalysisOptions& options = {});

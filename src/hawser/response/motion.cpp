@@ -6,7 +6,7 @@
 
 #include <fmt/format.h>
 
-#include "hawser/loads/frames.hpp"
+#include "hawser/core/dof.hpp"
 #include "hawser/mooring/positioning.hpp"
 
 namespace hawser::response {
@@ -136,7 +136,7 @@ SpecificForceStatistics specific_force(const std::optional<WfSpectralData>& wf,
         m2 += w.moments.order(2);
         s.sigma_wf = w.position.sigma;
     }
-    if (lf && lf->ok() && lf->six_dof && axis < 2) {
+    if (lf && lf->ok() && lf->dof.six() && axis < 2) {
         // s_x = a_x + g x5, s_y = a_y - g x4: the LF angle's variance times g^2.
         const int i = lf->index_of(axis == 0 ? pitch : roll);
         const double g2 = gravity * gravity;
@@ -163,13 +163,14 @@ std::string_view to_string(LfExtremeChoice choice) noexcept {
     return "unknown";
 }
 
-MotionResult motion_analysis(const mooring::StaticSystem& system,
+MotionResult motion_analysis(const mooring::PositioningSystem& system,
+                             const mooring::SeaStateLoads& loads,
                              const vessel::Vessel& vessel,
                              const Vec6& mean_pose,
                              const MotionOptions& options) {
     validate(options.statistics);
     MotionResult result;
-    result.six_dof = system.six_dof;
+    result.dof = system.dof;
     result.mean_pose = mean_pose;
     result.options = options;
     result.gravity = system.load_options.gravity;
@@ -181,8 +182,8 @@ MotionResult motion_analysis(const mooring::StaticSystem& system,
                 "WF motion needs the motion transfer functions; {} has none", vessel.name));
         const vessel::MotionInterpolator motion(*vessel.motion);
         wf = wf_spectral_data(motion,
-                              system.sea_state,
-                              mean_pose(loads::component::yaw),
+                              loads.sea_state(),
+                              mean_pose(component::yaw),
                               options.wf_grid,
                               system.load_options.spectrum_quadrature);
         result.wf_grid = grid_summary(*wf);
@@ -190,7 +191,7 @@ MotionResult motion_analysis(const mooring::StaticSystem& system,
             result.warnings.push_back(w);
     }
     if (options.lf) {
-        result.lf = lf_analysis(system, vessel, mean_pose, options.lf_analysis);
+        result.lf = lf_analysis(system, loads, vessel, mean_pose, options.lf_analysis);
         if (!result.lf->ok())
             result.warnings.push_back(fmt::format("LF analysis ({}): {}; no LF statistics",
                                                   to_string(result.lf->status),
@@ -225,8 +226,7 @@ MotionResult motion_analysis(const mooring::StaticSystem& system,
             FairleadMotion f;
             f.line = state.number;
             f.point = state.fairlead_local;
-            f.direction =
-                loads::wrapped_angle(lines.lines[i].azimuth - mean_pose(loads::component::yaw));
+            f.direction = wrapped_angle(lines.lines[i].azimuth - mean_pose(component::yaw));
             const ResponseDefinition along = projected_response(f.point, f.direction);
             f.motion = context.statistics(along, along.displacement);
             result.fairleads.push_back(std::move(f));

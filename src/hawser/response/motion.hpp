@@ -93,7 +93,7 @@ struct SpecificForceStatistics {
 
 /// Everything the motion analysis found.
 struct MotionResult {
-    bool six_dof = false;
+    DofModel dof;
     Vec6 mean_pose = Vec6::Zero(); ///< the equilibrium the motion is about
     MotionOptions options;
     std::array<ResponseStatistics, vessel::dof> components; ///< surge ... yaw at the origin
@@ -108,10 +108,12 @@ struct MotionResult {
     std::vector<std::string> warnings; ///< of the WF grid, the LF analysis, the loads
 };
 
-/// The motion of the vessel moored by `system` about its equilibrium pose `mean_pose`.
-/// Throws std::invalid_argument for invalid options, a vessel without RAOs (WF) or without mass
-/// (LF). A failed LF analysis is kept in `lf` with its status, and the LF parts are then absent.
-[[nodiscard]] MotionResult motion_analysis(const mooring::StaticSystem& system,
+/// The motion of the vessel moored by `system` in the sea state of `loads` about its equilibrium
+/// pose `mean_pose`. Throws std::invalid_argument for invalid options, a vessel without RAOs (WF)
+/// or without mass (LF). A failed LF analysis is kept in `lf` with its status, and the LF parts are
+/// then absent.
+[[nodiscard]] MotionResult motion_analysis(const mooring::PositioningSystem& system,
+                                           const mooring::SeaStateLoads& loads,
                                            const vessel::Vessel& vessel,
                                            const Vec6& mean_pose,
                                            const MotionOptions& options = {});

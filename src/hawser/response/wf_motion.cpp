@@ -7,7 +7,7 @@
 
 #include <fmt/format.h>
 
-#include "hawser/loads/frames.hpp"
+#include "hawser/core/dof.hpp"
 
 namespace hawser::response {
 
@@ -118,7 +118,7 @@ WfSpectralData wf_spectral_data(const vessel::MotionInterpolator& motion,
     data.density.reserve(components.size());
     data.rao.reserve(components.size());
     for (const auto& component : components) {
-        const double beta = loads::relative_direction(component.direction, heading);
+        const double beta = relative_direction(component.direction, heading);
         data.relative_directions.push_back(beta);
         std::vector<double> S(n);
         std::vector<std::array<std::complex<double>, vessel::dof>> H(n);

@@ -186,7 +186,7 @@ point_m = [10, 0, -5]
 )",
                                   "case.toml");
     const auto& o = c.force_options;
-    EXPECT_TRUE(o.six_dof);
+    EXPECT_TRUE(o.dof.six());
     EXPECT_DOUBLE_EQ(o.gravity, 9.80665);
     EXPECT_TRUE(o.interaction.drift_damping);
     EXPECT_EQ(o.drift_damping_source, loads::DriftDampingSource::aranha);
@@ -201,7 +201,7 @@ point_m = [10, 0, -5]
 
 TEST(CaseFile, WithoutLoadsTheDefaultsAreMimosas) {
     const auto c = read_case_text("mooring = \"m.mim\"\n", "case.toml");
-    EXPECT_FALSE(c.force_options.six_dof);
+    EXPECT_FALSE(c.force_options.dof.six());
     EXPECT_FALSE(c.force_options.interaction.drift_damping);
     EXPECT_EQ(c.force_options.damping_model, loads::DampingModel::extended);
     EXPECT_FALSE(c.force_options.fixed);

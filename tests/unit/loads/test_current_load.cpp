@@ -123,7 +123,7 @@ TEST(DampingForce, ExtendedModelByHand) {
     const vessel::Damping d = some_damping();
     Vec6 v = Vec6::Zero();
     v << 0.3, -0.4, 0.0, 0.0, 0.0, 0.02;
-    const DampingForce F = damping_force(d, v, DampingModel::extended, false);
+    const DampingForce F = damping_force(d, v, DampingModel::extended, DofModel::planar());
     const double vt = 0.5; // |(0.3, -0.4)|
     const double F1q = -1.0e5 * vt * 0.3;
     const double F2q = -2.0e5 * vt * -0.4;
@@ -143,7 +143,7 @@ TEST(DampingForce, OpposesMotionInBothModels) {
         for (const int i : {0, 1, 5}) {
             Vec6 v = Vec6::Zero();
             v(i) = i == 5 ? 0.05 : 0.5;
-            const DampingForce F = damping_force(d, v, model, false);
+            const DampingForce F = damping_force(d, v, model, DofModel::planar());
             EXPECT_LT(F.force(i) * v(i), 0.0) << i;
         }
     }
@@ -155,14 +155,14 @@ TEST(DampingForce, DerivativesMatchFiniteDifferences) {
     v << 0.3, -0.4, 0.1, 0.01, -0.02, 0.03;
     for (const bool six : {false, true}) {
         for (const DampingModel model : {DampingModel::extended, DampingModel::original}) {
-            const DampingForce F = damping_force(d, v, model, six);
+            const DampingForce F = damping_force(d, v, model, DofModel::with_six_dof(six));
             const double scale = F.force.cwiseAbs().maxCoeff();
             for (int j = 0; j < 6; ++j) {
                 const Vec6 fd = central_difference(
                     [&](double x) {
                         Vec6 vv = v;
                         vv(j) = x;
-                        return damping_force(d, vv, model, six).force;
+                        return damping_force(d, vv, model, DofModel::with_six_dof(six)).force;
                     },
                     v(j),
                     1e-7);

@@ -80,7 +80,7 @@ TEST(EnvironmentForces, EachSourceIsItsOwnFunction) {
     const vessel::Vessel vessel = test_vessel();
     const env::SeaState sea = test_sea();
     EnvironmentForceOptions options;
-    options.six_dof = true;
+    options.dof = DofModel::full();
     options.fixed = FixedForce{.force = Vec3(1.0e5, 0.0, 0.0)};
     const EnvironmentForces F =
         environment_forces(vessel, sea, test_pose(), test_velocity(), options);
@@ -103,7 +103,7 @@ TEST(EnvironmentForces, EachSourceIsItsOwnFunction) {
                                                 test_pose(),
                                                 test_velocity());
     EXPECT_TRUE(F.wave_drift.force.isApprox(drift.force, 1e-14));
-    const FixedForceResult fixed = fixed_force(*options.fixed, test_pose(), true);
+    const FixedForceResult fixed = fixed_force(*options.fixed, test_pose(), DofModel::full());
     EXPECT_TRUE(F.fixed.force.isApprox(fixed.local, 1e-14));
     const Vec6 sum = F.wind.force + F.current.force + F.wave_drift.force + F.fixed.force +
                      F.damping.force + F.hydrostatic.force;
@@ -160,7 +160,7 @@ TEST(EnvironmentForces, TotalJacobiansMatchFiniteDifferences) {
     const env::SeaState sea = test_sea();
     for (const bool six : {false, true}) {
         EnvironmentForceOptions options;
-        options.six_dof = six;
+        options.dof = DofModel::with_six_dof(six);
         options.ship_length = 150.0;
         options.interaction.drift_damping = true;
         options.drift_damping_source = DriftDampingSource::aranha;
@@ -212,7 +212,7 @@ TEST(EnvironmentForces, PrecomputedDriftWeightsGiveTheSameForces) {
     const vessel::Vessel vessel = test_vessel();
     const env::SeaState sea = test_sea();
     EnvironmentForceOptions options;
-    options.six_dof = true;
+    options.dof = DofModel::full();
     const VesselLoadModel model = load_model(vessel, options);
     const auto weights = drift_weights(model, sea, options);
     ASSERT_TRUE(weights.has_value());

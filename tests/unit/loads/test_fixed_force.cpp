@@ -25,7 +25,7 @@ TEST(FixedForce, HeadingNinetyDegreesTurnsNorthToPort) {
     Vec6 pose = Vec6::Zero();
     pose(5) = deg(90.0);
     for (const bool six : {false, true}) {
-        const FixedForceResult F = fixed_force(fixed, pose, six);
+        const FixedForceResult F = fixed_force(fixed, pose, DofModel::with_six_dof(six));
         // Tolerances: cos(pi/2) = 6e-17, times 1e5 N.
         EXPECT_TRUE(is_close(F.local(0), 0.0, 0.0, 1e-9));
         EXPECT_TRUE(is_close(F.local(1), -1.0e5, 1e-15, 0.0));
@@ -44,7 +44,7 @@ TEST(FixedForce, ThreeDofDropsTheOutOfPlaneParts) {
                            .point_of_attack = Vec3(5.0, -6.0, 7.0)};
     Vec6 pose = Vec6::Zero();
     pose << 0, 0, 0, 0.1, 0.2, 0.3; // roll and pitch ignored in 3-DOF
-    const FixedForceResult F = fixed_force(fixed, pose, false);
+    const FixedForceResult F = fixed_force(fixed, pose, DofModel::planar());
     for (const int i : {2, 3, 4}) {
         EXPECT_EQ(F.local(i), 0.0);
         EXPECT_EQ(F.global(i), 0.0);
@@ -61,8 +61,8 @@ TEST(FixedForce, GlobalIsTheRotatedLocal) {
                            .point_of_attack = Vec3(5.0, -6.0, 7.0)};
     Vec6 pose = Vec6::Zero();
     pose << 1, 2, 3, 0.1, -0.2, 2.3;
-    const FixedForceResult F = fixed_force(fixed, pose, true);
-    const Mat3 T = local_to_global(pose, true);
+    const FixedForceResult F = fixed_force(fixed, pose, DofModel::full());
+    const Mat3 T = DofModel::full().rotation(pose);
     EXPECT_TRUE(T.transpose().isApprox(T.inverse()));
     // Force and moment are vectors: the two frames differ by T (moments about the origin).
     EXPECT_TRUE((T * F.local.head<3>()).isApprox(F.global.head<3>(), 1e-14));
@@ -70,7 +70,7 @@ TEST(FixedForce, GlobalIsTheRotatedLocal) {
     // Project convention T = Rz Ry Rx: small roll only turns x2 towards x3.
     Vec6 roll = Vec6::Zero();
     roll(3) = deg(90.0);
-    const Vec3 x2 = local_to_global(roll, true) * Vec3::UnitY();
+    const Vec3 x2 = DofModel::full().rotation(roll) * Vec3::UnitY();
     EXPECT_TRUE(x2.isApprox(Vec3::UnitZ(), 1e-15));
 }
 
@@ -81,12 +81,12 @@ TEST(FixedForce, PoseDerivativesMatchFiniteDifferences) {
     Vec6 pose = Vec6::Zero();
     pose << 1, 2, 3, 0.1, -0.2, 2.3;
     for (const bool six : {false, true}) {
-        const FixedForceResult F = fixed_force(fixed, pose, six);
+        const FixedForceResult F = fixed_force(fixed, pose, DofModel::with_six_dof(six));
         for (int j = 0; j < 6; ++j) {
             const auto at = [&](double x, bool global) {
                 Vec6 p = pose;
                 p(j) = x;
-                const FixedForceResult r = fixed_force(fixed, p, six);
+                const FixedForceResult r = fixed_force(fixed, p, DofModel::with_six_dof(six));
                 return global ? r.global : r.local;
             };
             const Vec6 fd_local =

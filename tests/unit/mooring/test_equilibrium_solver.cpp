@@ -30,7 +30,7 @@ TEST(EquilibriumSolver, LinearSystemIn3DofConvergesToTheExactRoot) {
     const Mat6 K = spread_stiffness();
     Vec6 F0;
     F0 << 1e6, -5e5, 7e6, 0.0, 0.0, 2e6;
-    const auto r = solve_equilibrium(linear(K, F0), Vec6::Zero(), false);
+    const auto r = solve_equilibrium(linear(K, F0), Vec6::Zero(), DofModel::planar());
     ASSERT_TRUE(r.ok()) << r.message;
     // The planar sub-system {surge, sway, yaw} solved by hand.
     Eigen::Matrix3d k3;
@@ -49,7 +49,7 @@ TEST(EquilibriumSolver, LinearSystemIn6DofConvergesToTheExactRoot) {
     Vec6 F0;
     F0 << 1e6, -5e5, 7e6, 1e8, -2e8, 2e6;
     Vec6 start = Vec6::Zero();
-    const auto r = solve_equilibrium(linear(K, F0), start, true);
+    const auto r = solve_equilibrium(linear(K, F0), start, DofModel::full());
     ASSERT_TRUE(r.ok()) << r.message;
     const Vec6 exact = K.fullPivLu().solve(F0);
     EXPECT_TRUE(r.pose.isApprox(exact, 1e-12)) << r.pose.transpose() << "\n" << exact.transpose();
@@ -69,7 +69,7 @@ TEST(EquilibriumSolver, HardeningSpringNeedsSeveralLimitedSteps) {
         e.d_pose(5, 5) = -1e8;
         return e;
     };
-    const auto r = solve_equilibrium(model, Vec6::Zero(), false);
+    const auto r = solve_equilibrium(model, Vec6::Zero(), DofModel::planar());
     ASSERT_TRUE(r.ok()) << r.message;
     // Converged on the Newton correction < 1e-4 m; quadratic convergence leaves far less.
     EXPECT_NEAR(r.pose[0], 40.0, 1e-6);
@@ -94,7 +94,7 @@ TEST(EquilibriumSolver, StepsIntoPosesThatCannotBeEvaluatedAreBacktracked) {
         e.d_pose(5, 5) = -1.0;
         return e;
     };
-    const auto r = solve_equilibrium(model, Vec6::Zero(), false);
+    const auto r = solve_equilibrium(model, Vec6::Zero(), DofModel::planar());
     ASSERT_TRUE(r.ok()) << r.message;
     // Root of 5e3 x^2 + 1e4 x - 2e5 = 0.
     EXPECT_NEAR(r.pose[0], (-1e4 + std::sqrt(1e8 + 4.0 * 5e3 * 2e5)) / 1e4, 1e-6);
@@ -107,7 +107,7 @@ TEST(EquilibriumSolver, NoRestoringForceMeansNoEquilibriumAndSaysSo) {
         e.force[0] = 1e5;
         return e;
     };
-    const auto r = solve_equilibrium(model, Vec6::Zero(), false);
+    const auto r = solve_equilibrium(model, Vec6::Zero(), DofModel::planar());
     EXPECT_FALSE(r.ok());
     EXPECT_NE(r.message.find("no equilibrium"), std::string::npos) << r.message;
     EXPECT_NEAR(r.residual_norm, 1e5, 1e-6); // the best residual is reported
@@ -128,7 +128,7 @@ TEST(EquilibriumSolver, SaturatingRestoringForceThatCannotHoldIsReported) {
     };
     EquilibriumOptions options;
     options.max_offset = 1000.0;
-    const auto r = solve_equilibrium(model, Vec6::Zero(), false, options);
+    const auto r = solve_equilibrium(model, Vec6::Zero(), DofModel::planar(), options);
     EXPECT_FALSE(r.ok());
     EXPECT_NE(r.message.find("no equilibrium"), std::string::npos) << r.message;
 }
@@ -140,13 +140,14 @@ TEST(EquilibriumSolver, InitialPoseThatCannotBeEvaluatedIsInvalidInput) {
         e.message = "line 1: no solution";
         return e;
     };
-    const auto r = solve_equilibrium(model, Vec6::Zero(), false);
+    const auto r = solve_equilibrium(model, Vec6::Zero(), DofModel::planar());
     EXPECT_EQ(r.status, SolveStatus::invalid_input);
     EXPECT_NE(r.message.find("line 1: no solution"), std::string::npos) << r.message;
 }
 
 TEST(EquilibriumSolver, AStartAtTheEquilibriumConvergesAtOnce) {
-    const auto r = solve_equilibrium(linear(spread_stiffness(), Vec6::Zero()), Vec6::Zero(), true);
+    const auto r =
+        solve_equilibrium(linear(spread_stiffness(), Vec6::Zero()), Vec6::Zero(), DofModel::full());
     ASSERT_TRUE(r.ok());
     EXPECT_EQ(r.iterations, 1);
     EXPECT_EQ(r.residual_norm, 0.0);

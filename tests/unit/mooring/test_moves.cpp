@@ -158,7 +158,7 @@ TEST(WinchMove, IsRefusedInSixDegreesOfFreedom) {
     const MooringSystem system = winch_spread(false);
     const auto lines = initialise_lines(system);
     PositioningOptions six;
-    six.six_dof = true;
+    six.dof = DofModel::full();
     const auto r = move_by_winches(lines, initial_pose(system), Vec3(1.0, 0.0, 0.0), six);
     EXPECT_EQ(r.status, SolveStatus::invalid_input);
 }
@@ -169,7 +169,7 @@ TEST(LockedMove, TensionsAreThoseOfTheMooringForceAtTheNewPose) {
     const Vec6 from = initial_pose(system);
     for (const bool six_dof : {false, true}) {
         PositioningOptions o;
-        o.six_dof = six_dof;
+        o.dof = DofModel::with_six_dof(six_dof);
         Vec6 to = from;
         to << from[0] + 12.0, from[1] - 7.0, 1.5, 0.01, -0.02, from[5] + units::from_degrees(3.0);
         const auto r = move_with_winches_locked(lines, from, to, o);
@@ -198,7 +198,7 @@ TEST(LockedMove, ALineThatCannotBeSolvedIsReportedNotThrown) {
     // 6-DOF, the vessel pushed 450 m down: the fairleads (20 m below the origin) end up 50 m
     // below the seabed at 420 m, where no line can be solved.
     PositioningOptions six;
-    six.six_dof = true;
+    six.dof = DofModel::full();
     Vec6 to = from;
     to(2) += 450.0;
     MoveResult r;
@@ -275,13 +275,13 @@ TEST(ResetPosition, ReplacesTheLinesAsInitialisationAtTheNewPositionDoes) {
 
 TEST(BrokenLine, CarriesNoForceInTheEquilibriumAndCanBeRestored) {
     const MooringSystem system = winch_spread(false);
-    StaticSystem s = make_static_system(system, nullptr, env::SeaState{}, {});
+    PositioningSystem s = make_positioning_system(system, nullptr, {});
     const std::vector<int> first{1};
     set_lines_intact(s.lines, first, false);
     const auto f = mooring_force(s.lines, s.initial_pose);
     EXPECT_FALSE(f.lines[0].intact);
     EXPECT_EQ(f.lines[0].force_global, Vec3::Zero());
-    const auto e = find_equilibrium(s);
+    const auto e = find_equilibrium(s, SeaStateLoads{});
     ASSERT_TRUE(e.ok()) << e.solution.message;
     EXPECT_FALSE(e.forces.mooring.lines[0].intact);
     EXPECT_EQ(e.forces.mooring.lines[0].force_global, Vec3::Zero());
@@ -291,11 +291,11 @@ TEST(BrokenLine, CarriesNoForceInTheEquilibriumAndCanBeRestored) {
     // ... and the seven lines balance there (the solver stops below a newton).
     EXPECT_LT(e.forces.mooring.force.head<2>().norm(), 1.0);
     set_lines_intact(s.lines, first, true);
-    const auto back = find_equilibrium(s);
+    const auto back = find_equilibrium(s, SeaStateLoads{});
     ASSERT_TRUE(back.ok());
     EXPECT_LT(back.offset_distance, 1e-6); // symmetric again: stays where it is
     const std::vector<int> none{99};
-    EXPECT_THROW(set_lines_intact(s.lines, none, false), std::invalid_argument);
+    EXPECT_THROW(set_lines_intact(s.lines, none, false), InputError);
 }
 
 TEST(MooringSystemAt, ReproducesAMovedStateOnInitialisation) {

@@ -42,7 +42,7 @@ using test::spread;
 
 PositioningOptions dof(bool six_dof) {
     PositioningOptions options;
-    options.six_dof = six_dof;
+    options.dof = DofModel::with_six_dof(six_dof);
     return options;
 }
 
@@ -72,7 +72,7 @@ enum class Perturbation { pose, body, spatial };
 
 Vec6 perturbed(const Vec6& pose, Eigen::Index j, double h, Perturbation kind, bool six_dof) {
     if (kind == Perturbation::pose) return pose + h * Vec6::Unit(j);
-    const Mat3 T = loads::local_to_global(pose, six_dof);
+    const Mat3 T = DofModel::with_six_dof(six_dof).rotation(pose);
     Vec3 p = pose.head<3>();
     Mat3 R = T;
     const Vec3 axis = Vec3::Unit(j % 3);
@@ -299,7 +299,7 @@ TEST(Positioning, SingleLineForceAndMomentByHand) {
         ASSERT_TRUE(f.ok()) << f.message;
         // By hand: the fairlead at p + T r (3-DOF: at its initial depth), the line solved there,
         // the force (H e, V) and its moment r x F.
-        const Mat3 T = loads::local_to_global(pose, six_dof);
+        const Mat3 T = DofModel::with_six_dof(six_dof).rotation(pose);
         Vec3 fairlead = pose.head<3>() + T * r;
         if (!six_dof) fairlead.z() = lines[0].fairlead.z();
         const Vec2 d = lines[0].anchor - fairlead.head<2>();
@@ -428,8 +428,8 @@ TEST(Positioning, ReferencePoint) {
         const auto ref = reference_point_force(f, point, initial);
         Vec6 moved = pose;
         if (!six_dof) moved.segment<3>(2) = initial.segment<3>(2); // ignored in 3-DOF
-        const Mat3 T = loads::local_to_global(moved, six_dof);
-        const Mat3 T0 = loads::local_to_global(initial, six_dof);
+        const Mat3 T = DofModel::with_six_dof(six_dof).rotation(moved);
+        const Mat3 T0 = DofModel::with_six_dof(six_dof).rotation(initial);
         const Vec3 position = moved.head<3>() + T * point;
         const Vec3 offset = position - (initial.head<3>() + T0 * point);
         for (Eigen::Index i = 0; i < 3; ++i) {

@@ -21,10 +21,13 @@ namespace {
 
 using test::is_close;
 
+/// Calm water: no waves, wind or current.
+const SeaStateLoads calm;
+
 /// A fixed force along global direction `direction` [rad] of `magnitude` [N].
 loads::EnvironmentForceOptions fixed_load(double magnitude, double direction, bool six_dof) {
     loads::EnvironmentForceOptions o;
-    o.six_dof = six_dof;
+    o.dof = DofModel::with_six_dof(six_dof);
     o.fixed = loads::FixedForce{};
     o.fixed->force = Vec3(magnitude * std::cos(direction), magnitude * std::sin(direction), 0.0);
     return o;
@@ -43,9 +46,9 @@ TEST(StaticEquilibrium, SymmetricSpreadWithoutLoadsStaysWhereItIs) {
         vessel::Vessel v;
         v.hydrostatic = semi_hydrostatics();
         loads::EnvironmentForceOptions o;
-        o.six_dof = six_dof;
-        const auto s = make_static_system(system, &v, env::SeaState{}, o);
-        const auto e = find_equilibrium(s);
+        o.dof = DofModel::with_six_dof(six_dof);
+        const auto s = make_positioning_system(system, &v, o);
+        const auto e = find_equilibrium(s, calm);
         ASSERT_TRUE(e.ok()) << e.solution.message;
         // Balanced to the line solver's closure (0.2 N per line): the Newton correction is far
         // below the 1e-4 m tolerance, so the pose is the initial one to 1e-6 m.
@@ -63,9 +66,8 @@ TEST(StaticEquilibrium, SymmetricSpreadWithoutLoadsStaysWhereItIs) {
 TEST(StaticEquilibrium, PureSurgeLoadMovesAlongSurgeOnly) {
     const auto system = test::spread(8);
     const double heading = units::from_degrees(test::SpreadLayout{}.heading_deg);
-    const auto s =
-        make_static_system(system, nullptr, env::SeaState{}, fixed_load(1.0e6, heading, false));
-    const auto e = find_equilibrium(s);
+    const auto s = make_positioning_system(system, nullptr, fixed_load(1.0e6, heading, false));
+    const auto e = find_equilibrium(s, calm);
     ASSERT_TRUE(e.ok()) << e.solution.message;
     // The load is along the bow of a spread symmetric about the bow: no sway, no yaw (to the
     // 1e-4 m / 1e-6 rad convergence tolerances).
@@ -82,12 +84,11 @@ TEST(StaticEquilibrium, PureSurgeLoadMovesAlongSurgeOnly) {
 TEST(StaticEquilibrium, LinearisedStiffnessPredictsSmallOffsets) {
     const auto system = test::spread(8);
     const double heading = units::from_degrees(test::SpreadLayout{}.heading_deg);
-    const auto at_rest = make_static_system(system, nullptr, env::SeaState{}, {});
+    const auto at_rest = make_positioning_system(system, nullptr, {});
     const double k11 = mooring_force(at_rest.lines, at_rest.initial_pose).stiffness(0, 0);
     const double load = 2.0e4; // small: the offset is a few centimetres
-    const auto s =
-        make_static_system(system, nullptr, env::SeaState{}, fixed_load(load, heading, false));
-    const auto e = find_equilibrium(s);
+    const auto s = make_positioning_system(system, nullptr, fixed_load(load, heading, false));
+    const auto e = find_equilibrium(s, calm);
     ASSERT_TRUE(e.ok()) << e.solution.message;
     // The catenary hardens with offset; at a 0.1 % strain of the spread the linear prediction is
     // good to 1 %.
@@ -99,15 +100,13 @@ TEST(StaticEquilibrium, AtaReducesTheOffset) {
     auto system = test::spread(8);
     const double heading = units::from_degrees(test::SpreadLayout{}.heading_deg);
     const auto options = fixed_load(1.0e6, heading, false);
-    const auto free =
-        find_equilibrium(make_static_system(system, nullptr, env::SeaState{}, options));
+    const auto free = find_equilibrium(make_positioning_system(system, nullptr, options), calm);
     ThrusterAssistance ata;
     ata.position_gain.diagonal() << 2.0e5, 2.0e5, 1.0e8;
     ata.target = test::SpreadLayout{}.position;
     ata.target_heading = heading;
     system.assistance = ata; // no thruster system: the demand is delivered unlimited
-    const auto held =
-        find_equilibrium(make_static_system(system, nullptr, env::SeaState{}, options));
+    const auto held = find_equilibrium(make_positioning_system(system, nullptr, options), calm);
     ASSERT_TRUE(free.ok() && held.ok()) << held.solution.message;
     EXPECT_LT(held.offset_distance, free.offset_distance);
     // The ATA's pull is its gain times the offset: the lines and the ATA share the load.
@@ -121,9 +120,8 @@ TEST(StaticEquilibrium, ElasticLinesHoldAnyLoadAndTheSafetyFactorSaysWhatItCosts
     // Elastic lines always find a balance; a load far beyond their strength shows as a safety
     // factor below one, never as a missing answer.
     const auto system = test::spread(4);
-    const auto s =
-        make_static_system(system, nullptr, env::SeaState{}, fixed_load(3.0e7, 0.0, false));
-    const auto e = find_equilibrium(s);
+    const auto s = make_positioning_system(system, nullptr, fixed_load(3.0e7, 0.0, false));
+    const auto e = find_equilibrium(s, calm);
     ASSERT_TRUE(e.ok()) << e.solution.message;
     double least = 1e9;
     for (const auto& line : e.forces.mooring.lines)
@@ -150,16 +148,15 @@ TEST(StaticEquilibrium, ThrustersAloneThatCannotHoldTheLoadAreReported) {
     ThrusterAssistance ata;
     ata.position_gain.diagonal() << 1.0e5, 1.0e5, 1.0e8;
     system.assistance = ata;
-    const auto s =
-        make_static_system(system, nullptr, env::SeaState{}, fixed_load(1.0e6, 0.0, false));
-    const auto e = find_equilibrium(s);
+    const auto s = make_positioning_system(system, nullptr, fixed_load(1.0e6, 0.0, false));
+    const auto e = find_equilibrium(s, calm);
     EXPECT_FALSE(e.ok());
     EXPECT_NE(e.solution.message.find("no equilibrium"), std::string::npos) << e.solution.message;
 }
 
 TEST(StaticEquilibrium, CachedAllocationPlanGivesTheSameThrustAsAFreshOne) {
-    // The spread with four 100 kN ATA azimuths and a manual tunnel: make_static_system plans the
-    // allocation once; without the cached plan every evaluation plans its own.
+    // The spread with four 100 kN ATA azimuths and a manual tunnel: make_positioning_system plans
+    // the allocation once; without the cached plan every evaluation plans its own.
     MooringSystem system = test::spread(8);
     ThrusterSystem thrusters;
     for (int k = 0; k < 5; ++k) {
@@ -180,10 +177,10 @@ TEST(StaticEquilibrium, CachedAllocationPlanGivesTheSameThrustAsAFreshOne) {
     ata.target = test::SpreadLayout{}.position;
     ata.target_heading = units::from_degrees(test::SpreadLayout{}.heading_deg);
     system.assistance = ata;
-    const StaticSystem cached = make_static_system(system, nullptr, env::SeaState{}, {});
+    const PositioningSystem cached = make_positioning_system(system, nullptr, {});
     ASSERT_TRUE(cached.allocation.has_value());
     EXPECT_EQ(cached.allocation->status, AllocationStatus::minimum_norm);
-    StaticSystem fresh = cached;
+    PositioningSystem fresh = cached;
     fresh.allocation.reset();
 
     // The same arithmetic on the same numbers, so in practice bit for bit; 1e-14 relative (with
@@ -203,8 +200,8 @@ TEST(StaticEquilibrium, CachedAllocationPlanGivesTheSameThrustAsAFreshOne) {
         Vec6 pose = cached.initial_pose;
         pose.head<2>() += offset * Vec2(0.6, 0.8);
         pose[5] += units::from_degrees(turn);
-        const StaticForces a = static_forces(cached, pose, velocity);
-        const StaticForces b = static_forces(fresh, pose, velocity);
+        const StaticForces a = static_forces(cached, calm, pose, velocity);
+        const StaticForces b = static_forces(fresh, calm, pose, velocity);
         ASSERT_TRUE(a.thrust.ata_active);
         SCOPED_TRACE(b.thrust.ata.allocation.message);
         EXPECT_EQ(a.thrust.ata.allocation.message, b.thrust.ata.allocation.message);
@@ -218,30 +215,30 @@ TEST(StaticEquilibrium, CachedAllocationPlanGivesTheSameThrustAsAFreshOne) {
     EXPECT_EQ(saturated, 1);
 
     // ATA switched off after the plan was made: only the manual tunnel, either way.
-    StaticSystem off = cached;
+    PositioningSystem off = cached;
     off.thrust.ata_on = false;
-    const StaticForces manual = static_forces(off, cached.initial_pose);
+    const StaticForces manual = static_forces(off, calm, cached.initial_pose);
     EXPECT_FALSE(manual.thrust.ata_active);
     EXPECT_TRUE(is_close(manual.thrust.force(1), 5.0e4, 1e-12, 0.0));
 
     // ATA data without thrusters: a plan that delivers the demand unlimited; no ATA: no plan.
     MooringSystem unlimited = system;
     unlimited.thrusters.reset();
-    const StaticSystem u = make_static_system(unlimited, nullptr, env::SeaState{}, {});
+    const PositioningSystem u = make_positioning_system(unlimited, nullptr, {});
     ASSERT_TRUE(u.allocation.has_value());
     EXPECT_EQ(u.allocation->status, AllocationStatus::unlimited);
-    StaticSystem u_fresh = u;
+    PositioningSystem u_fresh = u;
     u_fresh.allocation.reset();
     Vec6 pose = u.initial_pose;
     pose[0] += 10.0;
-    const StaticForces a = static_forces(u, pose, velocity);
-    const StaticForces b = static_forces(u_fresh, pose, velocity);
+    const StaticForces a = static_forces(u, calm, pose, velocity);
+    const StaticForces b = static_forces(u_fresh, calm, pose, velocity);
     EXPECT_EQ(a.thrust.ata.allocation.message, b.thrust.ata.allocation.message);
     EXPECT_EQ(a.thrust.force, b.thrust.force);
     EXPECT_EQ(a.thrust.d_pose, b.thrust.d_pose);
     MooringSystem without_ata = system;
     without_ata.assistance.reset();
-    EXPECT_FALSE(make_static_system(without_ata, nullptr, env::SeaState{}, {}).allocation);
+    EXPECT_FALSE(make_positioning_system(without_ata, nullptr, {}).allocation);
 }
 
 TEST(StaticEquilibrium, ExampleSemiInItsStormConverges) {
@@ -250,9 +247,8 @@ TEST(StaticEquilibrium, ExampleSemiInItsStormConverges) {
     for (const bool six_dof : {false, true}) {
         vessel::Vessel v;
         v.hydrostatic = semi_hydrostatics();
-        const auto s =
-            make_static_system(system, &v, env::SeaState{}, fixed_load(3.0e6, M_PI, six_dof));
-        const auto e = find_equilibrium(s);
+        const auto s = make_positioning_system(system, &v, fixed_load(3.0e6, M_PI, six_dof));
+        const auto e = find_equilibrium(s, calm);
         ASSERT_TRUE(e.ok()) << e.solution.message;
         EXPECT_LT(e.solution.iterations, 15);
         // Moved south, against the 3 MN towards south.
@@ -267,7 +263,7 @@ namespace hawser::mooring {
 namespace {
 
 TEST(PositioningYawRestoring, IsTheLinesYawCurveWithoutThrustersAndRestores) {
-    const StaticSystem s = make_static_system(test::spread(8), nullptr, env::SeaState{}, {});
+    const PositioningSystem s = make_positioning_system(test::spread(8), nullptr, {});
     const std::vector<double> rotations{units::from_degrees(-3.0), 0.0, units::from_degrees(3.0)};
     const auto points = positioning_yaw_restoring(s, rotations);
     const auto lines = yaw_restoring_curve(s.lines, s.initial_pose, rotations, s.positioning);

@@ -23,13 +23,13 @@ Mat6 semi_mass() {
     return m;
 }
 
-StaticSystem spread_system(int lines) {
-    return make_static_system(test::spread(lines), nullptr, env::SeaState{}, {});
+PositioningSystem spread_system(int lines) {
+    return make_positioning_system(test::spread(lines), nullptr, {});
 }
 
 TEST(Transient, UndisturbedSpreadStaysAtRest) {
     const auto s = spread_system(8);
-    const auto r = simulate_transient(s, semi_mass(), s.initial_pose, {});
+    const auto r = simulate_transient(s, SeaStateLoads{}, semi_mass(), s.initial_pose, {});
     ASSERT_TRUE(r.ok()) << r.message;
     EXPECT_EQ(r.time.size(), 101u); // 200 s in 2 s steps and the start
     // The balance is exact to the lines' closure (0.2 N per line): over 200 s that moves a
@@ -49,7 +49,7 @@ TEST(Transient, DisplacedSpreadOscillatesWithItsNaturalPeriod) {
     o.integration.time_step = period / 100.0;
     o.integration.duration = 1.25 * period;
     o.integration.integrator = Integrator::runge_kutta_4;
-    const auto r = simulate_transient(s, semi_mass(), start, o);
+    const auto r = simulate_transient(s, SeaStateLoads{}, semi_mass(), start, o);
     ASSERT_TRUE(r.ok()) << r.message;
     // The first return through the start: the surge displacement crosses zero at T/4 and 3T/4.
     const Vec2 bow(std::cos(heading), std::sin(heading));
@@ -71,7 +71,7 @@ TEST(Transient, BrokenLineSendsTheVesselAwayFromIt) {
     const auto s = spread_system(8);
     TransientOptions o;
     o.broken_lines = {1}; // the line towards the bow
-    const auto r = simulate_transient(s, semi_mass(), s.initial_pose, o);
+    const auto r = simulate_transient(s, SeaStateLoads{}, semi_mass(), s.initial_pose, o);
     ASSERT_TRUE(r.ok()) << r.message;
     const double heading = s.initial_pose[5];
     const Vec2 bow(std::cos(heading), std::sin(heading));
@@ -91,9 +91,9 @@ TEST(Transient, BothIntegratorsFollowTheSameTrajectory) {
     o.broken_lines = {2};
     o.integration.time_step = 0.5;
     o.integration.duration = 100.0;
-    const auto euler = simulate_transient(s, semi_mass(), s.initial_pose, o);
+    const auto euler = simulate_transient(s, SeaStateLoads{}, semi_mass(), s.initial_pose, o);
     o.integration.integrator = Integrator::runge_kutta_4;
-    const auto rk4 = simulate_transient(s, semi_mass(), s.initial_pose, o);
+    const auto rk4 = simulate_transient(s, SeaStateLoads{}, semi_mass(), s.initial_pose, o);
     ASSERT_TRUE(euler.ok() && rk4.ok());
     // Second-order error at 0.5 s steps on a ~100 s period: well under a centimetre after 100 s
     // on a drift of metres.
@@ -106,8 +106,8 @@ TEST(Transient, UnknownLineIsRefused) {
     const auto s = spread_system(4);
     TransientOptions o;
     o.broken_lines = {9};
-    EXPECT_THROW((void)simulate_transient(s, semi_mass(), s.initial_pose, o),
-                 std::invalid_argument);
+    EXPECT_THROW((void)simulate_transient(s, SeaStateLoads{}, semi_mass(), s.initial_pose, o),
+                 InputError);
 }
 
 } // namespace
@@ -123,7 +123,7 @@ TEST(Transient, ReportsThePointsExtremesTheLastPoseAndTheLines) {
     o.point = Vec3(30.0, 10.0, 0.0);
     o.offset_direction = s.initial_pose[5] + std::numbers::pi; // astern, away from line 1
     o.fixed_point = Vec3(0.0, 0.0, 0.0);
-    const auto r = simulate_transient(s, semi_mass(), s.initial_pose, o);
+    const auto r = simulate_transient(s, SeaStateLoads{}, semi_mass(), s.initial_pose, o);
     ASSERT_TRUE(r.ok()) << r.message;
     const auto expected =
         summarise_point_motion(r.time, r.point, o.offset_direction, o.fixed_point);

@@ -59,7 +59,7 @@ response::LfResponseStatistics lf(double wave, double wind, std::optional<double
 /// A 3-DOF result: WF for all six components, LF for surge, sway and yaw, the total where both.
 MotionResult sample() {
     MotionResult r;
-    r.six_dof = false;
+    r.dof = DofModel::planar();
     r.mean_pose << 1.5, -10.0, 0.0, 0.0, 0.0, units::from_degrees(20.0);
     r.gravity = 9.81;
     const std::array<double, 6> sigma = {1.2, 0.8, 2.1, 0.01, 0.02, 0.005};

@@ -36,8 +36,10 @@ constexpr std::array<double, 3> linear_damping = {4.0e5, 0.0, 1.0e9};
 constexpr std::array<double, 3> wind_coefficient = {1.2e3, 2.0e3, 4.0e4}; // C_1, C_2, C_6
 
 struct LinearCase {
-    mooring::StaticSystem system;
+    mooring::PositioningSystem system;
+    env::SeaState sea_state;
     vessel::Vessel vessel;
+    [[nodiscard]] mooring::SeaStateLoads loads() const { return {system, sea_state}; }
 };
 
 LinearCase linear_case() {
@@ -74,20 +76,20 @@ LinearCase linear_case() {
     damping.linear = B;
     damping.linear_given = true;
     c.system.loads.damping = damping;
-    c.system.sea_state.wind =
+    c.sea_state.wind =
         env::Wind{.spectrum = env::Davenport{}, .speed = 25.0, .direction = pi / 6.0};
     return c;
 }
 
 TEST(LfAnalysis, UncoupledLinearSystemMatchesBruteForceIntegration) {
     const LinearCase c = linear_case();
-    const LfAnalysis a = lf_analysis(c.system, c.vessel, Vec6::Zero());
+    const LfAnalysis a = lf_analysis(c.system, c.loads(), c.vessel, Vec6::Zero());
     ASSERT_TRUE(a.ok()) << a.message;
     // Linear forces: the linearisation returns the model it started from.
     EXPECT_EQ(a.iterations, 1);
     ASSERT_EQ(a.model.K.rows(), 3);
 
-    const env::Wind wind = *c.system.sea_state.wind;
+    const env::Wind wind = *c.sea_state.wind;
     const loads::WindForce mean = loads::wind_force(*c.system.loads.wind, wind, Vec6::Zero());
     for (int i = 0; i < 3; ++i) {
         const auto k = static_cast<std::size_t>(i);
@@ -121,18 +123,21 @@ TEST(LfAnalysis, UncoupledLinearSystemMatchesBruteForceIntegration) {
 
 struct ExampleCase {
     io::LoadedCase loaded;
-    mooring::StaticSystem system;
+    mooring::PositioningSystem system;
+    mooring::SeaStateLoads loads;
     mooring::Equilibrium equilibrium;
 };
 
 ExampleCase example(bool six_dof, std::optional<env::SeaState> sea = std::nullopt) {
-    ExampleCase e{
-        io::load_case(std::string(HAWSER_SOURCE_DIR) + "/examples/semi-400m/case.toml"), {}, {}};
+    ExampleCase e{io::load_case(std::string(HAWSER_SOURCE_DIR) + "/examples/semi-400m/case.toml"),
+                  {},
+                  {},
+                  {}};
     loads::EnvironmentForceOptions options = e.loaded.file.force_options;
-    options.six_dof = six_dof;
-    e.system = mooring::make_static_system(
-        e.loaded.mooring, &*e.loaded.vessel, sea.value_or(e.loaded.sea_state), options);
-    e.equilibrium = mooring::find_equilibrium(e.system);
+    options.dof = DofModel::with_six_dof(six_dof);
+    e.system = mooring::make_positioning_system(e.loaded.mooring, &*e.loaded.vessel, options);
+    e.loads = mooring::SeaStateLoads(e.system, sea.value_or(e.loaded.sea_state));
+    e.equilibrium = mooring::find_equilibrium(e.system, e.loads);
     return e;
 }
 
@@ -151,10 +156,11 @@ TEST(LfAnalysis, SecantLineStiffnessTendsToTheTangentInASmallSea) {
     damped.damping.linear(5, 5) = 2.0 * 0.05 * std::sqrt(1.24e11 * 6.6e8);
     damped.damping.linear_given = true;
     e.system =
-        mooring::make_static_system(e.loaded.mooring, &damped, small, e.loaded.file.force_options);
-    e.equilibrium = mooring::find_equilibrium(e.system);
+        mooring::make_positioning_system(e.loaded.mooring, &damped, e.loaded.file.force_options);
+    e.loads = mooring::SeaStateLoads(e.system, small);
+    e.equilibrium = mooring::find_equilibrium(e.system, e.loads);
     ASSERT_TRUE(e.equilibrium.ok());
-    const LfAnalysis a = lf_analysis(e.system, damped, e.equilibrium.solution.pose);
+    const LfAnalysis a = lf_analysis(e.system, e.loads, damped, e.equilibrium.solution.pose);
     ASSERT_TRUE(a.ok()) << a.message;
     const Mat3 tangent = e.equilibrium.forces.mooring.planar_stiffness();
     for (int i = 0; i < 3; ++i)
@@ -172,7 +178,7 @@ TEST(LfAnalysis, ExampleStormReachesAFixedPoint) {
     ASSERT_TRUE(e.equilibrium.ok());
     const LfAnalysisOptions options;
     const LfAnalysis a =
-        lf_analysis(e.system, *e.loaded.vessel, e.equilibrium.solution.pose, options);
+        lf_analysis(e.system, e.loads, *e.loaded.vessel, e.equilibrium.solution.pose, options);
     ASSERT_TRUE(a.ok()) << a.message;
     EXPECT_GE(a.iterations, 2);
     EXPECT_LT(a.residual, options.tolerance);
@@ -195,7 +201,8 @@ TEST(LfAnalysis, ExampleStormReachesAFixedPoint) {
     // (2.5e-3 of a resonant variance, 1.3e-3 of sigma) plus the fixed point's tolerance.
     LfAnalysisOptions fine = options;
     fine.coarse_iterations = false;
-    const LfAnalysis b = lf_analysis(e.system, *e.loaded.vessel, e.equilibrium.solution.pose, fine);
+    const LfAnalysis b =
+        lf_analysis(e.system, e.loads, *e.loaded.vessel, e.equilibrium.solution.pose, fine);
     ASSERT_TRUE(b.ok()) << b.message;
     for (Eigen::Index i = 0; i < 3; ++i)
         EXPECT_TRUE(
@@ -214,15 +221,15 @@ TEST(LfAnalysis, DriftResponseMatchesBruteForceIntegration) {
     // the 0.5 %.
     const ExampleCase e = example(false);
     const Vec6 pose = e.equilibrium.solution.pose;
-    const LfAnalysis a = lf_analysis(e.system, *e.loaded.vessel, pose);
+    const LfAnalysis a = lf_analysis(e.system, e.loads, *e.loaded.vessel, pose);
     ASSERT_TRUE(a.ok()) << a.message;
     loads::SlowDriftOptions drift;
     drift.interaction = e.system.load_options.interaction;
-    const auto components = env::directional_components(e.system.sea_state);
+    const auto components = env::directional_components(e.loads.sea_state());
     const loads::SlowDriftSpectra S =
         loads::slow_drift_spectra(components,
                                   *e.system.loads.drift,
-                                  env::vessel_current(e.system.sea_state.current),
+                                  env::vessel_current(e.loads.sea_state().current),
                                   pose,
                                   drift);
     constexpr std::array<int, 3> dof = {0, 1, 5};
@@ -261,12 +268,12 @@ TEST(LfAnalysis, SixDofWithoutVerticalDampingSaysWhichDofNeedsIt) {
     vessel::Vessel undamped = *e.loaded.vessel;
     undamped.damping.linear = Mat6::Zero(); // the example's heave, roll and pitch damping
     loads::EnvironmentForceOptions options = e.loaded.file.force_options;
-    options.six_dof = true;
-    e.system =
-        mooring::make_static_system(e.loaded.mooring, &undamped, e.loaded.sea_state, options);
-    e.equilibrium = mooring::find_equilibrium(e.system);
+    options.dof = DofModel::full();
+    e.system = mooring::make_positioning_system(e.loaded.mooring, &undamped, options);
+    e.loads = mooring::SeaStateLoads(e.system, e.loaded.sea_state);
+    e.equilibrium = mooring::find_equilibrium(e.system, e.loads);
     ASSERT_TRUE(e.equilibrium.ok()) << e.equilibrium.solution.message;
-    const LfAnalysis a = lf_analysis(e.system, undamped, e.equilibrium.solution.pose);
+    const LfAnalysis a = lf_analysis(e.system, e.loads, undamped, e.equilibrium.solution.pose);
     EXPECT_EQ(a.status, SolveStatus::numerical_failure);
     EXPECT_NE(a.message.find("has no damping"), std::string::npos) << a.message;
 }
@@ -275,7 +282,7 @@ TEST(LfAnalysis, SixDofExampleIncludesTheHydrostaticsAndTheVerticalDamping) {
     const ExampleCase e = example(true);
     ASSERT_TRUE(e.equilibrium.ok()) << e.equilibrium.solution.message;
     const vessel::Vessel& v = *e.loaded.vessel;
-    const LfAnalysis a = lf_analysis(e.system, v, e.equilibrium.solution.pose);
+    const LfAnalysis a = lf_analysis(e.system, e.loads, v, e.equilibrium.solution.pose);
     ASSERT_TRUE(a.ok()) << a.message;
     ASSERT_EQ(a.model.K.rows(), 6);
     // Heave: the hydrostatic stiffness (2.32) is part of K. A body heave at the mean roll and
@@ -297,7 +304,7 @@ TEST(MotionAnalysis, CombinesWfAndLfByTheManualsRules) {
     options.point = Vec3(40.0, -30.0, -20.0);
     options.direction = pi / 4.0;
     const MotionResult m =
-        motion_analysis(e.system, *e.loaded.vessel, e.equilibrium.solution.pose, options);
+        motion_analysis(e.system, e.loads, *e.loaded.vessel, e.equilibrium.solution.pose, options);
     ASSERT_TRUE(m.lf && m.lf->ok()) << m.lf->message;
     for (int j : {0, 1, 5}) {
         const ResponseStatistics& r = m.components[static_cast<std::size_t>(j)];

@@ -1,0 +1,62 @@
+#pragma once
+// A case, loaded once (architecture.md "The analysis layer"): the mooring system, the vessel, the
+// DOF model, the environment and the options of a case file, with the positioning system built
+// from them and the loads of the case's own sea state. Immutable after loading: copies share one
+// state, every analysis takes it by const reference, and any number of threads may run analyses
+// on one Case at once.
+
+#include <filesystem>
+#include <memory>
+#include <vector>
+
+#include "hawser/core/dof.hpp"
+#include "hawser/env/sea_state.hpp"
+#include "hawser/io/case_file.hpp"
+#include "hawser/io/case_loader.hpp"
+#include "hawser/io/tokenizer.hpp"
+#include "hawser/mooring/static_equilibrium.hpp"
+#include "hawser/mooring/system.hpp"
+#include "hawser/vessel/vessel.hpp"
+
+namespace hawser::analysis {
+
+class Case {
+public:
+    /// Reads a case file (`.toml`) and everything it names; or a mooring file (any other
+    /// extension) alone, which makes a case without vessel or environment, for the line and
+    /// positioning-system statics. Throws InputError with the location of the first problem.
+    [[nodiscard]] static Case load(const std::filesystem::path& path);
+    /// A case from parts already read (a library caller builds them in memory). Throws
+    /// InputError when the positioning system cannot be built (a line that does not solve at its
+    /// initial position, a load model that lacks data an option needs).
+    [[nodiscard]] static Case from_parts(io::LoadedCase parts);
+
+    /// The case file as written (for a mooring file alone: its path, mooring, DOF 3, defaults).
+    [[nodiscard]] const io::CaseFile& file() const noexcept;
+    [[nodiscard]] const mooring::MooringSystem& mooring() const noexcept;
+    /// The vessel, or null when the case has none.
+    [[nodiscard]] const vessel::Vessel* vessel() const noexcept;
+    [[nodiscard]] DofModel dof() const noexcept;
+    /// Whether the positioning system could be built (every line solves at its initial
+    /// position); the single-line analyses run without it.
+    [[nodiscard]] bool has_positioning() const noexcept;
+    /// The positioning system as loaded: every line intact as the file says, the ATA as the
+    /// file says. Throws ConvergenceError naming the line when a line does not solve at its
+    /// initial position.
+    [[nodiscard]] const mooring::PositioningSystem& positioning() const;
+    /// The case's own sea state and its loads (calm water when the case has no environment).
+    [[nodiscard]] const env::SeaState& sea_state() const noexcept;
+    [[nodiscard]] const mooring::SeaStateLoads& loads() const; ///< throws as positioning()
+    /// The loads of another sea state on this case's vessel (a long-term simulation's loop);
+    /// throws as positioning().
+    [[nodiscard]] mooring::SeaStateLoads loads_for(env::SeaState sea_state) const;
+    /// What the readers warned about, in reading order.
+    [[nodiscard]] const std::vector<io::Diagnostic>& warnings() const noexcept;
+
+private:
+    struct State;
+    explicit Case(std::shared_ptr<const State> state) : state_(std::move(state)) {}
+    std::shared_ptr<const State> state_;
+};
+
+} // namespace hawser::analysis

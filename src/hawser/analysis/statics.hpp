@@ -1,0 +1,141 @@
+#pragma once
+// The mooring-system statics of a case (manual 3.7): the equilibrium in a sea state, the
+// positioning-system stiffness, restoring curves, vessel moves and the transient motion after
+// lines break. Each entry point is pure and re-entrant on a `const Case&`: its request carries
+// everything that varies (the system variant, the sea state, the options), its result the answer
+// with its status, message and warnings.
+
+#include <optional>
+#include <vector>
+
+#include "hawser/analysis/case.hpp"
+#include "hawser/analysis/status.hpp"
+#include "hawser/mooring/moves.hpp"
+#include "hawser/mooring/static_equilibrium.hpp"
+#include "hawser/mooring/transient.hpp"
+
+namespace hawser::analysis {
+
+/// The positioning system of `c` in the variant `v` (the case's own when v is as loaded).
+[[nodiscard]] mooring::PositioningSystem system_for(const Case& c, const SystemVariant& v);
+
+// Equilibrium (manual 3.7.5) ----------------------------------------------------------------
+
+struct EquilibriumRequest {
+    SystemVariant system;
+    /// The manual's reference point (3.4.3.8), vessel axes [m]; absent = default_reference_point.
+    std::optional<Vec3> reference_point;
+    mooring::EquilibriumOptions solver;
+};
+
+struct EquilibriumAnalysis : AnalysisStatus {
+    DofModel dof;
+    mooring::Equilibrium equilibrium;
+    std::optional<mooring::ReferencePointForce> reference_point; ///< none without a point
+};
+
+/// The ATA's reference point (VREFX1, VREFX2, 0) when the mooring file has ATA data with a
+/// non-zero reference point; none otherwise (decisions D-25).
+[[nodiscard]] std::optional<Vec3> default_reference_point(const Case& c);
+
+/// The equilibrium of the case in the sea state of `loads` (the case's own by the overload).
+/// Status and message of the equilibrium solver (or of the lines at the solution) when it fails.
+[[nodiscard]] EquilibriumAnalysis equilibrium(const Case& c,
+                                              const mooring::SeaStateLoads& loads,
+                                              const EquilibriumRequest& request = {});
+[[nodiscard]] EquilibriumAnalysis equilibrium(const Case& c,
+                                              const EquilibriumRequest& request = {});
+
+// Stiffness and restoring (manual 3.7.1, 3.7.2) -----------------------------------------------
+
+struct StiffnessRequest {
+    SystemVariant system;
+};
+
+struct StiffnessAnalysis : AnalysisStatus {
+    DofModel dof;
+    Vec6 pose = Vec6::Zero();
+    Mat6 stiffness = Mat6::Zero(); ///< vessel axes, about the vessel origin; dof's entries only
+};
+
+/// The positioning system's stiffness (lines and ATA) at the mooring file's position.
+/// ConvergenceError when a line does not solve there.
+[[nodiscard]] StiffnessAnalysis stiffness(const Case& c, const StiffnessRequest& request = {});
+
+struct RestoringRequest {
+    SystemVariant system;
+    double direction = 0.0;      ///< global, from north clockwise [rad]; offsets only
+    std::vector<double> offsets; ///< [m] along `direction`, or rotations [rad] for a yaw curve
+    bool yaw = false;            ///< a yaw restoring curve (offsets are heading rotations)
+};
+
+struct RestoringAnalysis : AnalysisStatus {
+    DofModel dof;
+    bool yaw = false;
+    double direction = 0.0;        ///< [rad]; 0 for a yaw curve
+    std::vector<int> line_numbers; ///< the order of each point's tensions
+    std::vector<mooring::PositioningPoint> points;
+    int failed_points = 0; ///< points where an intact line did not solve
+};
+
+/// The restoring force (or yaw moment) of the positioning system against offset (or rotation)
+/// from the mooring file's position.
+[[nodiscard]] RestoringAnalysis restoring(const Case& c, const RestoringRequest& request);
+
+// Moves (manual 3.7.4, 3.4.3.9) -----------------------------------------------------------------
+
+enum class MoveHow { winches_locked, winches_running, reset };
+
+struct MoveRequest {
+    SystemVariant system;
+    bool from_equilibrium = false; ///< start from the equilibrium (else the file's position)
+    /// The new pose (global, SI) or, when `relative`, the increment of the pose.
+    Vec6 target = Vec6::Zero();
+    bool relative = false;
+    MoveHow how = MoveHow::winches_locked;
+    bool equilibrium_after = false; ///< then the equilibrium of the moved system
+};
+
+struct MoveAnalysis : AnalysisStatus {
+    DofModel dof;
+    mooring::MoveResult move;
+    std::optional<mooring::Equilibrium> equilibrium; ///< of the moved system, when asked for
+    /// The mooring file that reproduces the state the next analysis starts from: at the moved
+    /// system's equilibrium when it was found, else where the move put the vessel (D-27).
+    std::optional<mooring::MooringSystem> moved_system;
+};
+
+/// A move of the vessel. Status invalid_input for a move the mode cannot make (a winch move in
+/// 6-DOF, a run longer than the top segment), with the reason; numerical_failure when the start
+/// equilibrium, a line after the move or the moved equilibrium fails.
+[[nodiscard]] MoveAnalysis
+move(const Case& c, const mooring::SeaStateLoads& loads, const MoveRequest& request);
+[[nodiscard]] MoveAnalysis move(const Case& c, const MoveRequest& request);
+
+// Transient (manual 2.5.2, 3.7.10) ----------------------------------------------------------------
+
+struct TransientRequest {
+    SystemVariant system;                ///< lines broken before the transient starts
+    mooring::TransientOptions transient; ///< the lines that break at t = 0, steps, the point
+};
+
+struct TransientAnalysis : AnalysisStatus {
+    DofModel dof;
+    mooring::Equilibrium intact; ///< where the lines break
+    mooring::TransientResult transient;
+    /// The mooring file of the last position, lines placed there, broken ones INTACT = 0 (the
+    /// vessel remains in its last position, 3.7.10); none when the equilibrium failed.
+    std::optional<mooring::MooringSystem> final_system;
+};
+
+/// The transient motion after options.broken_lines break with the vessel at rest in its intact
+/// equilibrium. InputError when the case has no vessel or the vessel no mass.
+[[nodiscard]] TransientAnalysis
+transient(const Case& c, const mooring::SeaStateLoads& loads, const TransientRequest& request);
+[[nodiscard]] TransientAnalysis transient(const Case& c, const TransientRequest& request);
+
+/// Copies a failed equilibrium's status and message into `status` ("*** Equilibrium position not
+/// found ***" and the solver's message, as the manual prints it).
+void take_equilibrium_failure(AnalysisStatus& status, const mooring::Equilibrium& e);
+
+} // namespace hawser::analysis
