@@ -2,22 +2,22 @@
 // format hawser reads (MOSSI, WAMIT, SESAM), adds the blocks of the --merge files, and writes the
 // result as a MOSSI file (docs/user/vessel-files.md).
 
-#include <algorithm>
-#include <map>
+#include <iostream>
 #include <memory>
 #include <optional>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include "hawser/analysis/convert.hpp"
 #include "hawser/cli/commands.hpp"
 #include "hawser/core/constants.hpp"
 #include "hawser/io/mossi.hpp"
 #include "hawser/io/vessel_file.hpp"
 #include "hawser/io/vessel_merge.hpp"
+#include "hawser/report/convert_report.hpp"
 
 namespace hawser::cli {
 
@@ -32,69 +32,24 @@ struct ConvertArgs {
     std::optional<double> water_density;
 };
 
-void print_warnings(std::vector<io::Diagnostic>& warnings) {
+int run_convert(const ConvertArgs& args) {
+    if (io::vessel_format(args.output) != io::VesselFormat::mossi)
+        throw InputError(SourceLocation(args.output),
+                         "the output is written as a MOSSI file: its name must end in .mos");
+    analysis::ConvertRequest request;
+    request.vessel = args.vessel;
+    request.merges.assign(args.merges.begin(), args.merges.end());
+    request.replace = args.replace;
+    request.gravity = args.gravity;
+    request.water_density = args.water_density;
+    const auto converted = analysis::convert_vessel(request);
+    for (const auto& w : converted.warnings)
+        fmt::print(stderr, "{}\n", w.describe());
+    std::vector<io::Diagnostic> warnings;
+    io::write_mossi_file(converted.vessel, args.output, {.gravity = args.gravity}, &warnings);
     for (const auto& w : warnings)
         fmt::print(stderr, "{}\n", w.describe());
-    warnings.clear();
-}
-
-/// "a, b from f1; c from f2": each block with the file it was taken from, files in the order of
-/// their first block.
-std::string summary(const vessel::Vessel& v,
-                    const std::map<io::VesselBlock, std::string>& source_of) {
-    std::vector<std::pair<std::string, std::vector<std::string>>> by_file;
-    for (const auto block : io::vessel_blocks(v)) {
-        const std::string& file = source_of.at(block);
-        auto it = std::find_if(
-            by_file.begin(), by_file.end(), [&](const auto& entry) { return entry.first == file; });
-        if (it == by_file.end()) it = by_file.insert(by_file.end(), {file, {}});
-        it->second.emplace_back(io::block_name(block));
-    }
-    if (by_file.empty()) return "no data blocks";
-    std::vector<std::string> parts;
-    for (const auto& [file, blocks] : by_file)
-        parts.push_back(fmt::format("{} from {}", fmt::join(blocks, ", "), file));
-    return fmt::format("{}", fmt::join(parts, "; "));
-}
-
-int run_convert(const ConvertArgs& args) {
-    const auto format = io::vessel_format(args.output);
-    if (format != io::VesselFormat::mossi) {
-        throw InputError({args.output, 0, 0},
-                         "the output is written as a MOSSI file: its name must end in .mos");
-    }
-    io::VesselFileOptions options;
-    options.gravity = args.gravity;
-    options.water_density = args.water_density;
-
-    std::vector<io::Diagnostic> warnings;
-    auto vessel = io::read_vessel_file(args.vessel, options, &warnings);
-    print_warnings(warnings);
-    std::map<io::VesselBlock, std::string> source_of;
-    for (const auto block : io::vessel_blocks(vessel))
-        source_of[block] = args.vessel;
-
-    for (const auto& file : args.merges) {
-        const auto extra = io::read_vessel_file(file, options, &warnings);
-        print_warnings(warnings);
-        try {
-            vessel = io::merge_vessel(vessel, extra, {.replace = args.replace});
-        } catch (const InputError& e) {
-            throw InputError(e.where(),
-                             fmt::format("{} (--replace takes them from {})", e.what(), file));
-        }
-        for (const auto block : io::vessel_blocks(extra))
-            source_of[block] = file;
-    }
-
-    try {
-        io::write_mossi_file(vessel, args.output, {.gravity = args.gravity}, &warnings);
-    } catch (const std::invalid_argument& e) {
-        throw InputError({args.output, 0, 0},
-                         fmt::format("the vessel cannot be written as a MOSSI file: {}", e.what()));
-    }
-    print_warnings(warnings);
-    fmt::print("wrote {}: {}\n", args.output, summary(vessel, source_of));
+    std::cout << report::convert_summary(converted, args.output);
     return 0;
 }
 
