@@ -26,6 +26,17 @@ InputError invalid_value(std::string_view field, const std::string& message) {
     return InputError(SourceLocation({}, 0, 0, std::string(field)), message);
 }
 
+InputError located(const InputError& error, const SourceLocation& at, std::string_view context) {
+    const std::string message =
+        context.empty() ? std::string(error.what()) : fmt::format("{}: {}", context, error.what());
+    if (!error.where().file.empty()) return InputError(error.where(), message);
+    return InputError(SourceLocation(at.file,
+                                     at.line,
+                                     at.column,
+                                     error.where().field.empty() ? at.field : error.where().field),
+                      message);
+}
+
 ConvergenceError::ConvergenceError(std::string solver,
                                    int iterations,
                                    double residual,

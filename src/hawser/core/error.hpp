@@ -50,6 +50,13 @@ private:
 /// (e.g. "JonswapParameters::hs" or "--dt"), without a file.
 [[nodiscard]] InputError invalid_value(std::string_view field, const std::string& message);
 
+/// `error` placed at `at` (its file, line and column): for a reader that passed a value to a lower
+/// layer and got it back as an InputError. The field of `error` is kept (`at`'s when it names
+/// none), and `context`, when given, goes before the message ("environment: ..."). An `error`
+/// that already names a file is more precise than `at` and keeps its location.
+[[nodiscard]] InputError
+located(const InputError& error, const SourceLocation& at, std::string_view context = {});
+
 /// A solver that an analysis depends on stopped short of its tolerance.
 class ConvergenceError : public std::runtime_error {
 public:
@@ -81,10 +88,8 @@ public:
 };
 
 namespace detail {
-[[noreturn]] void assertion_failed(const char* condition,
-                                   const char* file,
-                                   int line,
-                                   std::string_view message);
+[[noreturn]] void
+assertion_failed(const char* condition, const char* file, int line, std::string_view message);
 } // namespace detail
 
 } // namespace hawser
@@ -92,8 +97,8 @@ namespace detail {
 /// Checks an invariant the code relies on (not user input: that is InputError). Active in every
 /// build type, because a wrong tension is worse than none; throws hawser::InternalError naming
 /// the condition, the source file and line.
-#define HAWSER_ASSERT(condition, message)                                                         \
-    do {                                                                                          \
-        if (!(condition)) [[unlikely]]                                                            \
-            ::hawser::detail::assertion_failed(#condition, __FILE__, __LINE__, (message));        \
+#define HAWSER_ASSERT(condition, message)                                                          \
+    do {                                                                                           \
+        if (!(condition)) [[unlikely]]                                                             \
+            ::hawser::detail::assertion_failed(#condition, __FILE__, __LINE__, (message));         \
     } while (false)
