@@ -2,19 +2,21 @@
 
 #include <cmath>
 #include <numbers>
-#include <stdexcept>
 
 #include <Eigen/Dense>
 #include <fmt/format.h>
+
+#include "hawser/core/error.hpp"
 
 namespace hawser {
 
 GaussHermiteRule gauss_hermite(int points) {
     if (points < gauss_hermite_limits::min_points || points > gauss_hermite_limits::max_points) {
-        throw std::invalid_argument(fmt::format("Gauss-Hermite rule: {} points, expected {} to {}",
-                                                points,
-                                                gauss_hermite_limits::min_points,
-                                                gauss_hermite_limits::max_points));
+        throw invalid_value("gauss_hermite(points)",
+                            fmt::format("Gauss-Hermite rule: {} points, expected {} to {}",
+                                        points,
+                                        gauss_hermite_limits::min_points,
+                                        gauss_hermite_limits::max_points));
     }
     const auto n = static_cast<Eigen::Index>(points);
     // Jacobi matrix of the monic Hermite recurrence p_{k+1} = t p_k - (k/2) p_{k-1}.

@@ -31,8 +31,8 @@ struct GaussHermiteRule {
     std::vector<double> weights; ///< w_i; sum = sqrt(pi) (physicists') or 1 (normal) [-]
 };
 
-/// The physicists' rule for weight exp(-t^2) with `points` nodes. Throws std::invalid_argument
-/// when points is outside [min_points, max_points].
+/// The physicists' rule for weight exp(-t^2) with `points` nodes. Throws InputError at
+/// "gauss_hermite(points)" when points is outside [min_points, max_points].
 [[nodiscard]] GaussHermiteRule gauss_hermite(int points);
 
 /// The same rule for the expectation over a standard normal variable Z:

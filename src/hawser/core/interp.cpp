@@ -2,10 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
 #include <string_view>
 
 #include <fmt/format.h>
+
+#include "hawser/core/error.hpp"
 
 namespace hawser {
 
@@ -15,20 +16,25 @@ namespace {
 /// multiple of the interval's secant slope (and has its sign).
 constexpr double fritsch_carlson_limit = 3.0;
 
-/// Validates a table and returns the direction of y (+1, -1 or 0, see direction_).
+/// Validates a table and returns the direction of y (+1, -1 or 0, see direction_). A bad table
+/// is an InputError at the constructor's parameter x or y.
 int check_table(std::string_view who, const std::vector<double>& x, const std::vector<double>& y) {
+    const std::string x_field = fmt::format("{}(x)", who);
+    const std::string y_field = fmt::format("{}(y)", who);
     if (x.size() != y.size())
-        throw std::invalid_argument(
-            fmt::format("{}: x has {} points but y has {}", who, x.size(), y.size()));
+        throw invalid_value(
+            y_field, fmt::format("{}: x has {} points but y has {}", who, x.size(), y.size()));
     if (x.size() < 2)
-        throw std::invalid_argument(
-            fmt::format("{}: a table needs at least 2 points, got {}", who, x.size()));
+        throw invalid_value(
+            x_field, fmt::format("{}: a table needs at least 2 points, got {}", who, x.size()));
     for (std::size_t i = 0; i < x.size(); ++i) {
         if (!std::isfinite(x[i]) || !std::isfinite(y[i]))
-            throw std::invalid_argument(
+            throw invalid_value(
+                std::isfinite(x[i]) ? y_field : x_field,
                 fmt::format("{}: point {} is not finite: x = {}, y = {}", who, i, x[i], y[i]));
         if (i > 0 && !(x[i] > x[i - 1]))
-            throw std::invalid_argument(
+            throw invalid_value(
+                x_field,
                 fmt::format("{}: x must be strictly increasing, but x[{}] = {} <= x[{}] = {}",
                             who,
                             i,
@@ -59,16 +65,25 @@ std::size_t interval_of_value(std::span<const double> y, int direction, double t
     return static_cast<std::size_t>(upper - y.begin()) - 1;
 }
 
-[[noreturn]] void
-throw_outside(std::string_view who, std::string_view what, double at, double low, double high) {
-    throw std::out_of_range(
+/// A lookup outside the table under Extrapolation::throw_error: an InputError at the parameter
+/// (`function` and `what`, e.g. "MonotoneCubic::value(x)").
+[[noreturn]] void throw_outside(std::string_view who,
+                                std::string_view function,
+                                std::string_view what,
+                                double at,
+                                double low,
+                                double high) {
+    throw invalid_value(
+        fmt::format("{}::{}({})", who, function, what),
         fmt::format("{}: {} = {} lies outside the table range [{}, {}]", who, what, at, low, high));
 }
 
+/// An inverse lookup in a table whose y is not strictly monotone: the table (the constructor's y)
+/// does not allow it.
 void require_monotone(std::string_view who, int direction) {
     if (direction == 0)
-        throw std::invalid_argument(
-            fmt::format("{}: inverse needs strictly monotone y values", who));
+        throw invalid_value(fmt::format("{}(y)", who),
+                            fmt::format("{}: inverse needs strictly monotone y values", who));
 }
 
 /// Where an inverse lookup of `target` falls: below the first y (-1), inside (0), beyond (+1),
@@ -134,7 +149,7 @@ double LinearInterpolator::value(double x) const {
     const bool outside = x < x_.front() || x > x_.back();
     if (outside) {
         if (extrapolation_ == Extrapolation::throw_error)
-            throw_outside(linear_name, "x", x, x_.front(), x_.back());
+            throw_outside(linear_name, "value", "x", x, x_.front(), x_.back());
         if (extrapolation_ == Extrapolation::hold) return x < x_.front() ? y_.front() : y_.back();
     }
     const std::size_t i = interval_of(x_, x);
@@ -146,7 +161,7 @@ double LinearInterpolator::derivative(double x) const {
     const bool outside = x < x_.front() || x > x_.back();
     if (outside) {
         if (extrapolation_ == Extrapolation::throw_error)
-            throw_outside(linear_name, "x", x, x_.front(), x_.back());
+            throw_outside(linear_name, "derivative", "x", x, x_.front(), x_.back());
         if (extrapolation_ == Extrapolation::hold) return 0.0;
     }
     const std::size_t i = interval_of(x_, x);
@@ -159,6 +174,7 @@ double LinearInterpolator::inverse(double y) const {
     if (side != 0) {
         if (extrapolation_ == Extrapolation::throw_error)
             throw_outside(linear_name,
+                          "inverse",
                           "y",
                           y,
                           std::min(y_.front(), y_.back()),
@@ -208,7 +224,7 @@ double MonotoneCubic::value(double x) const {
         const bool below = x < x_.front();
         switch (extrapolation_) {
         case Extrapolation::throw_error:
-            throw_outside(cubic_name, "x", x, x_.front(), x_.back());
+            throw_outside(cubic_name, "value", "x", x, x_.front(), x_.back());
         case Extrapolation::hold:
             return below ? y_.front() : y_.back();
         case Extrapolation::linear:
@@ -224,7 +240,7 @@ double MonotoneCubic::derivative(double x) const {
         const bool below = x < x_.front();
         switch (extrapolation_) {
         case Extrapolation::throw_error:
-            throw_outside(cubic_name, "x", x, x_.front(), x_.back());
+            throw_outside(cubic_name, "derivative", "x", x, x_.front(), x_.back());
         case Extrapolation::hold:
             return 0.0;
         case Extrapolation::linear:
@@ -242,7 +258,7 @@ double MonotoneCubic::inverse(double y, const RootOptions& options) const {
         const double high = std::max(y_.front(), y_.back());
         switch (extrapolation_) {
         case Extrapolation::throw_error:
-            throw_outside(cubic_name, "y", y, low, high);
+            throw_outside(cubic_name, "inverse", "y", y, low, high);
         case Extrapolation::hold:
             return side < 0 ? x_.front() : x_.back();
         case Extrapolation::linear: {
@@ -250,7 +266,8 @@ double MonotoneCubic::inverse(double y, const RootOptions& options) const {
             const double x_end = side < 0 ? x_.front() : x_.back();
             const double y_end = side < 0 ? y_.front() : y_.back();
             if (slope == 0.0)
-                throw std::out_of_range(
+                throw invalid_value(
+                    fmt::format("{}::inverse(y)", cubic_name),
                     fmt::format("{}: y = {} lies outside [{}, {}] and the end slope is zero, so "
                                 "no x gives it",
                                 cubic_name,

@@ -20,14 +20,16 @@ namespace hawser {
 enum class Extrapolation {
     hold,        ///< the end value; derivative 0
     linear,      ///< a straight line with the end slope (value and derivative continuous)
-    throw_error, ///< throws std::out_of_range naming x and the table range
+    throw_error, ///< throws InputError at the parameter (e.g. "MonotoneCubic::value(x)"), naming
+                 ///< x and the table range
 };
 
 /// Piecewise-linear interpolation.
 class LinearInterpolator {
 public:
-    /// Throws std::invalid_argument when x and y differ in size, hold fewer than 2 points, hold
-    /// a value that is not finite, or x is not strictly increasing.
+    /// Throws InputError at the parameter ("LinearInterpolator(x)" or "(y)") when x and y differ in
+    /// size, hold fewer than 2 points, hold a value that is not finite, or x is not strictly
+    /// increasing.
     LinearInterpolator(std::vector<double> x,
                        std::vector<double> y,
                        Extrapolation extrapolation = Extrapolation::throw_error);
@@ -35,8 +37,9 @@ public:
     [[nodiscard]] double value(double x) const;
     /// Slope at x; at an interior node the slope of the interval to its right.
     [[nodiscard]] double derivative(double x) const;
-    /// The x with value(x) == y. Throws std::invalid_argument when the table's y is not strictly
-    /// monotone; outside the range of y it follows the extrapolation policy (hold: the end x).
+    /// The x with value(x) == y. Throws InputError ("LinearInterpolator(y)") when the table's y is
+    /// not strictly monotone; outside the range of y it follows the extrapolation policy (hold:
+    /// the end x).
     [[nodiscard]] double inverse(double y) const;
 
     [[nodiscard]] std::span<const double> x() const { return x_; }
@@ -53,7 +56,7 @@ private:
 /// Monotone piecewise-cubic Hermite interpolation (PCHIP).
 class MonotoneCubic {
 public:
-    /// Throws std::invalid_argument as LinearInterpolator does.
+    /// Throws InputError as LinearInterpolator does ("MonotoneCubic(x)", "MonotoneCubic(y)").
     MonotoneCubic(std::vector<double> x,
                   std::vector<double> y,
                   Extrapolation extrapolation = Extrapolation::throw_error);
@@ -62,9 +65,10 @@ public:
     /// dy/dx at x (continuous: the interpolant is C1).
     [[nodiscard]] double derivative(double x) const;
     /// The x with value(x) == y, solved on its interval by newton_bisection with `options`.
-    /// Throws std::invalid_argument when the table's y is not strictly monotone; outside the
-    /// range of y it follows the extrapolation policy (hold: the end x; linear: throws
-    /// std::out_of_range when the end slope is zero, as no x gives such a y).
+    /// Throws InputError ("MonotoneCubic(y)") when the table's y is not strictly monotone; outside
+    /// the range of y it follows the extrapolation policy (hold: the end x; linear: throws
+    /// InputError at "MonotoneCubic::inverse(y)" when the end slope is zero, as no x gives such a
+    /// y).
     [[nodiscard]] double inverse(double y, const RootOptions& options = {}) const;
 
     [[nodiscard]] std::span<const double> x() const { return x_; }

@@ -4,7 +4,6 @@
 
 #include <cmath>
 #include <numbers>
-#include <stdexcept>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -12,6 +11,7 @@
 #include "hawser/core/gauss_hermite.hpp"
 
 #include "support/close.hpp"
+#include "support/input_error.hpp"
 
 namespace hawser {
 namespace {
@@ -116,8 +116,11 @@ TEST(GaussHermite, NormalRuleGivesStandardNormalMoments) {
 }
 
 TEST(GaussHermite, RefusesPointCountsOutsideTheLimits) {
-    EXPECT_THROW((void)gauss_hermite(0), std::invalid_argument);
-    EXPECT_THROW((void)gauss_hermite(gauss_hermite_limits::max_points + 1), std::invalid_argument);
+    EXPECT_TRUE(test::throws_input_error(
+        [] { (void)gauss_hermite(0); }, "gauss_hermite(points)", "0 points, expected 1 to 40"));
+    EXPECT_TRUE(
+        test::throws_input_error([] { (void)gauss_hermite(gauss_hermite_limits::max_points + 1); },
+                                 "gauss_hermite(points)"));
     EXPECT_NO_THROW((void)gauss_hermite(1));
 }
 

@@ -2,7 +2,7 @@
 
 #include <cmath>
 #include <limits>
-#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -10,6 +10,7 @@
 #include "hawser/core/interp.hpp"
 
 #include "support/close.hpp"
+#include "support/input_error.hpp"
 
 namespace {
 
@@ -17,6 +18,7 @@ using hawser::Extrapolation;
 using hawser::LinearInterpolator;
 using hawser::MonotoneCubic;
 using hawser::test::is_close;
+using hawser::test::throws_input_error;
 
 // Round-off of a few operations on O(1) numbers.
 constexpr double exact_rtol = 1e-14;
@@ -98,8 +100,11 @@ TEST(LinearInterpolator, FollowsEachExtrapolationPolicy) {
 
     const LinearInterpolator strict(x, y); // the default refuses to guess
     EXPECT_EQ(strict.extrapolation(), Extrapolation::throw_error);
-    EXPECT_THROW((void)strict.value(2.0 + 1e-9), std::out_of_range);
-    EXPECT_THROW((void)strict.derivative(-1e-9), std::out_of_range);
+    EXPECT_TRUE(throws_input_error([&] { (void)strict.value(2.0 + 1e-9); },
+                                   "LinearInterpolator::value(x)",
+                                   "lies outside the table range [0, 2]"));
+    EXPECT_TRUE(throws_input_error([&] { (void)strict.derivative(-1e-9); },
+                                   "LinearInterpolator::derivative(x)"));
     EXPECT_NO_THROW((void)strict.value(2.0)); // the ends themselves are inside
 }
 
@@ -111,9 +116,10 @@ TEST(LinearInterpolator, InverseOfIncreasingAndDecreasingTables) {
     EXPECT_TRUE(is_close(down.inverse(15.0), 2.0, exact_rtol, exact_atol));
     EXPECT_EQ(down.inverse(30.0), 0.0); // hold: the end where y is exceeded
     EXPECT_EQ(down.inverse(0.0), 3.0);
-    EXPECT_THROW((void)up.inverse(9.0), std::out_of_range);
+    EXPECT_TRUE(
+        throws_input_error([&] { (void)up.inverse(9.0); }, "LinearInterpolator::inverse(y)"));
     const LinearInterpolator bump({0.0, 1.0, 2.0}, {0.0, 1.0, 0.5});
-    EXPECT_THROW((void)bump.inverse(0.7), std::invalid_argument);
+    EXPECT_TRUE(throws_input_error([&] { (void)bump.inverse(0.7); }, "LinearInterpolator(y)"));
 }
 
 // ------------------------------------------------------------------------------------------------
@@ -122,30 +128,37 @@ TEST(LinearInterpolator, InverseOfIncreasingAndDecreasingTables) {
 TEST(Interpolators, RejectBadTables) {
     const double nan = std::numeric_limits<double>::quiet_NaN();
     const double inf = std::numeric_limits<double>::infinity();
-    const std::vector<std::pair<std::vector<double>, std::vector<double>>> bad{
-        {{1.0}, {1.0}},                     // fewer than 2 points
-        {{}, {}},                           // empty
-        {{0.0, 1.0}, {1.0}},                // sizes differ
-        {{0.0, 1.0, 1.0}, {0.0, 1.0, 2.0}}, // x repeated
-        {{0.0, 2.0, 1.0}, {0.0, 1.0, 2.0}}, // x decreasing
-        {{0.0, nan, 2.0}, {0.0, 1.0, 2.0}}, // NaN in x
-        {{0.0, 1.0, 2.0}, {0.0, nan, 2.0}}, // NaN in y
-        {{0.0, 1.0, inf}, {0.0, 1.0, 2.0}}, // infinite x
+    struct Bad {
+        std::vector<double> x, y;
+        std::string parameter; // the constructor's parameter the error names
     };
-    for (const auto& [x, y] : bad) {
-        EXPECT_THROW(LinearInterpolator(x, y), std::invalid_argument) << x.size() << " points";
-        EXPECT_THROW(MonotoneCubic(x, y), std::invalid_argument) << x.size() << " points";
+    const std::vector<Bad> bad{
+        {{1.0}, {1.0}, "x"},                     // fewer than 2 points
+        {{}, {}, "x"},                           // empty
+        {{0.0, 1.0}, {1.0}, "y"},                // sizes differ
+        {{0.0, 1.0, 1.0}, {0.0, 1.0, 2.0}, "x"}, // x repeated
+        {{0.0, 2.0, 1.0}, {0.0, 1.0, 2.0}, "x"}, // x decreasing
+        {{0.0, nan, 2.0}, {0.0, 1.0, 2.0}, "x"}, // NaN in x
+        {{0.0, 1.0, 2.0}, {0.0, nan, 2.0}, "y"}, // NaN in y
+        {{0.0, 1.0, inf}, {0.0, 1.0, 2.0}, "x"}, // infinite x
+    };
+    for (const auto& [x, y, parameter] : bad) {
+        EXPECT_TRUE(throws_input_error([&] { LinearInterpolator(x, y); },
+                                       "LinearInterpolator(" + parameter + ")"))
+            << x.size() << " points";
+        EXPECT_TRUE(
+            throws_input_error([&] { MonotoneCubic(x, y); }, "MonotoneCubic(" + parameter + ")"))
+            << x.size() << " points";
     }
 }
 
 TEST(Interpolators, ErrorMessagesCarryTheOffendingNumbers) {
-    try {
-        const MonotoneCubic table({0.0, 2.0, 1.5}, {0.0, 1.0, 2.0});
-        FAIL() << "no exception";
-    } catch (const std::invalid_argument& e) {
-        EXPECT_NE(std::string(e.what()).find("x[2] = 1.5 <= x[1] = 2"), std::string::npos)
-            << e.what();
-    }
+    EXPECT_TRUE(throws_input_error(
+        [] {
+            MonotoneCubic({0.0, 2.0, 1.5}, {0.0, 1.0, 2.0});
+        },
+        "MonotoneCubic(x)",
+        "x[2] = 1.5 <= x[1] = 2"));
 }
 
 // ------------------------------------------------------------------------------------------------
@@ -289,8 +302,9 @@ TEST(MonotoneCubic, FollowsEachExtrapolationPolicy) {
     EXPECT_TRUE(is_close(linear.value(6.0 + 1e-12), linear.value(6.0), 0.0, 1e-12));
 
     const MonotoneCubic strict(step_x, step_y);
-    EXPECT_THROW((void)strict.value(-0.1), std::out_of_range);
-    EXPECT_THROW((void)strict.derivative(6.1), std::out_of_range);
+    EXPECT_TRUE(throws_input_error([&] { (void)strict.value(-0.1); }, "MonotoneCubic::value(x)"));
+    EXPECT_TRUE(
+        throws_input_error([&] { (void)strict.derivative(6.1); }, "MonotoneCubic::derivative(x)"));
 }
 
 TEST(MonotoneCubic, InverseRoundTrips) {
@@ -320,11 +334,13 @@ TEST(MonotoneCubic, InverseOfDecreasingData) {
 
 TEST(MonotoneCubic, InverseErrors) {
     const MonotoneCubic strict(step_x, step_y);
-    EXPECT_THROW((void)strict.inverse(2.2), std::out_of_range);
-    EXPECT_THROW((void)strict.inverse(-0.1), std::out_of_range);
+    EXPECT_TRUE(
+        throws_input_error([&] { (void)strict.inverse(2.2); }, "MonotoneCubic::inverse(y)"));
+    EXPECT_TRUE(
+        throws_input_error([&] { (void)strict.inverse(-0.1); }, "MonotoneCubic::inverse(y)"));
 
     const MonotoneCubic bump({0.0, 1.0, 2.0}, {0.0, 1.0, 0.5}, Extrapolation::hold);
-    EXPECT_THROW((void)bump.inverse(0.7), std::invalid_argument);
+    EXPECT_TRUE(throws_input_error([&] { (void)bump.inverse(0.7); }, "MonotoneCubic(y)"));
 
     // Linear extrapolation of the inverse with the end slope, and no answer for a zero slope.
     const MonotoneCubic linear({0.0, 1.0, 2.0}, {0.0, 1.0, 2.0}, Extrapolation::linear);
@@ -337,7 +353,8 @@ TEST(MonotoneCubic, InverseErrors) {
     // Increasing data whose end slope the shape-preserving end formula sets to zero.
     const MonotoneCubic zero_end({0.0, 1.0, 1.1}, {0.0, 1.0, 1.0001}, Extrapolation::linear);
     ASSERT_EQ(zero_end.slopes().back(), 0.0);
-    EXPECT_THROW((void)zero_end.inverse(2.0), std::out_of_range);
+    EXPECT_TRUE(throws_input_error(
+        [&] { (void)zero_end.inverse(2.0); }, "MonotoneCubic::inverse(y)", "end slope is zero"));
 }
 
 } // namespace
