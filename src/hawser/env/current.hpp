@@ -31,11 +31,11 @@ struct Current {
 [[nodiscard]] Vec2 vessel_current(const Current& current);
 /// The line current at `depth` as (north, east) [m/s]: linear in each component between the two
 /// levels around it, the level's value at a level, zero above the first and below the last.
-/// Throws std::invalid_argument when the profile's depths are not strictly increasing.
+/// Throws InputError as validate() does.
 [[nodiscard]] Vec2 profile_current(const Current& current, double depth);
 
-/// Throws std::invalid_argument for a negative speed, a non-finite value or depths that are not
-/// strictly increasing.
+/// Throws InputError at the member ("Current::speed", "Current::profile[1].depth", ...) for a
+/// negative speed, a non-finite value or depths that are not strictly increasing.
 void validate(const Current& current);
 
 } // namespace hawser::env

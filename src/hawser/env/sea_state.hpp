@@ -29,7 +29,8 @@ struct SeaState {
 [[nodiscard]] std::vector<DirectionalComponent>
 directional_components(const SeaState& sea_state, const QuadratureOptions& options = {});
 
-/// Throws std::invalid_argument when any part of the sea state is outside its domain.
+/// Throws InputError at the member ("Jonswap::Hs", "Spreading::exponent", "Wind::speed",
+/// "Current::profile[0].depth", ...) when any part of the sea state is outside its domain.
 void validate(const SeaState& sea_state);
 
 } // namespace hawser::env

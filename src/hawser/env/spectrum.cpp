@@ -4,7 +4,6 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
-#include <stdexcept>
 #include <type_traits>
 #include <utility>
 
@@ -13,6 +12,8 @@
 #include <boost/math/special_functions/beta.hpp>
 #include <boost/math/tools/minima.hpp>
 #include <fmt/format.h>
+
+#include "hawser/core/error.hpp"
 
 namespace hawser::env {
 
@@ -98,118 +99,151 @@ constexpr double enhancement_unity_exponent = 38.5;
 /// Each analytic peak is searched for within [mode / ratio, mode * ratio].
 constexpr double peak_search_ratio = 1.5;
 
-[[noreturn]] void invalid(const std::string& message) {
-    throw std::invalid_argument(message);
+/// `field` names the member ("Jonswap::Hs", "OchiHubble::second.Tp", "Spreading::exponent").
+[[noreturn]] void invalid(std::string_view field, const std::string& message) {
+    throw invalid_value(field, message);
 }
 
-void require_finite(double value, std::string_view name, std::string_view spectrum) {
-    if (!std::isfinite(value))
-        invalid(fmt::format("{}: {} is not finite ({})", spectrum, name, value));
-}
+/// The checks of a spectrum's parameters: `spectrum` is the name shown in the message
+/// ("JONSWAP"), `prefix` what goes before a member's name in the field ("Jonswap::",
+/// "OchiHubble::second.").
+class Checks {
+public:
+    Checks(std::string_view spectrum, std::string prefix)
+        : spectrum_(spectrum), prefix_(std::move(prefix)) {}
 
-void require_height(double Hs, std::string_view name, std::string_view spectrum) {
-    require_finite(Hs, name, spectrum);
-    if (Hs < 0.0)
-        invalid(fmt::format("{}: {} must not be negative, found {} m", spectrum, name, Hs));
-}
-
-void require_period(double T, double Hs, std::string_view name, std::string_view spectrum) {
-    require_finite(T, name, spectrum);
-    if (Hs > 0.0 && T <= 0.0) {
-        invalid(fmt::format(
-            "{}: {} must be positive when Hs > 0, found {} s (Hs {} m)", spectrum, name, T, Hs));
+    void finite(double value, std::string_view name, std::string_view field) const {
+        if (!std::isfinite(value))
+            invalid(member(field),
+                    fmt::format("{}: {} is not finite ({})", spectrum_, name, value));
     }
-}
+    void height(double Hs, std::string_view field) const {
+        finite(Hs, field, field);
+        if (Hs < 0.0)
+            invalid(member(field),
+                    fmt::format("{}: {} must not be negative, found {} m", spectrum_, field, Hs));
+    }
+    void period(double T, double Hs, std::string_view field) const {
+        finite(T, field, field);
+        if (Hs > 0.0 && T <= 0.0) {
+            invalid(member(field),
+                    fmt::format("{}: {} must be positive when Hs > 0, found {} s (Hs {} m)",
+                                spectrum_,
+                                field,
+                                T,
+                                Hs));
+        }
+    }
+    void positive(double value, std::string_view name, std::string_view field) const {
+        finite(value, name, field);
+        if (value <= 0.0)
+            invalid(member(field),
+                    fmt::format("{}: {} must be positive, found {}", spectrum_, name, value));
+    }
 
-void require_positive(double value, std::string_view name, std::string_view spectrum) {
-    require_finite(value, name, spectrum);
-    if (value <= 0.0)
-        invalid(fmt::format("{}: {} must be positive, found {}", spectrum, name, value));
-}
+private:
+    [[nodiscard]] std::string member(std::string_view name) const {
+        return prefix_ + std::string(name);
+    }
+
+    std::string_view spectrum_;
+    std::string prefix_;
+};
 
 void validate_spectrum(const PiersonMoskowitz& s) {
-    require_height(s.Hs, "Hs", "Pierson-Moskowitz");
-    if (s.Tz) require_period(*s.Tz, s.Hs, "Tz", "Pierson-Moskowitz");
-    require_finite(s.direction, "direction", "Pierson-Moskowitz");
+    const Checks check("Pierson-Moskowitz", "PiersonMoskowitz::");
+    check.height(s.Hs, "Hs");
+    if (s.Tz) check.period(*s.Tz, s.Hs, "Tz");
+    check.finite(s.direction, "direction", "direction");
 }
 
 void validate_spectrum(const Jonswap& s) {
-    constexpr std::string_view name = "JONSWAP";
-    require_height(s.Hs, "Hs", name);
-    require_period(s.Tp, s.Hs, "Tp", name);
-    require_positive(s.beta, "beta", name);
-    require_finite(s.gamma, "gamma", name);
-    if (s.gamma < 1.0) invalid(fmt::format("JONSWAP: gamma must be >= 1, found {}", s.gamma));
-    require_positive(s.sigma_a, "sigma A", name);
-    require_positive(s.sigma_b, "sigma B", name);
-    require_finite(s.direction, "direction", name);
+    const Checks check("JONSWAP", "Jonswap::");
+    check.height(s.Hs, "Hs");
+    check.period(s.Tp, s.Hs, "Tp");
+    check.positive(s.beta, "beta", "beta");
+    check.finite(s.gamma, "gamma", "gamma");
+    if (s.gamma < 1.0)
+        invalid("Jonswap::gamma", fmt::format("JONSWAP: gamma must be >= 1, found {}", s.gamma));
+    check.positive(s.sigma_a, "sigma A", "sigma_a");
+    check.positive(s.sigma_b, "sigma B", "sigma_b");
+    check.finite(s.direction, "direction", "direction");
 }
 
 void validate_spectrum(const Torsethaugen& s) {
-    constexpr std::string_view name = "Torsethaugen";
-    require_height(s.Hs, "Hs", name);
-    require_period(s.Tp, s.Hs, "Tp", name);
-    require_positive(s.gravity, "gravity", name);
-    require_finite(s.direction, "direction", name);
+    const Checks check("Torsethaugen", "Torsethaugen::");
+    check.height(s.Hs, "Hs");
+    check.period(s.Tp, s.Hs, "Tp");
+    check.positive(s.gravity, "gravity", "gravity");
+    check.finite(s.direction, "direction", "direction");
 }
 
-void validate_part(const OchiHubblePart& p, std::string_view which) {
+void validate_part(const OchiHubblePart& p, std::string_view which, std::string_view member_name) {
     const std::string name = fmt::format("Ochi-Hubble part {}", which);
-    require_height(p.Hs, "Hs", name);
-    require_period(p.Tp, p.Hs, "Tp", name);
-    require_positive(p.lambda, "lambda", name);
-    require_finite(p.direction, "direction", name);
+    const Checks check(name, fmt::format("OchiHubble::{}.", member_name));
+    check.height(p.Hs, "Hs");
+    check.period(p.Tp, p.Hs, "Tp");
+    check.positive(p.lambda, "lambda", "lambda");
+    check.finite(p.direction, "direction", "direction");
 }
 
 void validate_spectrum(const OchiHubble& s) {
-    validate_part(s.first, "1");
-    validate_part(s.second, "2");
+    validate_part(s.first, "1", "first");
+    validate_part(s.second, "2", "second");
 }
 
 void validate_spectrum(const Swell& s) {
-    constexpr std::string_view name = "swell";
-    require_height(s.Hs, "Hs", name);
-    require_period(s.Tp, s.Hs, "Tp", name);
-    require_finite(s.period_spread, "Delta T", name);
-    require_finite(s.direction, "direction", name);
+    const Checks check("swell", "Swell::");
+    check.height(s.Hs, "Hs");
+    check.period(s.Tp, s.Hs, "Tp");
+    check.finite(s.period_spread, "Delta T", "period_spread");
+    check.finite(s.direction, "direction", "direction");
     if (s.Hs > 0.0 && !(s.period_spread > 0.0 && s.period_spread < s.Tp)) {
-        invalid(fmt::format(
-            "swell: Delta T must be > 0 and < Tp = {} s, found {} s", s.Tp, s.period_spread));
+        invalid("Swell::period_spread",
+                fmt::format("swell: Delta T must be > 0 and < Tp = {} s, found {} s",
+                            s.Tp,
+                            s.period_spread));
     }
 }
 
 void validate_spectrum(const NumericalSpectrum& s) {
-    constexpr std::string_view name = "numerical spectrum";
-    if (s.omega.size() < 2) invalid("numerical spectrum: needs at least 2 frequencies");
-    if (s.directions.empty()) invalid("numerical spectrum: needs at least 1 direction");
+    const Checks check("numerical spectrum", "NumericalSpectrum::");
+    if (s.omega.size() < 2)
+        invalid("NumericalSpectrum::omega", "numerical spectrum: needs at least 2 frequencies");
+    if (s.directions.empty())
+        invalid("NumericalSpectrum::directions", "numerical spectrum: needs at least 1 direction");
     if (s.density.size() != s.directions.size()) {
-        invalid(fmt::format("numerical spectrum: {} density columns for {} directions",
+        invalid("NumericalSpectrum::density",
+                fmt::format("numerical spectrum: {} density columns for {} directions",
                             s.density.size(),
                             s.directions.size()));
     }
     for (std::size_t i = 0; i < s.omega.size(); ++i) {
-        require_finite(s.omega[i], "frequency", name);
+        check.finite(s.omega[i], "frequency", "omega");
         if (s.omega[i] < 0.0 || (i > 0 && !(s.omega[i] > s.omega[i - 1]))) {
-            invalid(fmt::format("numerical spectrum: frequencies must be >= 0 and strictly "
+            invalid("NumericalSpectrum::omega",
+                    fmt::format("numerical spectrum: frequencies must be >= 0 and strictly "
                                 "increasing; frequency {} is {} rad/s",
                                 i + 1,
                                 s.omega[i]));
         }
     }
     for (std::size_t k = 0; k < s.density.size(); ++k) {
-        require_finite(s.directions[k], "direction", name);
+        check.finite(s.directions[k], "direction", "directions");
         if (s.density[k].size() != s.omega.size()) {
-            invalid(fmt::format("numerical spectrum: column {} has {} values for {} frequencies",
+            invalid("NumericalSpectrum::density",
+                    fmt::format("numerical spectrum: column {} has {} values for {} frequencies",
                                 k + 1,
                                 s.density[k].size(),
                                 s.omega.size()));
         }
         for (const double value : s.density[k]) {
             if (!std::isfinite(value) || value < 0.0) {
-                invalid(fmt::format(
-                    "numerical spectrum: densities must be finite and >= 0, found {} in column {}",
-                    value,
-                    k + 1));
+                invalid("NumericalSpectrum::density",
+                        fmt::format("numerical spectrum: densities must be finite and >= 0, "
+                                    "found {} in column {}",
+                                    value,
+                                    k + 1));
             }
         }
     }
@@ -607,18 +641,20 @@ double significant_height(const WaveSpectrum& spectrum) {
 
 double mean_zero_crossing_period(const WaveSpectrum& spectrum) {
     const double m0 = spectral_moment(spectrum, 0);
-    if (!(m0 > 0.0)) invalid("zero-crossing period of a spectrum without energy");
+    if (!(m0 > 0.0))
+        invalid("mean_zero_crossing_period(spectrum)",
+                "zero-crossing period of a spectrum without energy");
     return two_pi * std::sqrt(m0 / spectral_moment(spectrum, 2));
 }
 
 double mean_period(const WaveSpectrum& spectrum) {
     const double m0 = spectral_moment(spectrum, 0);
-    if (!(m0 > 0.0)) invalid("mean period of a spectrum without energy");
+    if (!(m0 > 0.0)) invalid("mean_period(spectrum)", "mean period of a spectrum without energy");
     return two_pi * m0 / spectral_moment(spectrum, 1);
 }
 
 SpectralPeak spectral_peak(const std::vector<SpectralPart>& parts) {
-    if (parts.empty()) invalid("peak of a spectrum without energy");
+    if (parts.empty()) invalid("spectral_peak(spectrum)", "peak of a spectrum without energy");
     std::vector<double> modes, nodes;
     for (const auto& part : parts)
         add_modes(part, modes, nodes);
@@ -647,7 +683,8 @@ SpectralPeak spectral_peak(const WaveSpectrum& spectrum) {
 
 double spreading_constant(double exponent) {
     if (!(exponent >= 0.0))
-        invalid(fmt::format("spreading exponent must be >= 0, found {}", exponent));
+        invalid("spreading_constant(exponent)",
+                fmt::format("spreading exponent must be >= 0, found {}", exponent));
     return std::exp(std::lgamma(0.5 * exponent + 1.0) - std::lgamma(0.5 * exponent + 0.5)) /
            std::sqrt(pi);
 }
@@ -724,10 +761,12 @@ void validate(const WaveSpectrum& spectrum) {
 
 void validate(const Spreading& spreading) {
     if (!std::isfinite(spreading.exponent) || spreading.exponent < 0.0) {
-        invalid(fmt::format("spreading exponent must be >= 0, found {}", spreading.exponent));
+        invalid("Spreading::exponent",
+                fmt::format("spreading exponent must be >= 0, found {}", spreading.exponent));
     }
     if (spreading.directions < 1) {
         invalid(
+            "Spreading::directions",
             fmt::format("spreading needs at least 1 direction, found {}", spreading.directions));
     }
 }

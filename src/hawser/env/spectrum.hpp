@@ -194,8 +194,9 @@ struct DirectionalComponent {
     std::vector<SpectralPart> parts;
 };
 
-// Functions. All throw std::invalid_argument for parameters outside their domain (Hs < 0, a
-// period <= 0 with Hs > 0, gamma < 1, Delta T >= Tp, ...), naming the parameter and its value.
+// Functions. All throw InputError for parameters outside their domain (Hs < 0, a period <= 0
+// with Hs > 0, gamma < 1, Delta T >= Tp, ...), located at the member ("Jonswap::Hs",
+// "OchiHubble::second.Tp", "Spreading::exponent") and naming its value.
 
 /// Peak period Tp of a PM spectrum, either form [s].
 [[nodiscard]] double peak_period(const PiersonMoskowitz& spectrum);
@@ -236,13 +237,13 @@ spectral_moment(const WaveSpectrum& spectrum, int order, const QuadratureOptions
 
 /// Hm0 = 4 sqrt(m0) [m].
 [[nodiscard]] double significant_height(const WaveSpectrum& spectrum);
-/// Tz = Tm02 = 2 pi sqrt(m0 / m2) [s]. Throws std::invalid_argument for a spectrum without
-/// energy.
+/// Tz = Tm02 = 2 pi sqrt(m0 / m2) [s]. Throws InputError at
+/// "mean_zero_crossing_period(spectrum)" for a spectrum without energy.
 [[nodiscard]] double mean_zero_crossing_period(const WaveSpectrum& spectrum);
 /// Tm01 = 2 pi m0 / m1 [s]. Throws for a spectrum without energy.
 [[nodiscard]] double mean_period(const WaveSpectrum& spectrum);
-/// The highest peak of S(omega) (for a two-peaked spectrum the higher one). Throws
-/// std::invalid_argument for a spectrum without energy.
+/// The highest peak of S(omega) (for a two-peaked spectrum the higher one). Throws InputError at
+/// "spectral_peak(spectrum)" for a spectrum without energy.
 [[nodiscard]] SpectralPeak spectral_peak(const WaveSpectrum& spectrum);
 [[nodiscard]] SpectralPeak spectral_peak(const std::vector<SpectralPart>& parts);
 
@@ -270,7 +271,7 @@ directional_components(const WaveSpectrum& spectrum,
                        const Spreading& spreading,
                        const QuadratureOptions& options = {});
 
-/// Throws std::invalid_argument when the parameters are outside the spectrum's domain.
+/// Throws InputError at the member when the parameters are outside the spectrum's domain.
 void validate(const WaveSpectrum& spectrum);
 /// The same for a spreading.
 void validate(const Spreading& spreading);

@@ -46,7 +46,7 @@ struct SpectrumSummary {
 
 /// The spectra of `sea_state` on `omega` [rad/s] and `frequencies_hz` [Hz]. A wave system
 /// without energy (Hs = 0, "WA NONE") and a wind of zero speed are absent. Throws
-/// std::invalid_argument for a sea state outside its domain.
+/// InputError at the member (as validate(const SeaState&)) for a sea state outside its domain.
 [[nodiscard]] SpectrumSummary summarise_spectra(const SeaState& sea_state,
                                                 const std::vector<double>& omega,
                                                 const std::vector<double>& frequencies_hz,

@@ -3,12 +3,13 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
-#include <stdexcept>
 #include <string>
 #include <type_traits>
 
 #include <boost/math/special_functions/beta.hpp>
 #include <fmt/format.h>
+
+#include "hawser/core/error.hpp"
 
 namespace hawser::env {
 
@@ -55,25 +56,27 @@ constexpr double profile_coefficient = 0.0573;   ///< Cp = 0.0573 sqrt(1 + 0.15 
 constexpr double profile_speed_factor = 0.15;    ///< [s/m]
 } // namespace iso
 
-[[noreturn]] void invalid(const std::string& message) {
-    throw std::invalid_argument(message);
+/// `field` names the parameter or member: "Wind::speed", "iso_speed(height)".
+[[noreturn]] void invalid(std::string_view field, const std::string& message) {
+    throw invalid_value(field, message);
 }
 
-void require_speed(double speed) {
+void require_speed(double speed, std::string_view field) {
     if (!std::isfinite(speed) || speed < 0.0) {
-        invalid(fmt::format("wind: mean speed must be finite and >= 0, found {} m/s", speed));
+        invalid(field,
+                fmt::format("wind: mean speed must be finite and >= 0, found {} m/s", speed));
     }
 }
 
-void require_height(double height) {
+void require_height(double height, std::string_view field) {
     if (!std::isfinite(height) || height <= 0.0) {
-        invalid(fmt::format("wind: height must be positive, found {} m", height));
+        invalid(field, fmt::format("wind: height must be positive, found {} m", height));
     }
 }
 
-void require_positive(double value, std::string_view name) {
+void require_positive(double value, std::string_view name, std::string_view field) {
     if (!std::isfinite(value) || value <= 0.0) {
-        invalid(fmt::format("wind: {} must be positive, found {}", name, value));
+        invalid(field, fmt::format("wind: {} must be positive, found {}", name, value));
     }
 }
 
@@ -118,21 +121,21 @@ IsoShape iso_shape(double Uw0, double z) {
 } // namespace
 
 double power_law_speed(double speed, double from_height, double to_height) {
-    require_speed(speed);
-    require_height(from_height);
-    require_height(to_height);
+    require_speed(speed, "power_law_speed(speed)");
+    require_height(from_height, "power_law_speed(from_height)");
+    require_height(to_height, "power_law_speed(to_height)");
     return speed * std::pow(to_height / from_height, power_law_exponent);
 }
 
 double iso_speed(double speed_at_10m, double height) {
-    require_speed(speed_at_10m);
-    require_height(height);
+    require_speed(speed_at_10m, "iso_speed(speed_at_10m)");
+    require_height(height, "iso_speed(height)");
     return speed_at_10m *
            (1.0 + iso_profile_coefficient(speed_at_10m) * std::log(height / reference_height));
 }
 
 double iso_largest_speed_at_10m(double height) {
-    require_height(height);
+    require_height(height, "iso_largest_speed_at_10m(height)");
     if (height >= reference_height) return std::numeric_limits<double>::infinity();
     // Below 10 m, dUz/dUw0 = 1 + ln(z/zr) a (s + b Uw0 / (2 s)), s = sqrt(1 + b Uw0), falls to
     // zero where 3 s^2 - 2 q s - 1 = 0, q = -1 / (a ln(z/zr)): the profile's maximum.
@@ -142,8 +145,8 @@ double iso_largest_speed_at_10m(double height) {
 }
 
 double iso_speed_at_10m(double speed, double height, const RootOptions& options) {
-    require_speed(speed);
-    require_height(height);
+    require_speed(speed, "iso_speed_at_10m(speed)");
+    require_height(height, "iso_speed_at_10m(height)");
     if (speed == 0.0 || height == reference_height) return speed;
     const double log_ratio = std::log(height / reference_height);
     // Above 10 m Uw0 < Uz; below, Uw0 lies on the rising branch of the profile, up to its top.
@@ -151,7 +154,8 @@ double iso_speed_at_10m(double speed, double height, const RootOptions& options)
     if (height < reference_height) {
         upper = iso_largest_speed_at_10m(height);
         if (iso_speed(upper, height) < speed) {
-            invalid(fmt::format("wind: {} m/s at {} m is more than the ISO 19901-1 profile gives "
+            invalid("iso_speed_at_10m(speed)",
+                    fmt::format("wind: {} m/s at {} m is more than the ISO 19901-1 profile gives "
                                 "at that height ({} m/s, for {} m/s at 10 m)",
                                 speed,
                                 height,
@@ -172,12 +176,17 @@ double iso_speed_at_10m(double speed, double height, const RootOptions& options)
 double speed_at_10m(const Wind& wind) {
     validate(wind);
     if (std::holds_alternative<Iso19901>(wind.spectrum)) {
-        return iso_speed_at_10m(wind.speed, wind.reference_height);
+        try {
+            return iso_speed_at_10m(wind.speed, wind.reference_height);
+        } catch (const InputError& e) {
+            invalid("Wind::speed", e.what()); // a speed above the profile's top
+        }
     }
     return power_law_speed(wind.speed, wind.reference_height, reference_height);
 }
 
 double mean_speed(const Wind& wind, double height) {
+    require_height(height, "mean_speed(height)");
     if (std::holds_alternative<Iso19901>(wind.spectrum)) {
         return iso_speed(speed_at_10m(wind), height);
     }
@@ -186,7 +195,7 @@ double mean_speed(const Wind& wind, double height) {
 }
 
 double davenport_density_hz(const Davenport& spectrum, double U10, double f) {
-    require_speed(U10);
+    require_speed(U10, "davenport_density_hz(U10)");
     if (f < 0.0 || U10 == 0.0) return 0.0;
     const double chi = spectrum.scale_length * f / U10;
     return davenport::factor * spectrum.surface_drag * spectrum.scale_length * U10 * chi /
@@ -194,7 +203,7 @@ double davenport_density_hz(const Davenport& spectrum, double U10, double f) {
 }
 
 double harris_density_hz(const Harris& spectrum, double U10, double f) {
-    require_speed(U10);
+    require_speed(U10, "harris_density_hz(U10)");
     if (f < 0.0 || U10 == 0.0) return 0.0;
     const double chi = spectrum.scale_length * f / U10;
     return harris::factor * spectrum.surface_drag * spectrum.scale_length * U10 /
@@ -202,8 +211,8 @@ double harris_density_hz(const Harris& spectrum, double U10, double f) {
 }
 
 double api_density_hz(const ApiRp2a& spectrum, double Uz, double z, double f) {
-    require_speed(Uz);
-    require_height(z);
+    require_speed(Uz, "api_density_hz(Uz)");
+    require_height(z, "api_density_hz(z)");
     if (f < 0.0 || Uz == 0.0) return 0.0;
     const double sigma = api_sigma(Uz, z);
     const double fp = api_peak_frequency(spectrum, Uz, z);
@@ -212,8 +221,8 @@ double api_density_hz(const ApiRp2a& spectrum, double Uz, double z, double f) {
 }
 
 double iso_density_hz(double speed_at_10m, double z, double f) {
-    require_speed(speed_at_10m);
-    require_height(z);
+    require_speed(speed_at_10m, "iso_density_hz(speed_at_10m)");
+    require_height(z, "iso_density_hz(z)");
     if (f < 0.0 || f > iso_limits::max_frequency_hz || speed_at_10m == 0.0) return 0.0;
     return iso_shape(speed_at_10m, z)(std::max(f, iso_limits::min_frequency_hz));
 }
@@ -273,17 +282,22 @@ double gust_variance(const Wind& wind) {
 }
 
 void validate(const Wind& wind) {
-    require_speed(wind.speed);
-    require_height(wind.reference_height);
-    if (!std::isfinite(wind.direction)) invalid("wind: direction is not finite");
+    require_speed(wind.speed, "Wind::speed");
+    require_height(wind.reference_height, "Wind::reference_height");
+    if (!std::isfinite(wind.direction)) invalid("Wind::direction", "wind: direction is not finite");
     std::visit(
         [](const auto& s) {
             using T = std::decay_t<decltype(s)>;
-            if constexpr (std::is_same_v<T, Davenport> || std::is_same_v<T, Harris>) {
-                require_positive(s.surface_drag, "surface drag coefficient kappa");
-                require_positive(s.scale_length, "scale length L");
+            if constexpr (std::is_same_v<T, Davenport>) {
+                require_positive(
+                    s.surface_drag, "surface drag coefficient kappa", "Davenport::surface_drag");
+                require_positive(s.scale_length, "scale length L", "Davenport::scale_length");
+            } else if constexpr (std::is_same_v<T, Harris>) {
+                require_positive(
+                    s.surface_drag, "surface drag coefficient kappa", "Harris::surface_drag");
+                require_positive(s.scale_length, "scale length L", "Harris::scale_length");
             } else if constexpr (std::is_same_v<T, ApiRp2a>) {
-                require_positive(s.c, "API parameter C");
+                require_positive(s.c, "API parameter C", "ApiRp2a::c");
             }
         },
         wind.spectrum);

@@ -66,7 +66,7 @@ struct Wind {
 [[nodiscard]] double iso_speed(double speed_at_10m, double height);
 /// Uw0 from Uz at height z: the root of (2.18) by safeguarded Newton, on the rising branch of
 /// the profile. Below 10 m the profile has a largest Uz (54.5 m/s at z = 1 m): a larger Uz throws
-/// std::invalid_argument. Throws ConvergenceError if the root finder fails.
+/// InputError at "iso_speed_at_10m(speed)". Throws ConvergenceError if the root finder fails.
 [[nodiscard]] double iso_speed_at_10m(double speed, double height, const RootOptions& options = {});
 /// The Uw0 at which the ISO profile at `height` < 10 m is largest (+infinity at 10 m and above)
 /// [m/s].
@@ -96,8 +96,9 @@ struct Wind {
 /// closed form (incomplete beta) with its limits.
 [[nodiscard]] double gust_variance(const Wind& wind);
 
-/// Throws std::invalid_argument when a parameter is outside its domain (negative speed,
-/// height <= 0, kappa, L or C <= 0).
+/// Throws InputError at the member ("Wind::speed", "Davenport::scale_length", ...) when a
+/// parameter is outside its domain (negative speed, height <= 0, kappa, L or C <= 0). The
+/// functions above throw the same for their own parameters ("iso_speed(height)", ...).
 void validate(const Wind& wind);
 
 } // namespace hawser::env

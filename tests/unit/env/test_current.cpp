@@ -3,13 +3,13 @@
 
 #include <cmath>
 #include <numbers>
-#include <stdexcept>
 
 #include <gtest/gtest.h>
 
 #include "hawser/env/current.hpp"
 
 #include "support/close.hpp"
+#include "support/input_error.hpp"
 
 namespace hawser::env {
 namespace {
@@ -73,10 +73,16 @@ TEST(Current, SingleLevelActsAtItsDepthOnly) {
 TEST(Current, RejectsDepthsThatDoNotIncrease) {
     Current c;
     c.profile = {{.depth = 50.0, .speed = 0.5}, {.depth = 50.0, .speed = 0.2}};
-    EXPECT_THROW((void)profile_current(c, 50.0), std::invalid_argument);
+    EXPECT_TRUE(test::throws_input_error([&] { (void)profile_current(c, 50.0); },
+                                         "Current::profile[1].depth",
+                                         "level 2 at 50 m follows 50 m"));
     Current backwards;
     backwards.speed = -0.1;
-    EXPECT_THROW(validate(backwards), std::invalid_argument);
+    EXPECT_TRUE(test::throws_input_error([&] { validate(backwards); }, "Current::speed"));
+    Current turning;
+    turning.profile = {{.depth = 0.0, .speed = 0.5, .direction = NAN}};
+    EXPECT_TRUE(
+        test::throws_input_error([&] { validate(turning); }, "Current::profile[0].direction"));
 }
 
 } // namespace

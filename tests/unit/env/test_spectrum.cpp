@@ -4,7 +4,7 @@
 
 #include <cmath>
 #include <numbers>
-#include <stdexcept>
+#include <optional>
 #include <variant>
 #include <vector>
 
@@ -15,11 +15,13 @@
 #include "hawser/env/spectrum.hpp"
 
 #include "support/close.hpp"
+#include "support/input_error.hpp"
 
 namespace hawser::env {
 namespace {
 
 using test::is_close;
+using test::throws_input_error;
 constexpr double pi = std::numbers::pi;
 constexpr double degree = pi / 180.0;
 
@@ -149,10 +151,42 @@ TEST(Jonswap, FarFromThePeakTheEnhancementIsSkippedWithoutChangingABit) {
 }
 
 TEST(Jonswap, RejectsGammaBelowOne) {
-    EXPECT_THROW((void)density(WaveSpectrum{Jonswap{.Hs = 4.0, .Tp = 11.0, .gamma = 0.5}}, 1.0),
-                 std::invalid_argument);
-    EXPECT_THROW((void)density(WaveSpectrum{Jonswap{.Hs = 4.0, .Tp = 0.0}}, 1.0),
-                 std::invalid_argument);
+    EXPECT_TRUE(throws_input_error(
+        [] { (void)density(WaveSpectrum{Jonswap{.Hs = 4.0, .Tp = 11.0, .gamma = 0.5}}, 1.0); },
+        "Jonswap::gamma",
+        "gamma must be >= 1, found 0.5"));
+    EXPECT_TRUE(throws_input_error(
+        [] { (void)density(WaveSpectrum{Jonswap{.Hs = 4.0, .Tp = 0.0}}, 1.0); }, "Jonswap::Tp"));
+}
+
+TEST(Spectra, ErrorsNameTheMember) {
+    EXPECT_TRUE(throws_input_error([] { validate(WaveSpectrum{Jonswap{.Hs = -1.0}}); },
+                                   "Jonswap::Hs",
+                                   "Hs must not be negative, found -1 m"));
+    EXPECT_TRUE(throws_input_error(
+        [] { validate(WaveSpectrum{Jonswap{.Hs = 2.0, .Tp = 9.0, .sigma_a = 0.0}}); },
+        "Jonswap::sigma_a"));
+    EXPECT_TRUE(throws_input_error(
+        [] {
+            validate(WaveSpectrum{
+                OchiHubble{.first = {.Hs = 2.0, .Tp = 9.0}, .second = {.Hs = 1.0, .Tp = -1.0}}});
+        },
+        "OchiHubble::second.Tp",
+        "Ochi-Hubble part 2"));
+    EXPECT_TRUE(throws_input_error(
+        [] { validate(WaveSpectrum{PiersonMoskowitz{.Hs = NAN, .Tz = std::nullopt}}); },
+        "PiersonMoskowitz::Hs"));
+    EXPECT_TRUE(throws_input_error(
+        [] {
+            validate(WaveSpectrum{NumericalSpectrum{{0.5, 0.4}, {0.0}, {}, {}}});
+        },
+        "NumericalSpectrum::density"));
+    EXPECT_TRUE(throws_input_error(
+        [] {
+            validate(WaveSpectrum{NumericalSpectrum{{0.5, 0.4}, {0.0}, {{1.0, 1.0}}, {}}});
+        },
+        "NumericalSpectrum::omega",
+        "frequency 2 is 0.4 rad/s"));
 }
 
 TEST(OchiHubble, LambdaOneIsPiersonMoskowitz) {
@@ -295,8 +329,9 @@ TEST(Swell, NarrowSwellHasItsHsAndTheSmallSpreadRelation) {
 }
 
 TEST(Swell, RejectsASpreadNotBelowTp) {
-    EXPECT_THROW((void)swell_frequency_spread({.Hs = 2.0, .Tp = 10.0, .period_spread = 10.0}),
-                 std::invalid_argument);
+    EXPECT_TRUE(throws_input_error(
+        [] { (void)swell_frequency_spread({.Hs = 2.0, .Tp = 10.0, .period_spread = 10.0}); },
+        "Swell::period_spread"));
 }
 
 TEST(NumericalSpectrum, InterpolatesLinearlyAndIsZeroOutsideTheTable) {
@@ -364,9 +399,11 @@ TEST(Spreading, ExponentZeroIsLongCrested) {
     ASSERT_EQ(sectors.size(), 1U);
     EXPECT_EQ(sectors[0].offset, 0.0);
     EXPECT_EQ(sectors[0].weight, 1.0);
-    EXPECT_THROW((void)spreading_sectors({.exponent = -1.0}), std::invalid_argument);
-    EXPECT_THROW((void)spreading_sectors({.exponent = 2.0, .directions = 0}),
-                 std::invalid_argument);
+    EXPECT_TRUE(throws_input_error([] { (void)spreading_sectors({.exponent = -1.0}); },
+                                   "Spreading::exponent"));
+    EXPECT_TRUE(
+        throws_input_error([] { (void)spreading_sectors({.exponent = 2.0, .directions = 0}); },
+                           "Spreading::directions"));
 }
 
 TEST(DirectionalComponents, KeepTheEnergyAndCarryAllPartsOfEachDirection) {
@@ -401,7 +438,7 @@ TEST(Spectra, WithoutEnergyHaveNoComponentsAndNoPeak) {
     EXPECT_EQ(density(calm, 1.0), 0.0);
     EXPECT_EQ(spectral_moment(calm, 0), 0.0);
     EXPECT_TRUE(directional_components(calm, {.exponent = 2.0}).empty());
-    EXPECT_THROW((void)spectral_peak(calm), std::invalid_argument);
+    EXPECT_TRUE(throws_input_error([&] { (void)spectral_peak(calm); }, "spectral_peak(spectrum)"));
 }
 
 } // namespace

@@ -3,7 +3,6 @@
 
 #include <cmath>
 #include <numbers>
-#include <stdexcept>
 
 #include <boost/math/quadrature/gauss_kronrod.hpp>
 #include <boost/math/quadrature/tanh_sinh.hpp>
@@ -12,6 +11,7 @@
 #include "hawser/env/wind.hpp"
 
 #include "support/close.hpp"
+#include "support/input_error.hpp"
 
 namespace hawser::env {
 namespace {
@@ -116,7 +116,14 @@ TEST(Iso, ProfileAndItsInverse) {
     }
     // Below 10 m the profile has a top: at 1 m, Uz = 54.54 m/s for Uw0 = 167.96 m/s; 100 m/s at 1 m
     // has no Uw0.
-    EXPECT_THROW((void)iso_speed_at_10m(100.0, 1.0), std::invalid_argument);
+    EXPECT_TRUE(test::throws_input_error(
+        [] { (void)iso_speed_at_10m(100.0, 1.0); }, "iso_speed_at_10m(speed)", "100 m/s at 1 m"));
+    EXPECT_TRUE(test::throws_input_error(
+        [] {
+            (void)speed_at_10m({.spectrum = Iso19901{}, .speed = 100.0, .reference_height = 1.0});
+        },
+        "Wind::speed"));
+    EXPECT_TRUE(test::throws_input_error([] { (void)iso_speed(10.0, -1.0); }, "iso_speed(height)"));
     const double top = iso_largest_speed_at_10m(1.0);
     EXPECT_LT(iso_speed(top * 0.999, 1.0), iso_speed(top, 1.0));
     EXPECT_LT(iso_speed(top * 1.001, 1.0), iso_speed(top, 1.0));
@@ -176,13 +183,20 @@ TEST(GustSpectra, NoWindNoGust) {
 }
 
 TEST(GustSpectra, RejectBadParameters) {
-    EXPECT_THROW((void)gust_variance({.spectrum = Davenport{}, .speed = -1.0}),
-                 std::invalid_argument);
-    EXPECT_THROW((void)gust_variance({.spectrum = ApiRp2a{.c = 0.0}, .speed = 10.0}),
-                 std::invalid_argument);
-    EXPECT_THROW(
-        (void)gust_variance({.spectrum = Iso19901{}, .speed = 10.0, .reference_height = 0.0}),
-        std::invalid_argument);
+    EXPECT_TRUE(test::throws_input_error(
+        [] { (void)gust_variance({.spectrum = Davenport{}, .speed = -1.0}); }, "Wind::speed"));
+    EXPECT_TRUE(test::throws_input_error(
+        [] { (void)gust_variance({.spectrum = ApiRp2a{.c = 0.0}, .speed = 10.0}); },
+        "ApiRp2a::c",
+        "API parameter C must be positive, found 0"));
+    EXPECT_TRUE(test::throws_input_error(
+        [] {
+            (void)gust_variance({.spectrum = Iso19901{}, .speed = 10.0, .reference_height = 0.0});
+        },
+        "Wind::reference_height"));
+    EXPECT_TRUE(test::throws_input_error(
+        [] { (void)gust_variance({.spectrum = Harris{.scale_length = -1.0}, .speed = 10.0}); },
+        "Harris::scale_length"));
 }
 
 } // namespace
