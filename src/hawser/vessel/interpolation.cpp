@@ -3,9 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
-#include <stdexcept>
+#include <string>
+#include <string_view>
 
 #include <fmt/format.h>
+
+#include "hawser/core/error.hpp"
 
 namespace hawser::vessel {
 
@@ -52,84 +55,105 @@ std::vector<Mirror> images_of(Symmetry symmetry) {
     return {Mirror::none};
 }
 
-[[noreturn]] void bad_table(std::string_view what, const std::string& detail) {
-    throw std::invalid_argument(fmt::format("{}: {}", what, detail));
-}
+/// A table that does not hold together. `table` names the struct ("MotionTransferFunctions"),
+/// `member` the member at fault ("frequencies"), `what` the data in the message.
+struct TableCheck {
+    std::string_view table;
+    std::string_view what;
 
-void check_frequencies(std::string_view what, const std::vector<double>& frequencies) {
-    if (frequencies.empty()) bad_table(what, "no frequencies");
+    [[noreturn]] void fail(std::string_view member, const std::string& detail) const {
+        throw invalid_value(fmt::format("{}::{}", table, member),
+                            fmt::format("{}: {}", what, detail));
+    }
+};
+
+void check_frequencies(const TableCheck& check, const std::vector<double>& frequencies) {
+    if (frequencies.empty()) check.fail("frequencies", "no frequencies");
     for (std::size_t i = 0; i < frequencies.size(); ++i) {
-        if (!std::isfinite(frequencies[i])) bad_table(what, "a frequency is not finite");
+        if (!std::isfinite(frequencies[i])) check.fail("frequencies", "a frequency is not finite");
         if (i > 0 && !(frequencies[i] > frequencies[i - 1])) {
-            bad_table(what,
-                      fmt::format("frequencies must increase strictly, found {} after {} rad/s",
-                                  frequencies[i],
-                                  frequencies[i - 1]));
+            check.fail("frequencies",
+                       fmt::format("frequencies must increase strictly, found {} after {} rad/s",
+                                   frequencies[i],
+                                   frequencies[i - 1]));
         }
     }
 }
 
-void check_directions(std::string_view what, const std::vector<double>& directions) {
-    if (directions.empty()) bad_table(what, "no directions");
+void check_directions(const TableCheck& check, const std::vector<double>& directions) {
+    if (directions.empty()) check.fail("directions", "no directions");
     for (const double d : directions) {
-        if (!std::isfinite(d)) bad_table(what, "a direction is not finite");
+        if (!std::isfinite(d)) check.fail("directions", "a direction is not finite");
     }
 }
 
+constexpr TableCheck rao_check{"MotionTransferFunctions", "motion transfer functions"};
+constexpr TableCheck drift_check{"DriftCoefficients", "drift coefficients"};
+constexpr TableCheck coefficients_check{"DirectionalCoefficients", "directional coefficients"};
+
 void check_rao(const MotionTransferFunctions& rao) {
-    constexpr std::string_view what = "motion transfer functions";
-    check_directions(what, rao.directions);
+    const TableCheck& check = rao_check;
+    check_directions(check, rao.directions);
     if (rao.values.size() != rao.directions.size()) {
-        bad_table(what,
-                  fmt::format(
-                      "{} directions but values for {}", rao.directions.size(), rao.values.size()));
+        check.fail("values",
+                   fmt::format("{} directions but values for {}",
+                               rao.directions.size(),
+                               rao.values.size()));
     }
     for (const auto& direction : rao.values) {
         if (direction.size() != static_cast<std::size_t>(dof)) {
-            bad_table(what, fmt::format("{} components instead of {}", direction.size(), dof));
+            check.fail("values", fmt::format("{} components instead of {}", direction.size(), dof));
         }
         for (const auto& component : direction) {
             if (component.size() != rao.frequencies.size()) {
-                bad_table(what,
-                          fmt::format("{} frequencies but {} values",
-                                      rao.frequencies.size(),
-                                      component.size()));
+                check.fail("values",
+                           fmt::format("{} frequencies but {} values",
+                                       rao.frequencies.size(),
+                                       component.size()));
             }
         }
     }
 }
 
 template <typename Table>
-void check_per_direction(std::string_view what,
+void check_per_direction(const TableCheck& check,
+                         std::string_view member,
                          const std::vector<std::vector<Table>>& table,
                          std::size_t directions,
                          std::size_t frequencies) {
     if (table.size() != directions) {
-        bad_table(what, fmt::format("{} directions but values for {}", directions, table.size()));
+        check.fail(member,
+                   fmt::format("{} directions but values for {}", directions, table.size()));
     }
     for (const auto& row : table) {
         if (row.size() != frequencies) {
-            bad_table(what, fmt::format("{} frequencies but {} values", frequencies, row.size()));
+            check.fail(member,
+                       fmt::format("{} frequencies but {} values", frequencies, row.size()));
         }
     }
 }
 
 void check_drift(const DriftCoefficients& drift) {
-    constexpr std::string_view what = "drift coefficients";
-    check_directions(what, drift.directions);
-    check_per_direction(what, drift.values, drift.directions.size(), drift.frequencies.size());
+    const TableCheck& check = drift_check;
+    check_directions(check, drift.directions);
+    check_per_direction(
+        check, "values", drift.values, drift.directions.size(), drift.frequencies.size());
     if (!drift.damping.empty()) {
-        check_per_direction(
-            "drift damping", drift.damping, drift.directions.size(), drift.frequencies.size());
+        check_per_direction(TableCheck{"DriftCoefficients", "drift damping"},
+                            "damping",
+                            drift.damping,
+                            drift.directions.size(),
+                            drift.frequencies.size());
     }
 }
 
 void check_coefficients(const DirectionalCoefficients& c) {
-    constexpr std::string_view what = "directional coefficients";
-    check_directions(what, c.directions);
+    const TableCheck& check = coefficients_check;
+    check_directions(check, c.directions);
     if (c.values.size() != c.directions.size()) {
-        bad_table(what,
-                  fmt::format("{} directions but {} values", c.directions.size(), c.values.size()));
+        check.fail(
+            "values",
+            fmt::format("{} directions but {} values", c.directions.size(), c.values.size()));
     }
 }
 
@@ -165,23 +189,27 @@ template <typename T> T blend(const T& a, const T& b, double weight) {
 } // namespace
 
 int mirror_sign(Mirror mirror, int component) {
+    HAWSER_ASSERT(component >= 0 && component < dof, "a rigid-body component is 0..5");
     const auto c = static_cast<std::size_t>(component);
     switch (mirror) {
     case Mirror::none:
         return 1;
     case Mirror::port_starboard:
-        return port_starboard_signs.at(c);
+        return port_starboard_signs[c];
     case Mirror::fore_aft:
-        return fore_aft_signs.at(c);
+        return fore_aft_signs[c];
     case Mirror::both:
-        return port_starboard_signs.at(c) * fore_aft_signs.at(c);
+        return port_starboard_signs[c] * fore_aft_signs[c];
     }
     return 1;
 }
 
 int damping_mirror_sign(Mirror mirror, int row, int column) {
-    return mirror_sign(mirror, damping_components.at(static_cast<std::size_t>(row))) *
-           mirror_sign(mirror, damping_components.at(static_cast<std::size_t>(column)));
+    const auto planar = static_cast<int>(damping_components.size());
+    HAWSER_ASSERT(row >= 0 && row < planar && column >= 0 && column < planar,
+                  "a drift damping row or column is 0..2 (surge, sway, yaw)");
+    return mirror_sign(mirror, damping_components[static_cast<std::size_t>(row)]) *
+           mirror_sign(mirror, damping_components[static_cast<std::size_t>(column)]);
 }
 
 std::vector<CircleDirection> expand_directions(std::span<const double> directions,
@@ -261,7 +289,7 @@ DirectionalCoefficients expand(const DirectionalCoefficients& coefficients) {
 
 Bracket1D frequency_bracket(std::span<const double> grid, double omega) {
     const std::size_t n = grid.size();
-    if (n == 0) throw std::invalid_argument("frequency_bracket: empty grid");
+    HAWSER_ASSERT(n > 0, "frequency_bracket needs a grid of at least one frequency");
     if (n == 1 || !(omega > grid.front())) return {0, 0, 0.0};
     if (!(omega < grid.back())) return {n - 1, n - 1, 0.0};
     const auto upper =
@@ -272,7 +300,7 @@ Bracket1D frequency_bracket(std::span<const double> grid, double omega) {
 
 Bracket1D direction_bracket(std::span<const double> directions, double beta) {
     const std::size_t n = directions.size();
-    if (n == 0) throw std::invalid_argument("direction_bracket: no directions");
+    HAWSER_ASSERT(n > 0, "direction_bracket needs at least one direction");
     if (n == 1) return {0, 0, 0.0};
     const double b = normalised(beta);
     const auto upper = static_cast<std::size_t>(
@@ -290,13 +318,11 @@ Bracket1D direction_bracket(std::span<const double> directions, double beta) {
 }
 
 MotionInterpolator::MotionInterpolator(const MotionTransferFunctions& rao) : table_(expand(rao)) {
-    check_frequencies("motion transfer functions", table_.frequencies);
+    check_frequencies(rao_check, table_.frequencies);
 }
 
 std::complex<double> MotionInterpolator::value(int component, double omega, double beta) const {
-    if (component < 0 || component >= dof) {
-        throw std::out_of_range(fmt::format("RAO component {} is not in 0..5", component));
-    }
+    HAWSER_ASSERT(component >= 0 && component < dof, "an RAO component is 0..5");
     const Bracket1D f = frequency_bracket(table_.frequencies, omega);
     const Bracket1D d = direction_bracket(table_.directions, beta);
     const auto at = [&](std::size_t direction) {
@@ -314,7 +340,7 @@ std::array<std::complex<double>, dof> MotionInterpolator::values(double omega, d
 }
 
 DriftInterpolator::DriftInterpolator(const DriftCoefficients& drift) : table_(expand(drift)) {
-    check_frequencies("drift coefficients", table_.frequencies);
+    check_frequencies(drift_check, table_.frequencies);
 }
 
 Vec6 DriftInterpolator::coefficients(double omega, double beta) const {

@@ -64,8 +64,9 @@ struct CircleDirection {
                                                              Symmetry symmetry);
 
 /// The data on the full circle (symmetry none, directions increasing in [0, 2 pi)): the values
-/// of the directions given and their mirror images with the mirror signs. Throws
-/// std::invalid_argument when the tables' sizes do not match their directions and frequencies.
+/// of the directions given and their mirror images with the mirror signs. Throws InputError at
+/// the member ("MotionTransferFunctions::values", "DriftCoefficients::damping", ...) when the
+/// tables' sizes do not match their directions and frequencies, or a direction is not finite.
 [[nodiscard]] MotionTransferFunctions expand(const MotionTransferFunctions& rao);
 [[nodiscard]] DriftCoefficients expand(const DriftCoefficients& drift);
 [[nodiscard]] DirectionalCoefficients expand(const DirectionalCoefficients& coefficients);
@@ -76,22 +77,25 @@ struct Bracket1D {
     std::size_t upper = 0;
     double weight = 0.0; ///< in [0, 1]
 };
-/// Linear interpolation on strictly increasing `grid` (at least one point), holding the end
-/// values outside it.
+/// Linear interpolation on strictly increasing `grid` (at least one point, else InternalError:
+/// the interpolators never hold an empty grid), holding the end values outside it.
 [[nodiscard]] Bracket1D frequency_bracket(std::span<const double> grid, double omega);
 /// Periodic linear interpolation on directions increasing in [0, 2 pi) (at least one): `beta`
-/// (any angle) between its neighbours on the circle, across 2 pi -> 0 when needed.
+/// (any angle) between its neighbours on the circle, across 2 pi -> 0 when needed. An empty
+/// `directions` is a bug (InternalError).
 [[nodiscard]] Bracket1D direction_bracket(std::span<const double> directions, double beta);
 
 /// Motion transfer functions H_c(omega, beta) [m/m, rad/m].
 class MotionInterpolator {
 public:
-    /// Expands `rao` to the full circle. Throws std::invalid_argument for an empty or
+    /// Expands `rao` to the full circle. Throws InputError at the member
+    /// ("MotionTransferFunctions::frequencies", "::directions", "::values") for an empty or
     /// inconsistent table or frequencies that do not increase strictly.
     explicit MotionInterpolator(const MotionTransferFunctions& rao);
 
     /// H of component `component` (0..5) at frequency `omega` [rad/s] and going-to relative
-    /// direction `beta` [rad]: real and imaginary parts linear in omega and in beta.
+    /// direction `beta` [rad]: real and imaginary parts linear in omega and in beta. A component
+    /// outside 0..5 is a bug (InternalError).
     [[nodiscard]] std::complex<double> value(int component, double omega, double beta) const;
     /// All six components.
     [[nodiscard]] std::array<std::complex<double>, dof> values(double omega, double beta) const;
@@ -105,7 +109,8 @@ private:
 /// Mean wave-drift coefficients C(omega, beta) [N/m^2, N·m/m^2] and drift damping B(omega, beta).
 class DriftInterpolator {
 public:
-    /// Expands `drift` to the full circle. Throws std::invalid_argument as MotionInterpolator.
+    /// Expands `drift` to the full circle. Throws InputError as MotionInterpolator
+    /// ("DriftCoefficients::frequencies", ...).
     explicit DriftInterpolator(const DriftCoefficients& drift);
 
     /// C at `omega` [rad/s] and `beta` [rad], linear in both (components 3-5 are zero for data
@@ -125,8 +130,9 @@ private:
 /// Current or wind coefficients against the relative direction (periodic-linear).
 class DirectionalInterpolator {
 public:
-    /// Expands `coefficients` to the full circle. Throws std::invalid_argument when they are
-    /// empty or their sizes differ.
+    /// Expands `coefficients` to the full circle. Throws InputError at the member
+    /// ("DirectionalCoefficients::directions", "::values") when they are empty or their sizes
+    /// differ.
     explicit DirectionalInterpolator(const DirectionalCoefficients& coefficients);
 
     /// The coefficients at going-to relative direction `beta` [rad].

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <stdexcept>
 
 #include <fmt/format.h>
 
@@ -29,11 +28,13 @@ Dispersion dispersion(double x, double y) {
 
 double wave_number(double omega, double depth, double g, const WaveNumberOptions& options) {
     if (!std::isfinite(omega)) {
-        throw std::invalid_argument(fmt::format("wave_number: omega {} is not finite", omega));
+        throw invalid_value("wave_number(omega)",
+                            fmt::format("wave_number: omega {} is not finite", omega));
     }
-    if (std::isnan(depth)) throw std::invalid_argument("wave_number: depth is NaN");
+    if (std::isnan(depth)) throw invalid_value("wave_number(depth)", "wave_number: depth is NaN");
     if (!(g > 0.0) || !std::isfinite(g)) {
-        throw std::invalid_argument(fmt::format("wave_number: gravity {} must be > 0", g));
+        throw invalid_value("wave_number(g)",
+                            fmt::format("wave_number: gravity {} must be > 0", g));
     }
     const double deep = omega * omega / g;
     if (omega == 0.0 || !(depth > 0.0) || std::isinf(depth)) return deep;

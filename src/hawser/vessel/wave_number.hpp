@@ -22,8 +22,9 @@ struct WaveNumberOptions {
 /// under gravity `g` [m/s^2]: the positive root of omega^2 = g k tanh(k depth), solved by
 /// safeguarded Newton iteration from Eckart's approximation. `depth` <= 0 or infinite means
 /// infinite depth (k = omega^2 / g). k(0) = 0; k(-omega) = k(omega).
-/// Throws std::invalid_argument for a non-finite omega, a NaN depth or a g that is not positive
-/// and finite, and ConvergenceError if the iteration cap is reached.
+/// Throws InputError at the parameter ("wave_number(omega)", "(depth)", "(g)") for a non-finite
+/// omega, a NaN depth or a g that is not positive and finite, and ConvergenceError if the
+/// iteration cap is reached.
 [[nodiscard]] double wave_number(double omega,
                                  double depth,
                                  double g = constants::standard_gravity,

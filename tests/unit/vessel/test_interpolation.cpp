@@ -6,18 +6,19 @@
 #include <cmath>
 #include <complex>
 #include <numbers>
-#include <stdexcept>
 
 #include <gtest/gtest.h>
 
 #include "hawser/vessel/interpolation.hpp"
 
 #include "support/close.hpp"
+#include "support/input_error.hpp"
 
 namespace hawser::vessel {
 namespace {
 
 using test::is_close;
+using test::throws_input_error;
 using cplx = std::complex<double>;
 
 constexpr double pi = std::numbers::pi;
@@ -178,12 +179,23 @@ TEST(SymmetryExpansion, DriftDampingMirrorsWithProductSigns) {
 TEST(SymmetryExpansion, RejectsInconsistentTables) {
     auto rao = rao_on({0.0, 1.0}, Symmetry::none);
     rao.values.pop_back();
-    EXPECT_THROW((void)expand(rao), std::invalid_argument);
+    EXPECT_TRUE(throws_input_error([&] { (void)expand(rao); },
+                                   "MotionTransferFunctions::values",
+                                   "2 directions but values for 1"));
     auto short_component = rao_on({0.0, 1.0}, Symmetry::none);
     short_component.values[1][3].pop_back();
-    EXPECT_THROW((void)expand(short_component), std::invalid_argument);
+    EXPECT_TRUE(throws_input_error([&] { (void)expand(short_component); },
+                                   "MotionTransferFunctions::values"));
     DirectionalCoefficients c;
-    EXPECT_THROW((void)expand(c), std::invalid_argument); // empty
+    EXPECT_TRUE(throws_input_error([&] { (void)expand(c); },
+                                   "DirectionalCoefficients::directions")); // empty
+    DriftCoefficients drift;
+    drift.frequencies = {0.5};
+    drift.directions = {0.0};
+    drift.values = {{Vec6::Zero()}};
+    drift.damping = {{}};
+    EXPECT_TRUE(throws_input_error(
+        [&] { (void)expand(drift); }, "DriftCoefficients::damping", "drift damping"));
 }
 
 TEST(Brackets, FrequencyHeldOutsideAndLinearInside) {
@@ -243,7 +255,7 @@ TEST(MotionInterpolator, ExactAtNodesLinearBetween) {
     EXPECT_EQ(h.value(1, 0.01, deg(90)), sample(1, 1, 0));
     EXPECT_EQ(h.value(1, 5.0, deg(90)), sample(1, 1, 2));
     EXPECT_EQ(h.values(0.6, deg(180))[5], sample(2, 5, 1));
-    EXPECT_THROW((void)h.value(6, 0.5, 0.0), std::out_of_range);
+    EXPECT_THROW((void)h.value(6, 0.5, 0.0), InternalError); // only a bug asks for component 6
 }
 
 TEST(MotionInterpolator, MirroredHalfCircle) {
@@ -263,9 +275,12 @@ TEST(MotionInterpolator, MirroredHalfCircle) {
 TEST(MotionInterpolator, RejectsBadFrequencies) {
     auto rao = rao_on({0.0}, Symmetry::none);
     rao.frequencies = {0.3, 0.3, 0.9};
-    EXPECT_THROW(MotionInterpolator{rao}, std::invalid_argument);
+    EXPECT_TRUE(throws_input_error([&] { MotionInterpolator{rao}; },
+                                   "MotionTransferFunctions::frequencies",
+                                   "found 0.3 after 0.3 rad/s"));
     auto empty = rao_on({}, Symmetry::none);
-    EXPECT_THROW(MotionInterpolator{empty}, std::invalid_argument);
+    EXPECT_TRUE(throws_input_error([&] { MotionInterpolator{empty}; },
+                                   "MotionTransferFunctions::directions"));
 }
 
 TEST(DriftInterpolator, LinearInBothHeldOutsideAndDamping) {
@@ -321,7 +336,8 @@ TEST(DirectionalInterpolator, PeriodicLinearWithSymmetry) {
     EXPECT_TRUE(is_close(c.value(deg(45))(1), 1.0e5, 1e-14, 0.0));
     EXPECT_TRUE(is_close(c.value(deg(315))(1), -1.0e5, 1e-14, 0.0));
     EXPECT_TRUE(is_close(c.value(deg(-45))(1), -1.0e5, 1e-14, 0.0));
-    EXPECT_THROW(DirectionalInterpolator{DirectionalCoefficients{}}, std::invalid_argument);
+    EXPECT_TRUE(throws_input_error([] { DirectionalInterpolator{DirectionalCoefficients{}}; },
+                                   "DirectionalCoefficients::directions"));
 }
 
 } // namespace

@@ -3,7 +3,6 @@
 
 #include <cmath>
 #include <numbers>
-#include <stdexcept>
 
 #include <gtest/gtest.h>
 
@@ -12,6 +11,7 @@
 #include "hawser/vessel/wave_number.hpp"
 
 #include "support/close.hpp"
+#include "support/input_error.hpp"
 
 namespace hawser::vessel {
 namespace {
@@ -77,11 +77,15 @@ TEST(WaveNumber, ZeroNegativeFrequencyAndOtherGravity) {
 }
 
 TEST(WaveNumber, RejectsBadArguments) {
-    EXPECT_THROW((void)wave_number(NAN, 10.0), std::invalid_argument);
-    EXPECT_THROW((void)wave_number(INFINITY, 10.0), std::invalid_argument);
-    EXPECT_THROW((void)wave_number(1.0, NAN), std::invalid_argument);
-    EXPECT_THROW((void)wave_number(1.0, 10.0, 0.0), std::invalid_argument);
-    EXPECT_THROW((void)wave_number(1.0, 10.0, -9.81), std::invalid_argument);
+    using test::throws_input_error;
+    EXPECT_TRUE(throws_input_error(
+        [] { (void)wave_number(NAN, 10.0); }, "wave_number(omega)", "omega nan is not finite"));
+    EXPECT_TRUE(
+        throws_input_error([] { (void)wave_number(INFINITY, 10.0); }, "wave_number(omega)"));
+    EXPECT_TRUE(throws_input_error([] { (void)wave_number(1.0, NAN); }, "wave_number(depth)"));
+    EXPECT_TRUE(throws_input_error([] { (void)wave_number(1.0, 10.0, 0.0); }, "wave_number(g)"));
+    EXPECT_TRUE(
+        throws_input_error([] { (void)wave_number(1.0, 10.0, -9.81); }, "wave_number(g)", "-9.81"));
 }
 
 TEST(WaveNumber, IterationCapGivesConvergenceError) {
