@@ -1,9 +1,8 @@
 #include "hawser/loads/environment_forces.hpp"
 
-#include <stdexcept>
-
 #include <fmt/format.h>
 
+#include "hawser/core/error.hpp"
 #include "hawser/env/current.hpp"
 #include "hawser/loads/frames.hpp"
 
@@ -29,8 +28,10 @@ VesselLoadModel load_model(const vessel::Vessel& vessel, const EnvironmentForceO
                             options.drift_damping_source == DriftDampingSource::aranha;
         if (aranha) {
             if (!(options.ship_length > 0.0)) {
-                throw std::invalid_argument(fmt::format(
-                    "Aranha drift damping needs the ship length, found {} m", options.ship_length));
+                throw invalid_value("EnvironmentForceOptions::ship_length",
+                                    fmt::format("Aranha drift damping needs the ship length, "
+                                                "found {} m",
+                                                options.ship_length));
             }
             model.drift.emplace(
                 aranha_drift_damping(*vessel.drift, options.ship_length, options.gravity));

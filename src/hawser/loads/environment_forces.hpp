@@ -48,7 +48,8 @@ struct VesselLoadModel {
     std::optional<vessel::Damping> damping;         ///< when any damping was given
     std::optional<Mat3> hydrostatic;
 };
-/// Throws std::invalid_argument when the Aranha estimate is asked for without a ship length.
+/// Throws InputError at "EnvironmentForceOptions::ship_length" when the Aranha estimate is asked
+/// for without a ship length, and as vessel::expand for inconsistent vessel tables.
 [[nodiscard]] VesselLoadModel load_model(const vessel::Vessel& vessel,
                                          const EnvironmentForceOptions& options = {});
 

@@ -6,13 +6,13 @@
 #include <cstddef>
 #include <numbers>
 #include <optional>
-#include <stdexcept>
 #include <type_traits>
 #include <utility>
 
 #include <boost/math/quadrature/gauss_kronrod.hpp>
 #include <fmt/format.h>
 
+#include "hawser/core/error.hpp"
 #include "hawser/loads/frames.hpp"
 
 namespace hawser::loads {
@@ -34,15 +34,19 @@ constexpr double count_slack = 1e-9;
 /// The half-power width is where S exceeds this share of its peak [-].
 constexpr double half_power = 0.5;
 
-[[noreturn]] void invalid(const std::string& message) {
-    throw std::invalid_argument(message);
+/// `field` names the parameter or member ("SlowDriftOptions::mu_step").
+[[noreturn]] void invalid(std::string_view field, const std::string& message) {
+    throw invalid_value(field, message);
 }
 
-void check_frequencies(std::span<const double> frequencies, std::string_view what) {
-    if (frequencies.empty()) invalid(fmt::format("{}: no frequencies", what));
+void check_frequencies(std::span<const double> frequencies,
+                       std::string_view what,
+                       std::string_view field) {
+    if (frequencies.empty()) invalid(field, fmt::format("{}: no frequencies", what));
     for (std::size_t i = 1; i < frequencies.size(); ++i) {
         if (!(frequencies[i] > frequencies[i - 1])) {
-            invalid(fmt::format("{}: frequencies must increase strictly, found {} after {} rad/s",
+            invalid(field,
+                    fmt::format("{}: frequencies must increase strictly, found {} after {} rad/s",
                                 what,
                                 frequencies[i],
                                 frequencies[i - 1]));
@@ -96,25 +100,33 @@ double scan_limit(const env::SpectralPart& part, const SlowDriftOptions& o) {
 void validate(const SlowDriftOptions& o) {
     if (o.frequency_points < 2)
         invalid(
+            "SlowDriftOptions::frequency_points",
             fmt::format("slow drift: frequency_points must be >= 2, found {}", o.frequency_points));
     if (o.table_refinement < 2 || o.table_refinement % 2 != 0)
-        invalid(fmt::format("slow drift: table_refinement must be even and >= 2, found {}",
+        invalid("SlowDriftOptions::table_refinement",
+                fmt::format("slow drift: table_refinement must be even and >= 2, found {}",
                             o.table_refinement));
     if (o.scan_points < 2)
-        invalid(fmt::format("slow drift: scan_points must be >= 2, found {}", o.scan_points));
+        invalid("SlowDriftOptions::scan_points",
+                fmt::format("slow drift: scan_points must be >= 2, found {}", o.scan_points));
     if (o.mu.empty() && !(o.mu_step > 0.0))
-        invalid(fmt::format("slow drift: mu_step must be > 0, found {} rad/s", o.mu_step));
+        invalid("SlowDriftOptions::mu_step",
+                fmt::format("slow drift: mu_step must be > 0, found {} rad/s", o.mu_step));
     if (o.mu.empty() && !(o.mu_max >= 0.0))
-        invalid(fmt::format("slow drift: mu_max must be >= 0, found {} rad/s", o.mu_max));
+        invalid("SlowDriftOptions::mu_max",
+                fmt::format("slow drift: mu_max must be >= 0, found {} rad/s", o.mu_max));
     if (!(o.low_density_cutoff > 0.0 && o.low_density_cutoff < 1.0))
-        invalid(fmt::format("slow drift: low_density_cutoff must be in (0, 1), found {}",
+        invalid("SlowDriftOptions::low_density_cutoff",
+                fmt::format("slow drift: low_density_cutoff must be in (0, 1), found {}",
                             o.low_density_cutoff));
     if (!(o.density_cutoff > 0.0 && o.density_cutoff < 1.0))
-        invalid(fmt::format("slow drift: density_cutoff must be in (0, 1), found {}",
+        invalid("SlowDriftOptions::density_cutoff",
+                fmt::format("slow drift: density_cutoff must be in (0, 1), found {}",
                             o.density_cutoff));
     for (const double mu : o.mu) {
         if (!(mu >= 0.0) || !std::isfinite(mu))
-            invalid(fmt::format("slow drift: difference frequency {} rad/s is not >= 0", mu));
+            invalid("SlowDriftOptions::mu",
+                    fmt::format("slow drift: difference frequency {} rad/s is not >= 0", mu));
     }
 }
 
@@ -180,7 +192,7 @@ std::vector<double> component_m0(std::span<const env::DirectionalComponent> comp
 DriftSpectralWeights drift_spectral_weights(std::span<const env::DirectionalComponent> components,
                                             std::span<const double> frequencies,
                                             const DriftQuadratureOptions& options) {
-    check_frequencies(frequencies, "drift spectral weights");
+    check_frequencies(frequencies, "drift spectral weights", "drift_spectral_weights(frequencies)");
     DriftSpectralWeights result;
     result.frequencies.assign(frequencies.begin(), frequencies.end());
     const std::size_t n = frequencies.size();
@@ -244,11 +256,12 @@ MeanWaveDrift mean_wave_drift(const DriftSpectralWeights& weights,
                               const MeanDriftOptions& options) {
     using namespace component;
     const auto& table = drift.table();
-    if (weights.frequencies != table.frequencies) {
-        invalid(fmt::format("mean wave drift: weights on {} frequencies, drift table has {}",
-                            weights.frequencies.size(),
-                            table.frequencies.size()));
-    }
+    // The weights are computed for a table's frequencies (drift_spectral_weights); other ones
+    // mean the caller paired the weights with another table.
+    HAWSER_ASSERT(weights.frequencies == table.frequencies,
+                  fmt::format("mean wave drift: weights on {} frequencies, drift table has {}",
+                              weights.frequencies.size(),
+                              table.frequencies.size()));
     const bool use_damping = options.interaction.drift_damping && drift.has_damping();
     const double heading = pose(yaw);
     const Vec2 u_c = to_vessel_axes(current, heading);
@@ -842,11 +855,13 @@ vessel::DriftCoefficients
 aranha_drift_damping(const vessel::DriftCoefficients& drift, double ship_length, double gravity) {
     if (!(ship_length > 0.0))
         invalid(
+            "aranha_drift_damping(ship_length)",
             fmt::format("Aranha drift damping: ship length must be > 0, found {} m", ship_length));
     if (!(gravity > 0.0))
-        invalid(fmt::format("Aranha drift damping: gravity must be > 0, found {} m/s^2", gravity));
+        invalid("aranha_drift_damping(gravity)",
+                fmt::format("Aranha drift damping: gravity must be > 0, found {} m/s^2", gravity));
     vessel::DriftCoefficients table = vessel::expand(drift);
-    check_frequencies(table.frequencies, "Aranha drift damping");
+    check_frequencies(table.frequencies, "Aranha drift damping", "DriftCoefficients::frequencies");
     const std::size_t nd = table.directions.size();
     const std::size_t nf = table.frequencies.size();
     const auto& f = table.frequencies;

@@ -71,7 +71,8 @@ struct DriftSpectralWeights {
 
 /// The weights (hat-function integrals of S_k, adaptive Gauss-Kronrod per table interval; the
 /// part above the last frequency as m0k minus the rest, so that sum_j weights[k][j] = m0k).
-/// Throws std::invalid_argument for no frequencies or frequencies that do not increase.
+/// Throws InputError at "drift_spectral_weights(frequencies)" for no frequencies or frequencies
+/// that do not increase.
 [[nodiscard]] DriftSpectralWeights
 drift_spectral_weights(std::span<const env::DirectionalComponent> components,
                        std::span<const double> frequencies,
@@ -123,8 +124,8 @@ struct MeanWaveDrift {
 
 /// The mean drift force for the vessel current `current` (north, east) [m/s] at pose `pose`
 /// (only the heading matters) moving with `velocity` (vessel axes; the drift damping force
-/// -damping * v; MIMOSA's mean force is the one at v = 0). Throws std::invalid_argument when
-/// the weights were computed on other frequencies than the interpolator's.
+/// -damping * v; MIMOSA's mean force is the one at v = 0). Weights computed on other
+/// frequencies than the interpolator's are a bug of the caller (InternalError).
 [[nodiscard]] MeanWaveDrift mean_wave_drift(const DriftSpectralWeights& weights,
                                             const vessel::DriftInterpolator& drift,
                                             const Vec2& current,
@@ -181,8 +182,8 @@ struct SlowDriftSpectra {
 /// (its spacing and range), written in the midpoint w + mu/2 where C is taken, so that one
 /// matrix product over the grid gives every mu; S_k at w and w + mu cubic between the nodes of a
 /// table table_refinement times finer than the grid (nodes on the default mu grid, where the sum
-/// is the trapezoid rule on the wave grid itself). Throws std::invalid_argument for invalid
-/// options.
+/// is the trapezoid rule on the wave grid itself). Throws InputError at the member
+/// ("SlowDriftOptions::mu_step", ...) for invalid options.
 [[nodiscard]] SlowDriftSpectra
 slow_drift_spectra(std::span<const env::DirectionalComponent> components,
                    const vessel::DriftInterpolator& drift,
@@ -207,8 +208,9 @@ slow_drift_spectra(std::span<const env::DirectionalComponent> components,
 /// The drift table expanded to the full circle with B estimated by Aranha at every node (any B
 /// given is replaced). Derivatives by central differences over the neighbouring nodes
 /// (three-point, second order on an uneven grid; periodic in direction; one-sided at the
-/// lowest and highest frequency; zero along an axis with one node). Throws
-/// std::invalid_argument for ship_length <= 0 or gravity <= 0.
+/// lowest and highest frequency; zero along an axis with one node). Throws InputError at
+/// "aranha_drift_damping(ship_length)" or "(gravity)" for ship_length <= 0 or gravity <= 0, and
+/// as vessel::expand for an inconsistent table ("DriftCoefficients::frequencies", ...).
 [[nodiscard]] vessel::DriftCoefficients
 aranha_drift_damping(const vessel::DriftCoefficients& drift,
                      double ship_length,

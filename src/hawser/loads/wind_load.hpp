@@ -34,8 +34,8 @@ struct WindForce {
     double relative_direction = 0.0;  ///< beta_w, going-to, in (-pi, pi] [rad]
 };
 
-/// The mean wind force (2.26) at pose `pose` (only the heading x6 matters). Throws
-/// std::invalid_argument for an invalid wind.
+/// The mean wind force (2.26) at pose `pose` (only the heading x6 matters). Throws InputError
+/// at the member ("Wind::speed", ...) for an invalid wind.
 [[nodiscard]] WindForce wind_force(const vessel::DirectionalInterpolator& coefficients,
                                    const env::Wind& wind,
                                    const Vec6& pose,

@@ -9,6 +9,7 @@
 #include "hawser/loads/environment_forces.hpp"
 
 #include "support/close.hpp"
+#include "support/input_error.hpp"
 #include "unit/loads/loads_fixtures.hpp"
 
 namespace hawser::loads {
@@ -138,7 +139,9 @@ TEST(EnvironmentForces, AranhaNeedsAShipLength) {
     EnvironmentForceOptions options;
     options.interaction.drift_damping = true;
     options.drift_damping_source = DriftDampingSource::aranha;
-    EXPECT_THROW((void)load_model(test_vessel(), options), std::invalid_argument);
+    EXPECT_TRUE(test::throws_input_error([&] { (void)load_model(test_vessel(), options); },
+                                         "EnvironmentForceOptions::ship_length",
+                                         "needs the ship length"));
     options.ship_length = 150.0;
     const VesselLoadModel model = load_model(test_vessel(), options);
     ASSERT_TRUE(model.drift);

@@ -23,6 +23,7 @@
 #include "hawser/loads/wave_drift.hpp"
 
 #include "support/close.hpp"
+#include "support/input_error.hpp"
 #include "unit/loads/loads_fixtures.hpp"
 #include "unit/loads/slow_drift_reference.hpp"
 
@@ -606,23 +607,37 @@ TEST(Aranha, HeadSeasGivePositiveSurgeDamping) {
 }
 
 TEST(Aranha, RejectsANonPositiveShipLength) {
-    EXPECT_THROW((void)aranha_drift_damping(constant_table(), 0.0), std::invalid_argument);
+    EXPECT_TRUE(test::throws_input_error([] { (void)aranha_drift_damping(constant_table(), 0.0); },
+                                         "aranha_drift_damping(ship_length)",
+                                         "ship length must be > 0, found 0 m"));
 }
 
 TEST(SlowDriftSpectra, RejectsInvalidOptions) {
     const vessel::DriftInterpolator drift(constant_table());
     SlowDriftOptions options;
     options.frequency_points = 1;
-    EXPECT_THROW((void)slow_drift_spectra({}, drift, no_current, zero6, options),
-                 std::invalid_argument);
+    EXPECT_TRUE(test::throws_input_error(
+        [&] { (void)slow_drift_spectra({}, drift, no_current, zero6, options); },
+        "SlowDriftOptions::frequency_points"));
+    options = {};
+    options.mu_step = 0.0;
+    EXPECT_TRUE(test::throws_input_error(
+        [&] { (void)slow_drift_spectra({}, drift, no_current, zero6, options); },
+        "SlowDriftOptions::mu_step"));
 }
 
 TEST(MeanWaveDrift, WeightsOnOtherFrequenciesAreRejected) {
     const vessel::DriftInterpolator drift(constant_table());
     const auto components = env::directional_components(spread_sea(0.0, 0.0, 1));
     const DriftSpectralWeights weights = drift_spectral_weights(components, std::vector{0.5, 1.0});
-    EXPECT_THROW((void)mean_wave_drift(weights, drift, no_current, zero6, zero6),
-                 std::invalid_argument);
+    // Weights are made for one table's frequencies: pairing them with another is a bug.
+    EXPECT_THROW((void)mean_wave_drift(weights, drift, no_current, zero6, zero6), InternalError);
+    EXPECT_TRUE(test::throws_input_error(
+        [&] {
+            (void)drift_spectral_weights(components, std::vector{1.0, 0.5});
+        },
+        "drift_spectral_weights(frequencies)",
+        "found 0.5 after 1 rad/s"));
 }
 
 } // namespace
