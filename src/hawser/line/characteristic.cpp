@@ -1,9 +1,11 @@
 #include "hawser/line/characteristic.hpp"
 
 #include <cmath>
-#include <stdexcept>
+#include <string_view>
 
 #include <fmt/format.h>
+
+#include "hawser/core/error.hpp"
 
 namespace hawser::line {
 
@@ -52,11 +54,61 @@ CharacteristicLevel tabulate_level(const LineModel& line,
 } // namespace
 
 namespace {
+/// The parameter a bad table is reported at.
+constexpr std::string_view rows_field = "TableCharacteristic(rows)";
+
+/// `rows` after the checks the interpolation needs: at least min_points rows, every number
+/// finite, distance and tension strictly increasing.
+std::vector<CharacteristicPoint> checked(std::vector<CharacteristicPoint> rows) {
+    if (rows.size() < static_cast<std::size_t>(min_points)) {
+        throw invalid_value(rows_field,
+                            fmt::format("a characteristic table needs at least {} rows, found {}",
+                                        min_points,
+                                        rows.size()));
+    }
+    for (std::size_t k = 0; k < rows.size(); ++k) {
+        const CharacteristicPoint& r = rows[k];
+        for (const double v : {r.horizontal_distance,
+                               r.tension,
+                               r.horizontal,
+                               r.transverse,
+                               r.vertical,
+                               r.suspended_length,
+                               r.anchor_tension}) {
+            if (!std::isfinite(v))
+                throw invalid_value(
+                    rows_field,
+                    fmt::format("characteristic table row {} holds a value that is not finite ({})",
+                                k + 1,
+                                v));
+        }
+        if (k == 0) continue;
+        // Interpolated against the distance and inverted for the tension: both must increase.
+        const auto require_increasing = [&](double CharacteristicPoint::*column,
+                                            std::string_view what,
+                                            std::string_view unit) {
+            const double value = r.*column;
+            const double before = rows[k - 1].*column;
+            if (!(value > before)) {
+                throw invalid_value(rows_field,
+                                    fmt::format("characteristic {} must increase from row to row "
+                                                "(row {}: {} {} after {} {})",
+                                                what,
+                                                k + 1,
+                                                value,
+                                                unit,
+                                                before,
+                                                unit));
+            }
+        };
+        require_increasing(&CharacteristicPoint::horizontal_distance, "distance", "m");
+        require_increasing(&CharacteristicPoint::tension, "tension", "N");
+    }
+    return rows;
+}
+
 std::vector<double> column(const std::vector<CharacteristicPoint>& rows,
                            double CharacteristicPoint::*field) {
-    if (rows.size() < static_cast<std::size_t>(min_points))
-        throw std::invalid_argument(
-            fmt::format("a characteristic table needs at least {} rows", min_points));
     std::vector<double> values;
     values.reserve(rows.size());
     for (const auto& r : rows)
@@ -73,17 +125,13 @@ MonotoneCubic against_distance(const std::vector<CharacteristicPoint>& rows,
 } // namespace
 
 TableCharacteristic::TableCharacteristic(std::vector<CharacteristicPoint> rows)
-    : rows_(std::move(rows)), tension_(against_distance(rows_, &CharacteristicPoint::tension)),
+    : rows_(checked(std::move(rows))),
+      tension_(against_distance(rows_, &CharacteristicPoint::tension)),
       horizontal_(against_distance(rows_, &CharacteristicPoint::horizontal)),
       transverse_(against_distance(rows_, &CharacteristicPoint::transverse)),
       vertical_(against_distance(rows_, &CharacteristicPoint::vertical)),
       suspended_(against_distance(rows_, &CharacteristicPoint::suspended_length)),
-      anchor_(against_distance(rows_, &CharacteristicPoint::anchor_tension)) {
-    for (std::size_t k = 1; k < rows_.size(); ++k)
-        if (!(rows_[k].tension > rows_[k - 1].tension))
-            throw std::invalid_argument(
-                fmt::format("characteristic tension must increase with distance (row {})", k + 1));
-}
+      anchor_(against_distance(rows_, &CharacteristicPoint::anchor_tension)) {}
 
 CharacteristicPoint TableCharacteristic::at(double x) const {
     return {x,
@@ -103,7 +151,12 @@ double TableCharacteristic::horizontal_slope(double x) const {
 }
 
 double TableCharacteristic::distance_for_tension(double tension) const {
-    return tension_.inverse(tension);
+    try {
+        return tension_.inverse(tension);
+    } catch (const InputError& e) { // beyond the table, where its end slope is zero
+        throw invalid_value("TableCharacteristic::distance_for_tension(tension)",
+                            fmt::format("fairlead tension {} N: {}", tension, e.what()));
+    }
 }
 
 bool TableCharacteristic::in_range(double x) const {

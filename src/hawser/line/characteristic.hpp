@@ -54,15 +54,17 @@ compute_characteristic(const LineModel& line,
 /// beyond the table (callers check in_range() and warn).
 class TableCharacteristic {
 public:
-    /// Throws std::invalid_argument unless there are at least 3 rows with strictly increasing
-    /// distance and tension.
+    /// Throws InputError at "TableCharacteristic(rows)" unless there are at least 3 rows of
+    /// finite numbers with strictly increasing distance and tension.
     explicit TableCharacteristic(std::vector<CharacteristicPoint> rows);
 
     [[nodiscard]] CharacteristicPoint at(double horizontal_distance) const;
     /// dT/dx and dH/dx at a distance [N/m].
     [[nodiscard]] double tension_slope(double horizontal_distance) const;
     [[nodiscard]] double horizontal_slope(double horizontal_distance) const;
-    /// The distance at which the fairlead tension is `tension` [m].
+    /// The distance at which the fairlead tension is `tension` [m]. Throws InputError at
+    /// "TableCharacteristic::distance_for_tension(tension)" for a tension beyond the table where
+    /// the table's end slope is zero (no distance gives it).
     [[nodiscard]] double distance_for_tension(double tension) const;
     [[nodiscard]] bool in_range(double horizontal_distance) const;
     /// The quantities of a line solution at a distance (method = table, no joints, no profile).

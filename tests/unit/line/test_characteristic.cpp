@@ -1,11 +1,15 @@
 // Line characteristics: the table reproduces direct solves, starts at the hanging line, and its
 // interpolation (used for LINPTY = 1) stays close to the exact line between the rows.
 
+#include <cmath>
+#include <string_view>
+
 #include <gtest/gtest.h>
 
 #include "hawser/line/characteristic.hpp"
 
 #include "support/close.hpp"
+#include "support/input_error.hpp"
 
 namespace hawser::line {
 namespace {
@@ -91,6 +95,50 @@ TEST(LineCharacteristic, RejectsBadRequests) {
     const auto low = compute_characteristic(line, 20.0, 420.0, 40, 1.0e3, 1);
     EXPECT_FALSE(low.ok());
     EXPECT_NE(low.message.find("TMAX"), std::string::npos) << low.message;
+}
+
+/// A table row with the given distance and tension, the other columns plausible.
+CharacteristicPoint row(double distance, double tension) {
+    return {distance, tension, 0.8 * tension, 0.0, 0.6 * tension, 500.0, 0.5 * tension};
+}
+
+TEST(TableCharacteristic, RejectsTablesItCannotInterpolate) {
+    using test::throws_input_error;
+    constexpr std::string_view field = "TableCharacteristic(rows)";
+    EXPECT_TRUE(throws_input_error(
+        [] {
+            TableCharacteristic({row(1.0, 1e5), row(2.0, 2e5)});
+        },
+        field,
+        "at least 3 rows, found 2"));
+    EXPECT_TRUE(throws_input_error(
+        [] {
+            TableCharacteristic({row(1.0, 1e5), row(2.0, 2e5), row(2.0, 3e5)});
+        },
+        field,
+        "distance must increase from row to row (row 3: 2 m after 2 m)"));
+    EXPECT_TRUE(throws_input_error(
+        [] {
+            TableCharacteristic({row(1.0, 1e5), row(2.0, 2e5), row(3.0, 2e5)});
+        },
+        field,
+        "tension must increase from row to row (row 3: 200000 N after 200000 N)"));
+    auto nan_row = row(3.0, 3e5);
+    nan_row.suspended_length = NAN;
+    EXPECT_TRUE(throws_input_error(
+        [&] {
+            TableCharacteristic({row(1.0, 1e5), row(2.0, 2e5), nan_row});
+        },
+        field,
+        "row 3 holds a value that is not finite"));
+}
+
+TEST(TableCharacteristic, NoDistanceForATensionBeyondAFlatEnd) {
+    // Increasing tension whose end slope the shape-preserving end formula sets to zero.
+    const TableCharacteristic table({row(0.0, 0.0), row(1.0, 1e5), row(1.1, 1.0001e5)});
+    EXPECT_TRUE(test::throws_input_error([&] { (void)table.distance_for_tension(2e5); },
+                                         "TableCharacteristic::distance_for_tension(tension)",
+                                         "fairlead tension 200000 N"));
 }
 
 } // namespace
