@@ -3,15 +3,14 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
-#include <fstream>
 #include <optional>
-#include <sstream>
 
 #include <fmt/format.h>
 #include <toml++/toml.h>
 
 #include "hawser/core/units.hpp"
 #include "hawser/io/environment_line.hpp"
+#include "hawser/io/text.hpp"
 
 namespace hawser::io {
 
@@ -344,11 +343,7 @@ env::SeaState read_case_environment(const CaseFile& c) {
 }
 
 CaseFile read_case_file(const std::filesystem::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError({path.string(), 0, 0}, "cannot open the case file");
-    std::ostringstream text;
-    text << in.rdbuf();
-    return read_case_text(text.str(), path);
+    return read_case_text(read_text_file(path, "case file"), path);
 }
 
 } // namespace hawser::io

@@ -5,14 +5,13 @@
 #include "hawser/io/mooring_file.hpp"
 
 #include <cmath>
-#include <fstream>
 #include <map>
-#include <sstream>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
 #include "hawser/core/units.hpp"
+#include "hawser/io/text.hpp"
 
 namespace hawser::io {
 
@@ -929,12 +928,7 @@ read_mooring_text(std::string_view text, std::string file_name, std::vector<Diag
 
 mooring::MooringSystem read_mooring_file(const std::filesystem::path& path,
                                          std::vector<Diagnostic>* warnings) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError({path.string()}, "cannot open the mooring system file");
-    std::ostringstream buffer;
-    buffer << in.rdbuf();
-    if (in.bad()) throw InputError({path.string()}, "cannot read the mooring system file");
-    const std::string text = buffer.str();
+    const std::string text = read_text_file(path, "mooring system file");
     return read_mooring_text(text, path.string(), warnings);
 }
 

@@ -9,16 +9,14 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <fstream>
 #include <map>
 #include <numeric>
 #include <optional>
-#include <sstream>
-#include <stdexcept>
 
 #include <fmt/format.h>
 
 #include "hawser/io/detail/mossi_conventions.hpp"
+#include "hawser/io/text.hpp"
 #include "hawser/vessel/wave_number.hpp"
 
 namespace hawser::io {
@@ -38,16 +36,6 @@ constexpr std::size_t identifier_digits = 5;
 constexpr std::size_t quoted_length = 20;
 /// Degrees in a full circle: a direction set must span less.
 constexpr double full_circle_deg = 360.0;
-
-std::string_view trim(std::string_view text) {
-    std::size_t first = 0;
-    while (first < text.size() && is_blank(text[first]))
-        ++first;
-    std::size_t last = text.size();
-    while (last > first && is_blank(text[last - 1]))
-        --last;
-    return text.substr(first, last - first);
-}
 
 bool equal_ignoring_case(std::string_view a, std::string_view b) {
     if (a.size() != b.size()) return false;
@@ -1008,12 +996,7 @@ vessel::Vessel read_mossi_text(std::string_view text,
 vessel::Vessel read_mossi_file(const std::filesystem::path& path,
                                std::vector<Diagnostic>* warnings,
                                const MossiOptions& options) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError({path.string()}, "cannot open the MOSSI file");
-    std::ostringstream buffer;
-    buffer << in.rdbuf();
-    if (in.bad()) throw InputError({path.string()}, "cannot read the MOSSI file");
-    const std::string text = buffer.str();
+    const std::string text = read_text_file(path, "MOSSI file");
     return read_mossi_text(text, path.string(), warnings, options);
 }
 

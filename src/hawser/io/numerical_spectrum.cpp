@@ -1,12 +1,10 @@
 #include "hawser/io/numerical_spectrum.hpp"
 
-#include <fstream>
-#include <sstream>
-
 #include <fmt/format.h>
 
 #include "hawser/core/units.hpp"
 #include "hawser/io/item_splitter.hpp"
+#include "hawser/io/text.hpp"
 
 namespace hawser::io {
 
@@ -122,13 +120,7 @@ env::NumericalSpectrum read_numerical_spectrum(std::string_view text,
 }
 
 env::NumericalSpectrum read_numerical_spectrum_file(const std::filesystem::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) {
-        throw InputError({path.string(), 0, 0}, "cannot open the numerical spectrum file");
-    }
-    std::ostringstream text;
-    text << in.rdbuf();
-    const std::string content = text.str();
+    const std::string content = read_text_file(path, "numerical spectrum file");
     return read_numerical_spectrum(content, path.string());
 }
 

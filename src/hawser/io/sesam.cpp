@@ -11,17 +11,16 @@
 #include <array>
 #include <cmath>
 #include <complex>
-#include <fstream>
 #include <map>
 #include <numbers>
 #include <span>
-#include <sstream>
 #include <utility>
 
 #include <fmt/format.h>
 
 #include "hawser/core/constants.hpp"
 #include "hawser/core/units.hpp"
+#include "hawser/io/text.hpp"
 
 namespace hawser::io {
 
@@ -162,16 +161,6 @@ std::string printable(std::string_view text) {
     }
     if (text.size() > shown) out += "...";
     return out;
-}
-
-std::string_view trim(std::string_view text) {
-    std::size_t first = 0;
-    while (first < text.size() && is_blank(text[first]))
-        ++first;
-    std::size_t last = text.size();
-    while (last > first && is_blank(text[last - 1]))
-        --last;
-    return text.substr(first, last - first);
 }
 
 bool is_one_of(std::string_view name, std::span<const std::string_view> names) {
@@ -1356,12 +1345,7 @@ vessel::Vessel read_sesam_file(const std::filesystem::path& path,
     if (*form != SesamForm::formatted) {
         throw InputError({path.string(), 0, 0}, "binary SESAM files not supported, convert to SIF");
     }
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError({path.string(), 0, 0}, "cannot open the SESAM interface file");
-    std::ostringstream buffer;
-    buffer << in.rdbuf();
-    if (in.bad()) throw InputError({path.string(), 0, 0}, "cannot read the SESAM interface file");
-    const std::string text = buffer.str();
+    const std::string text = read_text_file(path, "SESAM interface file");
     return read_sesam_text(text, path.string(), options, warnings);
 }
 

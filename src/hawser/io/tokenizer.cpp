@@ -30,16 +30,6 @@ char to_upper(char c) {
     return (c >= 'a' && c <= 'z') ? static_cast<char>(c - 'a' + 'A') : c;
 }
 
-std::string_view trim(std::string_view text) {
-    std::size_t first = 0;
-    while (first < text.size() && is_blank(text[first]))
-        ++first;
-    std::size_t last = text.size();
-    while (last > first && is_blank(text[last - 1]))
-        --last;
-    return text.substr(first, last - first);
-}
-
 std::string_view first_columns(std::string_view line) {
     return line.substr(0, std::min(line.size(), free_format::line_width));
 }
@@ -192,10 +182,6 @@ bool starts_with_ignoring_case(std::string_view word, std::string_view prefix) {
 
 std::string Diagnostic::describe() const {
     return fmt::format("{}: warning: {}", at.to_string(), message);
-}
-
-bool is_blank(char c) {
-    return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f';
 }
 
 bool starts_with_letter(std::string_view line) {

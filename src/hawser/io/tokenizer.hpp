@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "hawser/core/error.hpp"
+#include "hawser/io/text.hpp" // is_blank, trim
 
 namespace hawser::io {
 
@@ -70,8 +71,6 @@ struct SourceLine {
     std::size_t number = 0; ///< 1-based line number
 };
 
-/// True for the blanks of the free format: space, tab and the other ASCII white space (FF-2).
-[[nodiscard]] bool is_blank(char c);
 /// True when the first non-blank character of `line` is a letter (an identifier or text).
 [[nodiscard]] bool starts_with_letter(std::string_view line);
 

@@ -6,12 +6,9 @@
 #include <cmath>
 #include <complex>
 #include <cstddef>
-#include <fstream>
 #include <map>
 #include <numbers>
 #include <optional>
-#include <sstream>
-#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -22,6 +19,7 @@
 
 #include "hawser/core/constants.hpp"
 #include "hawser/core/units.hpp"
+#include "hawser/io/text.hpp"
 
 namespace hawser::io {
 namespace {
@@ -113,14 +111,11 @@ Mat6 flip_axes(const Mat6& m) {
 /// A whole file in memory, split into physical lines (LF or CR-LF).
 class TextFile {
 public:
-    static std::optional<TextFile> load(const std::filesystem::path& path) {
-        std::ifstream in(path, std::ios::binary);
-        if (!in) return std::nullopt;
-        std::ostringstream s;
-        s << in.rdbuf();
+    /// Throws InputError naming the file (and `what`) when it cannot be read.
+    static TextFile load(const std::filesystem::path& path, std::string_view what = "file") {
         TextFile file;
         file.name_ = path.string();
-        file.text_ = s.str();
+        file.text_ = read_text_file(path, what);
         std::size_t start = 0;
         while (start < file.text_.size()) {
             std::size_t end = file.text_.find('\n', start);
@@ -1017,9 +1012,7 @@ std::string expected_name(const std::filesystem::path& out, std::string_view ext
 std::optional<TextFile> load_sibling(const std::filesystem::path& out, std::string_view ext) {
     const auto path = sibling(out, ext);
     if (!path) return std::nullopt;
-    auto file = TextFile::load(*path);
-    if (!file) throw InputError({path->string()}, "cannot open the file");
-    return file;
+    return TextFile::load(*path);
 }
 
 class Reader {
@@ -1055,8 +1048,7 @@ private:
 };
 
 vessel::Vessel Reader::read(std::vector<Diagnostic>& warnings) {
-    out_ = TextFile::load(path_);
-    if (!out_) throw InputError({path_.string()}, "cannot open the WAMIT main output file (.out)");
+    out_ = TextFile::load(path_, "WAMIT main output file (.out)");
     header_ = read_out(*out_);
     vessel::Vessel vessel;
     vessel.name = path_.stem().string();
