@@ -1,7 +1,6 @@
 #include "hawser/io/environment_line.hpp"
 
 #include <optional>
-#include <stdexcept>
 #include <type_traits>
 #include <utility>
 #include <variant>
@@ -294,8 +293,8 @@ env::NumericalSpectrum load_numerical(const std::string& name,
         spectrum = options.load_numerical_spectrum(name, at);
         try {
             env::validate(env::WaveSpectrum{spectrum});
-        } catch (const std::invalid_argument& e) {
-            throw InputError(at, fmt::format("numerical spectrum '{}': {}", name, e.what()));
+        } catch (const InputError& e) {
+            throw located(e, at, fmt::format("numerical spectrum '{}'", name));
         }
     } else {
         const std::filesystem::path path(name);
@@ -556,8 +555,8 @@ env::SeaState read_groups(Items& items,
     }
     try {
         env::validate(sea);
-    } catch (const std::invalid_argument& e) {
-        throw InputError(items.record().at, fmt::format("{}: {}", options.label, e.what()));
+    } catch (const InputError& e) {
+        throw located(e, items.record().at, options.label);
     }
     if (given) *given = found;
     return sea;
@@ -634,11 +633,13 @@ void write_waves(LineWriter& out, const std::optional<env::Waves>& waves) {
                 out.real(s.second.Hs).real(s.second.Tp).direction(s.second.direction);
                 out.real(s.second.lambda);
             } else if constexpr (std::is_same_v<T, env::Swell>) {
-                throw std::invalid_argument(
+                throw invalid_value(
+                    "Waves::spectrum",
                     "a swell as the wave spectrum has no WA code; give it as the SW group");
             } else {
                 if (s.file.empty()) {
-                    throw std::invalid_argument(
+                    throw invalid_value(
+                        "NumericalSpectrum::file",
                         "a numerical spectrum without a file name cannot be written as WA NUM");
                 }
                 out.word("NUM").word(s.file);

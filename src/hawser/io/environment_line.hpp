@@ -95,7 +95,8 @@ struct EnvironmentLineOptions {
 /// back onto any current state gives `sea_state` again (WA NONE, SW 0 and WI I 0 for absent
 /// parts). What the syntax cannot say keeps its current value on reading: the number of
 /// spreading directions and the Torsethaugen variant and normalisation. A numerical spectrum is
-/// written as its file name (std::invalid_argument when it has none). A record longer than
+/// written as its file name (InputError at "NumericalSpectrum::file" when it has none; a swell
+/// given as the wave spectrum: at "Waves::spectrum"). A record longer than
 /// environment_limits::record_width even in the compact number forms gives a warning.
 [[nodiscard]] std::string write_environment_groups(const env::SeaState& sea_state,
                                                    std::vector<Diagnostic>* warnings = nullptr);

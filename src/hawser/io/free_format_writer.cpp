@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <stdexcept>
 #include <system_error>
 
 #include <fmt/format.h>
@@ -153,12 +152,14 @@ std::string join(const std::vector<std::string>& items) {
 
 RealText format_real(double value, double unit, int max_digits) {
     if (!std::isfinite(value)) {
-        throw std::invalid_argument(fmt::format("cannot write the non-finite value {}", value));
+        throw invalid_value("format_real(value)",
+                            fmt::format("cannot write the non-finite value {}", value));
     }
     if (value == 0.0) return {"0.", "0", 1, true};
     const double quotient = value / unit;
     if (!std::isfinite(quotient) || quotient == 0.0) {
-        throw std::invalid_argument(
+        throw invalid_value(
+            "format_real(value)",
             fmt::format("cannot write {} in units of {}: out of range", value, unit));
     }
     const int limit = std::clamp(max_digits, 1, max_significant_digits);
@@ -187,13 +188,20 @@ RecordWriter& RecordWriter::word(std::string_view text) {
     return *this;
 }
 
-std::string RecordWriter::str(bool* exact) const {
+std::string RecordWriter::str(bool* exact, std::span<const std::string_view> names) const {
     std::vector<RealText> reals;
     std::vector<std::string> readable;
     std::vector<std::string> compact;
     bool all_exact = true;
-    for (const auto& item : items_) {
-        reals.push_back(item.is_real ? format_real(item.value, item.unit) : RealText{});
+    for (std::size_t i = 0; i < items_.size(); ++i) {
+        const Item& item = items_[i];
+        try {
+            reals.push_back(item.is_real ? format_real(item.value, item.unit) : RealText{});
+        } catch (const InputError& e) {
+            const std::string field =
+                i < names.size() ? std::string(names[i]) : fmt::format("item {}", i + 1);
+            throw invalid_value(field, fmt::format("{}: {}", field, e.what()));
+        }
         all_exact = all_exact && reals.back().exact;
         readable.push_back(item.is_real ? reals.back().readable : item.fixed);
         compact.push_back(item.is_real ? reals.back().compact : item.fixed);

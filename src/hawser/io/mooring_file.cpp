@@ -61,7 +61,12 @@ public:
     Fields(const Record& record, Names names) : record_(record), names_(names) {}
 
     [[nodiscard]] std::string_view name(std::size_t i) const { return names_[i]; }
-    [[nodiscard]] SourceLocation location(std::size_t i) const { return record_.location(i); }
+    /// Where item `i` stands, with its field name.
+    [[nodiscard]] SourceLocation location(std::size_t i) const {
+        SourceLocation at = record_.location(i);
+        at.field = std::string(name(i));
+        return at;
+    }
     [[nodiscard]] bool has(std::size_t i) const { return record_.has(i); }
 
     /// A required real, converted to SI by `unit` (SI value of one file unit).
@@ -531,6 +536,14 @@ void MooringReader::read_table_row(line::LineCharacteristic& c,
                     fmt::format("greater than the XLLC of the line before ({} m): XLLC must be "
                                 "strictly increasing",
                                 c.table.back().horizontal_distance));
+    }
+    // The table is interpolated against XLLC and inverted for the tension (TableCharacteristic).
+    if (!c.table.empty() && !(p.tension > c.table.back().tension)) {
+        Fields(record, fields::table)
+            .reject(1,
+                    fmt::format("greater than the TENSLC of the line before ({} kN): the fairlead "
+                                "tension must increase with XLLC",
+                                c.table.back().tension / units::kN));
     }
     c.table.push_back(p);
 }

@@ -123,7 +123,8 @@ struct MooringWriteOptions {
 /// absent: LD-2 BRKSTR, ISTRAIN, AT-11/AT-12), direct tables in 7 columns (5 when they were read
 /// in 5 and still match), block-form segments, END. Reading the text back gives the same model.
 /// Warnings (a description that had to change, a record shortened to fit 80 columns) go to
-/// `warnings`. Throws std::invalid_argument for a non-finite number in the model.
+/// `warnings`. Throws InputError for a number of the model that is not finite, located at the
+/// line of the output it would go to (file "<output>") and the field the comment before it names.
 [[nodiscard]] std::string write_mooring_file(const mooring::MooringSystem& system,
                                              const MooringWriteOptions& options = {},
                                              std::vector<Diagnostic>* warnings = nullptr);

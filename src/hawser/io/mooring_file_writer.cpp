@@ -57,8 +57,15 @@ private:
         out_ += '\n';
         ++line_;
     }
-    void comment(Names names) { emit(join_names(names)); }
-    void identifier(std::string_view name) { emit(name); }
+    /// The comment naming the fields of the records that follow it.
+    void comment(Names names) {
+        emit(join_names(names));
+        names_ = names;
+    }
+    void identifier(std::string_view name) {
+        emit(name);
+        names_ = {};
+    }
     void record(const RecordWriter& writer);
     void description(std::string_view text, std::string_view field);
     void warn(std::string message) {
@@ -81,6 +88,7 @@ private:
     std::vector<Diagnostic>* warnings_;
     std::string out_;
     std::size_t line_ = 0;
+    Names names_; ///< the fields of the records being written (the last comment)
 };
 
 std::string MooringWriter::write(const MooringSystem& system, const MooringWriteOptions& options) {
@@ -106,7 +114,13 @@ std::string MooringWriter::write(const MooringSystem& system, const MooringWrite
 
 void MooringWriter::record(const RecordWriter& writer) {
     bool exact = true;
-    emit(writer.str(&exact));
+    std::string text;
+    try {
+        text = writer.str(&exact, names_);
+    } catch (const InputError& e) { // a number of the model that is not finite
+        throw located(e, {file_, line_ + 1, 0});
+    }
+    emit(text);
     if (!exact) {
         warn(fmt::format("numbers shortened to fit {} columns; reading the file back gives "
                          "slightly different values",
@@ -344,6 +358,7 @@ void MooringWriter::write_assistance(const mooring::ThrusterAssistance& a) {
     description(a.description, "CHATA");
     const auto matrix = [&](const Mat3& m, std::string_view name) {
         emit(fmt::format("' {0}(I,1) {0}(I,2) {0}(I,3), rows I = 1, 2, 3", name));
+        names_ = {};
         for (Eigen::Index row = 0; row < 3; ++row) {
             const double unit = row < 2 ? units::kN : units::kNm;
             record(

@@ -97,7 +97,9 @@ struct Item {
 };
 
 [[noreturn]] void reject(const Item& item, std::string_view what) {
-    throw InputError(item.at, fmt::format("field '{}' ({}) {}", item.field, item.label, what));
+    SourceLocation at = item.at;
+    at.field = item.field;
+    throw InputError(at, fmt::format("field '{}' ({}) {}", item.field, item.label, what));
 }
 
 /// Identifiers [first, last] that continue the block starting with `block`.
@@ -166,8 +168,9 @@ public:
     MossiReader(std::string_view text, std::string file, const MossiOptions& options)
         : file_(std::move(file)), options_(options) {
         if (!(options_.gravity > 0.0) || !std::isfinite(options_.gravity)) {
-            throw std::invalid_argument(fmt::format(
-                "MossiOptions::gravity {} must be positive and finite", options_.gravity));
+            throw invalid_value("MossiOptions::gravity",
+                                fmt::format("MossiOptions::gravity {} must be positive and finite",
+                                            options_.gravity));
         }
         split(text);
     }

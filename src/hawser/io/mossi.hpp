@@ -36,8 +36,8 @@ struct MossiOptions {
 /// bad number, a rule of formats.md 3 broken, the pre-version-6 format); nothing of a file with
 /// an error is returned. Warnings (text after column 80, ignored items, identifiers hawser does
 /// not use, 3-DOF blocks for the 6-DOF model) are appended to `warnings` when given. Data absent
-/// from the file are absent (empty optional or table) in the result. Throws
-/// std::invalid_argument for a gravity that is not positive and finite.
+/// from the file are absent (empty optional or table) in the result. Throws InputError at
+/// "MossiOptions::gravity" for a gravity that is not positive and finite.
 [[nodiscard]] vessel::Vessel read_mossi_file(const std::filesystem::path& path,
                                              std::vector<Diagnostic>* warnings = nullptr,
                                              const MossiOptions& options = {});
@@ -62,8 +62,11 @@ struct MossiWriteOptions {
 /// with the stored water depth, numbers that read back to the same doubles, lines of at most 80
 /// columns. Reading the text back gives the same model. Warnings (numbers shortened to fit 80
 /// columns or not exactly representable, data mirrored to the full circle because their
-/// directions cannot carry their symmetry, texts cut) go to `warnings`. Throws
-/// std::invalid_argument for a non-finite number or an inconsistent table in the model.
+/// directions cannot carry their symmetry, texts cut) go to `warnings`. Throws InputError for a
+/// model that cannot be written: at the member ("MossiWriteOptions::gravity",
+/// "MotionTransferFunctions::frequencies", ...) for an inconsistent table, a count above 99 or a
+/// bad option, and at the line of the output (file "<output>", or the path) with the field of
+/// the record for a number that is not finite.
 [[nodiscard]] std::string write_mossi_file(const vessel::Vessel& vessel,
                                            const MossiWriteOptions& options = {},
                                            std::vector<Diagnostic>* warnings = nullptr);

@@ -6,7 +6,6 @@
 #include <fstream>
 #include <numeric>
 #include <optional>
-#include <stdexcept>
 
 #include <fmt/format.h>
 
@@ -103,14 +102,19 @@ bool fits(Symmetry symmetry, const FileDirections& d, SymmetryRule rule) {
     return conjectured.error.empty() && conjectured.symmetry == symmetry;
 }
 
-void check_count(std::string_view what, std::string_view name, std::size_t count) {
+/// `field` is the member whose size gives the count ("MotionTransferFunctions::frequencies").
+void check_count(std::string_view what,
+                 std::string_view name,
+                 std::size_t count,
+                 std::string_view field) {
     if (count > static_cast<std::size_t>(md::max_count)) {
-        throw std::invalid_argument(fmt::format("{}: {} = {} cannot be written to a MOSSI file "
-                                                "(at most {})",
-                                                what,
-                                                name,
-                                                count,
-                                                md::max_count));
+        throw invalid_value(
+            field,
+            fmt::format("{}: {} = {} cannot be written to a MOSSI file (at most {})",
+                        what,
+                        name,
+                        count,
+                        md::max_count));
     }
 }
 
@@ -172,8 +176,9 @@ private:
 
 std::string MossiWriter::write(const vessel::Vessel& vessel) {
     if (!(options_.gravity > 0.0) || !std::isfinite(options_.gravity)) {
-        throw std::invalid_argument(fmt::format(
-            "MossiWriteOptions::gravity {} must be positive and finite", options_.gravity));
+        throw invalid_value("MossiWriteOptions::gravity",
+                            fmt::format("MossiWriteOptions::gravity {} must be positive and finite",
+                                        options_.gravity));
     }
     emit("' MOSSI vessel description file (extended version-6 format) written by hawser");
     // Texts that did not come from a MOSSI text line go to comment lines.
@@ -201,7 +206,13 @@ std::string MossiWriter::write(const vessel::Vessel& vessel) {
 
 void MossiWriter::record(const RecordWriter& writer) {
     bool exact = true;
-    emit(writer.str(&exact));
+    std::string text;
+    try {
+        text = writer.str(&exact);
+    } catch (const InputError& e) { // a number of the model that is not finite
+        throw located(e, {file_, line_ + 1, 0});
+    }
+    emit(text);
     if (!exact && shortened_++ == 0) first_shortened_ = line_;
 }
 
@@ -375,12 +386,17 @@ MossiWriter::Coefficients MossiWriter::prepare_coefficients(
     Coefficients out;
     if (c.empty()) return out;
     if (c.values.size() != c.directions.size()) {
-        throw std::invalid_argument(fmt::format(
-            "{}: {} directions but {} values", what, c.directions.size(), c.values.size()));
+        throw invalid_value(
+            "DirectionalCoefficients::values",
+            fmt::format(
+                "{}: {} directions but {} values", what, c.directions.size(), c.values.size()));
     }
     out.table = c;
     out.directions = prepare(out.table, convention, SymmetryRule::conjecture, what);
-    check_count(what, "the number of directions", out.directions.source.size());
+    check_count(what,
+                "the number of directions",
+                out.directions.source.size(),
+                "DirectionalCoefficients::directions");
     out.six_dof = out.table.six_dof;
     for (const auto& v : out.table.values)
         out.six_dof = out.six_dof || beyond_three_dof(v);
@@ -425,13 +441,15 @@ void MossiWriter::write_damping(const vessel::Damping& d) {
 void MossiWriter::write_motion(const vessel::MotionTransferFunctions& given) {
     constexpr std::string_view what = "motion transfer functions";
     auto rao = given;
-    static_cast<void>(vessel::expand(given)); // throws std::invalid_argument if inconsistent
+    static_cast<void>(vessel::expand(given)); // throws InputError if inconsistent
     const FileDirections d = prepare(rao, Convention::coming_from, SymmetryRule::isym, what);
-    check_count(what, "NW", rao.frequencies.size());
-    check_count(what, "NDIR", d.source.size());
+    check_count(what, "NW", rao.frequencies.size(), "MotionTransferFunctions::frequencies");
+    check_count(what, "NDIR", d.source.size(), "MotionTransferFunctions::directions");
     if (rao.frequencies.empty() || d.source.empty()) {
-        throw std::invalid_argument("motion transfer functions without frequencies or directions "
-                                    "cannot be written to a MOSSI file");
+        throw invalid_value(rao.frequencies.empty() ? "MotionTransferFunctions::frequencies"
+                                                    : "MotionTransferFunctions::directions",
+                            "motion transfer functions without frequencies or directions cannot "
+                            "be written to a MOSSI file");
     }
     record(RecordWriter()
                .integer(md::frequency_header)
@@ -452,11 +470,12 @@ void MossiWriter::write_motion(const vessel::MotionTransferFunctions& given) {
     for (const double omega : rao.frequencies) {
         k.push_back(vessel::wave_number(omega, rao.water_depth, options_.gravity));
         if (!(k.back() > 0.0) || !std::isfinite(k.back())) {
-            throw std::invalid_argument(fmt::format("{}: the frequency {} rad/s has no positive "
-                                                    "finite wave number to normalise the "
-                                                    "rotational transfer functions",
-                                                    what,
-                                                    omega));
+            throw invalid_value("MotionTransferFunctions::frequencies",
+                                fmt::format("{}: the frequency {} rad/s has no positive finite "
+                                            "wave number to normalise the rotational transfer "
+                                            "functions",
+                                            what,
+                                            omega));
         }
     }
     constexpr int first_rotation = 3; // model index of roll
@@ -482,14 +501,16 @@ void MossiWriter::write_motion(const vessel::MotionTransferFunctions& given) {
 void MossiWriter::write_drift(const vessel::DriftCoefficients& given) {
     constexpr std::string_view what = "drift coefficients";
     auto drift = given;
-    static_cast<void>(vessel::expand(given)); // throws std::invalid_argument if inconsistent
+    static_cast<void>(vessel::expand(given)); // throws InputError if inconsistent
     const FileDirections d =
         prepare(drift, Convention::coming_from, SymmetryRule::conjecture, what);
-    check_count(what, "NWWAC", drift.frequencies.size());
-    check_count(what, "NDIRWA", d.source.size());
+    check_count(what, "NWWAC", drift.frequencies.size(), "DriftCoefficients::frequencies");
+    check_count(what, "NDIRWA", d.source.size(), "DriftCoefficients::directions");
     if (drift.frequencies.empty() || d.source.empty()) {
-        throw std::invalid_argument("drift coefficients without frequencies or directions cannot "
-                                    "be written to a MOSSI file");
+        throw invalid_value(drift.frequencies.empty() ? "DriftCoefficients::frequencies"
+                                                      : "DriftCoefficients::directions",
+                            "drift coefficients without frequencies or directions cannot be "
+                            "written to a MOSSI file");
     }
     RecordWriter header;
     header.integer(md::drift_header)

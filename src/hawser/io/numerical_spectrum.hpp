@@ -26,8 +26,8 @@ namespace hawser::io {
 read_numerical_spectrum_file(const std::filesystem::path& path);
 
 /// The file text: comment lines, the direction row, one row per frequency. Numbers are written
-/// so that reading them back gives the same doubles. Throws std::invalid_argument for a table
-/// that env::validate rejects.
+/// so that reading them back gives the same doubles. Throws InputError at the member
+/// ("NumericalSpectrum::omega", ...) for a table that env::validate rejects.
 [[nodiscard]] std::string write_numerical_spectrum(const env::NumericalSpectrum& spectrum);
 
 } // namespace hawser::io

@@ -352,11 +352,10 @@ InputError field_error(const Record& record,
                        std::size_t index,
                        std::string_view field,
                        std::string_view what) {
-    if (record.label.empty()) {
-        return InputError(record.location(index), fmt::format("field '{}' {}", field, what));
-    }
-    return InputError(record.location(index),
-                      fmt::format("field '{}' ({}) {}", field, record.label, what));
+    SourceLocation at = record.location(index);
+    at.field = std::string(field);
+    if (record.label.empty()) return InputError(at, fmt::format("field '{}' {}", field, what));
+    return InputError(at, fmt::format("field '{}' ({}) {}", field, record.label, what));
 }
 
 double read_real(const Record& record, std::size_t index, std::string_view field) {

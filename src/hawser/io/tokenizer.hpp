@@ -146,7 +146,8 @@ private:
 /// E/e/D/d; ".5" and "5." too. nullopt when `text` is not such a number or is out of range.
 [[nodiscard]] std::optional<double> parse_number(std::string_view text);
 
-/// The error for item `index` of `record`: "field 'F' (record label) <what>".
+/// The error for item `index` of `record`, located at the item and the field `field`:
+/// "field 'F' (record label) <what>".
 [[nodiscard]] InputError
 field_error(const Record& record, std::size_t index, std::string_view field, std::string_view what);
 
@@ -182,7 +183,8 @@ struct RealText {
 
 /// Formats the SI `value` in file units (value / unit) with the fewest significant digits (at
 /// most `max_digits`) such that parse_number(text) * unit == value, i.e. the reader's conversion
-/// gives the same double back. Throws std::invalid_argument for a non-finite value.
+/// gives the same double back. Throws InputError at "format_real(value)" for a non-finite value
+/// (or one that is not finite in file units).
 [[nodiscard]] RealText format_real(double value, double unit = 1.0, int max_digits = 17);
 
 /// Builds one data record of at most 80 columns, items separated by one blank.
@@ -193,8 +195,11 @@ public:
     RecordWriter& real(double value, double unit = 1.0);
     RecordWriter& word(std::string_view text);
     /// The record. Uses the readable forms when they fit 80 columns, the compact forms otherwise,
-    /// and as a last resort fewer digits; `exact` (when given) is then set false.
-    [[nodiscard]] std::string str(bool* exact = nullptr) const;
+    /// and as a last resort fewer digits; `exact` (when given) is then set false. Throws
+    /// InputError for a real that cannot be written (not finite), located at its field: its name
+    /// in `names` (one per item, as the comment before the record gives them), else "item N".
+    [[nodiscard]] std::string str(bool* exact = nullptr,
+                                  std::span<const std::string_view> names = {}) const;
 
 private:
     struct Item {

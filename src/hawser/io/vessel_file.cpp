@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cctype>
-#include <stdexcept>
 #include <string>
 
 #include <fmt/format.h>
@@ -86,7 +85,8 @@ vessel::Vessel read_vessel_file(const std::filesystem::path& path,
     case VesselFormat::sesam:
         return read_sesam_file(path, options.sesam, warnings);
     }
-    throw std::logic_error("read_vessel_file: a format without a reader");
+    HAWSER_ASSERT(false, "read_vessel_file: a format without a reader");
+    return {};
 }
 
 } // namespace hawser::io

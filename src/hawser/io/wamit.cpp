@@ -1307,7 +1307,8 @@ vessel::Vessel read_wamit(const std::filesystem::path& out_file,
                           const WamitOptions& options,
                           std::vector<Diagnostic>* warnings) {
     if (options.density && !(*options.density > 0.0)) {
-        throw std::invalid_argument(
+        throw invalid_value(
+            "WamitOptions::density",
             fmt::format("WamitOptions::density must be positive, found {}", *options.density));
     }
     std::vector<Diagnostic> found;

@@ -58,8 +58,8 @@ struct WamitOptions {
 /// motion transfer functions and mean drift coefficients, with the symmetry inferred from the
 /// headings. Throws InputError (file, line, column, what was expected) for a missing or malformed
 /// `.out` and for any malformed file it reads; a missing optional file, and every fallback taken,
-/// is reported in `warnings` (when given). Throws std::invalid_argument for a non-positive
-/// `options.density`.
+/// is reported in `warnings` (when given). Throws InputError at "WamitOptions::density" for a
+/// non-positive `options.density`.
 [[nodiscard]] vessel::Vessel read_wamit(const std::filesystem::path& out_file,
                                         const WamitOptions& options = {},
                                         std::vector<Diagnostic>* warnings = nullptr);

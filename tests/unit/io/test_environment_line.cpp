@@ -12,6 +12,7 @@
 #include "hawser/io/environment_line.hpp"
 
 #include "support/close.hpp"
+#include "support/input_error.hpp"
 
 namespace hawser::io {
 namespace {
@@ -294,6 +295,37 @@ TEST(EnvironmentLine, NumericalSpectrumByFileNameWithSlashes) {
     // '/' keeps the current table.
     const SeaState u = groups("WA NUM / SW 0", s);
     EXPECT_EQ(std::get<env::NumericalSpectrum>(u.waves->spectrum).file, "manual_example.spc");
+}
+
+TEST(EnvironmentLine, ANumericalSpectrumTheModelRejectsIsLocatedAtItsName) {
+    EnvironmentLineOptions options;
+    options.load_numerical_spectrum = [](const std::string&, const SourceLocation&) {
+        return env::NumericalSpectrum{{0.5, 0.4}, {0.0}, {{1.0, 1.0}}, {}};
+    };
+    try {
+        (void)read_environment_groups("WA NUM bad.spc", {}, {"env.dat", 3, 1}, options);
+        FAIL() << "no error";
+    } catch (const InputError& e) {
+        EXPECT_EQ(e.where().file, "env.dat");
+        EXPECT_EQ(e.where().line, 3U);
+        EXPECT_EQ(e.where().column, 8U);
+        EXPECT_EQ(e.where().field, "NumericalSpectrum::omega"); // kept from the model's check
+        EXPECT_EQ(e.describe(),
+                  "env.dat:3:8: error: numerical spectrum 'bad.spc': numerical spectrum: "
+                  "frequencies must be >= 0 and strictly increasing; frequency 2 is 0.4 rad/s");
+    }
+}
+
+TEST(EnvironmentLine, WhatTheSyntaxCannotSayIsRefusedByTheWriter) {
+    SeaState swell_as_waves;
+    swell_as_waves.waves = env::Waves{env::Swell{.Hs = 2.0, .Tp = 12.0}, {}};
+    EXPECT_TRUE(test::throws_input_error([&] { (void)write_environment_groups(swell_as_waves); },
+                                         "Waves::spectrum"));
+    SeaState unnamed;
+    unnamed.waves = env::Waves{env::NumericalSpectrum{{0.5, 1.0}, {0.0}, {{1.0, 1.0}}, {}}, {}};
+    EXPECT_TRUE(test::throws_input_error([&] { (void)write_environment_groups(unnamed); },
+                                         "NumericalSpectrum::file",
+                                         "without a file name"));
 }
 
 TEST(EnvironmentLine, ReadWriteReadRoundTrips) {

@@ -2,9 +2,12 @@
 // round trips through the writer, both segment orders, the 5-column table, warnings, and one
 // InputError per validation rule with its field name, line and column.
 
+#include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <string>
 
@@ -578,6 +581,26 @@ TEST(MooringWriter, UnwritableDescriptionsAreReplacedWithAWarning) {
     EXPECT_EQ(warnings.size(), 1u);
 }
 
+TEST(MooringWriter, ANonFiniteNumberIsReportedAtItsLineAndField) {
+    auto s = read_mooring_file(data_dir / "example.mim");
+    const std::string good = write_mooring_file(s);
+    // The line after the first comment that names TENS.
+    const std::size_t comment = good.find("' ALFA TENS XWINCH\n");
+    ASSERT_NE(comment, std::string::npos);
+    const auto line = static_cast<std::size_t>(
+        std::count(good.begin(), good.begin() + static_cast<std::ptrdiff_t>(comment), '\n') + 2);
+    s.lines[0].tension = std::numeric_limits<double>::quiet_NaN();
+    try {
+        (void)write_mooring_file(s);
+        FAIL() << "no error";
+    } catch (const InputError& e) {
+        EXPECT_EQ(e.where().file, "<output>");
+        EXPECT_EQ(e.where().line, line) << e.describe();
+        EXPECT_EQ(e.where().field, "TENS");
+        EXPECT_EQ(std::string(e.what()), "TENS: cannot write the non-finite value nan");
+    }
+}
+
 TEST(MooringWriter, WritesToAFile) {
     const auto s = read_mooring_file(data_dir / "full.mim");
     const auto path = std::filesystem::temp_directory_path() / "hawser_test_write.mim";
@@ -613,6 +636,11 @@ TEST_P(MooringFileError, IsReportedWithFieldLineAndColumn) {
         EXPECT_EQ(e.where().line, c.line) << e.describe();
         EXPECT_EQ(e.where().column, c.column) << e.describe();
         EXPECT_NE(std::string(e.what()).find(c.message), std::string::npos) << e.describe();
+        // The field the message names is the location's field.
+        if (const auto quote = c.message.find("field '"); quote == 0) {
+            const auto end = c.message.find('\'', quote + 7);
+            EXPECT_EQ(e.where().field, c.message.substr(quote + 7, end - quote - 7));
+        }
     }
 }
 
@@ -793,6 +821,12 @@ std::vector<ErrorCase> error_cases() {
          1,
          "field 'XLLC' (LINE CHARACTERISTICS DATA 1, table line 2) must be greater than the XLLC "
          "of the line before (10 m)"},
+        {"tenslc_increasing",
+         "LINE CHARACTERISTICS DATA\n1\n1 3\n10 2 1 0 0 5 0\n20 2 2 0 0 10 0\n",
+         5,
+         4,
+         "field 'TENSLC' (LINE CHARACTERISTICS DATA 1, table line 2) must be greater than the "
+         "TENSLC of the line before (2 kN)"},
         {"tension_non_negative",
          "LINE CHARACTERISTICS DATA\n1\n1 3\n10 -1 1 0 0 5 0\n",
          4,

@@ -11,16 +11,20 @@
 #include <random>
 #include <sstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include "hawser/core/constants.hpp"
 #include "hawser/io/mossi.hpp"
+#include "hawser/io/wamit.hpp"
 #include "hawser/vessel/interpolation.hpp"
 #include "hawser/vessel/wave_number.hpp"
 
 #include "support/close.hpp"
+#include "support/input_error.hpp"
 
 namespace hawser::io {
 namespace {
@@ -407,10 +411,13 @@ TEST(MossiOptionsTest, SixDofModelWarnsFor3DofCoefficients) {
 TEST(MossiOptionsTest, GravityMustBePositive) {
     MossiOptions options;
     options.gravity = 0.0;
-    EXPECT_THROW((void)read("", nullptr, options), std::invalid_argument);
+    EXPECT_TRUE(test::throws_input_error([&] { (void)read("", nullptr, options); },
+                                         "MossiOptions::gravity",
+                                         "gravity 0 must be positive"));
     MossiWriteOptions write_options;
     write_options.gravity = -1.0;
-    EXPECT_THROW((void)write_mossi_file(Vessel{}, write_options), std::invalid_argument);
+    EXPECT_TRUE(test::throws_input_error([&] { (void)write_mossi_file(Vessel{}, write_options); },
+                                         "MossiWriteOptions::gravity"));
 }
 
 TEST(MossiOptionsTest, GravityScalesRotationalRaos) {
@@ -820,12 +827,25 @@ TEST(MossiWriter, RejectsWhatTheFormatCannotHold) {
     rao.directions = {0.0};
     rao.values.assign(1, std::vector<std::vector<cplx>>(6, std::vector<cplx>(100)));
     v.motion = rao;
-    EXPECT_THROW((void)write_mossi_file(v), std::invalid_argument); // NW > 99
+    EXPECT_TRUE(test::throws_input_error([&] { (void)write_mossi_file(v); },
+                                         "MotionTransferFunctions::frequencies",
+                                         "NW = 100 cannot be written")); // NW > 99
     v.motion->frequencies.resize(99);
-    EXPECT_THROW((void)write_mossi_file(v), std::invalid_argument); // sizes differ
+    EXPECT_TRUE(test::throws_input_error([&] { (void)write_mossi_file(v); },
+                                         "MotionTransferFunctions::values",
+                                         "99 frequencies but 100 values")); // sizes differ
     Vessel nan;
     nan.mass = Mat6::Identity() * NAN;
-    EXPECT_THROW((void)write_mossi_file(nan), std::invalid_argument);
+    // The first real of the first mass line (item 1 is its identifier), at that line of the
+    // output.
+    EXPECT_TRUE(test::throws_input_error(
+        [&] { (void)write_mossi_file(nan); }, "item 2", "cannot write the non-finite value nan"));
+    try {
+        (void)write_mossi_file(nan);
+    } catch (const InputError& e) {
+        EXPECT_EQ(e.where().file, "<output>");
+        EXPECT_EQ(e.where().line, 3u) << e.describe(); // the title, 11100, then 11101
+    }
 }
 
 } // namespace

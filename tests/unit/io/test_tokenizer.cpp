@@ -6,6 +6,7 @@
 #include <limits>
 #include <numbers>
 #include <string>
+#include <string_view>
 
 #include <gtest/gtest.h>
 
@@ -13,6 +14,7 @@
 #include "hawser/io/tokenizer.hpp"
 
 #include "support/close.hpp"
+#include "support/input_error.hpp"
 
 namespace hawser::io {
 namespace {
@@ -433,9 +435,22 @@ TEST(FormatReal, ReadsBackToTheSameDoubleAfterTheUnitConversion) {
 }
 
 TEST(FormatReal, NonFiniteValuesCannotBeWritten) {
-    EXPECT_THROW((void)format_real(std::numeric_limits<double>::quiet_NaN()),
-                 std::invalid_argument);
-    EXPECT_THROW((void)format_real(std::numeric_limits<double>::infinity()), std::invalid_argument);
+    EXPECT_TRUE(test::throws_input_error(
+        [] { (void)format_real(std::numeric_limits<double>::quiet_NaN()); },
+        "format_real(value)",
+        "cannot write the non-finite value nan"));
+    EXPECT_TRUE(test::throws_input_error(
+        [] { (void)format_real(std::numeric_limits<double>::infinity()); }, "format_real(value)"));
+}
+
+TEST(RecordWriter, ANumberThatCannotBeWrittenNamesItsField) {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    RecordWriter writer;
+    writer.integer(3).real(1.0).real(nan);
+    constexpr std::array<std::string_view, 3> names = {"ILINE", "XFAIR", "YFAIR"};
+    EXPECT_TRUE(test::throws_input_error(
+        [&] { (void)writer.str(nullptr, names); }, "YFAIR", "YFAIR: cannot write the non-finite"));
+    EXPECT_TRUE(test::throws_input_error([&] { (void)writer.str(); }, "item 3", "item 3: cannot"));
 }
 
 TEST(RecordWriter, ItemsSeparatedByOneBlank) {

@@ -19,6 +19,7 @@
 #include "hawser/io/wamit.hpp"
 
 #include "support/close.hpp"
+#include "support/input_error.hpp"
 
 namespace hawser::io {
 namespace {
@@ -552,7 +553,9 @@ TEST(WamitOptionsTest, DensityAndMassOverrideTheFiles) {
     EXPECT_EQ(*v.mass, mass);
     EXPECT_TRUE(has_warning(warnings, "replaces the .out's 1025 kg/m^3"));
     options.density = 0.0;
-    EXPECT_THROW((void)read_wamit(cylinder_out, options), std::invalid_argument);
+    EXPECT_TRUE(test::throws_input_error([&] { (void)read_wamit(cylinder_out, options); },
+                                         "WamitOptions::density",
+                                         "must be positive, found 0"));
 }
 
 // ------------------------------------------------------------------------------------------
