@@ -3,6 +3,7 @@
 // coming-from -> going-to, rotational RAOs times the wave number, exact round trips through the
 // writer, warnings, and one InputError per rule with its line, column and field.
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <filesystem>
@@ -134,6 +135,45 @@ void expect_lines_fit(const std::string& text) {
         EXPECT_LE(line.size(), 80u) << "line " << number << ": " << line;
     }
 }
+
+/// The (amplitude, phase) pairs of the first `count` RAO lines of a written file: the lines that
+/// follow the water depth line 30300.
+std::vector<std::pair<double, double>> rao_pairs(const std::string& text, std::size_t count) {
+    std::istringstream in(text);
+    std::string line;
+    while (std::getline(in, line) && line.rfind("30300", 0) != 0) {
+    }
+    std::vector<std::pair<double, double>> pairs;
+    while (pairs.size() < count && std::getline(in, line)) {
+        std::istringstream items(line);
+        std::string identifier, amplitude, phase;
+        items >> identifier >> amplitude >> phase;
+        pairs.emplace_back(std::stod(amplitude), std::stod(phase));
+    }
+    return pairs;
+}
+
+/// max |H_b - H_a| / |H_a| over the values of two tables on the same grid (0 where both are 0).
+double max_relative_difference(const vessel::MotionTransferFunctions& a,
+                               const vessel::MotionTransferFunctions& b) {
+    double worst = 0.0;
+    EXPECT_EQ(a.values.size(), b.values.size());
+    for (std::size_t d = 0; d < a.values.size() && d < b.values.size(); ++d) {
+        for (std::size_t c = 0; c < 6; ++c) {
+            for (std::size_t f = 0; f < a.values[d][c].size(); ++f) {
+                const cplx ha = a.values[d][c][f];
+                const cplx hb = b.values[d][c][f];
+                if (ha == hb) continue;
+                worst = std::max(worst, std::abs(hb - ha) / std::abs(ha));
+            }
+        }
+    }
+    return worst;
+}
+
+/// A file pair |H| / k, arg H read back as |H| k e^{i arg H}: a few roundings of about 1.1e-16
+/// each (the division and multiplication by k, the degree conversions, cos and sin) [-].
+constexpr double rao_round_off = 1e-15;
 
 /// Writes, checks the width, reads back and compares; returns the text written.
 std::string expect_round_trip(const Vessel& v, bool quiet = true) {
@@ -722,14 +762,101 @@ TEST(MossiWriter, FullPrecisionValuesReadBackExactly) {
 }
 
 TEST(MossiWriter, PhasesBeyondOneTurnAndNegativeAmplitudes) {
-    // The reader takes the phase modulo 360 deg; the writer finds file values that give the same
-    // doubles (found by the fuzzer: -161 at 0.1 deg, a phase of 9030100 deg).
+    // The reader takes the phase modulo 360 deg and accepts a negative amplitude (found by the
+    // fuzzer: -161 at 0.1 deg, a phase of 9030100 deg). The writer gives each value as a modulus
+    // with its phase in (-180, 180]: the same complex numbers, to round-off.
     const std::string text = "30100 1\n30101 0.5\n30200 1\n30201 0.\n"
                              "31101 -161 .1\n31201 0.5 9030100\n31301 0.7 -270\n"
                              "31401 -0.3 -359.9\n31501 2 540.5\n31601 -1E-3 179.99999999999997\n";
     const Vessel v = read(text);
     EXPECT_TRUE(is_close(v.motion->values[0][0][0].real(), -161.0 * std::cos(deg(0.1)), 1e-15, 0));
-    expect_round_trip(v);
+    const std::string written = write_mossi_file(v);
+    const auto pairs = rao_pairs(written, 6);
+    ASSERT_EQ(pairs.size(), 6u);
+    for (const auto& [amplitude, phase] : pairs) {
+        EXPECT_GE(amplitude, 0.0);
+        EXPECT_GT(phase, -180.0);
+        EXPECT_LE(phase, 180.0);
+    }
+    EXPECT_EQ(pairs[0].first, 161.0);
+    EXPECT_TRUE(is_close(pairs[0].second, 0.1 - 180.0, 1e-14, 0.0));
+    EXPECT_TRUE(is_close(pairs[3].second, 180.0 - 359.9, 1e-12, 0.0)); // -0.3 at -359.9 deg
+    EXPECT_LE(max_relative_difference(*v.motion, *read(written).motion), rao_round_off);
+}
+
+TEST(MossiWriter, NegativeRealRaoIsWrittenAsItsModulus) {
+    // H = -0.5 (surge in antiphase with the wave): amplitude 0.5 at 180 deg, not -0.5 at 0 deg.
+    // sin(180 deg) in double is 1.2e-16, so the value reads back to round-off, with a warning.
+    Vessel v;
+    vessel::MotionTransferFunctions rao;
+    rao.frequencies = {0.5};
+    rao.directions = {0.0};
+    rao.values.assign(1, std::vector<std::vector<cplx>>(6, std::vector<cplx>(1)));
+    rao.values[0][0][0] = cplx(-0.5, 0.0);
+    rao.values[0][2][0] = cplx(-1.25, -0.0); // arg = -180 deg: written as +180
+    rao.values[0][4][0] = cplx(-0.02, 0.01); // pitch [rad/m], over k in the file
+    v.motion = rao;
+    std::vector<Diagnostic> warnings;
+    const std::string written = write_mossi_file(v, {}, &warnings);
+    const auto pairs = rao_pairs(written, 6);
+    ASSERT_EQ(pairs.size(), 6u);
+    EXPECT_EQ(pairs[0], std::make_pair(0.5, 180.0));
+    EXPECT_EQ(pairs[2], std::make_pair(1.25, 180.0));
+    const double k = vessel::wave_number(0.5, 0.0);
+    EXPECT_TRUE(is_close(pairs[4].first, std::abs(cplx(-0.02, 0.01)) / k, 1e-15, 0.0));
+    EXPECT_TRUE(is_close(pairs[4].second, std::arg(cplx(-0.02, 0.01)) * 180.0 / pi, 1e-15, 0.0));
+    ASSERT_EQ(warnings.size(), 1u);
+    EXPECT_TRUE(contains(warnings[0].message, "no file value that converts back to exactly"))
+        << warnings[0].message;
+    EXPECT_LE(max_relative_difference(*v.motion, *read(written).motion), rao_round_off);
+}
+
+TEST(MossiWriter, ConvertedFpsoRaosAreModuliWithTheirValues) {
+    // The MSS FPSO with its RAOs solved from .1/.3/.hst (as `hawser convert` does without the
+    // .4): 6612 values, of which 927 were once written as negative amplitudes with the phase
+    // turned by 180 deg. Run only where the shared data set is present.
+    const std::filesystem::path out =
+        std::filesystem::path(HAWSER_SHARED_DATA_DIR) / "mss-fpso-wamit" / "fpso.out";
+    if (!std::filesystem::exists(out)) GTEST_SKIP() << "shared data set not present: " << out;
+    WamitOptions options;
+    options.raos = WamitRaoSource::computed;
+    const Vessel fpso = read_wamit(out, options);
+    ASSERT_TRUE(fpso.motion);
+    const auto& rao = *fpso.motion;
+    const std::size_t count = rao.directions.size() * 6 * rao.frequencies.size();
+    EXPECT_EQ(count, 6612u);
+    const std::string written = write_mossi_file(fpso);
+    const auto pairs = rao_pairs(written, count);
+    ASSERT_EQ(pairs.size(), count);
+    std::size_t negative = 0, outside = 0;
+    for (const auto& [amplitude, phase] : pairs) {
+        negative += amplitude < 0.0 ? 1 : 0;
+        outside += phase <= -180.0 || phase > 180.0 ? 1 : 0;
+    }
+    EXPECT_EQ(negative, 0u);
+    EXPECT_EQ(outside, 0u);
+    const Vessel again = read(written);
+    ASSERT_TRUE(again.motion);
+    // On the full circle, where the order of the directions no longer depends on the file's.
+    auto given = vessel::expand(rao);
+    const auto back = vessel::expand(*again.motion);
+    EXPECT_EQ(back.directions, given.directions);
+    // The 58 frequencies are written with fewer digits to fit 80 columns (the writer warns), and
+    // a rotation is written per unit wave slope, over k(omega): read back at the shortened
+    // omega it is H k(omega read) / k(omega). The expected values carry that factor, so that
+    // what is compared is the amplitude and phase written.
+    ASSERT_EQ(back.frequencies.size(), given.frequencies.size());
+    for (std::size_t f = 0; f < given.frequencies.size(); ++f) {
+        // Shortened by a few digits at most: 10 significant digits are left.
+        EXPECT_TRUE(is_close(back.frequencies[f], given.frequencies[f], 1e-10, 0.0));
+        const double k_ratio = vessel::wave_number(back.frequencies[f], rao.water_depth) /
+                               vessel::wave_number(given.frequencies[f], rao.water_depth);
+        for (auto& direction : given.values) {
+            for (std::size_t c = 3; c < 6; ++c)
+                direction[c][f] *= k_ratio;
+        }
+    }
+    EXPECT_LE(max_relative_difference(given, back), rao_round_off);
 }
 
 TEST(MossiWriter, TextLinesKeepWhatTheReaderGave) {

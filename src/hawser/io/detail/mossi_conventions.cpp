@@ -128,43 +128,36 @@ std::complex<double> rao_from_file(double amplitude, double phase_degrees, doubl
 
 FilePair rao_to_file(std::complex<double> value, double scale) {
     if (value == std::complex<double>(0.0, 0.0)) return {0.0, 0.0, true};
+    // A MOSSI amplitude is a modulus and its phase lies in (-180, 180]: the pair is |H| / scale
+    // and arg H (std::arg gives [-180, 180]; -180, from a negative zero imaginary part, is the
+    // same angle as 180).
     const double amplitude = std::abs(value) / scale;
-    const double phase = std::arg(value) / units::degree;
+    double phase = std::arg(value) / units::degree;
+    if (phase <= -half_circle_deg) phase = half_circle_deg;
     if (!std::isfinite(amplitude) || !std::isfinite(phase)) return {amplitude, phase, false};
-    // Estimates within a few ulps of the file pair; a phase in (-360, -180] or (180, 360) (the
-    // reader reduces it modulo 360) or a negative amplitude in the file is found through the
-    // other branches. The phase of a negative amplitude is the argument of -H, computed as such
-    // to keep its full relative precision (arg H - 180 would not).
-    const double opposite = std::arg(-value) / units::degree;
-    struct Centre {
-        double amplitude;
-        double phase;
+    const auto in_range = [](double a, double p) {
+        return a >= 0.0 && p > -half_circle_deg && p <= half_circle_deg;
     };
-    const std::array<Centre, 6> centres = {{{amplitude, phase},
-                                            {amplitude, phase + full_circle_deg},
-                                            {amplitude, phase - full_circle_deg},
-                                            {-amplitude, opposite},
-                                            {-amplitude, opposite + full_circle_deg},
-                                            {-amplitude, opposite - full_circle_deg}}};
-    // Candidates nearest to each centre first: 0, +1, -1, +2, -2, ... steps.
+    // The estimates are within a few ulps of the file pair: candidates nearest to them first (0,
+    // +1, -1, +2, -2, ... steps), kept in range.
     const auto offset = [](int n) { return n % 2 == 1 ? (n + 1) / 2 : -(n / 2); };
     constexpr int candidates = 2 * neighbour_steps + 1;
-    for (const auto& centre : centres) {
-        for (int jn = 0; jn < candidates; ++jn) {
-            const double p = step(centre.phase, offset(jn));
-            const double theta = std::fmod(p, full_circle_deg) * units::degree;
-            const double c = std::cos(theta);
-            const double s = std::sin(theta);
-            for (int in = 0; in < candidates; ++in) {
-                const double a = step(centre.amplitude, offset(in));
-                const double r = a * scale;
-                if (r * c != value.real() || r * s != value.imag()) continue;
-                const double a_short =
-                    shortest(a, [&](double x) { return rao_from_file(x, p, scale) == value; });
-                const double p_short = shortest(
-                    p, [&](double x) { return rao_from_file(a_short, x, scale) == value; });
-                return {a_short, p_short, true};
-            }
+    for (int jn = 0; jn < candidates; ++jn) {
+        const double p = step(phase, offset(jn));
+        const double theta = std::fmod(p, full_circle_deg) * units::degree;
+        const double c = std::cos(theta);
+        const double s = std::sin(theta);
+        for (int in = 0; in < candidates; ++in) {
+            const double a = step(amplitude, offset(in));
+            if (!in_range(a, p)) continue;
+            const double r = a * scale;
+            if (r * c != value.real() || r * s != value.imag()) continue;
+            const double a_short = shortest(
+                a, [&](double x) { return in_range(x, p) && rao_from_file(x, p, scale) == value; });
+            const double p_short = shortest(p, [&](double x) {
+                return in_range(a_short, x) && rao_from_file(a_short, x, scale) == value;
+            });
+            return {a_short, p_short, true};
         }
     }
     return {amplitude, phase, false};

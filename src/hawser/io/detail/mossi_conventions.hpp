@@ -93,8 +93,9 @@ direction_to_file(double radians, Convention convention, double lowest = 0.0);
 [[nodiscard]] std::complex<double>
 rao_from_file(double amplitude, double phase_degrees, double scale);
 
-/// The file pair whose rao_from_file is `value` exactly, with the fewest digits; `exact` false
-/// when the search finds none (then |value| / scale and its argument).
+/// The file pair of `value`: the amplitude a modulus (>= 0) and the phase in (-180, 180] degrees,
+/// the pair whose rao_from_file is `value` exactly with the fewest digits; `exact` false when
+/// the search finds none (then |value| / scale and its argument, within a few ulps of `value`).
 struct FilePair {
     double amplitude = 0.0;
     double phase_degrees = 0.0;
