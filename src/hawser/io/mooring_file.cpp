@@ -5,14 +5,13 @@
 #include "hawser/io/mooring_file.hpp"
 
 #include <cmath>
-#include <fstream>
 #include <map>
-#include <sstream>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
 #include "hawser/core/units.hpp"
+#include "hawser/io/text.hpp"
 
 namespace hawser::io {
 
@@ -62,7 +61,12 @@ public:
     Fields(const Record& record, Names names) : record_(record), names_(names) {}
 
     [[nodiscard]] std::string_view name(std::size_t i) const { return names_[i]; }
-    [[nodiscard]] SourceLocation location(std::size_t i) const { return record_.location(i); }
+    /// Where item `i` stands, with its field name.
+    [[nodiscard]] SourceLocation location(std::size_t i) const {
+        SourceLocation at = record_.location(i);
+        at.field = std::string(name(i));
+        return at;
+    }
     [[nodiscard]] bool has(std::size_t i) const { return record_.has(i); }
 
     /// A required real, converted to SI by `unit` (SI value of one file unit).
@@ -533,6 +537,14 @@ void MooringReader::read_table_row(line::LineCharacteristic& c,
                                 "strictly increasing",
                                 c.table.back().horizontal_distance));
     }
+    // The table is interpolated against XLLC and inverted for the tension (TableCharacteristic).
+    if (!c.table.empty() && !(p.tension > c.table.back().tension)) {
+        Fields(record, fields::table)
+            .reject(1,
+                    fmt::format("greater than the TENSLC of the line before ({} kN): the fairlead "
+                                "tension must increase with XLLC",
+                                c.table.back().tension / units::kN));
+    }
     c.table.push_back(p);
 }
 
@@ -929,12 +941,7 @@ read_mooring_text(std::string_view text, std::string file_name, std::vector<Diag
 
 mooring::MooringSystem read_mooring_file(const std::filesystem::path& path,
                                          std::vector<Diagnostic>* warnings) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError({path.string()}, "cannot open the mooring system file");
-    std::ostringstream buffer;
-    buffer << in.rdbuf();
-    if (in.bad()) throw InputError({path.string()}, "cannot read the mooring system file");
-    const std::string text = buffer.str();
+    const std::string text = read_text_file(path, "mooring system file");
     return read_mooring_text(text, path.string(), warnings);
 }
 

@@ -30,16 +30,6 @@ char to_upper(char c) {
     return (c >= 'a' && c <= 'z') ? static_cast<char>(c - 'a' + 'A') : c;
 }
 
-std::string_view trim(std::string_view text) {
-    std::size_t first = 0;
-    while (first < text.size() && is_blank(text[first]))
-        ++first;
-    std::size_t last = text.size();
-    while (last > first && is_blank(text[last - 1]))
-        --last;
-    return text.substr(first, last - first);
-}
-
 std::string_view first_columns(std::string_view line) {
     return line.substr(0, std::min(line.size(), free_format::line_width));
 }
@@ -192,10 +182,6 @@ bool starts_with_ignoring_case(std::string_view word, std::string_view prefix) {
 
 std::string Diagnostic::describe() const {
     return fmt::format("{}: warning: {}", at.to_string(), message);
-}
-
-bool is_blank(char c) {
-    return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f';
 }
 
 bool starts_with_letter(std::string_view line) {
@@ -366,11 +352,10 @@ InputError field_error(const Record& record,
                        std::size_t index,
                        std::string_view field,
                        std::string_view what) {
-    if (record.label.empty()) {
-        return InputError(record.location(index), fmt::format("field '{}' {}", field, what));
-    }
-    return InputError(record.location(index),
-                      fmt::format("field '{}' ({}) {}", field, record.label, what));
+    SourceLocation at = record.location(index);
+    at.field = std::string(field);
+    if (record.label.empty()) return InputError(at, fmt::format("field '{}' {}", field, what));
+    return InputError(at, fmt::format("field '{}' ({}) {}", field, record.label, what));
 }
 
 double read_real(const Record& record, std::size_t index, std::string_view field) {
