@@ -2,26 +2,30 @@
 
 #include <cmath>
 #include <numbers>
-#include <stdexcept>
 
 #include <fmt/format.h>
+
+#include "hawser/core/error.hpp"
 
 namespace hawser::response {
 
 namespace {
 
-void check_sigma(double sigma, std::string_view what) {
+/// `field` names the parameter as the caller sees it, e.g. "expected_largest(sigma)".
+void check_sigma(double sigma, std::string_view field) {
     if (!(sigma >= 0.0) || !std::isfinite(sigma)) {
-        throw std::invalid_argument(
-            fmt::format("{}: standard deviation must be finite and >= 0, found {}", what, sigma));
+        throw invalid_value(
+            field, fmt::format("a standard deviation must be finite and >= 0, found {}", sigma));
     }
 }
 
-void check_quantile(double q) {
+void check_quantile(double q, std::string_view field) {
     if (!(q > 0.0 && q < 1.0)) {
-        throw std::invalid_argument(fmt::format("quantile q must lie in (0, 1), found {}", q));
+        throw invalid_value(field, fmt::format("the quantile q must lie in (0, 1), found {}", q));
     }
 }
+
+constexpr std::string_view quantile_field = "StatisticalParameters::quantile";
 
 double value_of(double sigma, double cycles, ExtremeStatistic statistic, double q) {
     switch (statistic) {
@@ -63,37 +67,48 @@ std::string_view to_string(ExtremeStatus status) noexcept {
 
 void validate(const StatisticalParameters& parameters) {
     if (!(parameters.duration > 0.0) || !std::isfinite(parameters.duration)) {
-        throw std::invalid_argument(fmt::format(
-            "duration of the short-term statistics must be > 0 s, found {}", parameters.duration));
+        throw invalid_value(
+            "StatisticalParameters::duration",
+            fmt::format("the duration of the short-term statistics must be finite and > 0 s, "
+                        "found {}",
+                        parameters.duration));
     }
-    check_quantile(parameters.quantile);
+    check_quantile(parameters.quantile, quantile_field);
 }
 
 double most_probable_largest(double sigma, double cycles) {
-    check_sigma(sigma, "most probable largest");
+    check_sigma(sigma, "most_probable_largest(sigma)");
     if (!(cycles >= 1.0) || !std::isfinite(cycles)) {
-        throw std::invalid_argument(
-            fmt::format("most probable largest needs N >= 1 zero up-crossings, found {}", cycles));
+        throw invalid_value(
+            "most_probable_largest(cycles)",
+            fmt::format("the most probable largest value needs a finite N >= 1 zero up-crossings, "
+                        "found {}",
+                        cycles));
     }
     return sigma * std::sqrt(2.0 * std::log(cycles));
 }
 
 double expected_largest(double sigma, double cycles) {
-    check_sigma(sigma, "expected largest");
+    check_sigma(sigma, "expected_largest(sigma)");
     if (!(cycles > 1.0) || !std::isfinite(cycles)) {
-        throw std::invalid_argument(
-            fmt::format("expected largest needs N > 1 zero up-crossings, found {}", cycles));
+        throw invalid_value(
+            "expected_largest(cycles)",
+            fmt::format(
+                "the expected largest value needs a finite N > 1 zero up-crossings, found {}",
+                cycles));
     }
     const double root = std::sqrt(std::log(cycles));
     return std::numbers::sqrt2 * sigma * (root + extreme_defaults::half_euler_gamma / root);
 }
 
 double quantile_largest(double sigma, double cycles, double q) {
-    check_sigma(sigma, "quantile of the largest");
-    check_quantile(q);
+    check_sigma(sigma, "quantile_largest(sigma)");
+    check_quantile(q, "quantile_largest(q)");
     if (!(cycles > 0.0) || !std::isfinite(cycles)) {
-        throw std::invalid_argument(
-            fmt::format("quantile of the largest needs N > 0 zero up-crossings, found {}", cycles));
+        throw invalid_value("quantile_largest(cycles)",
+                            fmt::format("the quantile of the largest value needs a finite N > 0 "
+                                        "zero up-crossings, found {}",
+                                        cycles));
     }
     // 1 - q^(1/N) = -expm1(ln(q) / N): no cancellation when q^(1/N) is close to 1 (large N).
     const double one_minus = -std::expm1(std::log(q) / cycles);
@@ -102,11 +117,13 @@ double quantile_largest(double sigma, double cycles, double q) {
 
 ExtremeValue
 rayleigh_extreme_for_cycles(double sigma, double cycles, const StatisticalParameters& parameters) {
-    check_sigma(sigma, "Rayleigh extreme");
-    check_quantile(parameters.quantile);
+    constexpr std::string_view cycles_field = "rayleigh_extreme_for_cycles(cycles)";
+    check_sigma(sigma, "rayleigh_extreme_for_cycles(sigma)");
+    check_quantile(parameters.quantile, quantile_field);
     if (!(cycles >= 0.0) || std::isnan(cycles)) {
-        throw std::invalid_argument(
-            fmt::format("Rayleigh extreme: number of cycles must be >= 0, found {}", cycles));
+        throw invalid_value(
+            cycles_field,
+            fmt::format("the number of zero up-crossings must be >= 0, found {}", cycles));
     }
     ExtremeValue result;
     result.cycles = cycles;
@@ -123,7 +140,9 @@ rayleigh_extreme_for_cycles(double sigma, double cycles, const StatisticalParame
         return result;
     }
     if (!std::isfinite(cycles)) {
-        throw std::invalid_argument("Rayleigh extreme: number of cycles is not finite");
+        throw invalid_value(
+            cycles_field,
+            fmt::format("the number of zero up-crossings must be finite, found {}", cycles));
     }
     result.status = ExtremeStatus::few_cycles;
     const bool exact_quantile = parameters.statistic == ExtremeStatistic::quantile && cycles > 0.0;
@@ -142,9 +161,11 @@ ExtremeValue rayleigh_extreme(double sigma,
                               double zero_crossing_period,
                               const StatisticalParameters& parameters) {
     validate(parameters);
+    check_sigma(sigma, "rayleigh_extreme(sigma)");
     if (!(zero_crossing_period > 0.0) || !std::isfinite(zero_crossing_period)) {
-        throw std::invalid_argument(
-            fmt::format("Rayleigh extreme: zero up-crossing period must be > 0 s, found {}",
+        throw invalid_value(
+            "rayleigh_extreme(zero_crossing_period)",
+            fmt::format("the zero up-crossing period must be finite and > 0 s, found {}",
                         zero_crossing_period));
     }
     return rayleigh_extreme_for_cycles(
@@ -155,8 +176,8 @@ ExtremeValue rayleigh_extreme_from_deviations(double sigma,
                                               double sigma_dot,
                                               const StatisticalParameters& parameters) {
     validate(parameters);
-    check_sigma(sigma, "Rayleigh extreme");
-    check_sigma(sigma_dot, "Rayleigh extreme (derivative)");
+    check_sigma(sigma, "rayleigh_extreme_from_deviations(sigma)");
+    check_sigma(sigma_dot, "rayleigh_extreme_from_deviations(sigma_dot)");
     // N = T / Tz = T sigma_dot / (2 pi sigma); sigma = 0 is no response whatever sigma_dot is.
     const double cycles =
         sigma > 0.0 ? parameters.duration * sigma_dot / (2.0 * std::numbers::pi * sigma) : 0.0;

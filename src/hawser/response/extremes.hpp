@@ -47,7 +47,8 @@ struct StatisticalParameters {
     double quantile = extreme_defaults::quantile; ///< q in (0, 1), used by the quantile [-]
 };
 
-/// Throws std::invalid_argument for duration <= 0 or not finite, or q outside (0, 1).
+/// Throws InputError at "StatisticalParameters::duration" for a duration <= 0 or not finite, or
+/// at "StatisticalParameters::quantile" for q outside (0, 1).
 void validate(const StatisticalParameters& parameters);
 
 /// How an extreme was obtained.
@@ -72,8 +73,9 @@ struct ExtremeValue {
     [[nodiscard]] bool ok() const noexcept { return status == ExtremeStatus::ok; }
 };
 
-// The bare formulas. Each throws std::invalid_argument for sigma < 0 or a count of cycles
-// outside its domain (named in the message).
+// The bare formulas. Each throws InputError at its parameter ("expected_largest(sigma)",
+// "expected_largest(cycles)", "quantile_largest(q)") for sigma < 0 or not finite, a count of
+// cycles outside its domain, or q outside (0, 1).
 
 /// x_MP = sigma sqrt(2 ln N), N >= 1 [unit of sigma].
 [[nodiscard]] double most_probable_largest(double sigma, double cycles);
@@ -84,19 +86,25 @@ struct ExtremeValue {
 [[nodiscard]] double quantile_largest(double sigma, double cycles, double q);
 
 /// The largest value for `cycles` zero up-crossings (N >= 0), with the statuses above. Throws
-/// std::invalid_argument for sigma < 0, N < 0, a non-finite input or invalid parameters
-/// (only the statistic and q of `parameters` are used here).
+/// InputError at "rayleigh_extreme_for_cycles(sigma)" or "(cycles)" for sigma < 0, N < 0 or a
+/// non-finite input (N = inf is accepted only with sigma = 0), and at
+/// "StatisticalParameters::quantile" for q outside (0, 1) (only the statistic and q of
+/// `parameters` are used here).
 [[nodiscard]] ExtremeValue
 rayleigh_extreme_for_cycles(double sigma, double cycles, const StatisticalParameters& parameters);
 
 /// The largest value in parameters.duration for a response with standard deviation sigma and
-/// mean zero up-crossing period Tz = `zero_crossing_period` > 0 (N = T / Tz).
+/// mean zero up-crossing period Tz = `zero_crossing_period` > 0 (N = T / Tz). Throws InputError
+/// at "rayleigh_extreme(sigma)", "rayleigh_extreme(zero_crossing_period)" or the member of
+/// `parameters` (as validate) that is out of range.
 [[nodiscard]] ExtremeValue rayleigh_extreme(double sigma,
                                             double zero_crossing_period,
                                             const StatisticalParameters& parameters = {});
 
 /// The same from the standard deviations of the response and of its time derivative:
 /// Tz = 2 pi sigma / sigma_dot (2.54). sigma_dot = 0 with sigma > 0 gives N = 0 (few_cycles).
+/// Throws InputError at "rayleigh_extreme_from_deviations(sigma)" or "(sigma_dot)" for a value
+/// < 0 or not finite, and as validate for `parameters`.
 [[nodiscard]] ExtremeValue rayleigh_extreme_from_deviations(
     double sigma, double sigma_dot, const StatisticalParameters& parameters = {});
 

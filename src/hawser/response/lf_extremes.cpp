@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
-#include <stdexcept>
+#include <string_view>
 
 #include <fmt/format.h>
+
+#include "hawser/core/error.hpp"
 
 namespace hawser::response {
 
@@ -53,12 +55,14 @@ LfExtreme stansberg_extreme(double sigma,
                             const StatisticalParameters& parameters) {
     validate(parameters);
     if (!(sigma >= 0.0) || !std::isfinite(sigma)) {
-        throw std::invalid_argument(
-            fmt::format("Stansberg extreme: sigma must be >= 0, found {}", sigma));
+        throw invalid_value(
+            "stansberg_extreme(sigma)",
+            fmt::format("a standard deviation must be finite and >= 0, found {}", sigma));
     }
     if (!(zero_crossing_period > 0.0) || !std::isfinite(zero_crossing_period)) {
-        throw std::invalid_argument(
-            fmt::format("Stansberg extreme: zero up-crossing period must be > 0 s, found {}",
+        throw invalid_value(
+            "stansberg_extreme(zero_crossing_period)",
+            fmt::format("the zero up-crossing period must be finite and > 0 s, found {}",
                         zero_crossing_period));
     }
     LfExtreme result;
@@ -68,13 +72,17 @@ LfExtreme stansberg_extreme(double sigma,
         result.extreme.message = "no response (standard deviation 0)";
         return result;
     }
-    if (!(force_bandwidth > 0.0) || !(response_bandwidth > 0.0) ||
-        !std::isfinite(force_bandwidth) || !std::isfinite(response_bandwidth)) {
-        throw std::invalid_argument(
-            fmt::format("Stansberg extreme: bandwidths must be > 0 rad/s, found B_F = {}, B_x = {}",
-                        force_bandwidth,
-                        response_bandwidth));
-    }
+    const auto check_bandwidth = [sigma](double bandwidth, std::string_view field) {
+        if (!(bandwidth > 0.0) || !std::isfinite(bandwidth)) {
+            throw invalid_value(field,
+                                fmt::format("a bandwidth must be finite and > 0 rad/s for a "
+                                            "response (sigma = {}), found {}",
+                                            sigma,
+                                            bandwidth));
+        }
+    };
+    check_bandwidth(force_bandwidth, "stansberg_extreme(force_bandwidth)");
+    check_bandwidth(response_bandwidth, "stansberg_extreme(response_bandwidth)");
     const double M = std::clamp(force_bandwidth / response_bandwidth,
                                 stansberg_defaults::least_bandwidth_ratio,
                                 stansberg_defaults::largest_bandwidth_ratio);

@@ -56,8 +56,10 @@ struct LfExtreme {
 /// bandwidth B_F and response bandwidth B_x (2.61) [rad/s], in parameters.duration. When
 /// N = T B_x / pi < least_excursions (or the Newton iteration leaves the branch of the root),
 /// the Rayleigh extreme with `zero_crossing_period` [s] is returned with method rayleigh and the
-/// reason in the message. Throws std::invalid_argument for sigma < 0, bandwidths <= 0 (with
-/// sigma > 0), a period <= 0 or invalid parameters.
+/// reason in the message. Throws InputError at the parameter ("stansberg_extreme(sigma)",
+/// "stansberg_extreme(force_bandwidth)", "stansberg_extreme(response_bandwidth)",
+/// "stansberg_extreme(zero_crossing_period)") for sigma < 0, a bandwidth <= 0 (with sigma > 0),
+/// a period <= 0 or a value that is not finite, and as validate for `parameters`.
 [[nodiscard]] LfExtreme stansberg_extreme(double sigma,
                                           double force_bandwidth,
                                           double response_bandwidth,

@@ -3,24 +3,38 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
-#include <stdexcept>
+#include <string>
 
 #include <fmt/format.h>
+
+#include "hawser/core/error.hpp"
 
 namespace hawser::response {
 
 namespace {
 
+/// `function` names the caller's function, for the parameter in the error.
 void check_grid(std::span<const double> omega,
                 std::span<const double> density,
-                std::string_view what) {
-    if (omega.size() != density.size() || omega.size() < 2) {
-        throw std::invalid_argument(
-            fmt::format("{}: {} frequencies and {} densities (need equal sizes >= 2)",
-                        what,
-                        omega.size(),
-                        density.size()));
+                std::string_view function) {
+    if (omega.size() < 2) {
+        throw invalid_value(
+            fmt::format("{}(omega)", function),
+            fmt::format("at least 2 frequencies are needed, found {}", omega.size()));
     }
+    if (density.size() != omega.size()) {
+        throw invalid_value(fmt::format("{}(density)", function),
+                            fmt::format("one density per frequency is needed: {} frequencies, "
+                                        "{} densities",
+                                        omega.size(),
+                                        density.size()));
+    }
+}
+
+/// A moment given to signal_statistics: finite (a negative one from rounding counts as 0).
+void check_moment(double m, std::string_view field) {
+    if (!std::isfinite(m))
+        throw invalid_value(field, fmt::format("a spectral moment must be finite, found {}", m));
 }
 
 /// Trapezoid weight of node i of an increasing grid.
@@ -34,7 +48,7 @@ double trapezoid_weight(std::span<const double> omega, std::size_t i) {
 } // namespace
 
 SpectralMoments trapezoid_moments(std::span<const double> omega, std::span<const double> density) {
-    check_grid(omega, density, "spectral moments");
+    check_grid(omega, density, "trapezoid_moments");
     SpectralMoments result;
     for (std::size_t i = 0; i < omega.size(); ++i) {
         const double w2 = omega[i] * omega[i];
@@ -52,6 +66,8 @@ SignalStatistics signal_statistics(double m_a,
                                    std::optional<double> m_a4,
                                    const StatisticalParameters& parameters) {
     validate(parameters);
+    check_moment(m_a, "signal_statistics(m_a)");
+    check_moment(m_a2, "signal_statistics(m_a2)");
     m_a = std::max(m_a, 0.0);
     m_a2 = std::max(m_a2, 0.0);
     SignalStatistics s;
@@ -69,7 +85,7 @@ SignalStatistics signal_statistics(double m_a,
 }
 
 double spectrum_bandwidth(std::span<const double> omega, std::span<const double> density) {
-    check_grid(omega, density, "spectrum bandwidth");
+    check_grid(omega, density, "spectrum_bandwidth");
     double integral = 0.0;
     double square = 0.0;
     for (std::size_t i = 0; i < omega.size(); ++i) {

@@ -21,7 +21,8 @@ struct SpectralMoments {
 };
 
 /// The moments of S(omega_i) by the trapezoid rule on the increasing grid omega (uniform or
-/// not). Throws std::invalid_argument when the sizes differ or there are fewer than 2 points.
+/// not). Throws InputError at "trapezoid_moments(omega)" for fewer than 2 points, or at
+/// "trapezoid_moments(density)" when the sizes differ.
 [[nodiscard]] SpectralMoments trapezoid_moments(std::span<const double> omega,
                                                 std::span<const double> density);
 
@@ -40,7 +41,8 @@ struct SignalStatistics {
 };
 
 /// The statistics from m_a, m_(a+2) and, when known, m_(a+4) (>= 0 each; a negative value from
-/// rounding counts as 0). Throws std::invalid_argument for invalid parameters.
+/// rounding counts as 0). Throws InputError at "signal_statistics(m_a)" or
+/// "signal_statistics(m_a2)" for a moment that is not finite, and as validate for `parameters`.
 [[nodiscard]] SignalStatistics signal_statistics(double m_a,
                                                  double m_a2,
                                                  std::optional<double> m_a4,
@@ -48,7 +50,8 @@ struct SignalStatistics {
 
 /// MIMOSA's bandwidth of a spectrum (2.61): B = (int S dw)^2 / int S^2 dw over the grid given
 /// (the LF grid up to w1), trapezoid rule; 0 for a spectrum without energy [rad/s]. For a lightly
-/// damped SDOF response B ~= 2 pi zeta w_n. Throws std::invalid_argument as trapezoid_moments.
+/// damped SDOF response B ~= 2 pi zeta w_n. Throws InputError as trapezoid_moments, at
+/// "spectrum_bandwidth(omega)" or "spectrum_bandwidth(density)".
 [[nodiscard]] double spectrum_bandwidth(std::span<const double> omega,
                                         std::span<const double> density);
 

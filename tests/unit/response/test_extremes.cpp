@@ -2,9 +2,9 @@
 // digits), the short-duration guard and a Monte-Carlo check of the largest of N Rayleigh peaks.
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <random>
-#include <stdexcept>
 #include <vector>
 
 #include <boost/math/quadrature/gauss_kronrod.hpp>
@@ -13,11 +13,13 @@
 #include "hawser/response/extremes.hpp"
 
 #include "support/close.hpp"
+#include "support/input_error.hpp"
 
 namespace hawser::response {
 namespace {
 
 using test::is_close;
+using test::throws_input_error;
 
 TEST(Extremes, DefaultsAreMimosas) {
     const StatisticalParameters p;
@@ -97,18 +99,45 @@ TEST(Extremes, FewCyclesAreFlaggedAndNeverNaN) {
     EXPECT_EQ(none.value, 0.0);
 }
 
-TEST(Extremes, RefusesInvalidInput) {
+TEST(Extremes, RefusesInvalidInputNamingTheParameter) {
     StatisticalParameters p;
-    EXPECT_THROW((void)rayleigh_extreme(-1.0, 10.0, p), std::invalid_argument);
-    EXPECT_THROW((void)rayleigh_extreme(1.0, 0.0, p), std::invalid_argument);
+    EXPECT_TRUE(throws_input_error(
+        [&] { (void)rayleigh_extreme(-1.0, 10.0, p); }, "rayleigh_extreme(sigma)", "found -1"));
+    EXPECT_TRUE(throws_input_error([&] { (void)rayleigh_extreme(1.0, 0.0, p); },
+                                   "rayleigh_extreme(zero_crossing_period)",
+                                   "found 0"));
     p.quantile = 1.0;
-    EXPECT_THROW((void)rayleigh_extreme(1.0, 10.0, p), std::invalid_argument);
+    EXPECT_TRUE(throws_input_error([&] { (void)rayleigh_extreme(1.0, 10.0, p); },
+                                   "StatisticalParameters::quantile",
+                                   "found 1"));
     p = {};
     p.duration = 0.0;
-    EXPECT_THROW((void)rayleigh_extreme(1.0, 10.0, p), std::invalid_argument);
-    EXPECT_THROW((void)expected_largest(1.0, 1.0), std::invalid_argument);
-    EXPECT_THROW((void)most_probable_largest(1.0, 0.5), std::invalid_argument);
-    EXPECT_THROW((void)quantile_largest(1.0, 0.0, 0.9), std::invalid_argument);
+    EXPECT_TRUE(throws_input_error([&] { (void)rayleigh_extreme(1.0, 10.0, p); },
+                                   "StatisticalParameters::duration",
+                                   "found 0"));
+    EXPECT_TRUE(throws_input_error(
+        [] { (void)expected_largest(1.0, 1.0); }, "expected_largest(cycles)", "N > 1"));
+    EXPECT_TRUE(throws_input_error([] { (void)most_probable_largest(1.0, 0.5); },
+                                   "most_probable_largest(cycles)",
+                                   "found 0.5"));
+    EXPECT_TRUE(throws_input_error(
+        [] { (void)quantile_largest(1.0, 0.0, 0.9); }, "quantile_largest(cycles)", "found 0"));
+    EXPECT_TRUE(throws_input_error(
+        [] { (void)quantile_largest(1.0, 10.0, 0.0); }, "quantile_largest(q)", "found 0"));
+    EXPECT_TRUE(throws_input_error([] { (void)expected_largest(std::nan(""), 10.0); },
+                                   "expected_largest(sigma)",
+                                   "found nan"));
+    p = {};
+    EXPECT_TRUE(throws_input_error([&] { (void)rayleigh_extreme_for_cycles(1.0, -1.0, p); },
+                                   "rayleigh_extreme_for_cycles(cycles)",
+                                   "found -1"));
+    EXPECT_TRUE(throws_input_error(
+        [&] { (void)rayleigh_extreme_for_cycles(1.0, std::numeric_limits<double>::infinity(), p); },
+        "rayleigh_extreme_for_cycles(cycles)",
+        "found inf"));
+    EXPECT_TRUE(throws_input_error([&] { (void)rayleigh_extreme_from_deviations(1.0, -1.0, p); },
+                                   "rayleigh_extreme_from_deviations(sigma_dot)",
+                                   "found -1"));
 }
 
 /// E[max of N Rayleigh(1) peaks] = int_0^inf (1 - (1 - exp(-x^2/2))^N) dx.

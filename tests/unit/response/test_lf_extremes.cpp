@@ -3,18 +3,19 @@
 
 #include <cmath>
 #include <numbers>
-#include <stdexcept>
 
 #include <gtest/gtest.h>
 
 #include "hawser/response/lf_extremes.hpp"
 
 #include "support/close.hpp"
+#include "support/input_error.hpp"
 
 namespace hawser::response {
 namespace {
 
 using test::is_close;
+using test::throws_input_error;
 
 struct Example {
     double M;
@@ -64,7 +65,18 @@ TEST(LfExtremes, FallsBackToRayleighForFewExcursions) {
     // Rayleigh with Tz = 100 s: N = 108.
     EXPECT_TRUE(is_close(e.extreme.value, expected_largest(1.0, 108.0), 1e-15, 0.0));
     EXPECT_EQ(stansberg_extreme(0.0, 0.02, 0.01, 100.0).extreme.status, ExtremeStatus::no_response);
-    EXPECT_THROW((void)stansberg_extreme(1.0, 0.0, 0.01, 100.0), std::invalid_argument);
+    EXPECT_TRUE(throws_input_error([] { (void)stansberg_extreme(1.0, 0.0, 0.01, 100.0); },
+                                   "stansberg_extreme(force_bandwidth)",
+                                   "found 0"));
+    EXPECT_TRUE(throws_input_error([] { (void)stansberg_extreme(1.0, 0.02, -1.0, 100.0); },
+                                   "stansberg_extreme(response_bandwidth)",
+                                   "found -1"));
+    EXPECT_TRUE(throws_input_error([] { (void)stansberg_extreme(-1.0, 0.02, 0.01, 100.0); },
+                                   "stansberg_extreme(sigma)",
+                                   "found -1"));
+    EXPECT_TRUE(throws_input_error([] { (void)stansberg_extreme(1.0, 0.02, 0.01, 0.0); },
+                                   "stansberg_extreme(zero_crossing_period)",
+                                   "found 0"));
 }
 
 TEST(LfExtremes, CombinationsOfWaveWindAndWfLf) {

@@ -15,11 +15,13 @@
 #include "hawser/response/wf_motion.hpp"
 
 #include "support/close.hpp"
+#include "support/input_error.hpp"
 
 namespace hawser::response {
 namespace {
 
 using test::is_close;
+using test::throws_input_error;
 using Complex = std::complex<double>;
 using Rao = std::array<Complex, vessel::dof>;
 constexpr double pi = std::numbers::pi;
@@ -331,6 +333,20 @@ TEST(WfMotion, ExplicitGridAndItsValidation) {
     grid = {};
     grid.frequencies = 1;
     EXPECT_THROW((void)wf_spectral_data(motion, sea, 0.0, grid), std::invalid_argument);
+}
+
+TEST(SpectralStatistics, RefusesGridsItCannotIntegrate) {
+    const std::vector<double> omega{0.1, 0.2, 0.3};
+    const std::vector<double> density{1.0, 2.0};
+    EXPECT_TRUE(throws_input_error([&] { (void)trapezoid_moments(omega, density); },
+                                   "trapezoid_moments(density)",
+                                   "3 frequencies, 2 densities"));
+    EXPECT_TRUE(throws_input_error(
+        [&] { (void)spectrum_bandwidth(std::span(omega).first(1), std::span(density).first(1)); },
+        "spectrum_bandwidth(omega)",
+        "found 1"));
+    EXPECT_TRUE(throws_input_error([] { (void)signal_statistics(std::nan(""), 1.0, std::nullopt); },
+                                   "signal_statistics(m_a)"));
 }
 
 } // namespace
