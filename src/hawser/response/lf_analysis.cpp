@@ -4,10 +4,12 @@
 #include <array>
 #include <cmath>
 #include <stdexcept>
+#include <string_view>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include "hawser/core/error.hpp"
 #include "hawser/env/spectrum.hpp"
 #include "hawser/loads/wind_load.hpp"
 #include "hawser/mooring/positioning.hpp"
@@ -185,28 +187,21 @@ LfGridOptions iteration_grid(const LfAnalysisOptions& options) {
 }
 
 void validate(const LfAnalysisOptions& o) {
-    if (!(o.tolerance > 0.0 && o.tolerance < 1.0))
-        throw std::invalid_argument(
-            fmt::format("LF analysis: tolerance {} is not in (0, 1)", o.tolerance));
-    if (o.max_iterations < 1)
-        throw std::invalid_argument(
-            fmt::format("LF analysis: max_iterations {} is below 1", o.max_iterations));
+    const auto refuse = [](std::string_view member, double value, std::string_view expected) {
+        throw invalid_value(fmt::format("LfAnalysisOptions::{}", member),
+                            fmt::format("{} must be {}, found {}", member, expected, value));
+    };
+    if (!(o.tolerance > 0.0 && o.tolerance < 1.0)) refuse("tolerance", o.tolerance, "in (0, 1)");
+    if (o.max_iterations < 1) refuse("max_iterations", o.max_iterations, "at least 1");
     if (!(o.relaxation > 0.0 && o.relaxation <= 1.0))
-        throw std::invalid_argument(
-            fmt::format("LF analysis: relaxation {} is not in (0, 1]", o.relaxation));
+        refuse("relaxation", o.relaxation, "in (0, 1]");
     if (!(o.iteration_base_share > 0.0 && o.iteration_base_share <= 1.0))
-        throw std::invalid_argument(fmt::format(
-            "LF analysis: iteration_base_share {} is not in (0, 1]", o.iteration_base_share));
+        refuse("iteration_base_share", o.iteration_base_share, "in (0, 1]");
     if (!(o.iteration_relative_spacing > 0.0 && o.iteration_relative_spacing <= 1.0))
-        throw std::invalid_argument(
-            fmt::format("LF analysis: iteration_relative_spacing {} is not in (0, 1]",
-                        o.iteration_relative_spacing));
-    if (!(o.grid_change_limit > 0.0))
-        throw std::invalid_argument(
-            fmt::format("LF analysis: grid_change_limit {} is not positive", o.grid_change_limit));
+        refuse("iteration_relative_spacing", o.iteration_relative_spacing, "in (0, 1]");
+    if (!(o.grid_change_limit > 0.0)) refuse("grid_change_limit", o.grid_change_limit, "> 0");
     if (!(o.start_damping_ratio >= 0.0))
-        throw std::invalid_argument(
-            fmt::format("LF analysis: start_damping_ratio {} is negative", o.start_damping_ratio));
+        refuse("start_damping_ratio", o.start_damping_ratio, ">= 0");
 }
 
 } // namespace
@@ -223,8 +218,10 @@ LfAnalysis lf_analysis(const mooring::PositioningSystem& system,
                        const LfAnalysisOptions& options) {
     validate(options);
     if (!vessel.mass)
-        throw std::invalid_argument(
-            fmt::format("LF analysis needs the vessel mass; {} has none", vessel.name));
+        throw invalid_value(
+            "Vessel::mass",
+            fmt::format("the LF analysis needs the vessel mass; vessel '{}' has none",
+                        vessel.name));
     LfAnalysis a;
     a.dof = system.dof;
     a.dofs = model_dofs(system.dof);

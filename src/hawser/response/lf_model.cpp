@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
-#include <stdexcept>
+#include <string_view>
 
 #include <fmt/format.h>
+
+#include "hawser/core/error.hpp"
 
 namespace hawser::response {
 
@@ -331,16 +333,24 @@ LfResponse lf_response(const LfModel& model,
 
 namespace {
 
-const LfSpectrumResponse&
-checked(const LfResponse& response, std::size_t spectrum, const Eigen::VectorXd& c) {
+/// `function` names the caller's function, for the parameter in the error.
+const LfSpectrumResponse& checked(const LfResponse& response,
+                                  std::size_t spectrum,
+                                  const Eigen::VectorXd& c,
+                                  std::string_view function) {
     if (spectrum >= response.responses.size()) {
-        throw std::invalid_argument(
-            fmt::format("LF response: spectrum {} of {}", spectrum, response.responses.size()));
+        throw invalid_value(fmt::format("{}(spectrum)", function),
+                            fmt::format("there is no force spectrum {}: the response has {}, "
+                                        "numbered from 0",
+                                        spectrum,
+                                        response.responses.size()));
     }
     const LfSpectrumResponse& r = response.responses[spectrum];
     if (c.size() != r.covariance_x.rows()) {
-        throw std::invalid_argument(fmt::format(
-            "LF response: combination of size {} for {} DOF", c.size(), r.covariance_x.rows()));
+        throw invalid_value(fmt::format("{}(c)", function),
+                            fmt::format("a combination of {} weights for a model of {} DOF",
+                                        c.size(),
+                                        r.covariance_x.rows()));
     }
     return r;
 }
@@ -350,9 +360,11 @@ checked(const LfResponse& response, std::size_t spectrum, const Eigen::VectorXd&
 std::vector<double> lf_combination_spectrum(const LfResponse& response,
                                             std::size_t spectrum,
                                             const Eigen::VectorXd& c) {
-    const LfSpectrumResponse& r = checked(response, spectrum, c);
+    const LfSpectrumResponse& r = checked(response, spectrum, c, "lf_combination_spectrum");
     if (r.spectra.size() != response.omega.size()) {
-        throw std::invalid_argument("LF response: the spectra were not kept (keep_spectra)");
+        throw invalid_value("lf_combination_spectrum(response)",
+                            "the response spectra were not kept: compute the response with "
+                            "LfGridOptions::keep_spectra = true");
     }
     // c real and S_x Hermitian: c^T S_x c = c^T Re(S_x) c, summed in place (no temporaries:
     // this runs for every response of every point of the grid).
@@ -376,7 +388,7 @@ SignalStatistics lf_statistics(const LfResponse& response,
                                std::size_t spectrum,
                                const Eigen::VectorXd& c,
                                const StatisticalParameters& parameters) {
-    const LfSpectrumResponse& r = checked(response, spectrum, c);
+    const LfSpectrumResponse& r = checked(response, spectrum, c, "lf_statistics");
     const double m0 = c.dot(r.covariance_x * c);
     const double m2 = c.dot(r.covariance_v * c);
     std::optional<double> m4;

@@ -142,15 +142,18 @@ struct LfResponse {
 
 /// The spectrum of the combination c^T x of the LF response (a DOF: a unit vector; a point of
 /// the vessel in 3 DOF: (1, 0, -r2) for its surge, ...): Re(c^T S_x(w_i) c) on the grid of
-/// `response` for force spectrum `spectrum` [m^2 s/rad]. Throws std::invalid_argument when the
-/// spectra were not kept, the index is out of range or c has the wrong size.
+/// `response` for force spectrum `spectrum` [m^2 s/rad]. Throws InputError at
+/// "lf_combination_spectrum(spectrum)" for an index out of range, "lf_combination_spectrum(c)"
+/// when c has the wrong size, and "lf_combination_spectrum(response)" when the spectra were not
+/// kept (LfGridOptions::keep_spectra).
 [[nodiscard]] std::vector<double>
 lf_combination_spectrum(const LfResponse& response, std::size_t spectrum, const Eigen::VectorXd& c);
 
 /// Statistics of the combination c^T x: sigma^2 = c^T Cov(x) c, Tz from c^T Cov(v) c, the
 /// width from the fourth moment when the spectra were kept, and the Rayleigh extreme (for the
-/// LF motion driven by wind, or by waves when the Rayleigh option is chosen). Throws as
-/// lf_combination_spectrum (except that the spectra are optional here).
+/// LF motion driven by wind, or by waves when the Rayleigh option is chosen). Throws InputError
+/// at "lf_statistics(spectrum)" or "lf_statistics(c)" as lf_combination_spectrum (the spectra are
+/// optional here), and as signal_statistics for `parameters`.
 [[nodiscard]] SignalStatistics lf_statistics(const LfResponse& response,
                                              std::size_t spectrum,
                                              const Eigen::VectorXd& c,

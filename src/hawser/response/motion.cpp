@@ -2,11 +2,11 @@
 
 #include <cmath>
 #include <numbers>
-#include <stdexcept>
 
 #include <fmt/format.h>
 
 #include "hawser/core/dof.hpp"
+#include "hawser/core/error.hpp"
 #include "hawser/mooring/positioning.hpp"
 
 namespace hawser::response {
@@ -178,8 +178,10 @@ MotionResult motion_analysis(const mooring::PositioningSystem& system,
     std::optional<WfSpectralData> wf;
     if (options.wf) {
         if (!vessel.motion)
-            throw std::invalid_argument(fmt::format(
-                "WF motion needs the motion transfer functions; {} has none", vessel.name));
+            throw invalid_value(
+                "Vessel::motion",
+                fmt::format("WF motion needs the motion transfer functions; vessel '{}' has none",
+                            vessel.name));
         const vessel::MotionInterpolator motion(*vessel.motion);
         wf = wf_spectral_data(motion,
                               loads.sea_state(),

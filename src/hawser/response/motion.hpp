@@ -109,9 +109,9 @@ struct MotionResult {
 };
 
 /// The motion of the vessel moored by `system` in the sea state of `loads` about its equilibrium
-/// pose `mean_pose`. Throws std::invalid_argument for invalid options, a vessel without RAOs (WF)
-/// or without mass (LF). A failed LF analysis is kept in `lf` with its status, and the LF parts are
-/// then absent.
+/// pose `mean_pose`. Throws InputError at the member of `options` that is out of range, at
+/// "Vessel::motion" for a vessel without RAOs (WF) and at "Vessel::mass" for one without mass
+/// (LF). A failed LF analysis is kept in `lf` with its status, and the LF parts are then absent.
 [[nodiscard]] MotionResult motion_analysis(const mooring::PositioningSystem& system,
                                            const mooring::SeaStateLoads& loads,
                                            const vessel::Vessel& vessel,

@@ -3,11 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
-#include <stdexcept>
+#include <string_view>
 
 #include <fmt/format.h>
 
 #include "hawser/core/dof.hpp"
+#include "hawser/core/error.hpp"
 
 namespace hawser::response {
 
@@ -15,25 +16,35 @@ namespace {
 
 void validate(const WfGridOptions& grid) {
     if (grid.frequencies < 2) {
-        throw std::invalid_argument(
-            fmt::format("WF grid: at least 2 frequencies needed, found {}", grid.frequencies));
+        throw invalid_value(
+            "WfGridOptions::frequencies",
+            fmt::format("the WF grid needs at least 2 frequencies, found {}", grid.frequencies));
     }
     if (grid.scan_points < 2) {
-        throw std::invalid_argument(
-            fmt::format("WF grid: at least 2 scan points needed, found {}", grid.scan_points));
+        throw invalid_value(
+            "WfGridOptions::scan_points",
+            fmt::format("the scan of the RAO range needs at least 2 points, found {}",
+                        grid.scan_points));
     }
     if (!(grid.density_cutoff >= 0.0 && grid.density_cutoff < 1.0)) {
-        throw std::invalid_argument(fmt::format(
-            "WF grid: density cutoff must lie in [0, 1), found {}", grid.density_cutoff));
+        throw invalid_value(
+            "WfGridOptions::density_cutoff",
+            fmt::format("the density cutoff must lie in [0, 1), found {}", grid.density_cutoff));
     }
     if (grid.omega_min.has_value() != grid.omega_max.has_value()) {
-        throw std::invalid_argument("WF grid: give both omega_min and omega_max, or neither");
+        throw invalid_value(
+            grid.omega_min ? "WfGridOptions::omega_max" : "WfGridOptions::omega_min",
+            fmt::format("an explicit WF range needs both ends, found only omega_{} = {} rad/s",
+                        grid.omega_min ? "min" : "max",
+                        grid.omega_min ? *grid.omega_min : *grid.omega_max));
     }
     if (grid.omega_min) {
-        if (!(*grid.omega_min >= 0.0) || !(*grid.omega_max > *grid.omega_min) ||
-            !std::isfinite(*grid.omega_max)) {
-            throw std::invalid_argument(
-                fmt::format("WF grid: need 0 <= omega_min < omega_max, found {} and {} rad/s",
+        const bool lower_bad = !(*grid.omega_min >= 0.0) || !std::isfinite(*grid.omega_min);
+        if (lower_bad || !(*grid.omega_max > *grid.omega_min) || !std::isfinite(*grid.omega_max)) {
+            throw invalid_value(
+                lower_bad ? "WfGridOptions::omega_min" : "WfGridOptions::omega_max",
+                fmt::format("the WF range needs finite 0 <= omega_min < omega_max, found {} and "
+                            "{} rad/s",
                             *grid.omega_min,
                             *grid.omega_max));
         }
@@ -78,6 +89,12 @@ Range energy_range(std::span<const env::DirectionalComponent> components,
             std::min(rao.upper, rao.lower + (last + 1) * step)};
 }
 
+/// A vessel axis of a point response: 0..2.
+void check_axis(int axis, std::string_view field) {
+    if (axis < 0 || axis > 2)
+        throw invalid_value(field, fmt::format("a vessel axis is 0..2 (x1 to x3), found {}", axis));
+}
+
 /// Trapezoid weights of a uniform grid of n points and spacing h.
 double trapezoid_weight(std::size_t i, std::size_t n, double h) {
     return (i == 0 || i + 1 == n) ? 0.5 * h : h;
@@ -91,16 +108,21 @@ WfSpectralData wf_spectral_data(const vessel::MotionInterpolator& motion,
                                 const WfGridOptions& grid,
                                 const env::QuadratureOptions& quadrature) {
     validate(grid);
-    if (!std::isfinite(heading)) throw std::invalid_argument("WF motion: heading is not finite");
+    if (!std::isfinite(heading))
+        throw invalid_value("wf_spectral_data(heading)",
+                            fmt::format("the heading must be finite, found {} rad", heading));
     Range range;
     if (grid.omega_min) {
         range = {*grid.omega_min, *grid.omega_max};
     } else {
         const auto& table_frequencies = motion.table().frequencies;
         if (table_frequencies.size() < 2) {
-            throw std::invalid_argument(fmt::format(
-                "WF motion: the motion transfer functions hold {} frequency; give the grid range",
-                table_frequencies.size()));
+            throw invalid_value(
+                "MotionTransferFunctions::frequencies",
+                fmt::format("the WF range is taken from the motion transfer functions, which hold "
+                            "{} frequency (2 or more needed); give WfGridOptions::omega_min and "
+                            "omega_max",
+                            table_frequencies.size()));
         }
         range =
             energy_range(components, {table_frequencies.front(), table_frequencies.back()}, grid);
@@ -158,8 +180,9 @@ WfSpectralData wf_spectral_data(const vessel::MotionInterpolator& motion,
 
 ResponseDefinition component_response(int component) {
     if (component < 0 || component >= vessel::dof) {
-        throw std::invalid_argument(
-            fmt::format("WF response: component {} is not in 0..5", component));
+        throw invalid_value(
+            "component_response(component)",
+            fmt::format("a motion component is 0..5 (surge to yaw), found {}", component));
     }
     ResponseDefinition r;
     r.displacement(component) = 1.0;
@@ -167,9 +190,7 @@ ResponseDefinition component_response(int component) {
 }
 
 ResponseDefinition point_response(const Vec3& point, int axis) {
-    if (axis < 0 || axis > 2) {
-        throw std::invalid_argument(fmt::format("WF response: axis {} is not in 0..2", axis));
-    }
+    check_axis(axis, "point_response(axis)");
     // Row `axis` of H_t + H_r x r; (H_r x r) = (H5 r3 - H6 r2, H6 r1 - H4 r3, H4 r2 - H5 r1).
     ResponseDefinition r;
     r.displacement(axis) = 1.0;
@@ -198,6 +219,7 @@ ResponseDefinition projected_response(const Vec3& point, double direction) {
 }
 
 ResponseDefinition specific_force_response(const Vec3& point, int axis, double gravity) {
+    check_axis(axis, "specific_force_response(axis)");
     ResponseDefinition r;
     r.acceleration = point_response(point, axis).displacement;
     // s = a - g_vec with g_vec = (-g x5, g x4, g) in vessel axes for small angles (T.5).

@@ -84,9 +84,11 @@ struct WfSpectralData {
 };
 
 /// The data for directional components `components` (global going-to directions) and vessel
-/// heading `heading` [rad]. Throws std::invalid_argument for invalid options, an explicit range
-/// with omega_max <= omega_min or omega_min < 0, or (without an explicit range) an RAO table with
-/// fewer than 2 frequencies.
+/// heading `heading` [rad]. Throws InputError at the member of `grid` that is out of range
+/// ("WfGridOptions::frequencies", ..., "WfGridOptions::omega_max" for an explicit range with
+/// omega_max <= omega_min or only one end), at "wf_spectral_data(heading)" for a heading that is
+/// not finite, or (without an explicit range) at "MotionTransferFunctions::frequencies" for an
+/// RAO table with fewer than 2 frequencies.
 [[nodiscard]] WfSpectralData wf_spectral_data(const vessel::MotionInterpolator& motion,
                                               std::span<const env::DirectionalComponent> components,
                                               double heading,
@@ -107,15 +109,18 @@ struct ResponseDefinition {
 };
 
 /// Motion component `component` (0..5: surge, sway, heave, roll, pitch, yaw) at the origin.
+/// Throws InputError at "component_response(component)" outside 0..5.
 [[nodiscard]] ResponseDefinition component_response(int component);
 /// Translation along vessel axis `axis` (0..2) of the vessel point `point` (vessel axes,
-/// x1 bow, x2 starboard, x3 down) [m]: row `axis` of H_t + H_r x r.
+/// x1 bow, x2 starboard, x3 down) [m]: row `axis` of H_t + H_r x r. Throws InputError at
+/// "point_response(axis)" outside 0..2.
 [[nodiscard]] ResponseDefinition point_response(const Vec3& point, int axis);
 /// Horizontal motion of `point` along the vessel-axis direction `direction` [rad] (from x1
 /// towards x2): cos(direction) H_P1 + sin(direction) H_P2.
 [[nodiscard]] ResponseDefinition projected_response(const Vec3& point, double direction);
 /// WF part of the specific force at `point` along vessel axis `axis` (theory.md T.5):
 /// s_x = a_x + g x5, s_y = a_y - g x4, s_z = a_z with a the acceleration of the point [m/s^2].
+/// Throws InputError at "specific_force_response(axis)" outside 0..2.
 [[nodiscard]] ResponseDefinition
 specific_force_response(const Vec3& point, int axis, double gravity = constants::standard_gravity);
 

@@ -19,11 +19,13 @@
 #include "hawser/response/motion.hpp"
 
 #include "support/close.hpp"
+#include "support/input_error.hpp"
 
 namespace hawser::response {
 namespace {
 
 using test::is_close;
+using test::throws_input_error;
 constexpr double pi = std::numbers::pi;
 
 // ---- an uncoupled linear system: ATA springs and dampers, constant wind coefficients ----
@@ -117,6 +119,33 @@ TEST(LfAnalysis, UncoupledLinearSystemMatchesBruteForceIntegration) {
         // No waves: all of it is wind-induced.
         EXPECT_EQ(a.response.responses[0].covariance_x(i, i), 0.0);
     }
+}
+
+TEST(LfAnalysis, RefusesAVesselWithoutMassAndOptionsOutOfRange) {
+    LinearCase c = linear_case();
+    LfAnalysisOptions options;
+    options.tolerance = 0.0;
+    EXPECT_TRUE(throws_input_error(
+        [&] { (void)lf_analysis(c.system, c.loads(), c.vessel, Vec6::Zero(), options); },
+        "LfAnalysisOptions::tolerance",
+        "in (0, 1), found 0"));
+    options = {};
+    options.max_iterations = 0;
+    EXPECT_TRUE(throws_input_error(
+        [&] { (void)lf_analysis(c.system, c.loads(), c.vessel, Vec6::Zero(), options); },
+        "LfAnalysisOptions::max_iterations",
+        "at least 1, found 0"));
+    c.vessel.mass.reset();
+    EXPECT_TRUE(
+        throws_input_error([&] { (void)lf_analysis(c.system, c.loads(), c.vessel, Vec6::Zero()); },
+                           "Vessel::mass",
+                           "'uncoupled'"));
+    MotionOptions wf_only;
+    wf_only.lf = false;
+    EXPECT_TRUE(throws_input_error(
+        [&] { (void)motion_analysis(c.system, c.loads(), c.vessel, Vec6::Zero(), wf_only); },
+        "Vessel::motion",
+        "'uncoupled'"));
 }
 
 // ---- the example ----

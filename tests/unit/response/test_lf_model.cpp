@@ -12,6 +12,7 @@
 #include "hawser/response/lf_model.hpp"
 
 #include "support/close.hpp"
+#include "support/input_error.hpp"
 
 namespace hawser::response {
 namespace {
@@ -19,6 +20,7 @@ namespace {
 using Eigen::MatrixXcd;
 using Eigen::MatrixXd;
 using test::is_close;
+using test::throws_input_error;
 using Complex = std::complex<double>;
 constexpr double pi = std::numbers::pi;
 
@@ -321,8 +323,24 @@ TEST(LfModel, StatisticsOfACombinationOfDegreesOfFreedom) {
     // (zeta = 0.05, wn = 0.05 rad/s: 0.0157 rad/s), within the 10 % the approximation holds to.
     const std::vector<double> S1 = lf_combination_spectrum(r, 0, Eigen::Vector2d(1.0, 0.0));
     EXPECT_TRUE(is_close(spectrum_bandwidth(r.omega, S1), 2.0 * pi * 0.05 * 0.05, 0.1, 0.0));
-    EXPECT_THROW((void)lf_statistics(r, 1, c), std::invalid_argument);
-    EXPECT_THROW((void)lf_statistics(r, 0, Eigen::Vector3d::Ones()), std::invalid_argument);
+    EXPECT_TRUE(throws_input_error([&] { (void)lf_statistics(r, 1, c); },
+                                   "lf_statistics(spectrum)",
+                                   "no force spectrum 1: the response has 1"));
+    EXPECT_TRUE(throws_input_error([&] { (void)lf_statistics(r, 0, Eigen::Vector3d::Ones()); },
+                                   "lf_statistics(c)",
+                                   "3 weights for a model of 2 DOF"));
+    EXPECT_TRUE(throws_input_error([&] { (void)lf_combination_spectrum(r, 1, c); },
+                                   "lf_combination_spectrum(spectrum)"));
+    LfGridOptions no_spectra;
+    no_spectra.keep_spectra = false;
+    const LfResponse bare = lf_response(
+        model, [](double) { return MatrixXcd::Identity(2, 2) * 1e10; }, no_spectra);
+    ASSERT_TRUE(bare.ok()) << bare.message;
+    EXPECT_TRUE(throws_input_error([&] { (void)lf_combination_spectrum(bare, 0, c); },
+                                   "lf_combination_spectrum(response)",
+                                   "keep_spectra"));
+    // The statistics need no spectra: only the width is lost.
+    EXPECT_EQ(lf_statistics(bare, 0, c).spectral_width, 0.0);
 }
 
 } // namespace

@@ -329,10 +329,34 @@ TEST(WfMotion, ExplicitGridAndItsValidation) {
     EXPECT_EQ(data.omega.front(), 0.1);
     EXPECT_EQ(data.omega.back(), 4.0);
     grid.omega_max = 0.05;
-    EXPECT_THROW((void)wf_spectral_data(motion, sea, 0.0, grid), std::invalid_argument);
+    EXPECT_TRUE(throws_input_error([&] { (void)wf_spectral_data(motion, sea, 0.0, grid); },
+                                   "WfGridOptions::omega_max",
+                                   "found 0.1 and 0.05 rad/s"));
+    grid.omega_min = -0.1;
+    EXPECT_TRUE(throws_input_error([&] { (void)wf_spectral_data(motion, sea, 0.0, grid); },
+                                   "WfGridOptions::omega_min"));
+    grid.omega_max.reset();
+    EXPECT_TRUE(throws_input_error([&] { (void)wf_spectral_data(motion, sea, 0.0, grid); },
+                                   "WfGridOptions::omega_max",
+                                   "only omega_min"));
     grid = {};
     grid.frequencies = 1;
-    EXPECT_THROW((void)wf_spectral_data(motion, sea, 0.0, grid), std::invalid_argument);
+    EXPECT_TRUE(throws_input_error([&] { (void)wf_spectral_data(motion, sea, 0.0, grid); },
+                                   "WfGridOptions::frequencies",
+                                   "found 1"));
+    grid = {};
+    EXPECT_TRUE(throws_input_error([&] { (void)wf_spectral_data(motion, sea, std::nan(""), grid); },
+                                   "wf_spectral_data(heading)"));
+}
+
+TEST(WfMotion, ResponsesOutsideTheirComponentsAreRefused) {
+    EXPECT_TRUE(throws_input_error(
+        [] { (void)component_response(6); }, "component_response(component)", "found 6"));
+    EXPECT_TRUE(throws_input_error(
+        [] { (void)point_response(Vec3::Zero(), 3); }, "point_response(axis)", "found 3"));
+    EXPECT_TRUE(throws_input_error([] { (void)specific_force_response(Vec3::Zero(), -1); },
+                                   "specific_force_response(axis)",
+                                   "found -1"));
 }
 
 TEST(SpectralStatistics, RefusesGridsItCannotIntegrate) {
