@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <stdexcept>
 #include <string_view>
 
 #include <fmt/format.h>
@@ -99,9 +98,7 @@ FixedParts fixed_parts(const mooring::PositioningSystem& system,
                        const Mat6& to_pose,
                        const std::vector<int>& dofs,
                        std::vector<std::string>& warnings) {
-    if (!f.ok)
-        throw std::invalid_argument(
-            fmt::format("LF analysis: the lines fail at the mean pose: {}", f.message));
+    HAWSER_ASSERT(f.ok, "the fixed parts of the LF model are taken where every line solves");
     FixedParts p;
     const Mat6 environment_d_pose = f.environment.total_d_pose();
     // Everything but the lines, the thrusters and the environment is the hydrostatics.
@@ -235,6 +232,11 @@ LfAnalysis lf_analysis(const mooring::PositioningSystem& system,
     a.parts.added_mass = restrict(vessel.added_mass.value_or(Mat6::Zero()), dofs);
     a.model.M = a.parts.mass + a.parts.added_mass;
     const mooring::StaticForces at_mean = mooring::static_forces(system, loads, mean_pose);
+    if (!at_mean.ok) {
+        a.status = SolveStatus::numerical_failure;
+        a.message = fmt::format("the lines fail at the mean pose: {}", at_mean.message);
+        return a;
+    }
     const FixedParts fixed = fixed_parts(system, at_mean, to_pose, dofs, a.warnings);
     a.parts.environment = fixed.environment;
     a.parts.hydrostatic = fixed.hydrostatic;

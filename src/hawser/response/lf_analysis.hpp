@@ -138,8 +138,8 @@ struct LfAnalysis {
 /// The LF analysis of `system` in the sea state of `loads` about `mean_pose` (its static
 /// equilibrium) for `vessel` (mass and added mass). Throws InputError at "Vessel::mass" for a
 /// vessel without a mass, and at the member of `options` that is out of range
-/// ("LfAnalysisOptions::tolerance", ...). A failure of the response or a line is returned with
-/// its status and message, never thrown.
+/// ("LfAnalysisOptions::tolerance", ...). A failure of the response or of a line (also at the
+/// mean pose) is returned with its status and message, never thrown.
 [[nodiscard]] LfAnalysis lf_analysis(const mooring::PositioningSystem& system,
                                      const mooring::SeaStateLoads& loads,
                                      const vessel::Vessel& vessel,

@@ -20,6 +20,7 @@
 
 #include "support/close.hpp"
 #include "support/input_error.hpp"
+#include "support/spread_mooring.hpp"
 
 namespace hawser::response {
 namespace {
@@ -146,6 +147,19 @@ TEST(LfAnalysis, RefusesAVesselWithoutMassAndOptionsOutOfRange) {
         [&] { (void)motion_analysis(c.system, c.loads(), c.vessel, Vec6::Zero(), wf_only); },
         "Vessel::motion",
         "'uncoupled'"));
+}
+
+TEST(LfAnalysis, LinesFailingAtTheMeanPoseAreAStatusNotAThrow) {
+    mooring::PositioningSystem system =
+        mooring::make_positioning_system(test::spread(4), nullptr, {});
+    system.lines[2].model.segments[0].length = -1.0; // the line solver refuses it
+    const LinearCase c = linear_case();
+    LfAnalysis a;
+    ASSERT_NO_THROW(
+        a = lf_analysis(system, mooring::SeaStateLoads{}, c.vessel, system.initial_pose));
+    EXPECT_EQ(a.status, SolveStatus::numerical_failure);
+    EXPECT_NE(a.message.find("the lines fail at the mean pose: "), std::string::npos) << a.message;
+    EXPECT_NE(a.message.find("line 3"), std::string::npos) << a.message;
 }
 
 // ---- the example ----
