@@ -3,9 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
-#include <stdexcept>
 
 #include <fmt/format.h>
+
+#include "hawser/core/error.hpp"
 
 namespace hawser::mooring {
 
@@ -349,7 +350,8 @@ MooringSystem mooring_system_at(const MooringSystem& system,
             return d.number == state.number;
         });
         if (it == out.lines.end())
-            throw std::invalid_argument(
+            throw invalid_value(
+                "mooring_system_at(lines)",
                 fmt::format("line {} is not a line of the mooring system", state.number));
         LineData& d = *it;
         d.initialisation = state.initialisation;

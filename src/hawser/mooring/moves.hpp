@@ -128,8 +128,8 @@ void set_lines_intact(std::vector<LineState>& lines, std::span<const int> number
 /// `pose`: VESSEL POSITION = pose (x1, x2, x3, heading; roll and pitch have no place in the file)
 /// and every line's LINE DATA with its INILIN kept and the values that reproduce it there: ALFA
 /// and TENS (INILIN 1), ALFA and XHOR (INILIN 2), the anchor (INILIN 3; also for an INILIN 1 line
-/// without a solution there), the winch run and INTACT. Throws std::invalid_argument when a line of
-/// `lines` is not in `system`.
+/// without a solution there), the winch run and INTACT. Throws InputError at
+/// "mooring_system_at(lines)" when a line of `lines` is not in `system`.
 [[nodiscard]] MooringSystem mooring_system_at(const MooringSystem& system,
                                               const std::vector<LineState>& lines,
                                               const Vec6& pose);

@@ -4,12 +4,12 @@
 #include <cmath>
 #include <iterator>
 #include <limits>
-#include <stdexcept>
 #include <utility>
 
 #include <fmt/format.h>
 
 #include "hawser/core/dof.hpp"
+#include "hawser/core/error.hpp"
 
 namespace hawser::mooring {
 
@@ -439,7 +439,8 @@ AtaResult automatic_thrust(const ThrusterAssistance& assistance,
                            const AllocationOptions& options,
                            const AllocationPlan* plan) {
     if (plan != nullptr && plan->mask != assistance.mask) {
-        throw std::invalid_argument(
+        throw invalid_value(
+            "automatic_thrust(plan)",
             fmt::format("the allocation plan is for the mask {:d} {:d} {:d}, the ATA's is "
                         "{:d} {:d} {:d}",
                         plan->mask[0],

@@ -224,7 +224,7 @@ struct AtaResult {
 /// The ATA at `pose` and `velocity`. `thrusters` null: no THRUSTER DATA, the demand is delivered
 /// unlimited (manual 2.6.4.2). `plan`, when given, is make_allocation_plan(*thrusters (an empty
 /// system when null), assistance.mask, options), built once by the caller; null: built here.
-/// Throws std::invalid_argument when the plan's mask is not assistance.mask.
+/// Throws InputError at "automatic_thrust(plan)" when the plan's mask is not assistance.mask.
 [[nodiscard]] AtaResult automatic_thrust(const ThrusterAssistance& assistance,
                                          const ThrusterSystem* thrusters,
                                          const Vec6& pose,

@@ -1,9 +1,10 @@
 #include "hawser/mooring/time_integration.hpp"
 
 #include <cmath>
-#include <stdexcept>
 
 #include <fmt/format.h>
+
+#include "hawser/core/error.hpp"
 
 namespace hawser::mooring {
 
@@ -41,7 +42,10 @@ step(const AccelerationModel& a, double t, const MotionState& s, double dt, Inte
                 s.rate + dt / 6.0 * (a1 + 2.0 * a2 + 2.0 * a3 + a4)};
     }
     }
-    throw std::invalid_argument("unknown integrator");
+    throw invalid_value(
+        "step(integrator)",
+        fmt::format("unknown integrator {} (modified_euler or runge_kutta_4 expected)",
+                    static_cast<int>(integrator)));
 }
 
 double integrate(const AccelerationModel& a,
@@ -49,11 +53,13 @@ double integrate(const AccelerationModel& a,
                  const TimeIntegrationOptions& options,
                  const StepObserver& observer) {
     if (!(options.time_step > 0.0) || !std::isfinite(options.time_step))
-        throw std::invalid_argument(
-            fmt::format("time step must be positive, found {} s", options.time_step));
+        throw invalid_value(
+            "TimeIntegrationOptions::time_step",
+            fmt::format("the time step must be finite and > 0 s, found {} s", options.time_step));
     if (!(options.duration > 0.0) || !std::isfinite(options.duration))
-        throw std::invalid_argument(
-            fmt::format("duration must be positive, found {} s", options.duration));
+        throw invalid_value(
+            "TimeIntegrationOptions::duration",
+            fmt::format("the duration must be finite and > 0 s, found {} s", options.duration));
     MotionState s = initial;
     double t = 0.0;
     if (!observer(t, s)) return t;

@@ -34,13 +34,15 @@ struct TimeIntegrationOptions {
     Integrator integrator = Integrator::modified_euler;
 };
 
-/// One step of `integrator` from (t, s) over dt.
+/// One step of `integrator` from (t, s) over dt. Throws InputError at "step(integrator)" for a
+/// value that is not one of Integrator's.
 [[nodiscard]] MotionState
 step(const AccelerationModel& a, double t, const MotionState& s, double dt, Integrator integrator);
 
 /// Integrates from `initial` at t = 0 to `duration` in steps of `time_step` (the last step is
 /// shortened to land on `duration`), calling `observer` at t = 0 and after each step. Returns
-/// the time reached. Throws std::invalid_argument for a step or duration that is not positive.
+/// the time reached. Throws InputError at "TimeIntegrationOptions::time_step" or
+/// "TimeIntegrationOptions::duration" for a value that is not finite and positive.
 double integrate(const AccelerationModel& a,
                  const MotionState& initial,
                  const TimeIntegrationOptions& options,

@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <stdexcept>
 
 #include <fmt/format.h>
 
+#include "hawser/core/error.hpp"
 #include "hawser/mooring/moves.hpp"
 
 namespace hawser::mooring {
@@ -36,10 +36,12 @@ PointMotionSummary summarise_point_motion(std::span<const double> time,
                                           double direction,
                                           const std::optional<Vec3>& fixed_point) {
     if (time.size() != track.size() || track.empty())
-        throw std::invalid_argument(fmt::format(
-            "a point's track needs one position per time ({} times, {} positions, at least one)",
-            time.size(),
-            track.size()));
+        throw invalid_value(
+            track.empty() ? "summarise_point_motion(track)" : "summarise_point_motion(time)",
+            fmt::format("a point's track needs one position per time, and at least one ({} "
+                        "times, {} positions)",
+                        time.size(),
+                        track.size()));
     PointMotionSummary m;
     m.direction = direction;
     m.fixed_point = fixed_point.value_or(track.front());
@@ -63,8 +65,10 @@ PointMotionSummary summarise_point_motion(std::span<const double> time,
 
 Mat6 virtual_mass(const vessel::Vessel& vessel) {
     if (!vessel.mass)
-        throw std::invalid_argument(
-            fmt::format("transient motion needs the vessel mass; {} has none", vessel.name));
+        throw invalid_value(
+            "Vessel::mass",
+            fmt::format("transient motion needs the vessel mass; vessel '{}' has none",
+                        vessel.name));
     return *vessel.mass + vessel.added_mass.value_or(Mat6::Zero());
 }
 
@@ -90,7 +94,12 @@ TransientResult simulate_transient(const PositioningSystem& intact,
             m(i, i) = 1.0;
     }
     const Eigen::FullPivLU<Mat6> inverse(m);
-    if (!inverse.isInvertible()) throw std::invalid_argument("the virtual mass matrix is singular");
+    if (!inverse.isInvertible())
+        throw invalid_value(
+            "simulate_transient(mass)",
+            fmt::format("the virtual mass matrix of the model's degrees of freedom is singular "
+                        "(rank {} of 6)",
+                        inverse.rank()));
 
     TransientResult r;
     for (const auto& line : system.lines)

@@ -50,7 +50,8 @@ struct PointMotionSummary {
 
 /// The extremes of a track `track` (global positions of a point at the times `time`), the first
 /// sample being the start; the first time of each extreme is kept. `fixed_point` defaults to the
-/// start. Throws std::invalid_argument when the spans differ in length or are empty.
+/// start. Throws InputError at "summarise_point_motion(track)" when it is empty, or at
+/// "summarise_point_motion(time)" when the spans differ in length.
 [[nodiscard]] PointMotionSummary summarise_point_motion(std::span<const double> time,
                                                         std::span<const Vec3> track,
                                                         double direction,
@@ -80,11 +81,13 @@ struct TransientResult {
 };
 
 /// The vessel's virtual mass: mass plus zero-frequency added mass (6x6, vessel axes). Throws
-/// std::invalid_argument when the vessel has no mass.
+/// InputError at "Vessel::mass" when the vessel has no mass.
 [[nodiscard]] Mat6 virtual_mass(const vessel::Vessel& vessel);
 
 /// The motion of `system` (with options.broken_lines removed) in the sea state of `loads` from
-/// `start` at rest.
+/// `start` at rest. Throws InputError at "simulate_transient(mass)" when `mass` (restricted to the
+/// model's degrees of freedom) is singular, as set_lines_intact for options.broken_lines, and as
+/// integrate for options.integration. A step whose forces fail ends the run with a status.
 [[nodiscard]] TransientResult simulate_transient(const PositioningSystem& system,
                                                  const SeaStateLoads& loads,
                                                  const Mat6& mass,

@@ -14,12 +14,14 @@
 #include "hawser/mooring/transient.hpp"
 
 #include "support/close.hpp"
+#include "support/input_error.hpp"
 #include "support/spread_mooring.hpp"
 
 namespace hawser::mooring {
 namespace {
 
 using test::is_close;
+using test::throws_input_error;
 
 constexpr int spread_lines = 8;
 constexpr double sector = 2.0 * std::numbers::pi / spread_lines; // between lines [rad]
@@ -295,7 +297,8 @@ TEST(BrokenLine, CarriesNoForceInTheEquilibriumAndCanBeRestored) {
     ASSERT_TRUE(back.ok());
     EXPECT_LT(back.offset_distance, 1e-6); // symmetric again: stays where it is
     const std::vector<int> none{99};
-    EXPECT_THROW(set_lines_intact(s.lines, none, false), InputError);
+    EXPECT_TRUE(throws_input_error(
+        [&] { set_lines_intact(s.lines, none, false); }, "broken lines", "line 99"));
 }
 
 TEST(MooringSystemAt, ReproducesAMovedStateOnInitialisation) {
@@ -344,8 +347,12 @@ TEST(PointMotion, ExtremesOfAHandMadeTrack) {
     EXPECT_DOUBLE_EQ(start.min_distance.value, 0.0);
     EXPECT_DOUBLE_EQ(start.max_distance.value, 6.0);
     const std::vector<double> short_time{0.0};
-    EXPECT_THROW((void)summarise_point_motion(short_time, track, 0.0, fixed),
-                 std::invalid_argument);
+    EXPECT_TRUE(
+        throws_input_error([&] { (void)summarise_point_motion(short_time, track, 0.0, fixed); },
+                           "summarise_point_motion(time)",
+                           "1 times, 4 positions"));
+    EXPECT_TRUE(throws_input_error([&] { (void)summarise_point_motion({}, {}, 0.0, fixed); },
+                                   "summarise_point_motion(track)"));
 }
 
 } // namespace

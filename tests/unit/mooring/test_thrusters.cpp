@@ -6,7 +6,6 @@
 #include <numbers>
 #include <ostream>
 #include <set>
-#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -18,11 +17,13 @@
 #include "hawser/mooring/thrusters.hpp"
 
 #include "support/close.hpp"
+#include "support/input_error.hpp"
 
 namespace hawser::mooring {
 namespace {
 
 using test::is_close;
+using test::throws_input_error;
 constexpr double pi = std::numbers::pi;
 
 double deg(double d) {
@@ -766,8 +767,10 @@ TEST(AllocationPlan, APlanForAnotherMaskIsRejected) {
     const ThrusterSystem s = azimuth_set();
     const ThrusterAssistance a = assistance(); // all three components
     const AllocationPlan plan = make_allocation_plan(s, {true, true, false});
-    EXPECT_THROW((void)automatic_thrust(a, &s, Vec6::Zero(), Vec6::Zero(), {}, &plan),
-                 std::invalid_argument);
+    EXPECT_TRUE(throws_input_error(
+        [&] { (void)automatic_thrust(a, &s, Vec6::Zero(), Vec6::Zero(), {}, &plan); },
+        "automatic_thrust(plan)",
+        "mask 1 1 0"));
 }
 
 TEST(ExampleDeck, SemiThrustersAndAssistance) {

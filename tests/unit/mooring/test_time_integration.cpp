@@ -6,8 +6,12 @@
 
 #include "hawser/mooring/time_integration.hpp"
 
+#include "support/input_error.hpp"
+
 namespace hawser::mooring {
 namespace {
+
+using test::throws_input_error;
 
 // Surge oscillator m x'' + c x' + k x = 0, x(0) = 1, x'(0) = 0, with the period of a moored
 // semi (~120 s) and 5 % of critical damping.
@@ -89,11 +93,23 @@ TEST(TimeIntegration, ObserverCanStopTheRun) {
     EXPECT_DOUBLE_EQ(t, 10.0);
 }
 
-TEST(TimeIntegration, RefusesANonPositiveStep) {
-    EXPECT_THROW(
-        integrate(
-            oscillator, {}, {.time_step = 0.0}, [](double, const MotionState&) { return true; }),
-        std::invalid_argument);
+TEST(TimeIntegration, RefusesANonPositiveStepOrDuration) {
+    const StepObserver go_on = [](double, const MotionState&) { return true; };
+    EXPECT_TRUE(
+        throws_input_error([&] { (void)integrate(oscillator, {}, {.time_step = 0.0}, go_on); },
+                           "TimeIntegrationOptions::time_step",
+                           "found 0 s"));
+    EXPECT_TRUE(
+        throws_input_error([&] { (void)integrate(oscillator, {}, {.duration = -1.0}, go_on); },
+                           "TimeIntegrationOptions::duration",
+                           "found -1 s"));
+}
+
+TEST(TimeIntegration, RefusesAnUnknownIntegrator) {
+    EXPECT_TRUE(
+        throws_input_error([] { (void)step(oscillator, 0.0, {}, 1.0, static_cast<Integrator>(7)); },
+                           "step(integrator)",
+                           "unknown integrator 7"));
 }
 
 } // namespace

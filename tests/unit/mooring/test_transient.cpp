@@ -10,12 +10,14 @@
 #include "hawser/mooring/transient.hpp"
 
 #include "support/close.hpp"
+#include "support/input_error.hpp"
 #include "support/spread_mooring.hpp"
 
 namespace hawser::mooring {
 namespace {
 
 using test::is_close;
+using test::throws_input_error;
 
 Mat6 semi_mass() {
     Mat6 m = Mat6::Zero();
@@ -106,8 +108,27 @@ TEST(Transient, UnknownLineIsRefused) {
     const auto s = spread_system(4);
     TransientOptions o;
     o.broken_lines = {9};
-    EXPECT_THROW((void)simulate_transient(s, SeaStateLoads{}, semi_mass(), s.initial_pose, o),
-                 InputError);
+    EXPECT_TRUE(throws_input_error(
+        [&] { (void)simulate_transient(s, SeaStateLoads{}, semi_mass(), s.initial_pose, o); },
+        "broken lines",
+        "line 9"));
+}
+
+TEST(Transient, RefusesAMassItCannotInvertAndAVesselWithoutOne) {
+    const auto s = spread_system(4);
+    EXPECT_TRUE(throws_input_error(
+        [&] { (void)simulate_transient(s, SeaStateLoads{}, Mat6::Zero(), s.initial_pose); },
+        "simulate_transient(mass)",
+        "singular"));
+    vessel::Vessel massless;
+    massless.name = "barge";
+    EXPECT_TRUE(
+        throws_input_error([&] { (void)virtual_mass(massless); }, "Vessel::mass", "'barge'"));
+    TransientOptions o;
+    o.integration.time_step = -2.0;
+    EXPECT_TRUE(throws_input_error(
+        [&] { (void)simulate_transient(s, SeaStateLoads{}, semi_mass(), s.initial_pose, o); },
+        "TimeIntegrationOptions::time_step"));
 }
 
 } // namespace
