@@ -2,9 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <limits>
+#include <stdexcept>
 
 #include <fmt/format.h>
+
+#include "hawser/core/error.hpp"
 
 namespace hawser::mooring {
 
@@ -46,6 +50,11 @@ void apply_winch(LineState& state, const LineData& data) {
     top.length -= state.winch_run;
 }
 
+/// A table the line layer refused, placed at the characteristic's record.
+InputError table_error(const line::LineCharacteristic& c, const std::exception& e) {
+    return InputError(c.at, fmt::format("line characteristic {}: {}", c.number, e.what()));
+}
+
 const line::LineSolution& converged(const line::LineSolution& s, const LineData& data) {
     return line::require_converged(s, data.number);
 }
@@ -84,8 +93,10 @@ LineState initialise_line(const MooringSystem& system,
     if (table) {
         try {
             state.table.emplace(c.table);
+        } catch (const InputError& e) {
+            throw table_error(c, e);
         } catch (const std::invalid_argument& e) {
-            throw InputError(c.at, fmt::format("line characteristic {}: {}", c.number, e.what()));
+            throw table_error(c, e);
         }
         state.breaking_strength = data.breaking_strength.value_or(0.0);
     } else {

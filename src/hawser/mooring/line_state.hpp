@@ -44,8 +44,9 @@ struct LineState {
 /// Global position of a point given in vessel axes (x1 bow, x2 starboard, x3 down).
 [[nodiscard]] Vec3 to_global(const VesselPosition& vessel, const Vec3& local);
 
-/// Places and solves one line. Throws InputError for references the file cannot satisfy and
-/// ConvergenceError naming the line when its solve fails.
+/// Places and solves one line. Throws InputError for references the file cannot satisfy and for
+/// a direct table the line layer refuses (at the characteristic's record), and ConvergenceError
+/// naming the line when its solve fails.
 [[nodiscard]] LineState initialise_line(const MooringSystem& system,
                                         const LineData& data,
                                         const line::CatenaryOptions& options = {});

@@ -86,19 +86,42 @@ TEST(LineState, WinchRunShortensTheLine) {
     EXPECT_THROW((void)initialise_line(system, data), InputError);
 }
 
-TEST(LineState, MissingCharacteristicIsAnInputError) {
-    auto system = one_characteristic();
+/// Line 4 on characteristic `characteristic`, placed by its horizontal distance (INILIN 2).
+LineData line_at_distance(int characteristic, double distance) {
     LineData data;
     data.number = 4;
-    data.characteristic = 9;
+    data.characteristic = characteristic;
     data.initialisation = LineInitialisation::horizontal_distance;
-    data.horizontal_distance = 1800.0;
+    data.horizontal_distance = distance;
+    return data;
+}
+
+/// The InputError initialise_line throws for `data` (a failure, and an empty one, if none).
+InputError input_error_of(const MooringSystem& system, const LineData& data) {
     try {
         (void)initialise_line(system, data);
-        FAIL() << "expected InputError";
     } catch (const InputError& e) {
-        EXPECT_NE(std::string(e.what()).find("characteristic 9"), std::string::npos) << e.what();
+        return e;
     }
+    ADD_FAILURE() << "expected InputError";
+    return InputError({}, "");
+}
+
+TEST(LineState, MissingCharacteristicIsAnInputError) {
+    const InputError e = input_error_of(one_characteristic(), line_at_distance(9, 1800.0));
+    EXPECT_NE(std::string(e.what()).find("characteristic 9"), std::string::npos) << e.what();
+}
+
+TEST(LineState, RefusedTableIsAnInputErrorAtTheCharacteristic) {
+    auto system = one_characteristic();
+    line::LineCharacteristic& c = system.characteristics[0];
+    c.source = line::CharacteristicSource::direct_table;
+    c.table = {{1700.0, 1.0e6}, {1800.0, 2.0e6}}; // fewer rows than a table needs
+    c.at = SourceLocation("mooring.mim", 12, 1);
+    const InputError e = input_error_of(system, line_at_distance(1, 1750.0));
+    EXPECT_EQ(e.where().file, "mooring.mim");
+    EXPECT_EQ(e.where().line, 12u);
+    EXPECT_NE(std::string(e.what()).find("line characteristic 1: "), std::string::npos) << e.what();
 }
 
 TEST(LineState, TensionBelowHangingIsAConvergenceErrorNamingTheLine) {
