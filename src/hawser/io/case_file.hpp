@@ -61,7 +61,7 @@ struct CaseFile {
     int dof = 3;                            ///< 3 (surge, sway, yaw) or 6
     std::optional<std::string> environment; ///< LTS new-form keyword line
     Constants constants;
-    /// How the environment forces are computed: [loads], [fixed_force], with six_dof and gravity
+    /// How the environment forces are computed: [loads], [fixed_force], with the DOF model and gravity
     /// set from `dof` and [constants].
     loads::EnvironmentForceOptions force_options;
     /// The motion analysis: [statistics] (duration in s, the extreme statistic, q, the LF

@@ -429,7 +429,7 @@ std::vector<double> MossiReader::model_directions(const std::vector<Item>& direc
 }
 
 void MossiReader::warn_three_dof(const SourceLocation& at, std::string_view what) {
-    if (!options_.six_dof) return;
+    if (!options_.dof.six()) return;
     warn(at,
          fmt::format("{} given in 3-DOF form: components 3-5 (heave, roll, pitch) are zero in the "
                      "6-DOF model",
@@ -467,7 +467,7 @@ vessel::Vessel MossiReader::read() {
                          "its mass needs them (MO-11; give dummy mass lines when the mass comes "
                          "from a SESAM file read later)");
     }
-    if (options_.require_mass && options_.six_dof && !vessel_.hydrostatic) {
+    if (options_.require_mass && options_.dof.six() && !vessel_.hydrostatic) {
         throw InputError({file_, 0, 0},
                          "6-DOF model needs the hydrostatic stiffness (12101..12103), which the "
                          "file does not give");
@@ -572,7 +572,7 @@ void MossiReader::read_mass(bool added) {
                                      n));
     }
     const bool six = n == static_cast<std::size_t>(vessel::dof);
-    if (options_.six_dof && !six) {
+    if (options_.dof.six() && !six) {
         throw InputError(first.location(0),
                          fmt::format("6-DOF model needs 6x6 mass matrices: the {} ({}..) is given "
                                      "in 3-DOF form",

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "hawser/core/constants.hpp"
+#include "hawser/core/dof.hpp"
 #include "hawser/io/tokenizer.hpp"
 #include "hawser/vessel/vessel.hpp"
 
@@ -22,10 +23,10 @@ struct MossiOptions {
     /// The file must hold structural mass data (11101..): SYSTEM READ items MASS and ALL DATA
     /// (MO-11, A-07). Without it a file without mass data is read.
     bool require_mass = false;
-    /// The 6-DOF LF model is chosen: mass and added mass given must be 6x6, the hydrostatic
+    /// The model: in 6-DOF mass and added mass given must be 6x6, the hydrostatic
     /// stiffness (12101..12103) is required together with the mass (require_mass), and
     /// coefficient blocks given in 3-DOF form are accepted with a warning (components 3-5 zero).
-    bool six_dof = false;
+    DofModel dof;
     /// Acceleration of gravity for the wave number that de-normalises the rotational RAOs
     /// [m/s^2]. The writer must use the same value for the RAOs to read back unchanged.
     double gravity = constants::standard_gravity;

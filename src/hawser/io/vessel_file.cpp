@@ -57,7 +57,7 @@ VesselFileOptions vessel_file_options(const CaseFile& case_file) {
     VesselFileOptions options;
     options.gravity = case_file.constants.gravity;
     options.water_density = case_file.constants.water_density;
-    options.mossi.six_dof = case_file.dof == six_dof_model;
+    options.mossi.dof = DofModel::with_six_dof(case_file.dof == six_dof_model);
     return options;
 }
 

@@ -68,7 +68,7 @@ struct VesselFileOptions {
 };
 
 /// The options for the vessel file of a case: its constants, and the 6-DOF MOSSI rules when the
-/// case chooses the 6-DOF model (MossiOptions::six_dof).
+/// case chooses the 6-DOF model (MossiOptions::dof).
 [[nodiscard]] VesselFileOptions vessel_file_options(const CaseFile& case_file);
 
 /// Reads the vessel file `path` with the reader its extension names (vessel_format). Throws

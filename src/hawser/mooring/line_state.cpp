@@ -51,8 +51,8 @@ void apply_winch(LineState& state, const LineData& data) {
 }
 
 /// A table the line layer refused, placed at the characteristic's record.
-InputError table_error(const line::LineCharacteristic& c, const std::exception& e) {
-    return InputError(c.at, fmt::format("line characteristic {}: {}", c.number, e.what()));
+InputError table_error(const line::LineCharacteristic& c, const InputError& e) {
+    return located(e, c.at, fmt::format("line characteristic {}", c.number));
 }
 
 const line::LineSolution& converged(const line::LineSolution& s, const LineData& data) {
@@ -94,8 +94,6 @@ LineState initialise_line(const MooringSystem& system,
         try {
             state.table.emplace(c.table);
         } catch (const InputError& e) {
-            throw table_error(c, e);
-        } catch (const std::invalid_argument& e) {
             throw table_error(c, e);
         }
         state.breaking_strength = data.breaking_strength.value_or(0.0);

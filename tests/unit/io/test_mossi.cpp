@@ -319,7 +319,7 @@ protected:
     void SetUp() override {
         text = slurp(data_dir / "ship_6dof.mos");
         MossiOptions options;
-        options.six_dof = true;
+        options.dof = DofModel::full();
         options.require_mass = true;
         v = read(text, &warnings, options);
     }
@@ -402,7 +402,7 @@ TEST_F(ShipDeck, RoundTripIsExact) {
 TEST(MossiOptionsTest, SixDofModelRefuses3DofMass) {
     const std::string semi = slurp(data_dir / "semi_3dof.mos");
     MossiOptions options;
-    options.six_dof = true;
+    options.dof = DofModel::full();
     const InputError e = error_of(semi, options);
     EXPECT_TRUE(contains(e.what(), "6-DOF model needs 6x6 mass matrices")) << e.what();
     EXPECT_EQ(e.where().line, 7u); // 11101
@@ -413,7 +413,7 @@ TEST(MossiOptionsTest, SixDofModelNeedsStiffnessWithMass) {
     for (const char* id : {"12000", "12100", "12101", "12102", "12103"})
         ship = replace_line(ship, id, "");
     MossiOptions options;
-    options.six_dof = true;
+    options.dof = DofModel::full();
     EXPECT_NO_THROW((void)read(ship, nullptr, options)); // not read for its mass
     options.require_mass = true;
     const InputError e = error_of(ship, options);
@@ -438,7 +438,7 @@ TEST(MossiOptionsTest, SixDofModelWarnsFor3DofCoefficients) {
     for (const char* id : {"11100", "11101", "11102", "11103", "11201", "11202", "11203"})
         no_mass = replace_line(no_mass, id, "");
     MossiOptions options;
-    options.six_dof = true;
+    options.dof = DofModel::full();
     std::vector<Diagnostic> warnings;
     (void)read(no_mass, &warnings, options);
     // Current, quadratic and linear damping, wind, drift.

@@ -175,9 +175,9 @@ TEST(VesselFileOptions, FromTheCaseFile) {
     const auto options = vessel_file_options(c);
     EXPECT_EQ(options.gravity, 9.80665);
     EXPECT_EQ(options.water_density, 1020.0);
-    EXPECT_TRUE(options.mossi.six_dof);
+    EXPECT_TRUE(options.mossi.dof.six());
     const auto three = vessel_file_options(read_case_text("mooring = \"m.mim\"\n", "case.toml"));
-    EXPECT_FALSE(three.mossi.six_dof);
+    EXPECT_FALSE(three.mossi.dof.six());
 }
 
 // Round trip ------------------------------------------------------------------------------------
