@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "hawser/loads/fixed_force.hpp"
 #include "hawser/loads/frames.hpp"
 
 namespace hawser::mooring {
@@ -115,7 +116,7 @@ Equilibrium find_equilibrium(const StaticSystem& system,
     return e;
 }
 
-Mat6 positioning_stiffness(const StaticSystem& system, const Vec6& pose) {
+Mat6 positioning_stiffness(const StaticSystem& system, const Vec6& pose, StiffnessAxes axes) {
     const MooringForce lines =
         require_converged(mooring_force(system.lines, pose, system.positioning));
     const ThrustForces thrust = thrust_at(system, pose, Vec6::Zero());
@@ -125,7 +126,28 @@ Mat6 positioning_stiffness(const StaticSystem& system, const Vec6& pose) {
     const double c = std::cos(pose[5]);
     const double s = std::sin(pose[5]);
     to_body.block<2, 2>(0, 0) << c, -s, s, c;
-    Mat6 k = lines.stiffness - thrust.d_pose * to_body;
+    Mat6 k;
+    if (axes == StiffnessAxes::vessel) {
+        k = lines.stiffness - thrust.d_pose * to_body;
+    } else {
+        // Global axes (P.12): the thrust in inertial axes is F_g = Ad F_v, Ad = diag(T, T). A
+        // global translation dp and rotation dtheta are the body perturbation Ad^T (dp, dtheta),
+        // and turn the frame of F_v with the vessel: d F_g = Ad d F_v + dtheta x F_g per
+        // 3-vector. Hence K_g = Ad K_v Ad^T plus, in each rotation column j, -(e_j x F_g); in
+        // 3-DOF, F_g = R(psi) F_v and -d F_g / d psi gains -R'(psi) F_v = (F_g2, -F_g1).
+        const Mat3 T = loads::local_to_global(pose, system.six_dof);
+        Mat6 Ad = Mat6::Zero();
+        Ad.topLeftCorner<3, 3>() = T;
+        Ad.bottomRightCorner<3, 3>() = T;
+        const Vec6 thrust_global = Ad * thrust.force;
+        Mat6 k_thrust = Ad * (-thrust.d_pose * to_body) * Ad.transpose();
+        for (Eigen::Index j = 0; j < 3; ++j) {
+            const Vec3 axis = Vec3::Unit(j);
+            k_thrust.block<3, 1>(0, 3 + j) -= axis.cross(Vec3(thrust_global.head<3>()));
+            k_thrust.block<3, 1>(3, 3 + j) -= axis.cross(Vec3(thrust_global.tail<3>()));
+        }
+        k = lines.stiffness_global + k_thrust;
+    }
     if (!system.six_dof) loads::restrict_to_plane(k);
     return k;
 }

@@ -93,10 +93,21 @@ struct Equilibrium {
                                            const std::optional<Vec6>& start = std::nullopt,
                                            const EquilibriumOptions& options = {});
 
-/// The positioning system's stiffness at `pose`: the lines' vessel-axes stiffness
-/// (MooringForce::stiffness) plus the ATA's, -d F_ATA / d(body translation, rotation); no
-/// hydrostatics. 3x3 entries (surge, sway, yaw) only in 3-DOF.
-[[nodiscard]] Mat6 positioning_stiffness(const StaticSystem& system, const Vec6& pose);
+/// The axes of a stiffness matrix (MooringForce::stiffness, MooringForce::stiffness_global).
+enum class StiffnessAxes {
+    vessel, ///< -d F_vessel / d(u, phi): body translations and rotations, force in vessel axes
+    global, ///< -d F_global / d(dp, dtheta): global translations and rotations, inertial axes
+};
+
+/// The positioning system's stiffness at `pose`, lines and thrusters with the ATA; no
+/// hydrostatics. Vessel axes: the lines' MooringForce::stiffness plus the thrusters',
+/// -d F_thrust / d(body translation, rotation). Global axes: the lines'
+/// MooringForce::stiffness_global plus the thrusters' linearisation in inertial axes, which
+/// adds the turning of their vessel-axes force with the vessel (docs/theory/positioning.md,
+/// P.12). 3x3 entries (surge, sway, yaw) only in 3-DOF.
+[[nodiscard]] Mat6 positioning_stiffness(const StaticSystem& system,
+                                         const Vec6& pose,
+                                         StiffnessAxes axes = StiffnessAxes::vessel);
 
 /// One point of a restoring curve of the whole positioning system (lines and thrusters).
 struct PositioningPoint {
