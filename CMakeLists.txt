@@ -50,9 +50,13 @@ target_link_libraries(hawser_core
                       PRIVATE hawser_warnings)
 
 if(NOT HAWSER_BUILD_FUZZ)
+    # The command line's code as a library, so that the unit tests reach its option parsers.
     file(GLOB hawser_cli_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/hawser/cli/*.cpp)
-    add_executable(hawser ${hawser_cli_sources})
-    target_link_libraries(hawser PRIVATE hawser_core CLI11::CLI11 hawser_warnings)
+    list(FILTER hawser_cli_sources EXCLUDE REGEX "/src/hawser/cli/main\\.cpp$")
+    add_library(hawser_cli STATIC ${hawser_cli_sources})
+    target_link_libraries(hawser_cli PUBLIC hawser_core CLI11::CLI11 PRIVATE hawser_warnings)
+    add_executable(hawser ${PROJECT_SOURCE_DIR}/src/hawser/cli/main.cpp)
+    target_link_libraries(hawser PRIVATE hawser_cli hawser_warnings)
 endif()
 
 if(HAWSER_BUILD_TESTS)

@@ -21,6 +21,7 @@ function(hawser_test_tier name label)
 endfunction()
 
 hawser_test_tier(hawser_unit_tests unit ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
+target_link_libraries(hawser_unit_tests PRIVATE hawser_cli) # tests/unit/cli
 hawser_test_tier(hawser_validation_tests validation ${CMAKE_CURRENT_SOURCE_DIR}/validation/*.cpp)
 hawser_test_tier(hawser_long_tests long ${CMAKE_CURRENT_SOURCE_DIR}/long/*.cpp)
 

@@ -110,9 +110,14 @@ grep -qF "LF MODES" <<< "$plain" || fail "the report lacks the LF modes"
 if grep -qF "LF MODEL MATRICES" <<< "$plain"; then fail "matrices printed without --matrices"; fi
 
 # Bad input: exit 2 with a clear message.
-err=$("$hawser" motion "$case_file" --point 1,2 2>&1 >/dev/null)
-[ $? -eq 2 ] || fail "a two-number --point must exit 2"
-grep -q "three numbers" <<< "$err" || fail "unclear --point message: $err"
+err=$("$hawser" motion "$case_file" --point 1 2>&1 >/dev/null)
+[ $? -eq 2 ] || fail "a one-number --point must exit 2"
+grep -q -- "--point: error: .*expects 2 or 3 comma-separated numbers" <<< "$err" ||
+    fail "unclear --point message: $err"
+# X,Y: the point at Z = 0, as every point option.
+xy=$("$hawser" motion "$case_file" --wf --point 10,5 --json) || fail "motion --point X,Y failed"
+xyz=$("$hawser" motion "$case_file" --wf --point 10,5,0 --json) || fail "motion --point X,Y,Z failed"
+[ "$xy" = "$xyz" ] || fail "--point 10,5 is not --point 10,5,0"
 err=$("$hawser" motion "$case_file" --direction 90 2>&1 >/dev/null)
 [ $? -eq 2 ] || fail "--direction without a point must exit 2"
 bad=$(variant bad '\n[motion]\ngauss_hermite_points = 1\n')

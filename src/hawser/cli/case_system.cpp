@@ -1,10 +1,8 @@
 #include "hawser/cli/case_system.hpp"
 
-#include <algorithm>
 #include <stdexcept>
 
 #include <fmt/format.h>
-#include <fmt/ranges.h>
 
 #include "hawser/mooring/moves.hpp"
 
@@ -32,22 +30,8 @@ load_system(const std::string& case_file, bool ata_off, const std::vector<int>& 
     return l;
 }
 
-const std::vector<double>& expect_count(std::string_view option,
-                                        const std::vector<double>& values,
-                                        std::initializer_list<std::size_t> counts) {
-    if (std::find(counts.begin(), counts.end(), values.size()) == counts.end())
-        throw InputError({std::string(option), 0, 0},
-                         fmt::format("expects {} comma-separated numbers, got {}",
-                                     fmt::join(counts, " or "),
-                                     values.size()));
-    return values;
-}
-
-std::optional<Vec3> reference_point(const LoadedSystem& l, const std::vector<double>& option) {
-    if (!option.empty()) {
-        const auto& v = expect_count("--reference-point", option, {2, 3});
-        return Vec3(v[0], v[1], v.size() == 3 ? v[2] : 0.0);
-    }
+std::optional<Vec3> reference_point(const LoadedSystem& l, const std::optional<Vec3>& given) {
+    if (given) return given;
     if (l.c.mooring.assistance) {
         const Vec2 p = l.c.mooring.assistance->reference_point;
         if (p != Vec2::Zero()) return Vec3(p.x(), p.y(), 0.0);

@@ -6,6 +6,8 @@
 #include <memory>
 #include <optional>
 #include <stdexcept>
+#include <string>
+#include <string_view>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -13,6 +15,7 @@
 
 #include "hawser/cli/case_system.hpp"
 #include "hawser/cli/commands.hpp"
+#include "hawser/cli/number_options.hpp"
 #include "hawser/core/units.hpp"
 #include "hawser/io/case_loader.hpp"
 #include "hawser/io/frequency_grid.hpp"
@@ -36,13 +39,13 @@ struct CaseArgs {
     bool ata_off = false;
     double direction_deg = 0.0;
     std::string offsets = "0:50:5";
-    std::string yaw;                 ///< heading rotations of a yaw restoring curve [deg]
-    std::vector<int> broken;         ///< transient: broken at t = 0
-    std::vector<int> broken_static;  ///< broken before the analysis (--broken)
-    std::vector<double> reference;   ///< reference point, vessel axes [m]
-    std::vector<double> point;       ///< transient: followed point, vessel axes [m]
-    std::vector<double> fixed_point; ///< transient: fixed point, global [m]
-    std::string keep_final;          ///< transient: mooring file of the last position
+    std::string yaw;                        ///< heading rotations of a yaw restoring curve [deg]
+    std::vector<int> broken;                ///< transient: broken at t = 0
+    std::vector<int> broken_static;         ///< broken before the analysis (--broken)
+    std::optional<std::string> reference;   ///< reference point, vessel axes [m]
+    std::optional<std::string> point;       ///< transient: followed point, vessel axes [m]
+    std::optional<std::string> fixed_point; ///< transient: fixed point, global [m]
+    std::string keep_final;                 ///< transient: mooring file of the last position
     double time_step = mooring::TimeIntegrationOptions{}.time_step;
     double duration = mooring::TimeIntegrationOptions{}.duration;
     bool rk4 = false;
@@ -52,11 +55,17 @@ LoadedSystem load(const CaseArgs& args) {
     return load_system(args.case_file, args.ata_off, args.broken_static);
 }
 
+std::optional<Vec3> point_option(std::string_view option, const std::optional<std::string>& text) {
+    if (!text) return std::nullopt;
+    return parse_point(option, *text);
+}
+
 int run_equilibrium(const CaseArgs& args) {
+    const auto given = point_option("--reference-point", args.reference);
     const auto l = load(args);
     const bool six = l.system.six_dof;
     const auto e = mooring::find_equilibrium(l.system);
-    const auto point = reference_point(l, args.reference);
+    const auto point = reference_point(l, given);
     std::optional<mooring::ReferencePointForce> at_point;
     if (point)
         at_point = mooring::reference_point_force(e.forces.mooring, *point, l.system.initial_pose);
@@ -239,12 +248,6 @@ int run_restoring(const CaseArgs& args) {
     return failures == 0 ? 0 : 1;
 }
 
-Vec3 vector_option(std::string_view option, const std::vector<double>& v) {
-    if (v.empty()) return Vec3::Zero();
-    const auto& c = expect_count(option, v, {2, 3});
-    return {c[0], c[1], c.size() == 3 ? c[2] : 0.0};
-}
-
 /// The manual's PRINT RESULTS of TRANSIENT MOTION OF SELECTED POINT (dialogue.md 8.6).
 std::string point_motion_block(const Vec3& point, const mooring::PointMotionSummary& m) {
     const Vec3& f = m.fixed_point;
@@ -274,6 +277,9 @@ std::string point_motion_block(const Vec3& point, const mooring::PointMotionSumm
 }
 
 int run_transient(const CaseArgs& args) {
+    mooring::TransientOptions o;
+    o.point = point_option("--point", args.point).value_or(Vec3::Zero());
+    o.fixed_point = point_option("--fixed-point", args.fixed_point);
     const auto l = load(args);
     if (!l.c.vessel)
         throw InputError({l.c.file.path.string(), 0, 0},
@@ -284,15 +290,12 @@ int run_transient(const CaseArgs& args) {
     } catch (const std::invalid_argument& e) {
         throw InputError({l.c.file.vessel->string(), 0, 0}, e.what());
     }
-    mooring::TransientOptions o;
     o.broken_lines = args.broken;
     o.integration.time_step = args.time_step;
     o.integration.duration = args.duration;
     o.integration.integrator =
         args.rk4 ? mooring::Integrator::runge_kutta_4 : mooring::Integrator::modified_euler;
-    o.point = vector_option("--point", args.point);
     o.offset_direction = units::from_degrees(args.direction_deg);
-    if (!args.fixed_point.empty()) o.fixed_point = vector_option("--fixed-point", args.fixed_point);
     // The lines break with the vessel at rest in its intact equilibrium (manual 2.5.2).
     const auto intact = mooring::find_equilibrium(l.system);
     if (!intact.ok()) {
@@ -404,8 +407,7 @@ Runner add_equilibrium_command(CLI::App& app) {
     cmd->add_option("--reference-point",
                     args->reference,
                     "X,Y[,Z]: reference point in vessel axes [m] whose offset is reported "
-                    "(default: the ATA's reference point)")
-        ->delimiter(',');
+                    "(default: the ATA's reference point)");
     return [args] { return run_equilibrium(*args); };
 }
 
@@ -451,15 +453,14 @@ Runner add_transient_command(CLI::App& app) {
     cmd->add_option("--duration", args->duration, "duration [s] (default 200)");
     cmd->add_flag("--rk4", args->rk4, "fourth-order Runge-Kutta instead of modified Euler");
     cmd->add_flag("--csv", args->csv, "time series and the point's trajectory as CSV, SI units");
-    cmd->add_option("--point", args->point, "X,Y[,Z]: followed point in vessel axes [m] (origin)")
-        ->delimiter(',');
+    cmd->add_option("--point", args->point, "X,Y[,Z]: followed point in vessel axes [m] (origin)");
     cmd->add_option("--direction",
                     args->direction_deg,
                     "global direction of the point's offset, from north clockwise [deg] (0)");
-    cmd->add_option("--fixed-point",
-                    args->fixed_point,
-                    "N,E[,Z]: fixed global point for the distance extremes [m] (the point's start)")
-        ->delimiter(',');
+    cmd->add_option(
+        "--fixed-point",
+        args->fixed_point,
+        "N,E[,Z]: fixed global point for the distance extremes [m] (the point's start)");
     cmd->add_option("--keep-final",
                     args->keep_final,
                     "OUT.mim: the vessel remains in its last position; write the mooring file "

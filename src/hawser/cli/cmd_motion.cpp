@@ -15,6 +15,7 @@
 
 #include "hawser/cli/case_system.hpp"
 #include "hawser/cli/commands.hpp"
+#include "hawser/cli/number_options.hpp"
 #include "hawser/core/units.hpp"
 #include "hawser/io/case_loader.hpp"
 #include "hawser/mooring/static_equilibrium.hpp"
@@ -42,33 +43,6 @@ struct MotionArgs {
     std::vector<int> broken;
 };
 
-/// "X,Y,Z" in m, vessel axes.
-Vec3 parse_point(const std::string& text) {
-    Vec3 p;
-    std::size_t start = 0;
-    for (int i = 0; i < 3; ++i) {
-        const auto end = text.find(',', start);
-        const bool last = i == 2;
-        if ((end == std::string::npos) != last)
-            throw InputError({},
-                             fmt::format("--point '{}': expects three numbers X,Y,Z in m", text));
-        const std::string item = text.substr(start, last ? std::string::npos : end - start);
-        std::size_t used = 0;
-        try {
-            p[i] = std::stod(item, &used);
-        } catch (const std::exception&) {
-            used = 0;
-        }
-        if (used == 0 || used != item.size() || !std::isfinite(p[i]))
-            throw InputError(
-                {},
-                fmt::format(
-                    "--point '{}': item {} '{}' is not a number (X,Y,Z in m)", text, i + 1, item));
-        start = end + 1;
-    }
-    return p * units::metre;
-}
-
 int run_motion(const MotionArgs& args) {
     const LoadedSystem l = load_system(args.case_file, args.ata_off, args.broken);
     const io::LoadedCase& c = l.c;
@@ -83,15 +57,15 @@ int run_motion(const MotionArgs& args) {
     }
     if (args.both) options.wf = options.lf = true;
     if (args.point) {
-        options.point = parse_point(*args.point);
+        options.point = parse_point("--point", *args.point);
         options.direction.reset(); // a new point: the case's direction belonged to its point
     }
     if (args.direction_deg) {
         if (!options.point)
-            throw InputError(
-                {}, "--direction needs a point: --point X,Y,Z or [motion] point_m in the case");
+            throw InputError({"--direction"},
+                             "needs a point: --point X,Y[,Z] or [motion] point_m in the case");
         if (!std::isfinite(*args.direction_deg))
-            throw InputError({}, "--direction expects a number (degrees)");
+            throw InputError({"--direction"}, "expects a number (degrees)");
         options.direction = units::from_degrees(*args.direction_deg);
     }
 
@@ -149,7 +123,7 @@ Runner add_motion_command(CLI::App& app) {
     lf->excludes(both);
     cmd->add_option("--point",
                     args->point,
-                    "response point X,Y,Z in vessel axes [m] (replaces [motion] point_m)");
+                    "response point X,Y[,Z] in vessel axes [m] (replaces [motion] point_m)");
     cmd->add_option("--direction",
                     args->direction_deg,
                     "with a point: its motion along this vessel direction, from x1 towards x2 "

@@ -13,6 +13,7 @@
 
 #include "hawser/cli/case_system.hpp"
 #include "hawser/cli/commands.hpp"
+#include "hawser/cli/number_options.hpp"
 #include "hawser/core/units.hpp"
 #include "hawser/io/mooring_file.hpp"
 #include "hawser/mooring/moves.hpp"
@@ -31,8 +32,8 @@ constexpr Eigen::Index heading = 5;
 
 struct MoveArgs {
     std::string case_file;
-    std::vector<double> to; ///< X1, X2, HEADING [m, m, deg] or all six
-    std::vector<double> by; ///< DX1, DX2, DPSI [m, m, deg] or all six
+    std::optional<std::string> to; ///< X1, X2, HEADING [m, m, deg] or all six
+    std::optional<std::string> by; ///< DX1, DX2, DPSI [m, m, deg] or all six
     bool winches = false;
     bool locked = false;
     bool reset = false;
@@ -46,8 +47,8 @@ struct MoveArgs {
 
 /// A pose from X1, X2, HEADING (the rest of `base`) or X1, X2, X3, ROLL, PITCH, HEADING; angles
 /// in degrees.
-Vec6 pose_from(std::string_view option, const std::vector<double>& v, const Vec6& base) {
-    const auto& c = expect_count(option, v, {planar_values, 6});
+Vec6 pose_from(std::string_view option, const std::string& text, const Vec6& base) {
+    const auto c = parse_numbers(option, text, {planar_values, 6});
     Vec6 p = base;
     if (c.size() == planar_values) {
         p << c[0], c[1], base[2], base[3], base[4], units::from_degrees(c[2]);
@@ -59,12 +60,12 @@ Vec6 pose_from(std::string_view option, const std::vector<double>& v, const Vec6
 }
 
 /// The increments of --by as a pose increment (angles in degrees).
-Vec6 increment_from(const std::vector<double>& v) {
-    return pose_from("--by", v, Vec6::Zero());
+Vec6 increment_from(const std::string& text) {
+    return pose_from("--by", text, Vec6::Zero());
 }
 
 int run_move(const MoveArgs& args) {
-    if (args.to.empty() == args.by.empty())
+    if (args.to.has_value() == args.by.has_value())
         throw InputError({"move", 0, 0}, "give the new position with --to or the move with --by");
     auto l = load_system(args.case_file, args.ata_off, args.broken);
     auto& system = l.system;
@@ -82,13 +83,13 @@ int run_move(const MoveArgs& args) {
         from = e.solution.pose;
     }
     const Vec6 to =
-        args.to.empty() ? Vec6(from + increment_from(args.by)) : pose_from("--to", args.to, from);
+        args.to ? pose_from("--to", *args.to, from) : Vec6(from + increment_from(*args.by));
 
     mooring::MoveResult move;
     if (args.winches) {
         const Vec6 d = to - from;
         if (d[2] != 0.0 || d[3] != 0.0 || d[4] != 0.0)
-            throw InputError({args.to.empty() ? "--by" : "--to", 0, 0},
+            throw InputError({args.to ? "--to" : "--by", 0, 0},
                              "a winch move changes X1, X2 and the heading only (3-DOF, manual "
                              "3.7.4); give three values");
         move = mooring::move_by_winches(
@@ -159,12 +160,9 @@ Runner add_move_command(CLI::App& app) {
     auto* to = cmd->add_option("--to",
                                args->to,
                                "X1,X2,HEADING: new position [m, m, deg] (or X1,X2,X3,ROLL,PITCH,"
-                               "HEADING)")
-                   ->delimiter(',');
+                               "HEADING)");
     auto* by =
-        cmd->add_option("--by", args->by, "DX1,DX2,DPSI: move [m, m, deg] (or six increments)")
-            ->delimiter(',')
-            ->allow_extra_args(false);
+        cmd->add_option("--by", args->by, "DX1,DX2,DPSI: move [m, m, deg] (or six increments)");
     to->excludes(by);
     auto* winches =
         cmd->add_flag("--winches", args->winches, "move by running the winches (3-DOF)");

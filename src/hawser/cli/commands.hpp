@@ -20,7 +20,8 @@ Runner add_check_command(CLI::App& app);
 Runner add_spectrum_command(CLI::App& app);
 /// `hawser forces case.toml [--json]`
 Runner add_forces_command(CLI::App& app);
-/// `hawser equilibrium case.toml [--json] [--ata-off] [--broken N,...] [--reference-point X,Y,Z]`
+/// `hawser equilibrium case.toml [--json] [--ata-off] [--broken N,...] [--reference-point
+/// X,Y[,Z]]`
 Runner add_equilibrium_command(CLI::App& app);
 /// `hawser stiffness case.toml [--json] [--ata-off] [--broken N,...]`
 Runner add_stiffness_command(CLI::App& app);
@@ -28,9 +29,9 @@ Runner add_stiffness_command(CLI::App& app);
 /// [--ata-off] [--broken N,...]`
 Runner add_restoring_command(CLI::App& app);
 /// `hawser transient case.toml --break LINE... [--dt S] [--duration S] [--rk4] [--csv]
-/// [--point X,Y,Z] [--direction DEG] [--fixed-point N,E,Z] [--keep-final OUT.mim]`
+/// [--point X,Y[,Z]] [--direction DEG] [--fixed-point N,E[,Z]] [--keep-final OUT.mim]`
 Runner add_transient_command(CLI::App& app);
-/// `hawser motion case.toml [--wf | --lf | --both] [--point X,Y,Z] [--direction DEG] [--json]
+/// `hawser motion case.toml [--wf | --lf | --both] [--point X,Y[,Z]] [--direction DEG] [--json]
 /// [--matrices] [--velocity] [--acceleration] [--ata-off] [--broken N,...]` (exit 1 when the
 /// equilibrium or the LF analysis fails)
 Runner add_motion_command(CLI::App& app);
