@@ -1,6 +1,7 @@
 // `hawser check case.toml`: validates the case and everything it references, and reports every
 // problem it finds (not only the first).
 
+#include <iostream>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -13,16 +14,13 @@
 #include "hawser/io/mooring_file.hpp"
 #include "hawser/io/vessel_file.hpp"
 #include "hawser/mooring/line_state.hpp"
+#include "hawser/report/case_report.hpp"
 
 namespace hawser::cli {
 
 namespace {
 
-struct Findings {
-    std::vector<std::string> problems;
-    std::vector<std::string> warnings;
-    std::vector<std::string> facts;
-};
+using Findings = report::CheckFindings;
 
 std::optional<mooring::MooringSystem> check_mooring(const io::CaseFile& c, Findings& f) {
     try {
@@ -30,12 +28,7 @@ std::optional<mooring::MooringSystem> check_mooring(const io::CaseFile& c, Findi
         auto system = io::read_mooring_file(c.mooring, &warnings);
         for (const auto& w : warnings)
             f.warnings.push_back(w.describe());
-        f.facts.push_back(fmt::format("mooring system: {} lines, {} line characteristics, {} buoy "
-                                      "types, {} thrusters",
-                                      system.lines.size(),
-                                      system.characteristics.size(),
-                                      system.buoys.size(),
-                                      system.thrusters ? system.thrusters->thrusters.size() : 0));
+        f.facts.push_back(report::mooring_fact(system));
         return system;
     } catch (const InputError& e) {
         f.problems.push_back(e.describe());
@@ -55,36 +48,12 @@ void check_lines(const mooring::MooringSystem& system, Findings& f) {
             f.problems.push_back(fmt::format("{}: error: {}", data.at.to_string(), e.what()));
         }
     }
-    f.facts.push_back(fmt::format("lines initialised: {} of {}", solved, system.lines.size()));
-}
-
-std::string vessel_blocks(const vessel::Vessel& v) {
-    std::vector<std::string> blocks;
-    if (v.mass) blocks.push_back(fmt::format("mass {:.6g} t", (*v.mass)(0, 0) / 1e3));
-    if (v.added_mass) blocks.emplace_back("added mass");
-    if (v.hydrostatic) blocks.emplace_back("hydrostatics");
-    if (!v.current_quadratic.empty()) blocks.emplace_back("current coefficients");
-    if (!v.current_linear.empty()) blocks.emplace_back("linear current coefficients");
-    if (!v.wind.empty()) blocks.emplace_back("wind coefficients");
-    if (v.damping.quadratic_given || v.damping.linear_given) blocks.emplace_back("damping");
-    if (v.motion)
-        blocks.push_back(fmt::format("RAOs {} frequencies x {} directions",
-                                     v.motion->frequencies.size(),
-                                     v.motion->directions.size()));
-    if (v.drift)
-        blocks.push_back(fmt::format("drift {} frequencies x {} directions{}",
-                                     v.drift->frequencies.size(),
-                                     v.drift->directions.size(),
-                                     v.drift->damping.empty() ? "" : " with drift damping"));
-    std::string text;
-    for (const auto& b : blocks)
-        text += (text.empty() ? "" : ", ") + b;
-    return text.empty() ? "no data blocks" : text;
+    f.facts.push_back(report::lines_fact(solved, system.lines.size()));
 }
 
 void check_vessel(const io::CaseFile& c, Findings& f) {
     if (!c.vessel) {
-        f.facts.push_back("vessel: none (line and positioning-system statics only)");
+        f.facts.push_back(report::no_vessel_fact());
         return;
     }
     if (!std::filesystem::exists(*c.vessel)) {
@@ -97,7 +66,7 @@ void check_vessel(const io::CaseFile& c, Findings& f) {
         const auto v = io::read_vessel_file(*c.vessel, io::vessel_file_options(c), &warnings);
         for (const auto& w : warnings)
             f.warnings.push_back(w.describe());
-        f.facts.push_back(fmt::format("vessel: {}: {}", c.vessel->string(), vessel_blocks(v)));
+        f.facts.push_back(report::vessel_fact(c.vessel->string(), v));
     } catch (const InputError& e) {
         f.problems.push_back(e.describe());
     }
@@ -105,24 +74,13 @@ void check_vessel(const io::CaseFile& c, Findings& f) {
 
 void check_environment(const io::CaseFile& c, Findings& f) {
     if (!c.environment) {
-        f.facts.push_back("environment: none (calm sea)");
+        f.facts.push_back(report::no_environment_fact());
         return;
     }
     try {
         const env::SeaState sea_state = io::read_case_environment(c);
         const auto summary = env::summarise_spectra(sea_state, {}, {});
-        std::string parts;
-        if (summary.waves)
-            parts += fmt::format(
-                " waves Hm0 {:.2f} m Tz {:.2f} s;", summary.waves->Hm0, summary.waves->Tz);
-        if (summary.swell)
-            parts += fmt::format(
-                " swell Hm0 {:.2f} m Tz {:.2f} s;", summary.swell->Hm0, summary.swell->Tz);
-        if (summary.wind) parts += fmt::format(" wind U10 {:.2f} m/s;", summary.wind->U10);
-        if (sea_state.current.speed > 0.0)
-            parts += fmt::format(" current {:.2f} m/s;", sea_state.current.speed);
-        if (!parts.empty()) parts.pop_back();
-        f.facts.push_back(fmt::format("environment: {} ->{}", *c.environment, parts));
+        f.facts.push_back(report::environment_fact(*c.environment, sea_state, summary));
     } catch (const InputError& e) {
         f.problems.push_back(e.describe());
     } catch (const std::invalid_argument& e) {
@@ -134,26 +92,13 @@ void check_environment(const io::CaseFile& c, Findings& f) {
 int run_check(const std::string& file) {
     const auto c = io::read_case_file(file); // a case that cannot be read stops here
     Findings f;
-    f.facts.push_back(fmt::format("model: {}-DOF, g = {} m/s^2, water density = {} kg/m^3",
-                                  c.dof,
-                                  c.constants.gravity,
-                                  c.constants.water_density));
+    f.facts.push_back(report::model_fact(c.dof, c.constants.gravity, c.constants.water_density));
     if (auto system = check_mooring(c, f)) check_lines(*system, f);
     check_vessel(c, f);
     check_environment(c, f);
-    for (const auto& w : f.warnings)
-        fmt::print(stderr, "{}\n", w);
-    for (const auto& p : f.problems)
-        fmt::print(stderr, "{}\n", p);
-    for (const auto& fact : f.facts)
-        fmt::print("{}\n", fact);
-    if (!f.problems.empty()) {
-        fmt::print(
-            "{}: {} problem{} found\n", file, f.problems.size(), f.problems.size() == 1 ? "" : "s");
-        return 2;
-    }
-    fmt::print("{}: no problems found\n", file);
-    return 0;
+    std::cerr << report::check_diagnostics(f);
+    std::cout << report::check_report(file, f);
+    return f.problems.empty() ? 0 : 2;
 }
 
 } // namespace

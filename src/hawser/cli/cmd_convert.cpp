@@ -2,7 +2,7 @@
 // format hawser reads (MOSSI, WAMIT, SESAM), adds the blocks of the --merge files, and writes the
 // result as a MOSSI file (docs/user/vessel-files.md).
 
-#include <algorithm>
+#include <iostream>
 #include <map>
 #include <memory>
 #include <optional>
@@ -11,13 +11,13 @@
 #include <vector>
 
 #include <fmt/format.h>
-#include <fmt/ranges.h>
 
 #include "hawser/cli/commands.hpp"
 #include "hawser/core/constants.hpp"
 #include "hawser/io/mossi.hpp"
 #include "hawser/io/vessel_file.hpp"
 #include "hawser/io/vessel_merge.hpp"
+#include "hawser/report/case_report.hpp"
 
 namespace hawser::cli {
 
@@ -36,25 +36,6 @@ void print_warnings(std::vector<io::Diagnostic>& warnings) {
     for (const auto& w : warnings)
         fmt::print(stderr, "{}\n", w.describe());
     warnings.clear();
-}
-
-/// "a, b from f1; c from f2": each block with the file it was taken from, files in the order of
-/// their first block.
-std::string summary(const vessel::Vessel& v,
-                    const std::map<io::VesselBlock, std::string>& source_of) {
-    std::vector<std::pair<std::string, std::vector<std::string>>> by_file;
-    for (const auto block : io::vessel_blocks(v)) {
-        const std::string& file = source_of.at(block);
-        auto it = std::find_if(
-            by_file.begin(), by_file.end(), [&](const auto& entry) { return entry.first == file; });
-        if (it == by_file.end()) it = by_file.insert(by_file.end(), {file, {}});
-        it->second.emplace_back(io::block_name(block));
-    }
-    if (by_file.empty()) return "no data blocks";
-    std::vector<std::string> parts;
-    for (const auto& [file, blocks] : by_file)
-        parts.push_back(fmt::format("{} from {}", fmt::join(blocks, ", "), file));
-    return fmt::format("{}", fmt::join(parts, "; "));
 }
 
 int run_convert(const ConvertArgs& args) {
@@ -94,7 +75,7 @@ int run_convert(const ConvertArgs& args) {
                          fmt::format("the vessel cannot be written as a MOSSI file: {}", e.what()));
     }
     print_warnings(warnings);
-    fmt::print("wrote {}: {}\n", args.output, summary(vessel, source_of));
+    std::cout << report::conversion_summary(args.output, vessel, source_of);
     return 0;
 }
 

@@ -12,14 +12,13 @@
 #include "hawser/loads/environment_forces.hpp"
 #include "hawser/mooring/positioning.hpp"
 #include "hawser/mooring/thrusters.hpp"
-#include "hawser/report/environment_report.hpp"
 #include "hawser/report/forces_report.hpp"
+#include "hawser/report/json.hpp"
+#include "hawser/report/tables.hpp"
 
 namespace hawser::cli {
 
 namespace {
-
-constexpr int json_indent = 2;
 
 struct ForcesArgs {
     std::string case_file;
@@ -55,12 +54,10 @@ int run_forces(const ForcesArgs& args) {
             table.warnings.begin(),
             "the case has no vessel: wind, current and wave forces need its data");
     if (args.json) {
-        std::cout << report::external_forces_json(table).dump(json_indent) << '\n';
+        std::cout << report::dump(report::external_forces_json(table));
     } else {
-        for (const auto& w : table.warnings)
-            fmt::print(stderr, "warning: {}\n", w);
-        std::cout << report::environment_block(c.sea_state) << '\n'
-                  << report::external_forces_table(table);
+        std::cerr << report::warning_lines(table.warnings);
+        std::cout << report::forces_report(c.sea_state, table);
     }
     return 0;
 }

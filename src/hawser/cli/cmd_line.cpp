@@ -3,9 +3,9 @@
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <vector>
 
 #include <fmt/format.h>
-#include <nlohmann/json.hpp>
 
 #include "hawser/cli/commands.hpp"
 #include "hawser/core/units.hpp"
@@ -49,7 +49,7 @@ struct LineArgs {
 int run_line(const LineArgs& args) {
     const auto system = read_system(args.file);
     int failures = 0;
-    nlohmann::json lines = nlohmann::json::array();
+    std::vector<report::SolvedLine> solved;
     for (const auto* data : select_lines(system, args.line)) {
         try {
             const auto state = mooring::initialise_line(system, *data);
@@ -66,19 +66,16 @@ int run_line(const LineArgs& args) {
                     throw NotApplicable(fmt::format(
                         "line {} has a direct characteristic: no profile", data->number));
                 std::cout << report::line_profile_csv(line::line_profile(state.model, ends, s));
-            } else if (args.json) {
-                lines.push_back(report::line_solution_json(data->number, s));
             } else {
-                std::cout << report::line_data_block(
-                                 data->number, s, state.is_table() ? "table" : "CAT")
-                          << '\n';
+                solved.push_back({data->number, s, state.is_table()});
+                if (!args.json) std::cout << report::lines_report({solved.back()});
             }
         } catch (const ConvergenceError& e) {
             ++failures;
             fmt::print(stderr, "error: {}\n", e.what());
         }
     }
-    if (args.json && !args.profile) std::cout << nlohmann::json{{"lines", lines}}.dump(2) << '\n';
+    if (args.json && !args.profile) std::cout << report::dump(report::lines_json(solved));
     return failures > 0 ? 1 : 0;
 }
 
@@ -98,12 +95,10 @@ int run_characteristics(const CharacteristicArgs& args) {
         const auto& rows = state.table->rows();
         if (args.csv)
             std::cout << report::characteristic_csv(rows);
-        else if (args.json) {
-            line::ComputedCharacteristic given;
-            given.levels.push_back({state.fairlead.z(), state.fairlead.z(), rows});
-            given.status = SolveStatus::converged;
-            std::cout << report::characteristic_json(c->number, given).dump(2) << '\n';
-        } else
+        else if (args.json)
+            std::cout << report::dump(
+                report::characteristic_json(c->number, rows, state.fairlead.z()));
+        else
             std::cout << report::characteristic_table(c->number, rows);
         return 0;
     }
@@ -121,7 +116,7 @@ int run_characteristics(const CharacteristicArgs& args) {
     if (args.csv)
         std::cout << report::characteristic_csv(table);
     else if (args.json)
-        std::cout << report::characteristic_json(c->number, table).dump(2) << '\n';
+        std::cout << report::dump(report::characteristic_json(c->number, table));
     else
         std::cout << report::characteristic_table(c->number, table);
     return 0;

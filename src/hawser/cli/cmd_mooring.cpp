@@ -1,17 +1,15 @@
 // Mooring-system statics of a case (manual 3.7): `hawser equilibrium`, `hawser stiffness`,
 // `hawser restoring` and `hawser transient`.
 
-#include <algorithm>
 #include <iostream>
 #include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include <fmt/format.h>
-#include <fmt/ranges.h>
-#include <nlohmann/json.hpp>
 
 #include "hawser/cli/case_system.hpp"
 #include "hawser/cli/commands.hpp"
@@ -24,13 +22,14 @@
 #include "hawser/mooring/static_equilibrium.hpp"
 #include "hawser/mooring/transient.hpp"
 #include "hawser/report/equilibrium_report.hpp"
-#include "hawser/report/forces_report.hpp"
+#include "hawser/report/json.hpp"
+#include "hawser/report/positioning_report.hpp"
+#include "hawser/report/tables.hpp"
+#include "hawser/report/transient_report.hpp"
 
 namespace hawser::cli {
 
 namespace {
-
-constexpr int json_indent = 2;
 
 struct CaseArgs {
     std::string case_file;
@@ -70,210 +69,57 @@ int run_equilibrium(const CaseArgs& args) {
     if (point)
         at_point = mooring::reference_point_force(e.forces.mooring, *point, l.system.initial_pose);
     if (args.json) {
-        auto j = report::equilibrium_json(e, six);
-        j["reference_point"] =
-            at_point ? report::reference_point_json(*at_point, six) : nlohmann::json(nullptr);
-        std::cout << j.dump(json_indent) << '\n';
-        return e.ok() ? 0 : 1;
+        std::cout << report::dump(report::equilibrium_json(e, six, at_point));
+    } else {
+        std::cerr << report::warning_lines(e.forces.environment.warnings);
+        std::cout << report::equilibrium_report(e, six, at_point);
     }
-    for (const auto& w : e.forces.environment.warnings)
-        fmt::print(stderr, "warning: {}\n", w);
-    std::cout << report::equilibrium_position_block(e, six) << '\n';
-    if (at_point) std::cout << report::reference_point_block(*at_point, six) << '\n';
-    std::cout << report::external_forces_table(
-                     report::external_forces(e.forces.environment, e.solution.pose, six),
-                     "ENVIRONMENTAL FORCES AT EQUILIBRIUM")
-              << '\n'
-              << report::line_tensions_table(e.forces.mooring) << '\n'
-              << report::force_balance_table(e.forces, six);
-    const auto thrusters = report::thruster_forces_table(e.forces.thrust);
-    if (!thrusters.empty()) std::cout << '\n' << thrusters;
     return e.ok() ? 0 : 1;
 }
 
 int run_stiffness(const CaseArgs& args) {
     const auto l = load(args);
     const Mat6 k = mooring::positioning_stiffness(l.system, l.system.initial_pose);
-    const std::vector<Eigen::Index> order = l.system.six_dof
-                                                ? std::vector<Eigen::Index>{0, 1, 2, 3, 4, 5}
-                                                : std::vector<Eigen::Index>{0, 1, 5};
-    constexpr std::array<const char*, 6> names = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
-    if (args.json) {
-        nlohmann::json j;
-        for (const auto i : order)
-            j["order"].push_back(names[static_cast<std::size_t>(i)]);
-        for (const auto i : order) {
-            nlohmann::json row = nlohmann::json::array();
-            for (const auto jx : order)
-                row.push_back(k(i, jx));
-            j["stiffness"].push_back(row);
-        }
-        std::cout << j.dump(json_indent) << '\n';
-        return 0;
-    }
-    std::cout << " * POSITIONING SYSTEM STIFFNESS (vessel axes, about the vessel origin) *\n"
-              << " Units: N/m, N/rad, N m/m, N m/rad\n";
-    std::cout << fmt::format(" {:>6}", "");
-    for (const auto i : order)
-        std::cout << fmt::format("{:>14}", names[static_cast<std::size_t>(i)]);
-    std::cout << '\n';
-    for (const auto i : order) {
-        std::cout << fmt::format(" {:>6}", names[static_cast<std::size_t>(i)]);
-        for (const auto jx : order)
-            std::cout << fmt::format("{:>14.5g}", k(i, jx));
-        std::cout << '\n';
-    }
+    if (args.json)
+        std::cout << report::dump(report::stiffness_json(k, l.system.six_dof));
+    else
+        std::cout << report::stiffness_report(k, l.system.six_dof);
     return 0;
 }
 
-double largest(const std::vector<double>& values) {
-    double m = 0.0;
-    for (const double v : values)
-        m = std::max(m, v);
-    return m;
-}
-
 /// `restoring --yaw GRID`: the moment (and forces) against the heading rotation.
-/// The force and line-tension arrays of a restoring curve (the JSON, SI).
-void add_curve_json(nlohmann::json& j,
-                    const std::vector<mooring::PositioningPoint>& points,
-                    const std::vector<mooring::LineState>& lines) {
-    j["force"] = nlohmann::json::array();
-    for (const auto& p : points)
-        j["force"].push_back({p.force[0], p.force[1], p.force[5]});
-    j["lines"] = nlohmann::json::array();
-    for (std::size_t n = 0; n < lines.size(); ++n) {
-        nlohmann::json tensions = nlohmann::json::array();
-        for (const auto& p : points)
-            tensions.push_back(p.tensions[n]);
-        j["lines"].push_back({{"line", lines[n].number}, {"tension", tensions}});
-    }
-}
-
-/// The CSV header's tension columns, one per line, and the end of the header.
-void print_tension_columns(const std::vector<mooring::LineState>& lines) {
-    for (const auto& line : lines)
-        std::cout << fmt::format(",tension_line{}_N", line.number);
-    std::cout << '\n';
-}
-
 int run_yaw_restoring(const CaseArgs& args, const LoadedSystem& l) {
     const auto rotations_deg = io::parse_signed_grid("--yaw", args.yaw);
     std::vector<double> rotations;
     for (const double r : rotations_deg)
         rotations.push_back(units::from_degrees(r));
     const auto points = mooring::positioning_yaw_restoring(l.system, rotations);
-    int failures = 0;
-    for (std::size_t k = 0; k < points.size(); ++k)
-        if (!points[k].ok) {
-            ++failures;
-            fmt::print(stderr, "rotation {} deg: {}\n", rotations_deg[k], points[k].message);
-        }
-    if (args.json) {
-        nlohmann::json j = {{"rotation_deg", rotations_deg}, {"rotation", rotations}};
-        add_curve_json(j, points, l.system.lines);
-        std::cout << j.dump(json_indent) << '\n';
-    } else if (args.csv) {
-        std::cout << "rotation_deg,surge_N,sway_N,yaw_Nm";
-        print_tension_columns(l.system.lines);
-        for (std::size_t k = 0; k < points.size(); ++k) {
-            const auto& p = points[k];
-            std::cout << fmt::format("{:.9g},{:.9g},{:.9g},{:.9g}",
-                                     rotations_deg[k],
-                                     p.force[0],
-                                     p.force[1],
-                                     p.force[5]);
-            for (const double t : p.tensions)
-                std::cout << fmt::format(",{:.9g}", t);
-            std::cout << '\n';
-        }
-    } else {
-        std::cout << " * RESTORING MOMENT, HEADING ROTATION *\n"
-                  << " Rotation (deg)   Surge (kN)    Sway (kN)    Yaw (kNm)  Max tension (kN)\n";
-        for (std::size_t k = 0; k < points.size(); ++k) {
-            const auto& p = points[k];
-            std::cout << fmt::format(" {:>14.2f} {:>12.1f} {:>12.1f} {:>12.1f} {:>17.1f}\n",
-                                     rotations_deg[k],
-                                     p.force[0] / units::kN,
-                                     p.force[1] / units::kN,
-                                     p.force[5] / (units::kN * units::metre),
-                                     largest(p.tensions) / units::kN);
-        }
-    }
-    return failures == 0 ? 0 : 1;
+    const auto failures = report::yaw_restoring_failures(points);
+    std::cerr << failures;
+    if (args.json)
+        std::cout << report::dump(report::yaw_restoring_json(points, l.system.lines));
+    else if (args.csv)
+        std::cout << report::yaw_restoring_csv(points, l.system.lines);
+    else
+        std::cout << report::yaw_restoring_report(points);
+    return failures.empty() ? 0 : 1;
 }
 
 int run_restoring(const CaseArgs& args) {
     const auto l = load(args);
     if (!args.yaw.empty()) return run_yaw_restoring(args, l);
     const auto offsets = io::parse_signed_grid("--offsets", args.offsets);
-    const auto points =
-        mooring::positioning_restoring(l.system, units::from_degrees(args.direction_deg), offsets);
-    int failures = 0;
-    for (const auto& p : points)
-        if (!p.ok) {
-            ++failures;
-            fmt::print(stderr, "offset {} m: {}\n", p.offset, p.message);
-        }
-    if (args.json) {
-        nlohmann::json j = {{"direction_deg", args.direction_deg}, {"offsets", offsets}};
-        add_curve_json(j, points, l.system.lines);
-        std::cout << j.dump(json_indent) << '\n';
-    } else if (args.csv) {
-        std::cout << "offset_m,surge_N,sway_N,yaw_Nm";
-        print_tension_columns(l.system.lines);
-        for (const auto& p : points) {
-            std::cout << fmt::format(
-                "{:.9g},{:.9g},{:.9g},{:.9g}", p.offset, p.force[0], p.force[1], p.force[5]);
-            for (const double t : p.tensions)
-                std::cout << fmt::format(",{:.9g}", t);
-            std::cout << '\n';
-        }
-    } else {
-        std::cout << fmt::format(" * RESTORING FORCE, OFFSET TOWARDS {:.1f} DEG *\n",
-                                 args.direction_deg)
-                  << "  Offset (m)   Surge (kN)    Sway (kN)    Yaw (kNm)  Max tension (kN)\n";
-        for (const auto& p : points) {
-            double max_tension = 0.0;
-            for (const double t : p.tensions)
-                max_tension = std::max(max_tension, t);
-            std::cout << fmt::format(" {:>11.2f} {:>12.1f} {:>12.1f} {:>12.1f} {:>17.1f}\n",
-                                     p.offset,
-                                     p.force[0] / units::kN,
-                                     p.force[1] / units::kN,
-                                     p.force[5] / (units::kN * units::metre),
-                                     max_tension / units::kN);
-        }
-    }
-    return failures == 0 ? 0 : 1;
-}
-
-/// The manual's PRINT RESULTS of TRANSIENT MOTION OF SELECTED POINT (dialogue.md 8.6).
-std::string point_motion_block(const Vec3& point, const mooring::PointMotionSummary& m) {
-    const Vec3& f = m.fixed_point;
-    std::string text =
-        fmt::format(" TRANSIENT MOTION OF POINT ({:7.2f},{:7.2f},{:7.2f}) (m) IN THE VESSEL\n",
-                    point.x(),
-                    point.y(),
-                    point.z());
-    text += " " + std::string(70, '-') + "\n";
-    text += fmt::format(" Maximum offset in direction {:6.1f} deg : {:9.2f} m, after {:7.1f} s\n",
-                        units::to_degrees(m.direction),
-                        m.max_offset_along.value,
-                        m.max_offset_along.time);
-    const auto distance = [&](const char* which, const mooring::TransientExtreme& e) {
-        return fmt::format(" {} distance from point ({:7.2f} m,{:7.2f} m,{:7.2f} m) : {:9.2f} m, "
-                           "after {:7.1f} s\n",
-                           which,
-                           f.x(),
-                           f.y(),
-                           f.z(),
-                           e.value,
-                           e.time);
-    };
-    text += distance("Maximum", m.max_distance);
-    text += distance("Minimum", m.min_distance);
-    return text;
+    const double direction = units::from_degrees(args.direction_deg);
+    const auto points = mooring::positioning_restoring(l.system, direction, offsets);
+    const auto failures = report::restoring_failures(points);
+    std::cerr << failures;
+    if (args.json)
+        std::cout << report::dump(report::restoring_json(direction, points, l.system.lines));
+    else if (args.csv)
+        std::cout << report::restoring_csv(points, l.system.lines);
+    else
+        std::cout << report::restoring_report(direction, points);
+    return failures.empty() ? 0 : 1;
 }
 
 int run_transient(const CaseArgs& args) {
@@ -299,7 +145,7 @@ int run_transient(const CaseArgs& args) {
     // The lines break with the vessel at rest in its intact equilibrium (manual 2.5.2).
     const auto intact = mooring::find_equilibrium(l.system);
     if (!intact.ok()) {
-        fmt::print(stderr, "*** Equilibrium position not found ***\n{}\n", intact.solution.message);
+        std::cerr << report::equilibrium_not_found(intact);
         return 1;
     }
     mooring::TransientResult r;
@@ -308,72 +154,17 @@ int run_transient(const CaseArgs& args) {
     } catch (const std::invalid_argument& e) {
         throw InputError({}, e.what());
     }
-    if (args.csv) {
-        std::cout << "time_s,x1_m,x2_m,heading_deg";
-        for (const int n : r.line_numbers)
-            std::cout << fmt::format(",tension_line{}_N", n);
-        std::cout << ",point_x1_m,point_x2_m,point_x3_m\n";
-        for (std::size_t k = 0; k < r.time.size(); ++k) {
-            std::cout << fmt::format("{:.9g},{:.9g},{:.9g},{:.9g}",
-                                     r.time[k],
-                                     r.pose[k][0],
-                                     r.pose[k][1],
-                                     units::to_degrees(r.pose[k][5]));
-            for (const auto& line : r.tensions)
-                std::cout << fmt::format(",{:.9g}", line[k]);
-            std::cout << fmt::format(
-                ",{:.9g},{:.9g},{:.9g}\n", r.point[k].x(), r.point[k].y(), r.point[k].z());
-        }
-    } else {
-        std::cout << " * TRANSIENT MOTION *\n";
-        std::cout << fmt::format(" Broken lines: {}\n", fmt::join(args.broken, ", "));
-        std::cout << fmt::format(
-            " Maximum tension ........................... : {:8.1f} kN, line {} at {:.1f} s\n",
-            r.max_tension.value / units::kN,
-            r.max_tension.line,
-            r.max_tension.time);
-        if (r.min_safety_factor.line != 0)
-            std::cout << fmt::format(
-                " Minimum safety factor ..................... : {:8.2f}, line {} at {:.1f} s\n",
-                r.min_safety_factor.value,
-                r.min_safety_factor.line,
-                r.min_safety_factor.time);
-        std::cout << fmt::format(
-            " Maximum offset from the start ............. : {:8.2f} m at {:.1f} s\n",
-            r.max_offset.value,
-            r.max_offset.time);
-        if (!r.time.empty())
-            std::cout << '\n' << point_motion_block(o.point, r.point_motion) << '\n';
-        std::cout
-            << "   Time (s)  X1 (m)    X2 (m)  Heading (deg)  Max tension (kN)  Point X1 (m)  "
-               "Point X2 (m)\n";
-        for (std::size_t k = 0; k < r.time.size(); ++k) {
-            double most = 0.0;
-            for (const auto& line : r.tensions)
-                most = std::max(most, line[k]);
-            std::cout << fmt::format(" {:>10.1f} {:>8.2f} {:>9.2f} {:>14.2f} {:>17.1f} {:>13.2f} "
-                                     "{:>13.2f}\n",
-                                     r.time[k],
-                                     r.pose[k][0],
-                                     r.pose[k][1],
-                                     units::to_degrees(r.pose[k][5]),
-                                     most / units::kN,
-                                     r.point[k].x(),
-                                     r.point[k].y());
-        }
-    }
+    if (args.csv)
+        std::cout << report::transient_csv(r);
+    else
+        std::cout << report::transient_report(r, o);
     if (!args.keep_final.empty()) {
         // The vessel remains in its last position (manual 3.7.10): the mooring file the next
         // analysis reads, with the lines placed there and the broken ones INTACT = 0.
         const auto placed = mooring::place_lines(r.lines, r.final_pose, l.system.positioning);
         io::write_mooring_file(mooring::mooring_system_at(l.c.mooring, placed, r.final_pose),
                                args.keep_final);
-        fmt::print(stderr,
-                   "vessel kept at its last position ({:.2f} m N, {:.2f} m E, {:.2f} deg): {}\n",
-                   r.final_pose[0],
-                   r.final_pose[1],
-                   units::to_degrees(r.final_pose[5]),
-                   args.keep_final);
+        std::cerr << report::final_position_note(r.final_pose, args.keep_final);
     }
     if (!r.ok()) fmt::print(stderr, "{}\n", r.message);
     return r.ok() ? 0 : 1;

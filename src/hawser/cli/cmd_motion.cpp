@@ -11,22 +11,20 @@
 #include <string>
 #include <vector>
 
-#include <fmt/format.h>
-
 #include "hawser/cli/case_system.hpp"
 #include "hawser/cli/commands.hpp"
 #include "hawser/cli/number_options.hpp"
 #include "hawser/core/units.hpp"
 #include "hawser/io/case_loader.hpp"
 #include "hawser/mooring/static_equilibrium.hpp"
+#include "hawser/report/equilibrium_report.hpp"
+#include "hawser/report/json.hpp"
 #include "hawser/report/motion_report.hpp"
 #include "hawser/response/motion.hpp"
 
 namespace hawser::cli {
 
 namespace {
-
-constexpr int json_indent = 2;
 
 struct MotionArgs {
     std::string case_file;
@@ -71,10 +69,7 @@ int run_motion(const MotionArgs& args) {
 
     const auto equilibrium = mooring::find_equilibrium(system);
     if (!equilibrium.ok()) {
-        fmt::print(stderr,
-                   "*** Equilibrium position not found ***\n{}\n",
-                   equilibrium.solution.ok() ? equilibrium.forces.message
-                                             : equilibrium.solution.message);
+        std::cerr << report::equilibrium_not_found(equilibrium);
         return 1;
     }
 
@@ -90,20 +85,11 @@ int run_motion(const MotionArgs& args) {
     shown.matrices = args.matrices;
     shown.wave_drift_damping = report::wave_drift_damping_label(c.file.force_options);
     const bool lf_failed = options.lf && (!result.lf || !result.lf->ok());
-    if (args.json) {
-        auto j = report::motion_json(result, shown);
-        j["equilibrium"] = {{"converged", equilibrium.ok()},
-                            {"iterations", equilibrium.solution.iterations},
-                            {"residual", equilibrium.solution.residual_norm}};
-        std::cout << j.dump(json_indent) << '\n';
-    } else {
+    if (args.json)
+        std::cout << report::dump(report::motion_json(result, shown, &equilibrium));
+    else
         std::cout << report::motion_report(result, shown);
-    }
-    if (lf_failed && result.lf)
-        fmt::print(stderr,
-                   "LF analysis did not converge ({}): {}\n",
-                   to_string(result.lf->status),
-                   result.lf->message);
+    std::cerr << report::lf_not_converged(result);
     return lf_failed ? 1 : 0;
 }
 

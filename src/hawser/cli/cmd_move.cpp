@@ -9,7 +9,6 @@
 #include <vector>
 
 #include <fmt/format.h>
-#include <nlohmann/json.hpp>
 
 #include "hawser/cli/case_system.hpp"
 #include "hawser/cli/commands.hpp"
@@ -19,14 +18,13 @@
 #include "hawser/mooring/moves.hpp"
 #include "hawser/mooring/static_equilibrium.hpp"
 #include "hawser/report/equilibrium_report.hpp"
-#include "hawser/report/forces_report.hpp"
+#include "hawser/report/json.hpp"
 #include "hawser/report/move_report.hpp"
 
 namespace hawser::cli {
 
 namespace {
 
-constexpr int json_indent = 2;
 constexpr std::size_t planar_values = 3; ///< x1, x2, heading
 constexpr Eigen::Index heading = 5;
 
@@ -75,9 +73,7 @@ int run_move(const MoveArgs& args) {
     if (args.from_equilibrium) {
         const auto e = mooring::find_equilibrium(system);
         if (!e.ok()) {
-            fmt::print(stderr,
-                       "*** Equilibrium position not found ***\n{}\n",
-                       e.solution.ok() ? e.forces.message : e.solution.message);
+            std::cerr << report::equilibrium_not_found(e);
             return 1;
         }
         from = e.solution.pose;
@@ -112,19 +108,10 @@ int run_move(const MoveArgs& args) {
         e = mooring::find_equilibrium(moved, move.pose_after);
     }
 
-    if (args.json) {
-        auto j = report::move_json(move, six);
-        if (e) j["equilibrium"] = report::equilibrium_json(*e, six);
-        std::cout << j.dump(json_indent) << '\n';
-    } else {
-        std::cout << report::move_tables(move, six);
-        if (e) {
-            std::cout << '\n'
-                      << report::equilibrium_position_block(*e, six) << '\n'
-                      << report::line_tensions_table(e->forces.mooring) << '\n'
-                      << report::force_balance_table(e->forces, six);
-        }
-    }
+    if (args.json)
+        std::cout << report::dump(report::move_json(move, six, e));
+    else
+        std::cout << report::move_report(move, six, e);
 
     if (!args.write_mooring.empty() && move.ok()) {
         // The state the next analysis starts from: at the equilibrium when it was asked for

@@ -14,6 +14,7 @@
 #include "hawser/io/environment_line.hpp"
 #include "hawser/io/frequency_grid.hpp"
 #include "hawser/report/environment_report.hpp"
+#include "hawser/report/json.hpp"
 
 namespace hawser::cli {
 
@@ -23,8 +24,6 @@ namespace {
 /// the ISO spectrum's cut-off.
 constexpr std::string_view default_omega = "0.02:2.0:0.02";       // [rad/s]
 constexpr std::string_view default_frequency = "0.001:0.5:0.001"; // [Hz]
-/// JSON output indentation.
-constexpr int json_indent = 2;
 
 struct SpectrumArgs {
     std::string case_file;
@@ -60,12 +59,11 @@ int run_spectrum(const SpectrumArgs& args) {
         throw InputError({}, fmt::format("environment: {}", e.what()));
     }
     if (args.json)
-        std::cout << report::spectrum_json(summary).dump(json_indent) << '\n';
+        std::cout << report::dump(report::spectrum_json(summary));
     else if (args.csv)
         std::cout << report::spectrum_csv(summary);
     else
-        std::cout << report::environment_block(sea_state) << '\n'
-                  << report::spectrum_tables(summary);
+        std::cout << report::spectrum_report(sea_state, summary);
     return 0;
 }
 

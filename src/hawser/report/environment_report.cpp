@@ -235,6 +235,10 @@ std::string spectrum_tables(const env::SpectrumSummary& summary) {
     return text;
 }
 
+std::string spectrum_report(const env::SeaState& sea_state, const env::SpectrumSummary& summary) {
+    return environment_block(sea_state) + '\n' + spectrum_tables(summary);
+}
+
 std::string spectrum_csv(const env::SpectrumSummary& summary) {
     std::string text;
     if (summary.waves || summary.swell) {

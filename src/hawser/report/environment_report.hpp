@@ -3,6 +3,8 @@
 // description of the sea state, the spectra tables with their moments, their CSV and JSON forms.
 // Text in the manual's units (m, s, deg, m/s); CSV and JSON in SI with directions in degrees as
 // their keys say. Nothing is printed here.
+//
+// Writers of `hawser spectrum`: spectrum_report (text), spectrum_csv, spectrum_json.
 
 #include <string>
 
@@ -26,13 +28,17 @@ namespace hawser::report {
 /// parts present: moments, periods, the directional components, then the tabulated density.
 [[nodiscard]] std::string spectrum_tables(const env::SpectrumSummary& summary);
 
+/// The environment block of `sea_state`, a blank line, then the spectra tables of `summary`.
+[[nodiscard]] std::string spectrum_report(const env::SeaState& sea_state,
+                                          const env::SpectrumSummary& summary);
+
 /// CSV: `omega_rad_s,S_waves_m2s_rad,S_swell_m2s_rad` (absent parts left out) with one row per
 /// frequency; then, with wind, a blank line and `f_hz,S_wind_m2_s` rows. Numbers `%.9g`.
 [[nodiscard]] std::string spectrum_csv(const env::SpectrumSummary& summary);
 
 /// {"omega": [...], "waves": {"S": [...], "m0", "m1", "m2", "Tz", "Tm01", "Hm0", "Tp",
-/// "directions" (deg), "weights"}, "swell": {...}, "f": [...], "wind": {"S": [...], "U10",
-/// "speed", "reference_height", "variance"}}; SI, absent parts left out.
+/// "directions" (deg), "weights"}, "swell": {...}, "f": [...], "wind": {"S": [...],
+/// "U10", "speed", "reference_height", "variance"}}; SI, absent parts left out.
 [[nodiscard]] nlohmann::json spectrum_json(const env::SpectrumSummary& summary);
 
 } // namespace hawser::report

@@ -10,6 +10,7 @@
 
 #include "hawser/core/units.hpp"
 #include "hawser/report/force_columns.hpp"
+#include "hawser/report/forces_report.hpp"
 #include "hawser/report/json.hpp"
 #include "hawser/report/tables.hpp"
 
@@ -22,7 +23,6 @@ constexpr int value_decimals = 2;
 constexpr int force_width = 13;
 constexpr int force_decimals = 1;
 constexpr int name_width = 20;
-constexpr double full_circle_deg = 360.0;
 
 std::string metres(double v) {
     return fmt::format("{} m", fixed(v, value_width, value_decimals));
@@ -30,11 +30,6 @@ std::string metres(double v) {
 std::string degrees(double radians) {
     return fmt::format("{} deg", fixed(units::to_degrees(radians), value_width, value_decimals));
 }
-double bearing_deg(double radians) {
-    const double d = std::fmod(units::to_degrees(radians), full_circle_deg);
-    return d < 0.0 ? d + full_circle_deg : d;
-}
-
 std::optional<double> least_segment_factor(const mooring::LineForce& line) {
     std::optional<double> least;
     for (const auto& f : line.segment_safety_factors)
@@ -52,16 +47,6 @@ std::string force_row(std::string_view name, const Vec6& v, bool six_dof) {
         text += fixed(c.in_kilo(v[c.component]), force_width, force_decimals);
     });
     return text + '\n';
-}
-
-nlohmann::json components(const Vec6& v, bool six_dof) {
-    nlohmann::json a = nlohmann::json::array();
-    for_force_columns(six_dof, [&](const ForceColumn& c) { a.push_back(v[c.component]); });
-    return a;
-}
-
-nlohmann::json optional_number(const std::optional<double>& v) {
-    return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
 }
 
 } // namespace
@@ -172,12 +157,10 @@ std::string thruster_forces_table(const mooring::ThrustForces& thrust) {
     return text;
 }
 
-nlohmann::json equilibrium_json(const mooring::Equilibrium& e, bool six_dof) {
+nlohmann::json equilibrium_state_json(const mooring::Equilibrium& e, bool six_dof) {
     const auto& f = e.forces;
-    nlohmann::json order = nlohmann::json::array();
-    for_force_columns(six_dof, [&](const ForceColumn& c) { order.push_back(c.json); });
     const auto source = [&](const loads::SourceForce& s) {
-        return s.present ? components(s.force, six_dof) : nlohmann::json(nullptr);
+        return s.present ? force_components_json(s.force, six_dof) : nlohmann::json(nullptr);
     };
     nlohmann::json lines = nlohmann::json::array();
     for (const auto& line : f.mooring.lines) {
@@ -191,43 +174,65 @@ nlohmann::json equilibrium_json(const mooring::Equilibrium& e, bool six_dof) {
             l["horizontal_distance"] = s.horizontal_distance;
             l["azimuth_deg"] = bearing_deg(line.azimuth);
             l["regime"] = std::string(to_string(s.regime));
-            l["safety_factor"] = optional_number(line.safety_factor);
-            l["least_segment_safety_factor"] = optional_number(least_segment_factor(line));
+            l["safety_factor"] = optional_json(line.safety_factor);
+            l["least_segment_safety_factor"] = optional_json(least_segment_factor(line));
             if (!s.ok()) l["message"] = s.message;
         }
         lines.push_back(l);
     }
-    const Vec6& p = e.solution.pose;
     return {{"converged", e.ok()},
             {"message", e.solution.ok() && !f.ok ? f.message : e.solution.message},
             {"iterations", e.solution.iterations},
             {"residual", e.solution.residual_norm},
-            {"pose",
-             {{"x1", p[0]},
-              {"x2", p[1]},
-              {"x3", p[2]},
-              {"roll", p[3]},
-              {"pitch", p[4]},
-              {"heading", p[5]}}},
+            {"pose", pose_json(e.solution.pose)},
             {"offset", e.offset_distance},
             {"offset_direction_deg", units::to_degrees(e.offset_direction)},
             {"forces",
-             {{"order", order},
-              {"mooring", components(f.mooring.force, six_dof)},
-              {"thrusters", components(f.thrust.force, six_dof)},
+             {{"order", force_order_json(six_dof)},
+              {"mooring", force_components_json(f.mooring.force, six_dof)},
+              {"thrusters", force_components_json(f.thrust.force, six_dof)},
               {"wind", source(f.environment.wind)},
               {"current", source(f.environment.current)},
               {"wave_drift", source(f.environment.wave_drift)},
               {"fixed", source(f.environment.fixed)},
-              {"hydrostatic", components(f.hydrostatic, six_dof)},
-              {"total", components(f.total, six_dof)}}},
+              {"hydrostatic", force_components_json(f.hydrostatic, six_dof)},
+              {"total", force_components_json(f.total, six_dof)}}},
             {"lines", lines}};
+}
+
+nlohmann::json equilibrium_json(const mooring::Equilibrium& e,
+                                bool six_dof,
+                                const std::optional<mooring::ReferencePointForce>& point) {
+    auto j = equilibrium_state_json(e, six_dof);
+    j["reference_point"] = point ? reference_point_json(*point, six_dof) : nlohmann::json(nullptr);
+    return j;
+}
+
+std::string equilibrium_report(const mooring::Equilibrium& e,
+                               bool six_dof,
+                               const std::optional<mooring::ReferencePointForce>& point) {
+    std::string text = equilibrium_position_block(e, six_dof) + '\n';
+    if (point) text += reference_point_block(*point, six_dof) + '\n';
+    text += external_forces_table(external_forces(e.forces.environment, e.solution.pose, six_dof),
+                                  "ENVIRONMENTAL FORCES AT EQUILIBRIUM");
+    text += '\n';
+    text += line_tensions_table(e.forces.mooring) + '\n';
+    text += force_balance_table(e.forces, six_dof);
+    const auto thrusters = thruster_forces_table(e.forces.thrust);
+    if (!thrusters.empty()) text += '\n' + thrusters;
+    return text;
+}
+
+std::string equilibrium_not_found(const mooring::Equilibrium& e) {
+    return fmt::format("*** Equilibrium position not found ***\n{}\n",
+                       e.solution.ok() ? e.forces.message : e.solution.message);
 }
 
 namespace {
 
-double offset_bearing(const Vec3& offset) {
-    return offset.head<2>().norm() > 0.0 ? bearing_deg(std::atan2(offset.y(), offset.x())) : 0.0;
+/// The global direction of a horizontal offset [rad]; 0 without offset.
+double offset_direction(const Vec3& offset) {
+    return offset.head<2>().norm() > 0.0 ? std::atan2(offset.y(), offset.x()) : 0.0;
 }
 
 } // namespace
@@ -248,7 +253,8 @@ std::string reference_point_block(const mooring::ReferencePointForce& r, bool si
     text += labelled_line("Horizontal offset", metres(r.offset.head<2>().norm()));
     text += labelled_line(
         "Direction of offset",
-        fmt::format("{} deg", fixed(offset_bearing(r.offset), value_width, value_decimals)));
+        fmt::format("{} deg",
+                    fixed(bearing_deg(offset_direction(r.offset)), value_width, value_decimals)));
     return text;
 }
 
@@ -257,8 +263,8 @@ nlohmann::json reference_point_json(const mooring::ReferencePointForce& r, bool 
             {"position", {r.position.x(), r.position.y(), r.position.z()}},
             {"offset", {r.offset.x(), r.offset.y(), r.offset.z()}},
             {"horizontal_offset", r.offset.head<2>().norm()},
-            {"offset_direction_deg", offset_bearing(r.offset)},
-            {"force", components(r.force, six_dof)}};
+            {"offset_direction_deg", bearing_deg(offset_direction(r.offset))},
+            {"force", force_components_json(r.force, six_dof)}};
 }
 
 } // namespace hawser::report

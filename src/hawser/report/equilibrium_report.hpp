@@ -2,7 +2,11 @@
 // Tables of the equilibrium position (dialogue.md 5.9 item 5, 8.9): the position, the
 // environmental forces there, the line tensions with their safety factors, the force balance and
 // the thruster forces; and their JSON form in SI. Nothing is printed here.
+//
+// Writers of `hawser equilibrium`: equilibrium_report (text), equilibrium_json. The blocks and
+// equilibrium_state_json are their parts, which move_report and move_json share.
 
+#include <optional>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -10,6 +14,25 @@
 #include "hawser/mooring/static_equilibrium.hpp"
 
 namespace hawser::report {
+
+/// The equilibrium report: the position block, the reference point block (when there is a
+/// point), the environmental forces at equilibrium, the line tensions, the force balance and
+/// the thruster forces (when there are thrusters or an ATA), separated by blank lines.
+[[nodiscard]] std::string
+equilibrium_report(const mooring::Equilibrium& equilibrium,
+                   bool six_dof,
+                   const std::optional<mooring::ReferencePointForce>& reference_point);
+
+/// equilibrium_state_json plus "reference_point": reference_point_json, or null without a
+/// point.
+[[nodiscard]] nlohmann::json
+equilibrium_json(const mooring::Equilibrium& equilibrium,
+                 bool six_dof,
+                 const std::optional<mooring::ReferencePointForce>& reference_point);
+
+/// "*** Equilibrium position not found ***" and the solver's message (for stderr, by the
+/// analyses that cannot go on without the equilibrium).
+[[nodiscard]] std::string equilibrium_not_found(const mooring::Equilibrium& equilibrium);
 
 /// " * EQUILIBRIUM POSITION *": X1, X2 (Z, roll, pitch in 6-DOF), heading, offset and its
 /// direction; a failed solve prints "*** Equilibrium position not found ***" and the solver's
@@ -36,8 +59,8 @@ line_tensions_table(const mooring::MooringForce& mooring,
 /// "wave_drift", "fixed", "hydrostatic", "total"}, "lines": [{"line", "intact", "tension",
 /// "horizontal", "vertical", "horizontal_distance", "azimuth_deg", "safety_factor",
 /// "least_segment_safety_factor", "regime", "status"}]}; SI, vessel axes.
-[[nodiscard]] nlohmann::json equilibrium_json(const mooring::Equilibrium& equilibrium,
-                                              bool six_dof);
+[[nodiscard]] nlohmann::json equilibrium_state_json(const mooring::Equilibrium& equilibrium,
+                                                    bool six_dof);
 
 /// " * REFERENCE POINT *" (manual 3.4.3.8, 3.7.5): the point in vessel axes, its global position
 /// and its offset from its position at the initial pose, global axes (X3 in 6-DOF), and its

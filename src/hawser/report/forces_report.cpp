@@ -7,7 +7,9 @@
 #include <fmt/format.h>
 
 #include "hawser/core/units.hpp"
+#include "hawser/report/environment_report.hpp"
 #include "hawser/report/force_columns.hpp"
+#include "hawser/report/json.hpp"
 #include "hawser/report/tables.hpp"
 
 namespace hawser::report {
@@ -94,30 +96,20 @@ std::string external_forces_table(const ExternalForces& forces, std::string_view
     return text;
 }
 
+std::string forces_report(const env::SeaState& sea_state, const ExternalForces& forces) {
+    return environment_block(sea_state) + '\n' + external_forces_table(forces);
+}
+
 nlohmann::json external_forces_json(const ExternalForces& forces) {
-    const auto components = [&](const Vec6& v) {
-        nlohmann::json a = nlohmann::json::array();
-        for_force_columns(forces.six_dof,
-                          [&](const ForceColumn& c) { a.push_back(v[c.component]); });
-        return a;
-    };
-    nlohmann::json order = nlohmann::json::array();
-    for_force_columns(forces.six_dof, [&](const ForceColumn& c) { order.push_back(c.json); });
     nlohmann::json sources = nlohmann::json::object();
     for (const auto& r : forces.rows)
-        sources[r.key] = r.present ? components(r.force) : nlohmann::json(nullptr);
+        sources[r.key] =
+            r.present ? force_components_json(r.force, forces.six_dof) : nlohmann::json(nullptr);
     const Vec6 total = forces.total();
-    const auto& p = forces.pose;
-    return {{"order", order},
-            {"pose",
-             {{"x1", p[0]},
-              {"x2", p[1]},
-              {"x3", p[2]},
-              {"roll", p[3]},
-              {"pitch", p[4]},
-              {"heading", p[5]}}},
+    return {{"order", force_order_json(forces.six_dof)},
+            {"pose", pose_json(forces.pose)},
             {"sources", sources},
-            {"total", components(total)},
+            {"total", force_components_json(total, forces.six_dof)},
             {"horizontal_force", std::hypot(total[0], total[1])},
             {"direction_deg", units::to_degrees(forces.direction())},
             {"yaw_moment", total[5]},

@@ -3,6 +3,8 @@
 // wave drift, fixed force and thrusters at the vessel's pose in vessel axes, their total, and
 // the resultant's size and global direction. Text in kN and kNm; JSON in SI. Nothing is
 // printed here.
+//
+// Writers of `hawser forces`: forces_report (text), external_forces_json.
 
 #include <optional>
 #include <string>
@@ -12,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "hawser/core/vec.hpp"
+#include "hawser/env/sea_state.hpp"
 #include "hawser/loads/environment_forces.hpp"
 
 namespace hawser::report {
@@ -47,6 +50,11 @@ struct ExternalForces {
 /// the total, then "Total environmental force", its direction and the total yaw moment.
 [[nodiscard]] std::string external_forces_table(const ExternalForces& forces,
                                                 std::string_view title = "STATIC EXTERNAL FORCES");
+
+/// The environment block of `sea_state` (environment_block), a blank line, then
+/// external_forces_table of `forces`.
+[[nodiscard]] std::string forces_report(const env::SeaState& sea_state,
+                                        const ExternalForces& forces);
 
 /// {"order": [...], "pose": {...}, "sources": {"wind": [...], ...}, "total": [...],
 /// "horizontal_force", "direction_deg", "yaw_moment", "warnings": [...]}; forces in N and N m in

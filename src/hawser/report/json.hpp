@@ -1,31 +1,44 @@
 #pragma once
-// JSON forms of single-line results, in SI (N, m, rad), for the command line's JSON output.
+// What every JSON writer of report/ shares: the document text, and the JSON forms of the values
+// that several results carry (a pose, a force in the force tables' order, an optional number, the
+// names of the line solver's enums).
 
+#include <optional>
+#include <string>
 #include <string_view>
 
 #include <nlohmann/json.hpp>
 
+#include "hawser/core/vec.hpp"
 #include "hawser/line/catenary.hpp"
-#include "hawser/line/characteristic.hpp"
 
 namespace hawser::report {
+
+/// Indentation of every JSON document hawser writes.
+inline constexpr int json_indent = 2;
+
+/// The text of the JSON document `j`: indented by json_indent, ending in '\n'.
+[[nodiscard]] std::string dump(const nlohmann::json& j);
 
 /// "fully_suspended", "touchdown" or "slack".
 [[nodiscard]] std::string_view to_string(line::LineRegime regime) noexcept;
 /// "newton", "bracketing", "tension_given" or "table".
 [[nodiscard]] std::string_view to_string(line::LineMethod method) noexcept;
 
-/// One line's solution: `line`, the fairlead and anchor tensions and components, the distances,
-/// lengths and projections, `top_angle_from_vertical`, `joint_tensions` (anchor side first),
-/// `regime`, `stiffness` ([[dH/dx, dH/dz], [dV/dx, dV/dz]] in N/m), `iterations`, `residual` (m)
-/// and `method`. All values SI.
-[[nodiscard]] nlohmann::json line_solution_json(int line, const line::LineSolution& solution);
+/// {"x1", "x2", "x3", "roll", "pitch", "heading"} of a pose; SI (m, rad).
+[[nodiscard]] nlohmann::json pose_json(const Vec6& pose);
 
-/// A computed characteristic: `characteristic` (its number), `least_tension` and `levels`, each
-/// with `fairlead_depth`, `anchor_depth` and `rows` of the seven CharacteristicPoint quantities
-/// (`horizontal_distance`, `tension`, `horizontal`, `transverse`, `vertical`, `suspended_length`,
-/// `anchor_tension`). All values SI.
-[[nodiscard]] nlohmann::json
-characteristic_json(int number, const line::ComputedCharacteristic& characteristic);
+/// The names of the force components in the force tables' order: ["surge", "sway", "yaw"] in
+/// the 3-DOF model, all six in the 6-DOF model.
+[[nodiscard]] nlohmann::json force_order_json(bool six_dof);
+
+/// A force (vessel or global axes) in the order of force_order_json [N, N m].
+[[nodiscard]] nlohmann::json force_components_json(const Vec6& force, bool six_dof);
+
+/// [x, y, z].
+[[nodiscard]] nlohmann::json vec3_json(const Vec3& v);
+
+/// The number, or null.
+[[nodiscard]] nlohmann::json optional_json(const std::optional<double>& value);
 
 } // namespace hawser::report

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "hawser/core/units.hpp"
+#include "hawser/report/json.hpp"
 #include "hawser/report/tables.hpp"
 
 namespace hawser::report {
@@ -116,6 +117,48 @@ line_data_block(int line_number, const line::LineSolution& solution, std::string
     return text;
 }
 
+std::string lines_report(const std::vector<SolvedLine>& lines) {
+    std::string text;
+    for (const auto& l : lines)
+        text += line_data_block(l.number, l.solution, l.table ? "table" : "CAT") + '\n';
+    return text;
+}
+
+nlohmann::json lines_json(const std::vector<SolvedLine>& lines) {
+    nlohmann::json all = nlohmann::json::array();
+    for (const auto& l : lines)
+        all.push_back(line_solution_json(l.number, l.solution));
+    return {{"lines", all}};
+}
+
+nlohmann::json line_solution_json(int line, const line::LineSolution& s) {
+    const auto& K = s.stiffness;
+    return {
+        {"line", line},
+        {"fairlead_tension", s.fairlead_tension},
+        {"fairlead_horizontal", s.fairlead_horizontal},
+        {"fairlead_vertical", s.fairlead_vertical},
+        {"anchor_tension", s.anchor_tension},
+        {"anchor_horizontal", s.anchor_horizontal},
+        {"anchor_vertical", s.anchor_vertical},
+        {"horizontal_distance", s.horizontal_distance},
+        {"length_on_seabed", s.length_on_seabed},
+        {"suspended_length", s.suspended_length},
+        {"top_angle_from_vertical", s.top_angle_from_vertical},
+        {"joint_tensions", s.joint_tensions},
+        {"vertical_span", s.vertical_span},
+        {"suspended_horizontal", s.suspended_horizontal},
+        {"suspended_vertical", s.suspended_vertical},
+        {"regime", std::string(to_string(s.regime))},
+        {"stiffness", {{K(0, 0), K(0, 1)}, {K(1, 0), K(1, 1)}}},
+        {"iterations", s.iterations},
+        {"residual", s.residual},
+        {"method", std::string(to_string(s.method))},
+        {"status", std::string(hawser::to_string(s.status))},
+        {"message", s.message},
+    };
+}
+
 std::string characteristic_table(int characteristic_number,
                                  const line::ComputedCharacteristic& characteristic) {
     std::string text = characteristic_title(characteristic_number);
@@ -150,6 +193,39 @@ std::string characteristic_csv(const std::vector<line::CharacteristicPoint>& row
     std::string csv{characteristic_csv_header};
     append_csv_rows(csv, 1, rows);
     return csv;
+}
+
+nlohmann::json characteristic_json(int number, const line::ComputedCharacteristic& characteristic) {
+    auto levels = nlohmann::json::array();
+    for (const auto& level : characteristic.levels) {
+        auto rows = nlohmann::json::array();
+        for (const auto& p : level.rows) {
+            rows.push_back({
+                {"horizontal_distance", p.horizontal_distance},
+                {"tension", p.tension},
+                {"horizontal", p.horizontal},
+                {"transverse", p.transverse},
+                {"vertical", p.vertical},
+                {"suspended_length", p.suspended_length},
+                {"anchor_tension", p.anchor_tension},
+            });
+        }
+        levels.push_back({{"fairlead_depth", level.fairlead_depth},
+                          {"anchor_depth", level.anchor_depth},
+                          {"rows", std::move(rows)}});
+    }
+    return {{"characteristic", number},
+            {"least_tension", characteristic.least_tension},
+            {"levels", std::move(levels)}};
+}
+
+nlohmann::json characteristic_json(int number,
+                                   const std::vector<line::CharacteristicPoint>& rows,
+                                   double fairlead_depth) {
+    line::ComputedCharacteristic given;
+    given.levels.push_back({fairlead_depth, fairlead_depth, rows});
+    given.status = SolveStatus::converged;
+    return characteristic_json(number, given);
 }
 
 std::string line_profile_csv(const std::vector<line::ProfilePoint>& profile) {

@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "hawser/core/units.hpp"
+#include "hawser/report/json.hpp"
 #include "hawser/report/tables.hpp"
 
 namespace hawser::report {
@@ -225,22 +226,18 @@ std::string complex_pair(std::complex<double> z) {
 
 // --- JSON ---------------------------------------------------------------------------------
 
-nlohmann::json optional_number(const std::optional<double>& v) {
-    return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
-}
-
 nlohmann::json wf_json(const response::WfResponseStatistics& s) {
     return {{"std", s.position.sigma},
             {"std_velocity", s.velocity.sigma},
             {"std_acceleration", s.acceleration.sigma},
             {"significant", s.position.significant},
-            {"Tz", optional_number(s.position.zero_crossing_period)},
+            {"Tz", optional_json(s.position.zero_crossing_period)},
             {"max", s.position.extreme.value}};
 }
 
 nlohmann::json wf_details_json(const response::WfResponseStatistics& s) {
     return {{"spectral_width", s.position.spectral_width},
-            {"Tz_velocity", optional_number(s.velocity.zero_crossing_period)},
+            {"Tz_velocity", optional_json(s.velocity.zero_crossing_period)},
             {"max_velocity", s.velocity.extreme.value},
             {"max_acceleration", s.acceleration.extreme.value},
             {"cycles", s.position.extreme.cycles},
@@ -253,7 +250,7 @@ nlohmann::json lf_json(const response::LfResponseStatistics& s) {
             {"std_wave", s.wave.sigma},
             {"std_wind", s.wind.sigma},
             {"significant", s.significant},
-            {"Tz", optional_number(s.zero_crossing_period)},
+            {"Tz", optional_json(s.zero_crossing_period)},
             {"max_rayleigh", s.max_rayleigh},
             {"max_non_gaussian", s.max_non_gaussian},
             {"max", s.max}};
@@ -261,8 +258,8 @@ nlohmann::json lf_json(const response::LfResponseStatistics& s) {
 
 nlohmann::json lf_details_json(const response::LfResponseStatistics& s) {
     const auto& g = s.non_gaussian;
-    return {{"Tz_wave", optional_number(s.wave.zero_crossing_period)},
-            {"Tz_wind", optional_number(s.wind.zero_crossing_period)},
+    return {{"Tz_wave", optional_json(s.wave.zero_crossing_period)},
+            {"Tz_wind", optional_json(s.wind.zero_crossing_period)},
             {"max_wave_rayleigh", s.wave.extreme.value},
             {"max_wind", s.wind.extreme.value},
             {"max_wave_non_gaussian", g.extreme.value},
@@ -278,7 +275,7 @@ nlohmann::json lf_details_json(const response::LfResponseStatistics& s) {
 nlohmann::json response_json(const ResponseStatistics& s) {
     return {{"wf", s.wf ? wf_json(*s.wf) : nlohmann::json(nullptr)},
             {"lf", s.lf ? lf_json(*s.lf) : nlohmann::json(nullptr)},
-            {"max", optional_number(s.total_max)}};
+            {"max", optional_json(s.total_max)}};
 }
 
 nlohmann::json matrix_json(const Eigen::MatrixXd& m) {
@@ -304,10 +301,6 @@ nlohmann::json dofs_json(const std::vector<int>& dofs) {
     for (const int d : dofs)
         a.push_back(component(static_cast<std::size_t>(d)).json);
     return a;
-}
-
-nlohmann::json vec3_json(const Vec3& v) {
-    return nlohmann::json::array({v[0], v[1], v[2]});
 }
 
 } // namespace
@@ -709,9 +702,22 @@ std::string motion_report(const MotionResult& r, const MotionReportOptions& opti
     return text;
 }
 
-nlohmann::json motion_json(const MotionResult& r, const MotionReportOptions& options) {
+std::string lf_not_converged(const MotionResult& r) {
+    if (!r.lf || r.lf->ok()) return {};
+    return fmt::format(
+        "LF analysis did not converge ({}): {}\n", to_string(r.lf->status), r.lf->message);
+}
+
+nlohmann::json motion_json(const MotionResult& r,
+                           const MotionReportOptions& options,
+                           const mooring::Equilibrium* equilibrium) {
     const auto& o = r.options;
     nlohmann::json j;
+    j["equilibrium"] = equilibrium
+                           ? nlohmann::json{{"converged", equilibrium->ok()},
+                                            {"iterations", equilibrium->solution.iterations},
+                                            {"residual", equilibrium->solution.residual_norm}}
+                           : nlohmann::json(nullptr);
     nlohmann::json wf = nlohmann::json::object();
     nlohmann::json wf_details = nlohmann::json::object();
     nlohmann::json lf = nlohmann::json::object();
@@ -737,7 +743,7 @@ nlohmann::json motion_json(const MotionResult& r, const MotionReportOptions& opt
         for (const auto& m : r.lf->response.eigensystem.modes)
             eigen.push_back({{"real", m.eigenvalue.real()},
                              {"imag", m.eigenvalue.imag()},
-                             {"period", optional_number(m.natural_period)},
+                             {"period", optional_json(m.natural_period)},
                              {"damping_ratio", m.damping_ratio}});
     j["lf_eigen"] = eigen;
     j["total"] = total;
@@ -758,19 +764,13 @@ nlohmann::json motion_json(const MotionResult& r, const MotionReportOptions& opt
         {"lf_omega_max", o.lf_analysis.grid.omega_max},
         {"lf_base_points", o.lf_analysis.grid.base_points},
         {"point", o.point ? vec3_json(*o.point) : nlohmann::json(nullptr)},
-        {"direction", optional_number(o.direction)},
+        {"direction", optional_json(o.direction)},
         {"wave_drift_damping",
          options.wave_drift_damping.empty() ? nlohmann::json(nullptr)
                                             : nlohmann::json(options.wave_drift_damping)},
         {"gravity", r.gravity}};
     j["six_dof"] = r.six_dof;
-    const Vec6& p = r.mean_pose;
-    j["mean_pose"] = {{"x1", p[0]},
-                      {"x2", p[1]},
-                      {"x3", p[2]},
-                      {"roll", p[3]},
-                      {"pitch", p[4]},
-                      {"heading", p[5]}};
+    j["mean_pose"] = pose_json(r.mean_pose);
     j["wf_details"] = wf_details;
     j["lf_details"] = lf_details;
     if (r.wf_grid)
@@ -833,7 +833,7 @@ nlohmann::json motion_json(const MotionResult& r, const MotionReportOptions& opt
             s[component(i).json] = {{"std", f.sigma},
                                     {"std_wf", f.sigma_wf},
                                     {"std_lf", f.sigma_lf},
-                                    {"Tz", optional_number(f.zero_crossing_period)},
+                                    {"Tz", optional_json(f.zero_crossing_period)},
                                     {"max", f.extreme.value}};
         }
         j["specific_force"] = s;

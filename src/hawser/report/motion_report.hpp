@@ -5,12 +5,15 @@
 // every fairlead along its line, the specific force, the LF model matrices with their parts, the
 // eigensystem and the LF iteration history; and their JSON form in SI (m, rad, s). Translations
 // are printed in m, angles in degrees. Nothing is printed here.
+//
+// Writers of `hawser motion`: motion_report (text), motion_json.
 
 #include <string>
 
 #include <nlohmann/json.hpp>
 
 #include "hawser/loads/environment_forces.hpp"
+#include "hawser/mooring/static_equilibrium.hpp"
 #include "hawser/response/motion.hpp"
 
 namespace hawser::report {
@@ -95,9 +98,15 @@ struct MotionReportOptions {
 /// "lf_eigen": [{"real", "imag", "period", "damping_ratio"}], "total": {"surge": {"max"}, ...},
 /// "options": {...}, "six_dof", "mean_pose", "wf_details", "lf_details", "wf_grid", "lf_status",
 /// "lf_iterations", "point", "direction", "fairleads", "specific_force", "warnings"; with
-/// `matrices` also "matrices": {"dofs", "M", "C", "K", "parts", "eigenvectors"}}. SI: m, rad, s;
-/// an absent Tz or period is null.
+/// `matrices` also "matrices": {"dofs", "M", "C", "K", "parts", "eigenvectors"}}, and
+/// "equilibrium": {"converged", "iterations", "residual"} of the equilibrium the motion is about
+/// (null when not given). SI: m, rad, s; an absent Tz or period is null.
 [[nodiscard]] nlohmann::json motion_json(const response::MotionResult& result,
-                                         const MotionReportOptions& options = {});
+                                         const MotionReportOptions& options = {},
+                                         const mooring::Equilibrium* equilibrium = nullptr);
+
+/// "LF analysis did not converge (<status>): <message>" (for stderr); empty when the LF analysis
+/// was not run or converged.
+[[nodiscard]] std::string lf_not_converged(const response::MotionResult& result);
 
 } // namespace hawser::report

@@ -5,21 +5,16 @@
 #include <fmt/format.h>
 
 #include "hawser/core/units.hpp"
-#include "hawser/report/force_columns.hpp"
+#include "hawser/report/equilibrium_report.hpp"
+#include "hawser/report/json.hpp"
 #include "hawser/report/tables.hpp"
 
 namespace hawser::report {
 
 namespace {
 
-constexpr double full_circle_deg = 360.0;
 constexpr int value_width = 9;
 constexpr int value_decimals = 2;
-
-double bearing_deg(double radians) {
-    const double d = std::fmod(units::to_degrees(radians), full_circle_deg);
-    return d < 0.0 ? d + full_circle_deg : d;
-}
 
 std::string pose_pair(double before, double after, std::string_view unit) {
     return fmt::format("{} -> {} {}",
@@ -28,23 +23,7 @@ std::string pose_pair(double before, double after, std::string_view unit) {
                        unit);
 }
 
-nlohmann::json force_components(const Vec6& v, bool six_dof) {
-    nlohmann::json a = nlohmann::json::array();
-    for_force_columns(six_dof, [&](const ForceColumn& c) { a.push_back(v[c.component]); });
-    return a;
-}
-
-} // namespace
-
-nlohmann::json pose_json(const Vec6& p) {
-    return {{"x1", p[0]},
-            {"x2", p[1]},
-            {"x3", p[2]},
-            {"roll", p[3]},
-            {"pitch", p[4]},
-            {"heading", p[5]}};
-}
-
+/// The move's own tables (without the equilibrium after it).
 std::string move_tables(const mooring::MoveResult& r, bool six_dof) {
     std::string text;
     if (!r.ok()) text += fmt::format(" *** Move not completed ***\n {}\n", r.message);
@@ -100,7 +79,24 @@ std::string move_tables(const mooring::MoveResult& r, bool six_dof) {
     return text;
 }
 
-nlohmann::json move_json(const mooring::MoveResult& r, bool six_dof) {
+} // namespace
+
+std::string move_report(const mooring::MoveResult& r,
+                        bool six_dof,
+                        const std::optional<mooring::Equilibrium>& e) {
+    std::string text = move_tables(r, six_dof);
+    if (e) {
+        text += '\n';
+        text += equilibrium_position_block(*e, six_dof) + '\n';
+        text += line_tensions_table(e->forces.mooring) + '\n';
+        text += force_balance_table(e->forces, six_dof);
+    }
+    return text;
+}
+
+nlohmann::json move_json(const mooring::MoveResult& r,
+                         bool six_dof,
+                         const std::optional<mooring::Equilibrium>& e) {
     nlohmann::json lines = nlohmann::json::array();
     for (const auto& m : r.moves) {
         nlohmann::json l = {{"line", m.number},
@@ -118,26 +114,26 @@ nlohmann::json move_json(const mooring::MoveResult& r, bool six_dof) {
                             {"winch_change", m.winch_change},
                             {"winch_run", m.winch_run},
                             {"status", std::string(to_string(m.status))}};
-        l["safety_factor"] = m.safety_factor ? nlohmann::json(*m.safety_factor) : nullptr;
+        l["safety_factor"] = optional_json(m.safety_factor);
         if (!m.ok()) {
             l["message"] = m.message;
             l["residual"] = m.residual;
         }
         lines.push_back(l);
     }
-    nlohmann::json order = nlohmann::json::array();
-    for_force_columns(six_dof, [&](const ForceColumn& c) { order.push_back(c.json); });
-    return {{"mode", std::string(mooring::to_string(r.mode))},
-            {"converged", r.ok()},
-            {"message", r.message},
-            {"iterations", r.iterations},
-            {"residual", r.residual},
-            {"pose_before", pose_json(r.pose_before)},
-            {"pose_after", pose_json(r.pose_after)},
-            {"force_order", order},
-            {"force_before", force_components(r.force_before.force, six_dof)},
-            {"force_after", force_components(r.force_after.force, six_dof)},
-            {"lines", lines}};
+    nlohmann::json j = {{"mode", std::string(mooring::to_string(r.mode))},
+                        {"converged", r.ok()},
+                        {"message", r.message},
+                        {"iterations", r.iterations},
+                        {"residual", r.residual},
+                        {"pose_before", pose_json(r.pose_before)},
+                        {"pose_after", pose_json(r.pose_after)},
+                        {"force_order", force_order_json(six_dof)},
+                        {"force_before", force_components_json(r.force_before.force, six_dof)},
+                        {"force_after", force_components_json(r.force_after.force, six_dof)},
+                        {"lines", lines}};
+    if (e) j["equilibrium"] = equilibrium_state_json(*e, six_dof);
+    return j;
 }
 
 } // namespace hawser::report

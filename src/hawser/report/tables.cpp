@@ -1,8 +1,11 @@
 #include "hawser/report/tables.hpp"
 
+#include <cmath>
 #include <string>
 
 #include <fmt/format.h>
+
+#include "hawser/core/units.hpp"
 
 namespace hawser::report {
 
@@ -10,6 +13,7 @@ namespace {
 constexpr std::size_t dots_end_column = colon_column - 2; // the dots stop one blank before ':'
 constexpr int value_width = 8;                            // F8.2
 constexpr int value_decimals = 2;
+constexpr double full_circle_deg = 360.0;
 } // namespace
 
 std::string title_block(std::string_view title) {
@@ -51,6 +55,18 @@ std::string labelled_value(std::string_view label, double value, std::string_vie
         text += unit;
     }
     return labelled_line(label, text);
+}
+
+double bearing_deg(double radians) {
+    const double d = std::fmod(units::to_degrees(radians), full_circle_deg);
+    return d < 0.0 ? d + full_circle_deg : d;
+}
+
+std::string warning_lines(const std::vector<std::string>& warnings) {
+    std::string text;
+    for (const auto& w : warnings)
+        text += fmt::format("warning: {}\n", w);
+    return text;
 }
 
 } // namespace hawser::report

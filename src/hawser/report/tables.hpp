@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace hawser::report {
 
@@ -28,5 +29,11 @@ inline constexpr std::size_t colon_column = 48;
 /// labelled_line(label, "<F8.2 value> <unit>"), or without the unit when `unit` is empty.
 [[nodiscard]] std::string
 labelled_value(std::string_view label, double value, std::string_view unit);
+
+/// A direction `radians` as a bearing in degrees, in [0, 360).
+[[nodiscard]] double bearing_deg(double radians);
+
+/// "warning: <w>\n" for each of `warnings` (for stderr); empty without warnings.
+[[nodiscard]] std::string warning_lines(const std::vector<std::string>& warnings);
 
 } // namespace hawser::report

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "hawser/core/units.hpp"
+#include "hawser/report/environment_report.hpp"
 #include "hawser/report/forces_report.hpp"
 
 namespace hawser::report {
@@ -74,6 +75,14 @@ TEST(ExternalForcesJson, SiComponentsInTheOrderItNames) {
     EXPECT_TRUE(j.at("sources").at("wave_drift").is_null());
     EXPECT_DOUBLE_EQ(j.at("total")[0].get<double>(), 150e3);
     EXPECT_EQ(j.at("warnings").size(), 1u);
+}
+
+TEST(ForcesReport, TheEnvironmentThenTheTable) {
+    env::SeaState sea;
+    sea.current.speed = 0.8;
+    const auto forces = external_forces(sample(), Vec6::Zero(), false);
+    EXPECT_EQ(forces_report(sea, forces),
+              environment_block(sea) + '\n' + external_forces_table(forces));
 }
 
 } // namespace

@@ -385,6 +385,20 @@ TEST(LineSolutionJson, RegimeNames) {
     EXPECT_EQ(line_solution_json(1, s)["method"], "tension_given");
 }
 
+TEST(LinesReport, EveryLinesBlockAndTheJsonList) {
+    const auto s = line::solve_line_ends(composite_line(), composite_ends);
+    ASSERT_TRUE(s.ok()) << s.message;
+    const std::vector<SolvedLine> lines = {{3, s, false}, {8, s, true}};
+    EXPECT_EQ(lines_report(lines),
+              line_data_block(3, s, "CAT") + '\n' + line_data_block(8, s, "table") + '\n');
+    const auto j = lines_json(lines);
+    ASSERT_EQ(j.size(), 1u);
+    ASSERT_EQ(j.at("lines").size(), 2u);
+    EXPECT_EQ(j["lines"][0], line_solution_json(3, s));
+    EXPECT_EQ(j["lines"][1], line_solution_json(8, s));
+    EXPECT_EQ(lines_json({}).dump(), R"({"lines":[]})");
+}
+
 // ---------------------------------------------------------------------------------------------
 // Characteristics
 
@@ -555,6 +569,20 @@ TEST_F(CharacteristicReport, JsonIsSI) {
             EXPECT_DOUBLE_EQ(row["anchor_tension"].get<double>(), p.anchor_tension);
         }
     }
+}
+
+TEST(CharacteristicJson, DirectTableIsOneLevelAtTheFairleadDepth) {
+    const std::vector<line::CharacteristicPoint> rows = {
+        {1500.0, 1.2e6, 1.0e6, 0.0, 6.6e5, 700.0, 8.0e5},
+        {1600.0, 2.0e6, 1.8e6, 0.0, 8.7e5, 800.0, 1.6e6}};
+    const auto j = characteristic_json(5, rows, 20.0);
+    EXPECT_EQ(j["characteristic"].get<int>(), 5);
+    EXPECT_EQ(j["least_tension"].get<double>(), 0.0);
+    ASSERT_EQ(j["levels"].size(), 1u);
+    EXPECT_EQ(j["levels"][0]["fairlead_depth"].get<double>(), 20.0);
+    EXPECT_EQ(j["levels"][0]["anchor_depth"].get<double>(), 20.0);
+    ASSERT_EQ(j["levels"][0]["rows"].size(), 2u);
+    EXPECT_EQ(j["levels"][0]["rows"][1]["tension"].get<double>(), 2.0e6); // N, as given
 }
 
 // ---------------------------------------------------------------------------------------------

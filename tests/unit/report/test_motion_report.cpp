@@ -240,6 +240,20 @@ TEST(MotionReport, AFailedLfAnalysisSaysSo) {
     EXPECT_FALSE(j["lf_status"]["converged"].get<bool>());
     EXPECT_EQ(j["lf_status"]["status"], "max_iterations");
     EXPECT_TRUE(j["total"].empty());
+    EXPECT_EQ(lf_not_converged(r),
+              "LF analysis did not converge (max_iterations): LF iteration: change 0.2 after 50 "
+              "iterations\n");
+    EXPECT_TRUE(lf_not_converged(sample()).empty());
+}
+
+TEST(MotionJson, TheEquilibriumItIsAbout) {
+    EXPECT_TRUE(motion_json(sample()).at("equilibrium").is_null());
+    mooring::Equilibrium e;
+    e.solution.status = SolveStatus::converged;
+    e.solution.iterations = 7;
+    e.solution.residual_norm = 0.25;
+    EXPECT_EQ(motion_json(sample(), {}, &e).at("equilibrium").dump(),
+              R"({"converged":true,"iterations":7,"residual":0.25})");
 }
 
 TEST(MotionReport, TotalTableHasTheComponentsWithBothParts) {

@@ -1,0 +1,114 @@
+#include "hawser/report/transient_report.hpp"
+
+#include <algorithm>
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include "hawser/core/units.hpp"
+
+namespace hawser::report {
+
+namespace {
+
+constexpr std::size_t rule_width = 70;
+
+double largest_tension(const mooring::TransientResult& r, std::size_t step) {
+    double most = 0.0;
+    for (const auto& line : r.tensions)
+        most = std::max(most, line[step]);
+    return most;
+}
+
+} // namespace
+
+std::string point_motion_block(const Vec3& point, const mooring::PointMotionSummary& m) {
+    const Vec3& f = m.fixed_point;
+    std::string text =
+        fmt::format(" TRANSIENT MOTION OF POINT ({:7.2f},{:7.2f},{:7.2f}) (m) IN THE VESSEL\n",
+                    point.x(),
+                    point.y(),
+                    point.z());
+    text += " " + std::string(rule_width, '-') + "\n";
+    text += fmt::format(" Maximum offset in direction {:6.1f} deg : {:9.2f} m, after {:7.1f} s\n",
+                        units::to_degrees(m.direction),
+                        m.max_offset_along.value,
+                        m.max_offset_along.time);
+    const auto distance = [&](const char* which, const mooring::TransientExtreme& e) {
+        return fmt::format(" {} distance from point ({:7.2f} m,{:7.2f} m,{:7.2f} m) : {:9.2f} m, "
+                           "after {:7.1f} s\n",
+                           which,
+                           f.x(),
+                           f.y(),
+                           f.z(),
+                           e.value,
+                           e.time);
+    };
+    text += distance("Maximum", m.max_distance);
+    text += distance("Minimum", m.min_distance);
+    return text;
+}
+
+std::string transient_report(const mooring::TransientResult& r,
+                             const mooring::TransientOptions& o) {
+    std::string text = " * TRANSIENT MOTION *\n";
+    text += fmt::format(" Broken lines: {}\n", fmt::join(o.broken_lines, ", "));
+    text += fmt::format(
+        " Maximum tension ........................... : {:8.1f} kN, line {} at {:.1f} s\n",
+        r.max_tension.value / units::kN,
+        r.max_tension.line,
+        r.max_tension.time);
+    if (r.min_safety_factor.line != 0)
+        text += fmt::format(
+            " Minimum safety factor ..................... : {:8.2f}, line {} at {:.1f} s\n",
+            r.min_safety_factor.value,
+            r.min_safety_factor.line,
+            r.min_safety_factor.time);
+    text += fmt::format(" Maximum offset from the start ............. : {:8.2f} m at {:.1f} s\n",
+                        r.max_offset.value,
+                        r.max_offset.time);
+    if (!r.time.empty()) text += '\n' + point_motion_block(o.point, r.point_motion) + '\n';
+    text += "   Time (s)  X1 (m)    X2 (m)  Heading (deg)  Max tension (kN)  Point X1 (m)  "
+            "Point X2 (m)\n";
+    for (std::size_t k = 0; k < r.time.size(); ++k)
+        text +=
+            fmt::format(" {:>10.1f} {:>8.2f} {:>9.2f} {:>14.2f} {:>17.1f} {:>13.2f} {:>13.2f}\n",
+                        r.time[k],
+                        r.pose[k][0],
+                        r.pose[k][1],
+                        units::to_degrees(r.pose[k][5]),
+                        largest_tension(r, k) / units::kN,
+                        r.point[k].x(),
+                        r.point[k].y());
+    return text;
+}
+
+std::string transient_csv(const mooring::TransientResult& r) {
+    std::string text = "time_s,x1_m,x2_m,heading_deg";
+    for (const int n : r.line_numbers)
+        text += fmt::format(",tension_line{}_N", n);
+    text += ",point_x1_m,point_x2_m,point_x3_m\n";
+    for (std::size_t k = 0; k < r.time.size(); ++k) {
+        text += fmt::format("{:.9g},{:.9g},{:.9g},{:.9g}",
+                            r.time[k],
+                            r.pose[k][0],
+                            r.pose[k][1],
+                            units::to_degrees(r.pose[k][5]));
+        for (const auto& line : r.tensions)
+            text += fmt::format(",{:.9g}", line[k]);
+        text +=
+            fmt::format(",{:.9g},{:.9g},{:.9g}\n", r.point[k].x(), r.point[k].y(), r.point[k].z());
+    }
+    return text;
+}
+
+std::string final_position_note(const Vec6& pose, std::string_view file) {
+    return fmt::format(
+        "vessel kept at its last position ({:.2f} m N, {:.2f} m E, {:.2f} deg): {}\n",
+        pose[0],
+        pose[1],
+        units::to_degrees(pose[5]),
+        file);
+}
+
+} // namespace hawser::report

@@ -1,0 +1,35 @@
+#pragma once
+// Tables of the transient motion after lines break (manual 2.5.2, 3.7.10; dialogue.md 8.6): the
+// extremes of the run, the motion of the followed point and the time series; their CSV form.
+// Text in kN, m and degrees; CSV in the units its header names. Nothing is printed here.
+//
+// Writers of `hawser transient`: transient_report (text), transient_csv.
+
+#include <string>
+#include <string_view>
+
+#include "hawser/core/vec.hpp"
+#include "hawser/mooring/transient.hpp"
+
+namespace hawser::report {
+
+/// " * TRANSIENT MOTION *": the broken lines, the largest tension, the least safety factor and
+/// the largest offset with their times; the point block (point_motion_block) when the run has
+/// steps; then the time series (time, X1, X2, heading, largest tension, the point's X1 and X2).
+[[nodiscard]] std::string transient_report(const mooring::TransientResult& result,
+                                           const mooring::TransientOptions& options);
+
+/// The manual's PRINT RESULTS of TRANSIENT MOTION OF SELECTED POINT (dialogue.md 8.6): the
+/// point, its largest offset along the direction, and its largest and least distance from the
+/// fixed point, each with its time.
+[[nodiscard]] std::string point_motion_block(const Vec3& point,
+                                             const mooring::PointMotionSummary& motion);
+
+/// CSV `time_s,x1_m,x2_m,heading_deg,tension_line<n>_N...,point_x1_m,point_x2_m,point_x3_m`, one
+/// row per step, `%.9g`.
+[[nodiscard]] std::string transient_csv(const mooring::TransientResult& result);
+
+/// "vessel kept at its last position (X1 m N, X2 m E, heading deg): <file>" (for stderr).
+[[nodiscard]] std::string final_position_note(const Vec6& pose, std::string_view file);
+
+} // namespace hawser::report
