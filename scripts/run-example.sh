@@ -80,11 +80,12 @@ assert len(waves["S"]) == len(spectrum["omega"]) and waves["m0"] > 0
 forces = json.load(open(f"{out}/forces.json"))
 for source in ("wind", "current", "wave_drift"):
     assert forces["sources"][source] is not None, f"{source} force missing"
-print(f"hawser: external force {forces['horizontal_force'] / 1e3:.0f} kN towards {forces['direction_deg']:.1f} deg")
+print(f"hawser: external force {forces['horizontal_force'] / 1e3:.0f} kN towards "
+      f"{math.degrees(forces['direction']):.1f} deg")
 eq = json.load(open(f"{out}/equilibrium.json"))
 assert eq["converged"], eq["message"]
 least = min(l["safety_factor"] for l in eq["lines"] if l["intact"])
-print(f"hawser: equilibrium offset {eq['offset']:.2f} m towards {eq['offset_direction_deg']:.1f} deg; "
+print(f"hawser: equilibrium offset {eq['offset']:.2f} m towards {math.degrees(eq['offset_direction']):.1f} deg; "
       f"largest tension {max(l['tension'] for l in eq['lines']) / 1e3:.0f} kN, least safety factor {least:.2f}")
 move = json.load(open(f"{out}/move-winches.json"))
 assert move["converged"], move["message"]

@@ -21,7 +21,7 @@ assert d["sources"]["wind"] is None and d["sources"]["wave_drift"] is None
 total = [f + t for f, t in zip(d["sources"]["fixed"], d["sources"]["thrusters"])]
 assert all(abs(a - b) <= 1e-9 * 1e6 for a, b in zip(total, d["total"])), (total, d["total"])
 north, east = c * total[0] - s * total[1], s * total[0] + c * total[1]
-assert abs(math.degrees(math.atan2(east, north)) % 360 - d["direction_deg"]) < 1e-9
+assert abs(math.atan2(east, north) % (2 * math.pi) - d["direction"]) < 1e-11
 assert d["warnings"], "the missing vessel must be mentioned"
 PY
 text=$("$hawser" forces "$case_file" 2> /dev/null) || fail "forces failed"

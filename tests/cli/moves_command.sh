@@ -93,10 +93,11 @@ PY
 # Yaw restoring: turning the vessel is resisted.
 yaw=$("$hawser" restoring "$case_file" --yaw=-2,0,2 --json) || fail "yaw restoring failed"
 python3 - "$yaw" <<'PY' || fail "wrong yaw restoring"
-import json, sys
+import json, math, sys
 y = json.loads(sys.argv[1])
 m = [f[2] for f in y["force"]]
-assert y["rotation_deg"] == [-2, 0, 2]
+# The rotations in rad, as given in degrees: agreement to rounding.
+assert all(abs(r - math.radians(d)) < 1e-15 for r, d in zip(y["rotation"], (-2, 0, 2))), y["rotation"]
 assert m[2] - m[1] < 0 and m[0] - m[1] > 0, m
 PY
 "$hawser" restoring "$case_file" --yaw 0:4:2 --csv | head -1 | grep -q "^rotation_deg,surge_N,sway_N,yaw_Nm" ||

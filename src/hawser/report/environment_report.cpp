@@ -125,9 +125,6 @@ std::string wave_system_block(std::string_view title,
 }
 
 nlohmann::json wave_system_json(const env::WaveSystemSummary& s) {
-    nlohmann::json directions = nlohmann::json::array();
-    for (const double d : s.directions)
-        directions.push_back(units::to_degrees(d));
     nlohmann::json j = {{"S", s.density},
                         {"m0", s.m0},
                         {"m1", s.m1},
@@ -135,7 +132,7 @@ nlohmann::json wave_system_json(const env::WaveSystemSummary& s) {
                         {"Tz", s.Tz},
                         {"Tm01", s.Tm01},
                         {"Hm0", s.Hm0},
-                        {"directions", directions},
+                        {"directions", s.directions},
                         {"weights", s.weights}};
     if (s.peak) j["Tp"] = s.peak->period();
     return j;

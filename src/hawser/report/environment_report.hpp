@@ -1,8 +1,8 @@
 #pragma once
 // Presentation of the environment (manual 3.4.2: the environment listing and LIST SPECTRA): a
 // description of the sea state, the spectra tables with their moments, their CSV and JSON forms.
-// Text in the manual's units (m, s, deg, m/s); CSV and JSON in SI with directions in degrees as
-// their keys say. Nothing is printed here.
+// Text in the manual's units (m, s, deg, m/s); CSV and JSON in SI (directions in rad). Nothing
+// is printed here.
 //
 // Writers of `hawser spectrum`: spectrum_report (text), spectrum_csv, spectrum_json.
 
@@ -37,7 +37,7 @@ namespace hawser::report {
 [[nodiscard]] std::string spectrum_csv(const env::SpectrumSummary& summary);
 
 /// {"omega": [...], "waves": {"S": [...], "m0", "m1", "m2", "Tz", "Tm01", "Hm0", "Tp",
-/// "directions" (deg), "weights"}, "swell": {...}, "f": [...], "wind": {"S": [...],
+/// "directions" (going-to, rad), "weights"}, "swell": {...}, "f": [...], "wind": {"S": [...],
 /// "U10", "speed", "reference_height", "variance"}}; SI, absent parts left out.
 [[nodiscard]] nlohmann::json spectrum_json(const env::SpectrumSummary& summary);
 

@@ -172,7 +172,7 @@ nlohmann::json equilibrium_state_json(const mooring::Equilibrium& e, bool six_do
             l["horizontal"] = s.fairlead_horizontal;
             l["vertical"] = s.fairlead_vertical;
             l["horizontal_distance"] = s.horizontal_distance;
-            l["azimuth_deg"] = bearing_deg(line.azimuth);
+            l["azimuth"] = bearing(line.azimuth);
             l["regime"] = std::string(to_string(s.regime));
             l["safety_factor"] = optional_json(line.safety_factor);
             l["least_segment_safety_factor"] = optional_json(least_segment_factor(line));
@@ -186,7 +186,7 @@ nlohmann::json equilibrium_state_json(const mooring::Equilibrium& e, bool six_do
             {"residual", e.solution.residual_norm},
             {"pose", pose_json(e.solution.pose)},
             {"offset", e.offset_distance},
-            {"offset_direction_deg", units::to_degrees(e.offset_direction)},
+            {"offset_direction", e.offset_direction},
             {"forces",
              {{"order", force_order_json(six_dof)},
               {"mooring", force_components_json(f.mooring.force, six_dof)},
@@ -263,7 +263,7 @@ nlohmann::json reference_point_json(const mooring::ReferencePointForce& r, bool 
             {"position", {r.position.x(), r.position.y(), r.position.z()}},
             {"offset", {r.offset.x(), r.offset.y(), r.offset.z()}},
             {"horizontal_offset", r.offset.head<2>().norm()},
-            {"offset_direction_deg", bearing_deg(offset_direction(r.offset))},
+            {"offset_direction", bearing(offset_direction(r.offset))},
             {"force", force_components_json(r.force, six_dof)}};
 }
 

@@ -55,10 +55,11 @@ line_tensions_table(const mooring::MooringForce& mooring,
 [[nodiscard]] std::string thruster_forces_table(const mooring::ThrustForces& thrust);
 
 /// {"converged", "message", "iterations", "residual", "pose": {...}, "offset",
-/// "offset_direction_deg", "forces": {"order", "mooring", "thrusters", "wind", "current",
+/// "offset_direction", "forces": {"order", "mooring", "thrusters", "wind", "current",
 /// "wave_drift", "fixed", "hydrostatic", "total"}, "lines": [{"line", "intact", "tension",
-/// "horizontal", "vertical", "horizontal_distance", "azimuth_deg", "safety_factor",
-/// "least_segment_safety_factor", "regime", "status"}]}; SI, vessel axes.
+/// "horizontal", "vertical", "horizontal_distance", "azimuth", "safety_factor",
+/// "least_segment_safety_factor", "regime", "status"}]}; SI (directions are global bearings in
+/// [0, 2 pi) rad), forces in vessel axes.
 [[nodiscard]] nlohmann::json equilibrium_state_json(const mooring::Equilibrium& equilibrium,
                                                     bool six_dof);
 
@@ -69,8 +70,8 @@ line_tensions_table(const mooring::MooringForce& mooring,
                                                 bool six_dof);
 
 /// {"point": [x, y, z], "position": [X1, X2, X3], "offset": [dX1, dX2, dX3],
-/// "horizontal_offset", "offset_direction_deg", "force": [...]} (mooring force about the point,
-/// vessel axes); SI.
+/// "horizontal_offset", "offset_direction" (global bearing [rad]), "force": [...]} (mooring force
+/// about the point, vessel axes); SI.
 [[nodiscard]] nlohmann::json reference_point_json(const mooring::ReferencePointForce& point,
                                                   bool six_dof);
 

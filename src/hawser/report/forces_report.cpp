@@ -111,7 +111,7 @@ nlohmann::json external_forces_json(const ExternalForces& forces) {
             {"sources", sources},
             {"total", force_components_json(total, forces.six_dof)},
             {"horizontal_force", std::hypot(total[0], total[1])},
-            {"direction_deg", units::to_degrees(forces.direction())},
+            {"direction", forces.direction()},
             {"yaw_moment", total[5]},
             {"warnings", forces.warnings}};
 }

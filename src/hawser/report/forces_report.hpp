@@ -57,8 +57,8 @@ struct ExternalForces {
                                         const ExternalForces& forces);
 
 /// {"order": [...], "pose": {...}, "sources": {"wind": [...], ...}, "total": [...],
-/// "horizontal_force", "direction_deg", "yaw_moment", "warnings": [...]}; forces in N and N m in
-/// vessel axes, 3 components (surge, sway, yaw) in 3-DOF, 6 in 6-DOF.
+/// "horizontal_force", "direction" (global bearing [rad]), "yaw_moment", "warnings": [...]};
+/// forces in N and N m in vessel axes, 3 components (surge, sway, yaw) in 3-DOF, 6 in 6-DOF.
 [[nodiscard]] nlohmann::json external_forces_json(const ExternalForces& forces);
 
 } // namespace hawser::report

@@ -1,8 +1,15 @@
 #include "hawser/report/json.hpp"
 
+#include <cmath>
+#include <numbers>
+
 #include "hawser/report/force_columns.hpp"
 
 namespace hawser::report {
+
+namespace {
+constexpr double full_circle = 2.0 * std::numbers::pi;
+} // namespace
 
 std::string dump(const nlohmann::json& j) {
     return j.dump(json_indent) + '\n';
@@ -61,6 +68,12 @@ nlohmann::json vec3_json(const Vec3& v) {
 
 nlohmann::json optional_json(const std::optional<double>& value) {
     return value ? nlohmann::json(*value) : nlohmann::json(nullptr);
+}
+
+double bearing(double radians) {
+    double b = std::fmod(radians, full_circle);
+    if (b < 0.0) b += full_circle;
+    return b < full_circle ? b : 0.0; // -1e-17 + 2 pi rounds to 2 pi
 }
 
 } // namespace hawser::report

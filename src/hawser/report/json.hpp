@@ -1,7 +1,8 @@
 #pragma once
 // What every JSON writer of report/ shares: the document text, and the JSON forms of the values
-// that several results carry (a pose, a force in the force tables' order, an optional number, the
-// names of the line solver's enums).
+// that several results carry (a pose, a force in the force tables' order, an optional number, a
+// direction, the names of the line solver's enums). Every JSON hawser writes is SI: m, N, N m,
+// kg, s and rad; degrees and kN appear only in the text tables.
 
 #include <optional>
 #include <string>
@@ -40,5 +41,8 @@ inline constexpr int json_indent = 2;
 
 /// The number, or null.
 [[nodiscard]] nlohmann::json optional_json(const std::optional<double>& value);
+
+/// A direction `radians` as a bearing in [0, 2 pi) [rad].
+[[nodiscard]] double bearing(double radians);
 
 } // namespace hawser::report

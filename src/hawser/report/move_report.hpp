@@ -27,8 +27,8 @@ namespace hawser::report {
 /// {"mode", "converged", "message", "iterations", "residual", "pose_before": {...},
 /// "pose_after": {...}, "force_order", "force_before": [...], "force_after": [...] (vessel axes,
 /// the force-table order), "lines": [{"line", "intact", "winch_operable", "tension_before",
-/// "tension_after", "distance_before", "distance_after", "azimuth_before_deg",
-/// "azimuth_after_deg", "anchor_before", "anchor_after", "projection", "winch_change",
+/// "tension_after", "distance_before", "distance_after", "azimuth_before", "azimuth_after"
+/// (global bearings [rad]), "anchor_before", "anchor_after", "projection", "winch_change",
 /// "winch_run", "safety_factor", "status"}]}; with `equilibrium` also "equilibrium":
 /// equilibrium_state_json. SI.
 [[nodiscard]] nlohmann::json move_json(const mooring::MoveResult& move,

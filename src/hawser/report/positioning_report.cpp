@@ -141,8 +141,7 @@ std::string restoring_csv(const std::vector<mooring::PositioningPoint>& points,
 nlohmann::json restoring_json(double direction,
                               const std::vector<mooring::PositioningPoint>& points,
                               const std::vector<mooring::LineState>& lines) {
-    nlohmann::json j = {{"direction_deg", units::to_degrees(direction)},
-                        {"offsets", offsets_of(points)}};
+    nlohmann::json j = {{"direction", direction}, {"offsets", offsets_of(points)}};
     add_curve_json(j, points, lines);
     return j;
 }
@@ -168,10 +167,7 @@ std::string yaw_restoring_csv(const std::vector<mooring::PositioningPoint>& poin
 
 nlohmann::json yaw_restoring_json(const std::vector<mooring::PositioningPoint>& points,
                                   const std::vector<mooring::LineState>& lines) {
-    nlohmann::json degrees = nlohmann::json::array();
-    for (const auto& p : points)
-        degrees.push_back(units::to_degrees(p.offset));
-    nlohmann::json j = {{"rotation_deg", degrees}, {"rotation", offsets_of(points)}};
+    nlohmann::json j = {{"rotation", offsets_of(points)}};
     add_curve_json(j, points, lines);
     return j;
 }

@@ -37,7 +37,7 @@ namespace hawser::report {
 [[nodiscard]] std::string restoring_csv(const std::vector<mooring::PositioningPoint>& points,
                                         const std::vector<mooring::LineState>& lines);
 
-/// {"direction_deg", "offsets" [m], "force": [[surge, sway, yaw], ...] (vessel axes [N, N m]),
+/// {"direction" [rad], "offsets" [m], "force": [[surge, sway, yaw], ...] (vessel axes [N, N m]),
 /// "lines": [{"line", "tension": [...] [N]}]}.
 [[nodiscard]] nlohmann::json restoring_json(double direction,
                                             const std::vector<mooring::PositioningPoint>& points,
@@ -55,7 +55,7 @@ yaw_restoring_report(const std::vector<mooring::PositioningPoint>& points);
 [[nodiscard]] std::string yaw_restoring_csv(const std::vector<mooring::PositioningPoint>& points,
                                             const std::vector<mooring::LineState>& lines);
 
-/// {"rotation_deg", "rotation" [rad], "force": [[surge, sway, yaw], ...] (vessel axes [N, N m]),
+/// {"rotation" [rad], "force": [[surge, sway, yaw], ...] (vessel axes [N, N m]),
 /// "lines":
 /// [{"line", "tension": [...] [N]}]}.
 [[nodiscard]] nlohmann::json

@@ -18,7 +18,7 @@ env::SeaState sea() {
     return s;
 }
 
-TEST(SpectrumJson, HasTheDocumentedKeysInSiWithDirectionsInDegrees) {
+TEST(SpectrumJson, HasTheDocumentedKeysInSi) {
     const auto summary = env::summarise_spectra(sea(), {0.4, 0.5}, {0.01, 0.02});
     const auto j = spectrum_json(summary);
     EXPECT_EQ(j.at("omega").size(), 2u);
@@ -28,9 +28,10 @@ TEST(SpectrumJson, HasTheDocumentedKeysInSiWithDirectionsInDegrees) {
     for (const char* key : {"S", "m0", "m1", "m2", "Tz", "directions", "weights"})
         EXPECT_TRUE(waves.contains(key)) << key;
     EXPECT_DOUBLE_EQ(waves.at("m0").get<double>(), summary.waves->m0);
-    // Three sectors of pi/3 centred on the mean: 130, 190, 250 deg (not wrapped).
-    EXPECT_NEAR(waves.at("directions")[1].get<double>(), 190.0, 1e-12);
-    EXPECT_NEAR(waves.at("directions")[0].get<double>(), 130.0, 1e-12);
+    // Three sectors of pi/3 centred on the mean: 130, 190, 250 deg (not wrapped), in rad; the
+    // spreading adds pi/3 steps to the mean: rounding of a few operations on 3 rad, 1e-13.
+    EXPECT_NEAR(waves.at("directions")[1].get<double>(), units::from_degrees(190.0), 1e-13);
+    EXPECT_NEAR(waves.at("directions")[0].get<double>(), units::from_degrees(130.0), 1e-13);
     const auto& wind = j.at("wind");
     EXPECT_DOUBLE_EQ(wind.at("variance").get<double>(), summary.wind->variance);
     EXPECT_EQ(wind.at("S").size(), 2u);

@@ -1,7 +1,9 @@
 // The equilibrium and move reports on a solved spread mooring: the blocks in their order, the
-// equilibrium of a moved system after the move's own tables, and the JSON of both.
+// equilibrium of a moved system after the move's own tables, and the JSON in SI (directions as
+// bearings in rad, no degree fields).
 
 #include <cmath>
+#include <numbers>
 #include <string>
 
 #include <fmt/format.h>
@@ -12,12 +14,13 @@
 #include "hawser/report/equilibrium_report.hpp"
 #include "hawser/report/move_report.hpp"
 
+#include "support/si_json.hpp"
 #include "support/spread_mooring.hpp"
 
 namespace hawser::report {
 namespace {
 
-constexpr double full_circle_deg = 360.0;
+constexpr double full_circle = 2.0 * std::numbers::pi;
 
 /// The symmetric spread pushed by 1 MN towards south-west (225 deg).
 mooring::StaticSystem pushed() {
@@ -56,14 +59,20 @@ TEST(EquilibriumReport, BlocksInOrderAndJsonInSi) {
               std::string::npos);
 
     const auto j = equilibrium_json(e, false, point);
-    // Pushed towards 225 deg: the offset goes that way.
-    EXPECT_NEAR(j.at("offset_direction_deg").get<double>(), 225.0, 0.1);
+    EXPECT_TRUE(test::non_si_keys(j).empty()) << j.dump();
+    // Pushed towards 225 deg: the offset goes that way, in rad.
+    EXPECT_NEAR(j.at("offset_direction").get<double>(), units::from_degrees(225.0), 1e-3);
+    EXPECT_EQ(j.at("offset_direction").get<double>(), e.offset_direction);
     for (const auto& line : j.at("lines")) {
-        const double azimuth = line.at("azimuth_deg").get<double>();
+        const double azimuth = line.at("azimuth").get<double>();
         EXPECT_GE(azimuth, 0.0);
-        EXPECT_LT(azimuth, full_circle_deg);
+        EXPECT_LT(azimuth, full_circle);
     }
-    EXPECT_NEAR(j.at("reference_point").at("offset_direction_deg").get<double>(), 225.0, 0.1);
+    const auto& rp = j.at("reference_point");
+    EXPECT_NEAR(rp.at("offset_direction").get<double>(),
+                std::atan2(rp.at("offset")[1].get<double>(), rp.at("offset")[0].get<double>()) +
+                    full_circle,
+                1e-12); // south-west: atan2 is negative, the bearing is 2 pi more
     EXPECT_TRUE(equilibrium_json(e, false, std::nullopt).at("reference_point").is_null());
     EXPECT_EQ(equilibrium_state_json(e, false).count("reference_point"), 0u);
 }
@@ -96,11 +105,12 @@ TEST(MoveReport, TheMovedSystemsEquilibriumFollowsTheMove) {
     EXPECT_EQ(text.find("ENVIRONMENTAL FORCES"), std::string::npos);
 
     const auto j = move_json(move, false, e);
+    EXPECT_TRUE(test::non_si_keys(j).empty()) << j.dump();
     EXPECT_EQ(j.at("equilibrium"), equilibrium_state_json(e, false));
     EXPECT_FALSE(move_json(move, false, std::nullopt).contains("equilibrium"));
     for (const auto& line : j.at("lines")) {
-        EXPECT_GE(line.at("azimuth_after_deg").get<double>(), 0.0);
-        EXPECT_LT(line.at("azimuth_after_deg").get<double>(), full_circle_deg);
+        EXPECT_GE(line.at("azimuth_after").get<double>(), 0.0);
+        EXPECT_LT(line.at("azimuth_after").get<double>(), full_circle);
     }
 }
 

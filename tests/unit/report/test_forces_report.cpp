@@ -9,6 +9,8 @@
 #include "hawser/report/environment_report.hpp"
 #include "hawser/report/forces_report.hpp"
 
+#include "support/si_json.hpp"
+
 namespace hawser::report {
 namespace {
 
@@ -75,6 +77,16 @@ TEST(ExternalForcesJson, SiComponentsInTheOrderItNames) {
     EXPECT_TRUE(j.at("sources").at("wave_drift").is_null());
     EXPECT_DOUBLE_EQ(j.at("total")[0].get<double>(), 150e3);
     EXPECT_EQ(j.at("warnings").size(), 1u);
+    EXPECT_TRUE(test::non_si_keys(j).empty()) << j.dump();
+}
+
+TEST(ExternalForcesJson, DirectionIsTheBearingInRad) {
+    Vec6 pose = Vec6::Zero();
+    pose[5] = units::from_degrees(30.0);
+    const auto forces = external_forces(sample(), pose, false);
+    const auto j = external_forces_json(forces);
+    EXPECT_EQ(j.at("direction").get<double>(), forces.direction());
+    EXPECT_FALSE(j.contains("direction_deg"));
 }
 
 TEST(ForcesReport, TheEnvironmentThenTheTable) {

@@ -1,6 +1,6 @@
 // The positioning-system tables: the stiffness matrix in the axes it is given in, the restoring
 // force and yaw restoring curves in kN and degrees, their CSV in SI with one tension column per
-// line, and their JSON (forces and tensions in SI).
+// line, and their JSON in SI (offsets in m, directions and rotations in rad).
 
 #include <numbers>
 #include <string>
@@ -10,6 +10,8 @@
 
 #include "hawser/core/units.hpp"
 #include "hawser/report/positioning_report.hpp"
+
+#include "support/si_json.hpp"
 
 namespace hawser::report {
 namespace {
@@ -72,14 +74,15 @@ TEST(RestoringReport, KilonewtonsInTheTableSiInCsvAndJson) {
               "-5,100000,-20000,3000000,1500000,2250000\n"
               "12.5,-100000,20000,-3000000,1000000,0\n");
     const auto j = restoring_json(direction, p, lines());
-    EXPECT_EQ(j.at("direction_deg").get<double>(), 37.5);
+    EXPECT_EQ(j.at("direction").get<double>(), direction);
     EXPECT_EQ(j.at("offsets").dump(), "[-5.0,12.5]");
     EXPECT_EQ(j.at("force")[1].dump(), "[-100000.0,20000.0,-3000000.0]");
     EXPECT_EQ(j.at("lines")[1].dump(), R"({"line":7,"tension":[2250000.0,0.0]})");
+    EXPECT_TRUE(test::non_si_keys(j).empty());
     EXPECT_EQ(restoring_failures(p), "offset 12.5 m: line 7: no solution\n");
 }
 
-TEST(YawRestoringReport, RotationsInDegreesInTheTableAndCsv) {
+TEST(YawRestoringReport, RotationsInDegreesInTheTableAndCsvRadInJson) {
     const auto p = points(units::from_degrees(-2.5), units::from_degrees(4.0));
     EXPECT_EQ(yaw_restoring_report(p),
               " * RESTORING MOMENT, HEADING ROTATION *\n"
@@ -92,8 +95,9 @@ TEST(YawRestoringReport, RotationsInDegreesInTheTableAndCsv) {
               "4,-100000,20000,-3000000,1000000,0\n");
     const auto j = yaw_restoring_json(p, lines());
     EXPECT_EQ(j.at("rotation")[1].get<double>(), units::from_degrees(4.0));
-    EXPECT_EQ(j.at("rotation_deg")[1].get<double>(), 4.0);
+    EXPECT_FALSE(j.contains("rotation_deg"));
     EXPECT_EQ(j.at("lines").size(), 2u);
+    EXPECT_TRUE(test::non_si_keys(j).empty());
     EXPECT_EQ(yaw_restoring_failures(p), "rotation 4 deg: line 7: no solution\n");
 }
 
