@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # `hawser equilibrium`, `stiffness` and `restoring` on the example case: the equilibrium balances,
-# and the stiffness agrees with central differences of the restoring force.
+# and the stiffness, in vessel and in global axes, agrees with central differences of the
+# restoring force.
 set -u
 hawser=$1
 case_file=$2
@@ -23,6 +24,34 @@ fd = -(r["force"][1][0] - r["force"][0][0]) / 1.0
 k11 = k["stiffness"][0][0]
 assert abs(fd - k11) < 1e-3 * k11, (fd, k11)
 assert len(r["lines"]) == 12 and len(r["lines"][0]["tension"]) == 2
+PY
+# Global axes: the linearisation of the inertial-axes force of lines and thrusters. Columns by
+# central differences of the restoring curves (vessel-axes forces turned by the heading):
+# +-0.5 m north and east, +-0.05 deg of heading.
+kg=$("$hawser" stiffness "$case_file" --axes global --json) || fail "stiffness --axes global failed"
+north=$("$hawser" restoring "$case_file" --direction 0 --offsets=-0.5,0.5 --json) || fail "restoring N"
+east=$("$hawser" restoring "$case_file" --direction 90 --offsets=-0.5,0.5 --json) || fail "restoring E"
+yaw=$("$hawser" restoring "$case_file" --yaw=-0.05,0.05 --json) || fail "restoring yaw"
+python3 - "$eq" "$kg" "$north" "$east" "$yaw" <<'PY' || fail "inconsistent global stiffness"
+import json, math, sys
+eq, kg, north, east, yaw = (json.loads(a) for a in sys.argv[1:6])
+heading = math.radians(20.0)  # the example's initial heading
+assert kg["order"] == ["surge", "sway", "yaw"], kg["order"]
+K = kg["stiffness"]
+def to_global(f, psi):
+    c, s = math.cos(psi), math.sin(psi)
+    return [c * f[0] - s * f[1], s * f[0] + c * f[1], f[2]]
+def column(curve, h, psi_of):
+    a, b = (to_global(f, psi_of(k)) for k, f in enumerate(curve["force"]))
+    return [-(y - x) / (2 * h) for x, y in zip(a, b)]
+fd = [column(north, 0.5, lambda k: heading), column(east, 0.5, lambda k: heading),
+      column(yaw, math.radians(0.05), lambda k: heading + yaw["rotation"][k])]
+# Central differences of a catenary system over 1 m (1.7e-3 rad): second-order error, 0.1 % of
+# the scale sqrt(K_ii K_jj) here.
+for j in range(3):
+    for i in range(3):
+        scale = math.sqrt(K[i][i] * K[j][j])
+        assert abs(fd[j][i] - K[i][j]) < 1e-3 * scale, (i, j, fd[j][i], K[i][j])
 PY
 csv=$("$hawser" transient "$case_file" --break 12 --duration 10 --csv) || fail "transient failed"
 python3 - "$csv" <<'PY' || fail "wrong transient series"

@@ -39,6 +39,7 @@ struct CaseArgs {
     double direction_deg = 0.0;
     std::string offsets = "0:50:5";
     std::string yaw;                        ///< heading rotations of a yaw restoring curve [deg]
+    std::string axes = "vessel";            ///< stiffness: "vessel" or "global"
     std::vector<int> broken;                ///< transient: broken at t = 0
     std::vector<int> broken_static;         ///< broken before the analysis (--broken)
     std::optional<std::string> reference;   ///< reference point, vessel axes [m]
@@ -79,11 +80,13 @@ int run_equilibrium(const CaseArgs& args) {
 
 int run_stiffness(const CaseArgs& args) {
     const auto l = load(args);
-    const Mat6 k = mooring::positioning_stiffness(l.system, l.system.initial_pose);
+    const auto axes =
+        args.axes == "global" ? mooring::StiffnessAxes::global : mooring::StiffnessAxes::vessel;
+    const Mat6 k = mooring::positioning_stiffness(l.system, l.system.initial_pose, axes);
     if (args.json)
         std::cout << report::dump(report::stiffness_json(k, l.system.six_dof));
     else
-        std::cout << report::stiffness_report(k, l.system.six_dof);
+        std::cout << report::stiffness_report(k, l.system.six_dof, axes);
     return 0;
 }
 
@@ -210,6 +213,11 @@ Runner add_stiffness_command(CLI::App& app) {
                      "Positioning-system stiffness at the vessel's position (lines and ATA)",
                      *args);
     cmd->add_flag("--json", args->json, "{\"order\": [...], \"stiffness\": [[...]]}, SI units");
+    cmd->add_option("--axes",
+                    args->axes,
+                    "vessel: -dF/d(body translation, rotation), force in vessel axes (default); "
+                    "global: the same in inertial axes, the form of published mooring matrices")
+        ->check(CLI::IsMember({"vessel", "global"}));
     add_broken_option(cmd, *args);
     return [args] { return run_stiffness(*args); };
 }

@@ -23,7 +23,7 @@ Runner add_forces_command(CLI::App& app);
 /// `hawser equilibrium case.toml [--json] [--ata-off] [--broken N,...] [--reference-point
 /// X,Y[,Z]]`
 Runner add_equilibrium_command(CLI::App& app);
-/// `hawser stiffness case.toml [--json] [--ata-off] [--broken N,...]`
+/// `hawser stiffness case.toml [--axes vessel|global] [--json] [--ata-off] [--broken N,...]`
 Runner add_stiffness_command(CLI::App& app);
 /// `hawser restoring case.toml (--direction DEG --offsets GRID | --yaw GRID_DEG) [--csv | --json]
 /// [--ata-off] [--broken N,...]`

@@ -94,10 +94,12 @@ nlohmann::json offsets_of(const std::vector<mooring::PositioningPoint>& points) 
 
 } // namespace
 
-std::string stiffness_report(const Mat6& k, bool six_dof) {
+std::string stiffness_report(const Mat6& k, bool six_dof, mooring::StiffnessAxes axes) {
     const auto order = stiffness_order(six_dof);
-    std::string text = " * POSITIONING SYSTEM STIFFNESS (vessel axes, about the vessel origin) *\n"
-                       " Units: N/m, N/rad, N m/m, N m/rad\n";
+    std::string text =
+        fmt::format(" * POSITIONING SYSTEM STIFFNESS ({} axes, about the vessel origin) *\n"
+                    " Units: N/m, N/rad, N m/m, N m/rad\n",
+                    axes == mooring::StiffnessAxes::vessel ? "vessel" : "global");
     text += fmt::format(" {:>6}", "");
     for (const auto i : order)
         text += fmt::format("{:>14}", dof_name(i));

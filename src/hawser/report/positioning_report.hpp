@@ -19,9 +19,10 @@
 
 namespace hawser::report {
 
-/// " * POSITIONING SYSTEM STIFFNESS (vessel axes, about the vessel origin) *", the units, and the
-/// matrix (surge, sway, yaw in 3-DOF; all six in 6-DOF) in %14.5g.
-[[nodiscard]] std::string stiffness_report(const Mat6& stiffness, bool six_dof);
+/// " * POSITIONING SYSTEM STIFFNESS (<vessel|global> axes, about the vessel origin) *", the
+/// units, and the matrix (surge, sway, yaw in 3-DOF; all six in 6-DOF) in %14.5g.
+[[nodiscard]] std::string
+stiffness_report(const Mat6& stiffness, bool six_dof, mooring::StiffnessAxes axes);
 
 /// {"order": ["surge", "sway", "yaw"] (or all six), "stiffness": [[...], ...]}; SI (N/m, N/rad,
 /// N m/m, N m/rad).
@@ -55,8 +56,7 @@ yaw_restoring_report(const std::vector<mooring::PositioningPoint>& points);
 [[nodiscard]] std::string yaw_restoring_csv(const std::vector<mooring::PositioningPoint>& points,
                                             const std::vector<mooring::LineState>& lines);
 
-/// {"rotation" [rad], "force": [[surge, sway, yaw], ...] (vessel axes [N, N m]),
-/// "lines":
+/// {"rotation" [rad], "force": [[surge, sway, yaw], ...] (vessel axes [N, N m]), "lines":
 /// [{"line", "tension": [...] [N]}]}.
 [[nodiscard]] nlohmann::json
 yaw_restoring_json(const std::vector<mooring::PositioningPoint>& points,

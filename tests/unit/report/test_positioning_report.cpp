@@ -38,13 +38,13 @@ std::vector<mooring::LineState> lines() {
     return l;
 }
 
-TEST(StiffnessReport, TheMatrixIsSi) {
+TEST(StiffnessReport, TitleNamesTheAxesAndTheMatrixIsSi) {
     Mat6 k = Mat6::Zero();
     k(0, 0) = 322790.0;
     k(0, 5) = -1.0183e6;
     k(5, 5) = 2.5e9;
     k(2, 2) = 7.0; // not shown in 3-DOF
-    const std::string vessel = stiffness_report(k, false);
+    const std::string vessel = stiffness_report(k, false, mooring::StiffnessAxes::vessel);
     EXPECT_EQ(vessel,
               " * POSITIONING SYSTEM STIFFNESS (vessel axes, about the vessel origin) *\n"
               " Units: N/m, N/rad, N m/m, N m/rad\n"
@@ -52,7 +52,11 @@ TEST(StiffnessReport, TheMatrixIsSi) {
               "  surge    3.2279e+05             0   -1.0183e+06\n"
               "   sway             0             0             0\n"
               "    yaw             0             0       2.5e+09\n");
-    EXPECT_NE(stiffness_report(k, true).find("  heave"), std::string::npos);
+    EXPECT_NE(stiffness_report(k, false, mooring::StiffnessAxes::global)
+                  .find("STIFFNESS (global axes, about the vessel origin)"),
+              std::string::npos);
+    EXPECT_NE(stiffness_report(k, true, mooring::StiffnessAxes::vessel).find("  heave"),
+              std::string::npos);
 
     const auto j = stiffness_json(k, false);
     EXPECT_EQ(j.at("order").dump(), R"(["surge","sway","yaw"])");
