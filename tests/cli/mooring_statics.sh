@@ -62,5 +62,22 @@ assert rows[0][16:] == ["point_x1_m", "point_x2_m", "point_x3_m"], rows[0]
 assert [float(r[0]) for r in rows[1:]] == [0, 2, 4, 6, 8, 10]
 assert all(float(r[15]) == 0.0 for r in rows[1:]), "the broken line 12 must carry nothing"
 PY
+json=$("$hawser" transient "$case_file" --break 12 --duration 10 --json) || fail "transient --json failed"
+python3 - "$csv" "$json" <<'PY' || fail "transient JSON differs from its CSV"
+import json, math, sys
+rows = [r.split(",") for r in sys.argv[1].strip().splitlines()][1:]
+j = json.loads(sys.argv[2])
+assert j["converged"] and j["broken_lines"] == [12], (j["converged"], j["broken_lines"])
+assert j["time"] == [float(r[0]) for r in rows]
+# The CSV's %.9g of the same numbers: 9 significant digits.
+for r, pose, x in zip(rows, j["pose"], j["point_track"]):
+    assert math.isclose(float(r[1]), pose["x1"], rel_tol=1e-8, abs_tol=1e-9), (r[1], pose)
+    assert math.isclose(float(r[3]), math.degrees(pose["heading"]), rel_tol=1e-8), (r[3], pose)
+    assert math.isclose(float(r[16]), x[0], rel_tol=1e-8, abs_tol=1e-9), (r[16], x)
+tensions = {l["line"]: l["tension"] for l in j["lines"]}
+assert all(t == 0.0 for t in tensions[12])
+most = max(max(t) for t in tensions.values())
+assert j["max_tension"]["value"] == most, (j["max_tension"], most)
+PY
 "$hawser" equilibrium "$case_file" | grep -q "LINE TENSIONS AT EQUILIBRIUM" || fail "no line table"
 echo "ok"

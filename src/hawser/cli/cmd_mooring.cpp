@@ -157,7 +157,9 @@ int run_transient(const CaseArgs& args) {
     } catch (const std::invalid_argument& e) {
         throw InputError({}, e.what());
     }
-    if (args.csv)
+    if (args.json)
+        std::cout << report::dump(report::transient_json(r, o));
+    else if (args.csv)
         std::cout << report::transient_csv(r);
     else
         std::cout << report::transient_report(r, o);
@@ -251,7 +253,10 @@ Runner add_transient_command(CLI::App& app) {
     cmd->add_option("--dt", args->time_step, "time step [s] (default 2)");
     cmd->add_option("--duration", args->duration, "duration [s] (default 200)");
     cmd->add_flag("--rk4", args->rk4, "fourth-order Runge-Kutta instead of modified Euler");
-    cmd->add_flag("--csv", args->csv, "time series and the point's trajectory as CSV, SI units");
+    auto* csv = cmd->add_flag(
+        "--csv", args->csv, "time series and the point's trajectory as CSV, SI units");
+    auto* json = cmd->add_flag("--json", args->json, "one JSON object, SI units");
+    json->excludes(csv);
     cmd->add_option("--point", args->point, "X,Y[,Z]: followed point in vessel axes [m] (origin)");
     cmd->add_option("--direction",
                     args->direction_deg,

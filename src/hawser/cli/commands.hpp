@@ -28,7 +28,7 @@ Runner add_stiffness_command(CLI::App& app);
 /// `hawser restoring case.toml (--direction DEG --offsets GRID | --yaw GRID_DEG) [--csv | --json]
 /// [--ata-off] [--broken N,...]`
 Runner add_restoring_command(CLI::App& app);
-/// `hawser transient case.toml --break LINE... [--dt S] [--duration S] [--rk4] [--csv]
+/// `hawser transient case.toml --break LINE... [--dt S] [--duration S] [--rk4] [--csv | --json]
 /// [--point X,Y[,Z]] [--direction DEG] [--fixed-point N,E[,Z]] [--keep-final OUT.mim]`
 Runner add_transient_command(CLI::App& app);
 /// `hawser motion case.toml [--wf | --lf | --both] [--point X,Y[,Z]] [--direction DEG] [--json]

@@ -6,6 +6,7 @@
 #include <fmt/ranges.h>
 
 #include "hawser/core/units.hpp"
+#include "hawser/report/json.hpp"
 
 namespace hawser::report {
 
@@ -18,6 +19,14 @@ double largest_tension(const mooring::TransientResult& r, std::size_t step) {
     for (const auto& line : r.tensions)
         most = std::max(most, line[step]);
     return most;
+}
+
+nlohmann::json extreme_json(const mooring::TransientExtreme& e) {
+    return {{"value", e.value}, {"time", e.time}, {"line", e.line}};
+}
+
+nlohmann::json time_extreme_json(const mooring::TransientExtreme& e) {
+    return {{"value", e.value}, {"time", e.time}};
 }
 
 } // namespace
@@ -100,6 +109,42 @@ std::string transient_csv(const mooring::TransientResult& r) {
             fmt::format(",{:.9g},{:.9g},{:.9g}\n", r.point[k].x(), r.point[k].y(), r.point[k].z());
     }
     return text;
+}
+
+nlohmann::json transient_json(const mooring::TransientResult& r,
+                              const mooring::TransientOptions& o) {
+    nlohmann::json poses = nlohmann::json::array();
+    for (const auto& p : r.pose)
+        poses.push_back(pose_json(p));
+    nlohmann::json lines = nlohmann::json::array();
+    for (std::size_t n = 0; n < r.line_numbers.size(); ++n)
+        lines.push_back({{"line", r.line_numbers[n]}, {"tension", r.tensions.at(n)}});
+    nlohmann::json track = nlohmann::json::array();
+    for (const auto& x : r.point)
+        track.push_back(vec3_json(x));
+    const auto& m = r.point_motion;
+    return {{"broken_lines", o.broken_lines},
+            {"point", vec3_json(o.point)},
+            {"time", r.time},
+            {"pose", poses},
+            {"lines", lines},
+            {"point_track", track},
+            {"max_tension", extreme_json(r.max_tension)},
+            {"min_safety_factor",
+             r.min_safety_factor.line != 0 ? extreme_json(r.min_safety_factor)
+                                           : nlohmann::json(nullptr)},
+            {"max_offset", time_extreme_json(r.max_offset)},
+            {"point_motion",
+             {{"direction", m.direction},
+              {"fixed_point", vec3_json(m.fixed_point)},
+              {"max_offset_along", time_extreme_json(m.max_offset_along)},
+              {"max_distance", time_extreme_json(m.max_distance)},
+              {"min_distance", time_extreme_json(m.min_distance)},
+              {"max_offset", time_extreme_json(m.max_offset)}}},
+            {"final_pose", pose_json(r.final_pose)},
+            {"converged", r.ok()},
+            {"message", r.message},
+            {"steps", r.iterations}};
 }
 
 std::string final_position_note(const Vec6& pose, std::string_view file) {

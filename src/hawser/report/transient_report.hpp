@@ -1,12 +1,15 @@
 #pragma once
 // Tables of the transient motion after lines break (manual 2.5.2, 3.7.10; dialogue.md 8.6): the
-// extremes of the run, the motion of the followed point and the time series; their CSV form.
-// Text in kN, m and degrees; CSV in the units its header names. Nothing is printed here.
+// extremes of the run, the motion of the followed point and the time series; their CSV and JSON
+// forms. Text in kN, m and degrees; CSV in the units its header names; JSON in SI. Nothing is
+// printed here.
 //
-// Writers of `hawser transient`: transient_report (text), transient_csv.
+// Writers of `hawser transient`: transient_report (text), transient_csv, transient_json.
 
 #include <string>
 #include <string_view>
+
+#include <nlohmann/json.hpp>
 
 #include "hawser/core/vec.hpp"
 #include "hawser/mooring/transient.hpp"
@@ -28,6 +31,15 @@ namespace hawser::report {
 /// CSV `time_s,x1_m,x2_m,heading_deg,tension_line<n>_N...,point_x1_m,point_x2_m,point_x3_m`, one
 /// row per step, `%.9g`.
 [[nodiscard]] std::string transient_csv(const mooring::TransientResult& result);
+
+/// {"broken_lines", "point" (vessel axes), "time", "pose": [{x1, ..., heading}, ...], "lines":
+/// [{"line", "tension": [...]}], "point_track": [[X1, X2, X3], ...], "max_tension": {"value",
+/// "time", "line"}, "min_safety_factor": {...} (null without one), "max_offset": {...},
+/// "point_motion": {"direction", "fixed_point", "max_offset_along", "max_distance",
+/// "min_distance", "max_offset"}, "final_pose", "converged", "message", "steps"}; SI (m, N,
+/// rad, s), global axes but the point.
+[[nodiscard]] nlohmann::json transient_json(const mooring::TransientResult& result,
+                                            const mooring::TransientOptions& options);
 
 /// "vessel kept at its last position (X1 m N, X2 m E, heading deg): <file>" (for stderr).
 [[nodiscard]] std::string final_position_note(const Vec6& pose, std::string_view file);

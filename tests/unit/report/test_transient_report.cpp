@@ -1,5 +1,5 @@
 // The transient-motion tables: the extremes, the point block of dialogue.md 8.6 and the time
-// series in kN and degrees; the CSV (heading in degrees, as its header says).
+// series in kN and degrees; the CSV (heading in degrees, as its header says) and the JSON in SI.
 
 #include <string>
 
@@ -7,6 +7,8 @@
 
 #include "hawser/core/units.hpp"
 #include "hawser/report/transient_report.hpp"
+
+#include "support/si_json.hpp"
 
 namespace hawser::report {
 namespace {
@@ -78,6 +80,23 @@ TEST(TransientCsv, OneRowPerStepHeadingInDegrees) {
               "point_x2_m,point_x3_m\n"
               "0,10,-5,20,1500000,0,60,12,0\n"
               "2,12.5,-5,21.5,1750000,0,62.5,12.25,0\n");
+}
+
+TEST(TransientJson, SeriesAndExtremesInSi) {
+    const auto j = transient_json(sample(), options());
+    EXPECT_TRUE(test::non_si_keys(j).empty());
+    EXPECT_EQ(j.at("broken_lines").dump(), "[12]");
+    EXPECT_EQ(j.at("time").dump(), "[0.0,2.0]");
+    EXPECT_EQ(j.at("pose")[1].at("heading").get<double>(), units::from_degrees(21.5));
+    EXPECT_EQ(j.at("lines")[0].dump(), R"({"line":11,"tension":[1500000.0,1750000.0]})");
+    EXPECT_EQ(j.at("point_track")[1].dump(), "[62.5,12.25,0.0]");
+    EXPECT_EQ(j.at("max_tension").dump(), R"({"line":11,"time":2.0,"value":1750000.0})");
+    EXPECT_EQ(j.at("point_motion").at("direction").get<double>(), units::from_degrees(180.0));
+    EXPECT_EQ(j.at("point_motion").at("min_distance").dump(), R"({"time":0.0,"value":61.0})");
+    EXPECT_TRUE(j.at("converged").get<bool>());
+    auto r = sample();
+    r.min_safety_factor = {};
+    EXPECT_TRUE(transient_json(r, options()).at("min_safety_factor").is_null());
 }
 
 TEST(TransientReport, FinalPositionNote) {
