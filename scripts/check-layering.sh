@@ -3,7 +3,8 @@
 # Ranks (a folder may include folders of its own rank or lower):
 #   0 core | 1 env vessel line | 2 loads linedyn | 3 mooring response tension | 4 io
 #   5 analysis | 6 report | 7 mais cli
-# Also: no printing before report/.
+# Also: no printing before report/, and no physics in the front ends: cli/ (and mais/) reach the
+# computations through analysis/ only, never line/, env/, vessel/, loads/, mooring/ or response/.
 set -u
 root=${1:-src/hawser}
 status=0
@@ -24,6 +25,12 @@ for dir in "$root"/*/; do
             status=1
         fi
     done < <(grep -rn '#include "hawser/' "$dir" || true)
+    if [ "$layer" = cli ] || [ "$layer" = mais ]; then
+        if grep -rnE '#include "hawser/(line|env|vessel|loads|mooring|response|tension|linedyn)/' "$dir"; then
+            echo "layer '$layer' includes physics; front ends call analysis/"
+            status=1
+        fi
+    fi
     if [ "$mine" -lt "$(rank report)" ]; then
         if grep -rnE 'std::(cout|cerr)|printf\(|fmt::print' "$dir"; then
             echo "layer '$layer' prints; only report/ and cli/ may"

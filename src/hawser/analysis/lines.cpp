@@ -37,18 +37,18 @@ LineAnswer answer(const mooring::MooringSystem& system,
     a.ends = line::LineEnds{a.solution.horizontal_distance,
                             state.fairlead.z(),
                             state.anchor_depth.value_or(state.fairlead.z())};
-    if (!a.solution.ok()) {
+    try {
+        (void)line::require_converged(a.solution, data.number);
+    } catch (const ConvergenceError& e) {
         a.status = a.solution.status;
-        a.message = fmt::format("line {}: {}", data.number, a.solution.message);
+        a.message = e.what();
         return a;
     }
     if (request.profile) {
-        if (a.table) {
-            a.status = SolveStatus::invalid_input;
-            a.message = fmt::format("line {} has a direct characteristic: no profile", data.number);
-        } else {
-            a.profile = line::line_profile(state.model, a.ends, a.solution);
-        }
+        if (a.table)
+            throw NotApplicable(
+                fmt::format("line {} has a direct characteristic: no profile", data.number));
+        a.profile = line::line_profile(state.model, a.ends, a.solution);
     }
     return a;
 }

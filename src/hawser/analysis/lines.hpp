@@ -18,7 +18,7 @@ struct LineRequest {
     std::optional<int> line;        ///< one line (InputError, field "line", if absent)
     std::optional<double> tension;  ///< solve at this fairlead tension [N]
     std::optional<double> distance; ///< solve at this horizontal distance [m]
-    bool profile = false;           ///< also the line's profile (not for direct tables)
+    bool profile = false;           ///< also the line's profile (NotApplicable for a direct table)
 };
 
 /// One line's answer.
@@ -36,7 +36,8 @@ struct LineDataAnalysis : AnalysisStatus {
 };
 
 /// The lines of `c` (all, or request.line) as asked. A line that fails is reported with its
-/// status and message; the others are still answered.
+/// status and message; the others are still answered. NotApplicable for the profile of a line
+/// with a direct characteristic.
 [[nodiscard]] LineDataAnalysis line_data(const Case& c, const LineRequest& request = {});
 
 struct CharacteristicAnalysis : AnalysisStatus {

@@ -88,7 +88,8 @@ StiffnessAnalysis stiffness(const Case& c, const StiffnessRequest& request) {
     StiffnessAnalysis r;
     r.dof = system->dof;
     r.pose = system->initial_pose;
-    r.stiffness = mooring::positioning_stiffness(*system, r.pose);
+    r.axes = request.axes;
+    r.stiffness = mooring::positioning_stiffness(*system, r.pose, request.axes);
     r.message = fmt::format("{} stiffness at the mooring file's position", r.dof.name());
     return r;
 }
@@ -122,14 +123,17 @@ MoveAnalysis move(const Case& c, const mooring::SeaStateLoads& loads, const Move
     r.dof = system->dof;
     Vec6 from = system->initial_pose;
     if (request.from_equilibrium) {
-        const auto e = mooring::find_equilibrium(*system, loads);
-        if (!e.ok()) {
-            take_equilibrium_failure(r, e);
+        r.start = mooring::find_equilibrium(*system, loads);
+        if (!r.start->ok()) {
+            take_equilibrium_failure(r, *r.start);
             return r;
         }
-        from = e.solution.pose;
+        from = r.start->solution.pose;
     }
-    const Vec6 to = request.relative ? Vec6(from + request.target) : request.target;
+    Vec6 to = request.relative ? Vec6(from + request.target) : request.target;
+    if (!request.relative && request.planar_target)
+        for (const Eigen::Index i : out_of_plane_components)
+            to[i] = from[i];
     const auto& positioning = system->positioning;
     switch (request.how) {
     case MoveHow::winches_running: {

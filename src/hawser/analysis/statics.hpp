@@ -50,12 +50,14 @@ struct EquilibriumAnalysis : AnalysisStatus {
 
 struct StiffnessRequest {
     SystemVariant system;
+    mooring::StiffnessAxes axes = mooring::StiffnessAxes::vessel;
 };
 
 struct StiffnessAnalysis : AnalysisStatus {
     DofModel dof;
     Vec6 pose = Vec6::Zero();
-    Mat6 stiffness = Mat6::Zero(); ///< vessel axes, about the vessel origin; dof's entries only
+    mooring::StiffnessAxes axes = mooring::StiffnessAxes::vessel;
+    Mat6 stiffness = Mat6::Zero(); ///< in `axes`, about the vessel origin; dof's entries only
 };
 
 /// The positioning system's stiffness (lines and ATA) at the mooring file's position.
@@ -92,12 +94,17 @@ struct MoveRequest {
     /// The new pose (global, SI) or, when `relative`, the increment of the pose.
     Vec6 target = Vec6::Zero();
     bool relative = false;
+    /// The target gives X1, X2 and the heading only: heave, roll and pitch stay those of the
+    /// start (absolute targets; an increment's are zero).
+    bool planar_target = false;
     MoveHow how = MoveHow::winches_locked;
     bool equilibrium_after = false; ///< then the equilibrium of the moved system
 };
 
 struct MoveAnalysis : AnalysisStatus {
     DofModel dof;
+    /// The equilibrium the move started from (from_equilibrium); when it failed nothing moved.
+    std::optional<mooring::Equilibrium> start;
     mooring::MoveResult move;
     std::optional<mooring::Equilibrium> equilibrium; ///< of the moved system, when asked for
     /// The mooring file that reproduces the state the next analysis starts from: at the moved

@@ -3,23 +3,19 @@
 #include <iostream>
 #include <memory>
 #include <optional>
-#include <stdexcept>
 
 #include <fmt/format.h>
 
+#include "hawser/analysis/environment.hpp"
+#include "hawser/cli/case_system.hpp"
 #include "hawser/cli/commands.hpp"
-#include "hawser/io/case_loader.hpp"
-#include "hawser/loads/environment_forces.hpp"
-#include "hawser/mooring/positioning.hpp"
-#include "hawser/mooring/thrusters.hpp"
-#include "hawser/report/environment_report.hpp"
 #include "hawser/report/forces_report.hpp"
+#include "hawser/report/json.hpp"
+#include "hawser/report/tables.hpp"
 
 namespace hawser::cli {
 
 namespace {
-
-constexpr int json_indent = 2;
 
 struct ForcesArgs {
     std::string case_file;
@@ -27,42 +23,17 @@ struct ForcesArgs {
 };
 
 int run_forces(const ForcesArgs& args) {
-    const auto c = io::load_case(args.case_file);
-    for (const auto& w : c.warnings)
-        fmt::print(stderr, "{}\n", w.describe());
-    const Vec6 pose = mooring::initial_pose(c.mooring);
-    vessel::Vessel none;
-    none.name = "none";
-    loads::EnvironmentForces forces;
-    try {
-        forces = loads::environment_forces(
-            c.vessel ? *c.vessel : none, c.sea_state, pose, Vec6::Zero(), c.file.force_options);
-    } catch (const std::invalid_argument& e) {
-        throw InputError({c.file.path.string(), 0, 0}, e.what());
-    }
-    // Manual thrusters and the ATA at the vessel's position, at rest (manual 3.7.3).
-    std::optional<Vec6> thrust;
-    if (c.mooring.thrusters || c.mooring.assistance) {
-        thrust = mooring::thrust_forces(c.mooring.thrusters ? &*c.mooring.thrusters : nullptr,
-                                        c.mooring.assistance ? &*c.mooring.assistance : nullptr,
-                                        pose,
-                                        Vec6::Zero())
-                     .force;
-    }
-    auto table = report::external_forces(forces, pose, c.file.force_options.dof.six(), thrust);
-    if (!c.vessel)
-        table.warnings.insert(
-            table.warnings.begin(),
-            "the case has no vessel: wind, current and wave forces need its data");
+    const auto c = load_case(args.case_file);
+    const auto r = analysis::forces(c);
+    auto table = report::external_forces(r.environment, r.pose, r.dof.six(), r.thrust);
+    table.warnings = r.warnings;
     if (args.json) {
-        std::cout << report::external_forces_json(table).dump(json_indent) << '\n';
+        std::cout << report::dump(report::external_forces_json(table));
     } else {
-        for (const auto& w : table.warnings)
-            fmt::print(stderr, "warning: {}\n", w);
-        std::cout << report::environment_block(c.sea_state) << '\n'
-                  << report::external_forces_table(table);
+        std::cerr << report::warning_lines(table.warnings);
+        std::cout << report::forces_report(r.sea_state, table);
     }
-    return 0;
+    return r.ok() ? 0 : 1;
 }
 
 } // namespace

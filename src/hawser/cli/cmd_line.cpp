@@ -3,39 +3,20 @@
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <vector>
 
 #include <fmt/format.h>
-#include <nlohmann/json.hpp>
 
+#include "hawser/analysis/lines.hpp"
+#include "hawser/cli/case_system.hpp"
 #include "hawser/cli/commands.hpp"
 #include "hawser/core/units.hpp"
-#include "hawser/io/mooring_file.hpp"
-#include "hawser/line/characteristic.hpp"
-#include "hawser/mooring/line_state.hpp"
 #include "hawser/report/json.hpp"
 #include "hawser/report/line_report.hpp"
 
 namespace hawser::cli {
 
 namespace {
-
-mooring::MooringSystem read_system(const std::string& file) {
-    std::vector<io::Diagnostic> warnings;
-    auto system = io::read_mooring_file(file, &warnings);
-    for (const auto& w : warnings)
-        fmt::print(stderr, "{}\n", w.describe());
-    return system;
-}
-
-std::vector<const mooring::LineData*> select_lines(const mooring::MooringSystem& system,
-                                                   std::optional<int> number) {
-    std::vector<const mooring::LineData*> lines;
-    for (const auto& l : system.lines)
-        if (!number || l.number == *number) lines.push_back(&l);
-    if (number && lines.empty())
-        throw InputError({}, fmt::format("--line {}: the file has no line {}", *number, *number));
-    return lines;
-}
 
 struct LineArgs {
     std::string file;
@@ -47,39 +28,26 @@ struct LineArgs {
 };
 
 int run_line(const LineArgs& args) {
-    const auto system = read_system(args.file);
-    int failures = 0;
-    nlohmann::json lines = nlohmann::json::array();
-    for (const auto* data : select_lines(system, args.line)) {
-        try {
-            const auto state = mooring::initialise_line(system, *data);
-            line::LineSolution s = state.solution;
-            if (args.tension_kN)
-                s = mooring::solve_with_tension(state, *args.tension_kN * units::kN);
-            if (args.distance_m) s = mooring::solve_with_distance(state, *args.distance_m);
-            (void)line::require_converged(s, data->number);
-            const auto ends = line::LineEnds{s.horizontal_distance,
-                                             state.fairlead.z(),
-                                             state.anchor_depth.value_or(state.fairlead.z())};
-            if (args.profile) {
-                if (state.is_table())
-                    throw NotApplicable(fmt::format(
-                        "line {} has a direct characteristic: no profile", data->number));
-                std::cout << report::line_profile_csv(line::line_profile(state.model, ends, s));
-            } else if (args.json) {
-                lines.push_back(report::line_solution_json(data->number, s));
-            } else {
-                std::cout << report::line_data_block(
-                                 data->number, s, state.is_table() ? "table" : "CAT")
-                          << '\n';
-            }
-        } catch (const ConvergenceError& e) {
-            ++failures;
-            fmt::print(stderr, "error: {}\n", e.what());
+    const auto c = load_case(args.file);
+    analysis::LineRequest request;
+    request.line = args.line;
+    if (args.tension_kN) request.tension = *args.tension_kN * units::kN;
+    request.distance = args.distance_m;
+    request.profile = args.profile;
+    const auto r = analysis::line_data(c, request);
+    std::vector<report::SolvedLine> solved;
+    for (const auto& a : r.lines) {
+        if (!a.ok()) {
+            fmt::print(stderr, "error: {}\n", a.message);
+        } else if (args.profile) {
+            std::cout << report::line_profile_csv(a.profile);
+        } else {
+            solved.push_back({a.number, a.solution, a.table});
+            if (!args.json) std::cout << report::lines_report({solved.back()});
         }
     }
-    if (args.json && !args.profile) std::cout << nlohmann::json{{"lines", lines}}.dump(2) << '\n';
-    return failures > 0 ? 1 : 0;
+    if (args.json && !args.profile) std::cout << report::dump(report::lines_json(solved));
+    return r.failures > 0 ? 1 : 0;
 }
 
 struct CharacteristicArgs {
@@ -90,40 +58,28 @@ struct CharacteristicArgs {
 };
 
 int run_characteristics(const CharacteristicArgs& args) {
-    const auto system = read_system(args.file);
-    const auto* data = select_lines(system, args.line).front();
-    const auto state = mooring::initialise_line(system, *data);
-    const auto* c = system.find_characteristic(data->characteristic);
-    if (state.is_table()) {
-        const auto& rows = state.table->rows();
+    const auto c = load_case(args.file);
+    const auto r = analysis::characteristics(c, args.line);
+    if (!r.ok()) {
+        fmt::print(stderr, "error: {}\n", r.message);
+        return 1;
+    }
+    if (r.is_given()) {
         if (args.csv)
-            std::cout << report::characteristic_csv(rows);
-        else if (args.json) {
-            line::ComputedCharacteristic given;
-            given.levels.push_back({state.fairlead.z(), state.fairlead.z(), rows});
-            given.status = SolveStatus::converged;
-            std::cout << report::characteristic_json(c->number, given).dump(2) << '\n';
-        } else
-            std::cout << report::characteristic_table(c->number, rows);
+            std::cout << report::characteristic_csv(r.given);
+        else if (args.json)
+            std::cout << report::dump(report::characteristic_json(
+                r.characteristic, r.given, r.table.levels.front().fairlead_depth));
+        else
+            std::cout << report::characteristic_table(r.characteristic, r.given);
         return 0;
     }
-    const auto table = line::compute_characteristic(state.model,
-                                                    state.fairlead.z(),
-                                                    *state.anchor_depth,
-                                                    c->points,
-                                                    c->max_tension,
-                                                    c->vertical_levels);
-    if (!table.ok())
-        throw ConvergenceError(fmt::format("characteristic of line {}", data->number),
-                               0,
-                               0.0,
-                               fmt::format("line {}: {}", data->number, table.message));
     if (args.csv)
-        std::cout << report::characteristic_csv(table);
+        std::cout << report::characteristic_csv(r.table);
     else if (args.json)
-        std::cout << report::characteristic_json(c->number, table).dump(2) << '\n';
+        std::cout << report::dump(report::characteristic_json(r.characteristic, r.table));
     else
-        std::cout << report::characteristic_table(c->number, table);
+        std::cout << report::characteristic_table(r.characteristic, r.table);
     return 0;
 }
 

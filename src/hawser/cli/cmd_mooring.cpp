@@ -1,33 +1,31 @@
 // Mooring-system statics of a case (manual 3.7): `hawser equilibrium`, `hawser stiffness`,
 // `hawser restoring` and `hawser transient`.
 
-#include <algorithm>
 #include <iostream>
 #include <memory>
 #include <optional>
-#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
 
 #include <fmt/format.h>
-#include <fmt/ranges.h>
-#include <nlohmann/json.hpp>
 
+#include "hawser/analysis/statics.hpp"
 #include "hawser/cli/case_system.hpp"
 #include "hawser/cli/commands.hpp"
+#include "hawser/cli/number_options.hpp"
 #include "hawser/core/units.hpp"
-#include "hawser/io/case_loader.hpp"
 #include "hawser/io/frequency_grid.hpp"
 #include "hawser/io/mooring_file.hpp"
-#include "hawser/mooring/moves.hpp"
-#include "hawser/mooring/static_equilibrium.hpp"
-#include "hawser/mooring/transient.hpp"
 #include "hawser/report/equilibrium_report.hpp"
-#include "hawser/report/forces_report.hpp"
+#include "hawser/report/json.hpp"
+#include "hawser/report/positioning_report.hpp"
+#include "hawser/report/tables.hpp"
+#include "hawser/report/transient_report.hpp"
 
 namespace hawser::cli {
 
 namespace {
-
-constexpr int json_indent = 2;
 
 struct CaseArgs {
     std::string case_file;
@@ -36,339 +34,125 @@ struct CaseArgs {
     bool ata_off = false;
     double direction_deg = 0.0;
     std::string offsets = "0:50:5";
-    std::string yaw;                 ///< heading rotations of a yaw restoring curve [deg]
-    std::vector<int> broken;         ///< transient: broken at t = 0
-    std::vector<int> broken_static;  ///< broken before the analysis (--broken)
-    std::vector<double> reference;   ///< reference point, vessel axes [m]
-    std::vector<double> point;       ///< transient: followed point, vessel axes [m]
-    std::vector<double> fixed_point; ///< transient: fixed point, global [m]
-    std::string keep_final;          ///< transient: mooring file of the last position
+    std::string yaw;                        ///< heading rotations of a yaw restoring curve [deg]
+    std::string axes = "vessel";            ///< stiffness: "vessel" or "global"
+    std::vector<int> broken;                ///< transient: broken at t = 0
+    std::vector<int> broken_static;         ///< broken before the analysis (--broken)
+    std::optional<std::string> reference;   ///< reference point, vessel axes [m]
+    std::optional<std::string> point;       ///< transient: followed point, vessel axes [m]
+    std::optional<std::string> fixed_point; ///< transient: fixed point, global [m]
+    std::string keep_final;                 ///< transient: mooring file of the last position
     double time_step = mooring::TimeIntegrationOptions{}.time_step;
     double duration = mooring::TimeIntegrationOptions{}.duration;
     bool rk4 = false;
 };
 
-LoadedSystem load(const CaseArgs& args) {
-    return load_system(args.case_file, args.ata_off, args.broken_static);
+analysis::SystemVariant variant(const CaseArgs& args) {
+    return system_variant(args.ata_off, args.broken_static);
+}
+
+std::optional<Vec3> point_option(std::string_view option, const std::optional<std::string>& text) {
+    if (!text) return std::nullopt;
+    return parse_point(option, *text);
 }
 
 int run_equilibrium(const CaseArgs& args) {
-    const auto l = load(args);
-    const bool six = l.system.dof.six();
-    const auto e = mooring::find_equilibrium(l.system, l.loads);
-    const auto point = reference_point(l, args.reference);
-    std::optional<mooring::ReferencePointForce> at_point;
-    if (point)
-        at_point = mooring::reference_point_force(e.forces.mooring, *point, l.system.initial_pose);
+    analysis::EquilibriumRequest request;
+    request.reference_point = point_option("--reference-point", args.reference);
+    const auto c = load_case(args.case_file);
+    request.system = variant(args);
+    const auto r = analysis::equilibrium(c, request);
+    const bool six = r.dof.six();
     if (args.json) {
-        auto j = report::equilibrium_json(e, six);
-        j["reference_point"] =
-            at_point ? report::reference_point_json(*at_point, six) : nlohmann::json(nullptr);
-        std::cout << j.dump(json_indent) << '\n';
-        return e.ok() ? 0 : 1;
+        std::cout << report::dump(report::equilibrium_json(r.equilibrium, six, r.reference_point));
+    } else {
+        std::cerr << report::warning_lines(r.warnings);
+        std::cout << report::equilibrium_report(r.equilibrium, six, r.reference_point);
     }
-    for (const auto& w : e.forces.environment.warnings)
-        fmt::print(stderr, "warning: {}\n", w);
-    std::cout << report::equilibrium_position_block(e, six) << '\n';
-    if (at_point) std::cout << report::reference_point_block(*at_point, six) << '\n';
-    std::cout << report::external_forces_table(
-                     report::external_forces(e.forces.environment, e.solution.pose, six),
-                     "ENVIRONMENTAL FORCES AT EQUILIBRIUM")
-              << '\n'
-              << report::line_tensions_table(e.forces.mooring) << '\n'
-              << report::force_balance_table(e.forces, six);
-    const auto thrusters = report::thruster_forces_table(e.forces.thrust);
-    if (!thrusters.empty()) std::cout << '\n' << thrusters;
-    return e.ok() ? 0 : 1;
+    return r.ok() ? 0 : 1;
 }
 
 int run_stiffness(const CaseArgs& args) {
-    const auto l = load(args);
-    const Mat6 k = mooring::positioning_stiffness(l.system, l.system.initial_pose);
-    const auto order = l.system.dof.components();
-    constexpr std::array<const char*, 6> names = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
-    if (args.json) {
-        nlohmann::json j;
-        for (const auto i : order)
-            j["order"].push_back(names[static_cast<std::size_t>(i)]);
-        for (const auto i : order) {
-            nlohmann::json row = nlohmann::json::array();
-            for (const auto jx : order)
-                row.push_back(k(i, jx));
-            j["stiffness"].push_back(row);
-        }
-        std::cout << j.dump(json_indent) << '\n';
-        return 0;
-    }
-    std::cout << " * POSITIONING SYSTEM STIFFNESS (vessel axes, about the vessel origin) *\n"
-              << " Units: N/m, N/rad, N m/m, N m/rad\n";
-    std::cout << fmt::format(" {:>6}", "");
-    for (const auto i : order)
-        std::cout << fmt::format("{:>14}", names[static_cast<std::size_t>(i)]);
-    std::cout << '\n';
-    for (const auto i : order) {
-        std::cout << fmt::format(" {:>6}", names[static_cast<std::size_t>(i)]);
-        for (const auto jx : order)
-            std::cout << fmt::format("{:>14.5g}", k(i, jx));
-        std::cout << '\n';
-    }
-    return 0;
-}
-
-double largest(const std::vector<double>& values) {
-    double m = 0.0;
-    for (const double v : values)
-        m = std::max(m, v);
-    return m;
+    const auto c = load_case(args.case_file);
+    analysis::StiffnessRequest request;
+    request.system = variant(args);
+    request.axes =
+        args.axes == "global" ? mooring::StiffnessAxes::global : mooring::StiffnessAxes::vessel;
+    const auto r = analysis::stiffness(c, request);
+    if (args.json)
+        std::cout << report::dump(report::stiffness_json(r.stiffness, r.dof.six()));
+    else
+        std::cout << report::stiffness_report(r.stiffness, r.dof.six(), r.axes);
+    return r.ok() ? 0 : 1;
 }
 
 /// `restoring --yaw GRID`: the moment (and forces) against the heading rotation.
-/// The force and line-tension arrays of a restoring curve (the JSON, SI).
-void add_curve_json(nlohmann::json& j,
-                    const std::vector<mooring::PositioningPoint>& points,
-                    const std::vector<mooring::LineState>& lines) {
-    j["force"] = nlohmann::json::array();
-    for (const auto& p : points)
-        j["force"].push_back({p.force[0], p.force[1], p.force[5]});
-    j["lines"] = nlohmann::json::array();
-    for (std::size_t n = 0; n < lines.size(); ++n) {
-        nlohmann::json tensions = nlohmann::json::array();
-        for (const auto& p : points)
-            tensions.push_back(p.tensions[n]);
-        j["lines"].push_back({{"line", lines[n].number}, {"tension", tensions}});
-    }
-}
-
-/// The CSV header's tension columns, one per line, and the end of the header.
-void print_tension_columns(const std::vector<mooring::LineState>& lines) {
-    for (const auto& line : lines)
-        std::cout << fmt::format(",tension_line{}_N", line.number);
-    std::cout << '\n';
-}
-
-int run_yaw_restoring(const CaseArgs& args, const LoadedSystem& l) {
-    const auto rotations_deg = io::parse_signed_grid("--yaw", args.yaw);
-    std::vector<double> rotations;
-    for (const double r : rotations_deg)
-        rotations.push_back(units::from_degrees(r));
-    const auto points = mooring::positioning_yaw_restoring(l.system, rotations);
-    int failures = 0;
-    for (std::size_t k = 0; k < points.size(); ++k)
-        if (!points[k].ok) {
-            ++failures;
-            fmt::print(stderr, "rotation {} deg: {}\n", rotations_deg[k], points[k].message);
-        }
-    if (args.json) {
-        nlohmann::json j = {{"rotation_deg", rotations_deg}, {"rotation", rotations}};
-        add_curve_json(j, points, l.system.lines);
-        std::cout << j.dump(json_indent) << '\n';
-    } else if (args.csv) {
-        std::cout << "rotation_deg,surge_N,sway_N,yaw_Nm";
-        print_tension_columns(l.system.lines);
-        for (std::size_t k = 0; k < points.size(); ++k) {
-            const auto& p = points[k];
-            std::cout << fmt::format("{:.9g},{:.9g},{:.9g},{:.9g}",
-                                     rotations_deg[k],
-                                     p.force[0],
-                                     p.force[1],
-                                     p.force[5]);
-            for (const double t : p.tensions)
-                std::cout << fmt::format(",{:.9g}", t);
-            std::cout << '\n';
-        }
-    } else {
-        std::cout << " * RESTORING MOMENT, HEADING ROTATION *\n"
-                  << " Rotation (deg)   Surge (kN)    Sway (kN)    Yaw (kNm)  Max tension (kN)\n";
-        for (std::size_t k = 0; k < points.size(); ++k) {
-            const auto& p = points[k];
-            std::cout << fmt::format(" {:>14.2f} {:>12.1f} {:>12.1f} {:>12.1f} {:>17.1f}\n",
-                                     rotations_deg[k],
-                                     p.force[0] / units::kN,
-                                     p.force[1] / units::kN,
-                                     p.force[5] / (units::kN * units::metre),
-                                     largest(p.tensions) / units::kN);
-        }
-    }
-    return failures == 0 ? 0 : 1;
+int run_yaw_restoring(const CaseArgs& args, const analysis::Case& c) {
+    analysis::RestoringRequest request;
+    request.system = variant(args);
+    request.yaw = true;
+    for (const double r : io::parse_signed_grid("--yaw", args.yaw))
+        request.offsets.push_back(units::from_degrees(r));
+    const auto r = analysis::restoring(c, request);
+    const auto& lines = c.positioning().lines;
+    std::cerr << report::yaw_restoring_failures(r.points);
+    if (args.json)
+        std::cout << report::dump(report::yaw_restoring_json(r.points, lines));
+    else if (args.csv)
+        std::cout << report::yaw_restoring_csv(r.points, lines);
+    else
+        std::cout << report::yaw_restoring_report(r.points);
+    return r.ok() ? 0 : 1;
 }
 
 int run_restoring(const CaseArgs& args) {
-    const auto l = load(args);
-    if (!args.yaw.empty()) return run_yaw_restoring(args, l);
-    const auto offsets = io::parse_signed_grid("--offsets", args.offsets);
-    const auto points =
-        mooring::positioning_restoring(l.system, units::from_degrees(args.direction_deg), offsets);
-    int failures = 0;
-    for (const auto& p : points)
-        if (!p.ok) {
-            ++failures;
-            fmt::print(stderr, "offset {} m: {}\n", p.offset, p.message);
-        }
-    if (args.json) {
-        nlohmann::json j = {{"direction_deg", args.direction_deg}, {"offsets", offsets}};
-        add_curve_json(j, points, l.system.lines);
-        std::cout << j.dump(json_indent) << '\n';
-    } else if (args.csv) {
-        std::cout << "offset_m,surge_N,sway_N,yaw_Nm";
-        print_tension_columns(l.system.lines);
-        for (const auto& p : points) {
-            std::cout << fmt::format(
-                "{:.9g},{:.9g},{:.9g},{:.9g}", p.offset, p.force[0], p.force[1], p.force[5]);
-            for (const double t : p.tensions)
-                std::cout << fmt::format(",{:.9g}", t);
-            std::cout << '\n';
-        }
-    } else {
-        std::cout << fmt::format(" * RESTORING FORCE, OFFSET TOWARDS {:.1f} DEG *\n",
-                                 args.direction_deg)
-                  << "  Offset (m)   Surge (kN)    Sway (kN)    Yaw (kNm)  Max tension (kN)\n";
-        for (const auto& p : points) {
-            double max_tension = 0.0;
-            for (const double t : p.tensions)
-                max_tension = std::max(max_tension, t);
-            std::cout << fmt::format(" {:>11.2f} {:>12.1f} {:>12.1f} {:>12.1f} {:>17.1f}\n",
-                                     p.offset,
-                                     p.force[0] / units::kN,
-                                     p.force[1] / units::kN,
-                                     p.force[5] / (units::kN * units::metre),
-                                     max_tension / units::kN);
-        }
-    }
-    return failures == 0 ? 0 : 1;
-}
-
-Vec3 vector_option(std::string_view option, const std::vector<double>& v) {
-    if (v.empty()) return Vec3::Zero();
-    const auto& c = expect_count(option, v, {2, 3});
-    return {c[0], c[1], c.size() == 3 ? c[2] : 0.0};
-}
-
-/// The manual's PRINT RESULTS of TRANSIENT MOTION OF SELECTED POINT (dialogue.md 8.6).
-std::string point_motion_block(const Vec3& point, const mooring::PointMotionSummary& m) {
-    const Vec3& f = m.fixed_point;
-    std::string text =
-        fmt::format(" TRANSIENT MOTION OF POINT ({:7.2f},{:7.2f},{:7.2f}) (m) IN THE VESSEL\n",
-                    point.x(),
-                    point.y(),
-                    point.z());
-    text += " " + std::string(70, '-') + "\n";
-    text += fmt::format(" Maximum offset in direction {:6.1f} deg : {:9.2f} m, after {:7.1f} s\n",
-                        units::to_degrees(m.direction),
-                        m.max_offset_along.value,
-                        m.max_offset_along.time);
-    const auto distance = [&](const char* which, const mooring::TransientExtreme& e) {
-        return fmt::format(" {} distance from point ({:7.2f} m,{:7.2f} m,{:7.2f} m) : {:9.2f} m, "
-                           "after {:7.1f} s\n",
-                           which,
-                           f.x(),
-                           f.y(),
-                           f.z(),
-                           e.value,
-                           e.time);
-    };
-    text += distance("Maximum", m.max_distance);
-    text += distance("Minimum", m.min_distance);
-    return text;
+    const auto c = load_case(args.case_file);
+    if (!args.yaw.empty()) return run_yaw_restoring(args, c);
+    analysis::RestoringRequest request;
+    request.system = variant(args);
+    request.offsets = io::parse_signed_grid("--offsets", args.offsets);
+    request.direction = units::from_degrees(args.direction_deg);
+    const auto r = analysis::restoring(c, request);
+    const auto& lines = c.positioning().lines;
+    std::cerr << report::restoring_failures(r.points);
+    if (args.json)
+        std::cout << report::dump(report::restoring_json(r.direction, r.points, lines));
+    else if (args.csv)
+        std::cout << report::restoring_csv(r.points, lines);
+    else
+        std::cout << report::restoring_report(r.direction, r.points);
+    return r.ok() ? 0 : 1;
 }
 
 int run_transient(const CaseArgs& args) {
-    const auto l = load(args);
-    if (!l.c.vessel)
-        throw InputError({l.c.file.path.string(), 0, 0},
-                         "transient motion needs a vessel (its mass)");
-    Mat6 mass;
-    try {
-        mass = mooring::virtual_mass(*l.c.vessel);
-    } catch (const std::invalid_argument& e) {
-        throw InputError({l.c.file.vessel->string(), 0, 0}, e.what());
-    }
-    mooring::TransientOptions o;
+    analysis::TransientRequest request;
+    mooring::TransientOptions& o = request.transient;
+    o.point = point_option("--point", args.point).value_or(Vec3::Zero());
+    o.fixed_point = point_option("--fixed-point", args.fixed_point);
     o.broken_lines = args.broken;
     o.integration.time_step = args.time_step;
     o.integration.duration = args.duration;
     o.integration.integrator =
         args.rk4 ? mooring::Integrator::runge_kutta_4 : mooring::Integrator::modified_euler;
-    o.point = vector_option("--point", args.point);
     o.offset_direction = units::from_degrees(args.direction_deg);
-    if (!args.fixed_point.empty()) o.fixed_point = vector_option("--fixed-point", args.fixed_point);
-    // The lines break with the vessel at rest in its intact equilibrium (manual 2.5.2).
-    const auto intact = mooring::find_equilibrium(l.system, l.loads);
-    if (!intact.ok()) {
-        fmt::print(stderr, "*** Equilibrium position not found ***\n{}\n", intact.solution.message);
+    const auto c = load_case(args.case_file);
+    request.system = variant(args);
+    const auto r = analysis::transient(c, request);
+    if (!r.intact.ok()) {
+        std::cerr << report::equilibrium_not_found(r.intact);
         return 1;
     }
-    mooring::TransientResult r;
-    try {
-        r = mooring::simulate_transient(l.system, l.loads, mass, intact.solution.pose, o);
-    } catch (const std::invalid_argument& e) {
-        throw InputError({}, e.what());
-    }
-    if (args.csv) {
-        std::cout << "time_s,x1_m,x2_m,heading_deg";
-        for (const int n : r.line_numbers)
-            std::cout << fmt::format(",tension_line{}_N", n);
-        std::cout << ",point_x1_m,point_x2_m,point_x3_m\n";
-        for (std::size_t k = 0; k < r.time.size(); ++k) {
-            std::cout << fmt::format("{:.9g},{:.9g},{:.9g},{:.9g}",
-                                     r.time[k],
-                                     r.pose[k][0],
-                                     r.pose[k][1],
-                                     units::to_degrees(r.pose[k][5]));
-            for (const auto& line : r.tensions)
-                std::cout << fmt::format(",{:.9g}", line[k]);
-            std::cout << fmt::format(
-                ",{:.9g},{:.9g},{:.9g}\n", r.point[k].x(), r.point[k].y(), r.point[k].z());
-        }
-    } else {
-        std::cout << " * TRANSIENT MOTION *\n";
-        std::cout << fmt::format(" Broken lines: {}\n", fmt::join(args.broken, ", "));
-        std::cout << fmt::format(
-            " Maximum tension ........................... : {:8.1f} kN, line {} at {:.1f} s\n",
-            r.max_tension.value / units::kN,
-            r.max_tension.line,
-            r.max_tension.time);
-        if (r.min_safety_factor.line != 0)
-            std::cout << fmt::format(
-                " Minimum safety factor ..................... : {:8.2f}, line {} at {:.1f} s\n",
-                r.min_safety_factor.value,
-                r.min_safety_factor.line,
-                r.min_safety_factor.time);
-        std::cout << fmt::format(
-            " Maximum offset from the start ............. : {:8.2f} m at {:.1f} s\n",
-            r.max_offset.value,
-            r.max_offset.time);
-        if (!r.time.empty())
-            std::cout << '\n' << point_motion_block(o.point, r.point_motion) << '\n';
-        std::cout
-            << "   Time (s)  X1 (m)    X2 (m)  Heading (deg)  Max tension (kN)  Point X1 (m)  "
-               "Point X2 (m)\n";
-        for (std::size_t k = 0; k < r.time.size(); ++k) {
-            double most = 0.0;
-            for (const auto& line : r.tensions)
-                most = std::max(most, line[k]);
-            std::cout << fmt::format(" {:>10.1f} {:>8.2f} {:>9.2f} {:>14.2f} {:>17.1f} {:>13.2f} "
-                                     "{:>13.2f}\n",
-                                     r.time[k],
-                                     r.pose[k][0],
-                                     r.pose[k][1],
-                                     units::to_degrees(r.pose[k][5]),
-                                     most / units::kN,
-                                     r.point[k].x(),
-                                     r.point[k].y());
-        }
-    }
-    if (!args.keep_final.empty()) {
+    if (args.json)
+        std::cout << report::dump(report::transient_json(r.transient, o));
+    else if (args.csv)
+        std::cout << report::transient_csv(r.transient);
+    else
+        std::cout << report::transient_report(r.transient, o);
+    if (!args.keep_final.empty() && r.final_system) {
         // The vessel remains in its last position (manual 3.7.10): the mooring file the next
         // analysis reads, with the lines placed there and the broken ones INTACT = 0.
-        const auto placed = mooring::place_lines(r.lines, r.final_pose, l.system.positioning);
-        io::write_mooring_file(mooring::mooring_system_at(l.c.mooring, placed, r.final_pose),
-                               args.keep_final);
-        fmt::print(stderr,
-                   "vessel kept at its last position ({:.2f} m N, {:.2f} m E, {:.2f} deg): {}\n",
-                   r.final_pose[0],
-                   r.final_pose[1],
-                   units::to_degrees(r.final_pose[5]),
-                   args.keep_final);
+        io::write_mooring_file(*r.final_system, args.keep_final);
+        std::cerr << report::final_position_note(r.transient.final_pose, args.keep_final);
     }
     if (!r.ok()) fmt::print(stderr, "{}\n", r.message);
     return r.ok() ? 0 : 1;
@@ -402,8 +186,7 @@ Runner add_equilibrium_command(CLI::App& app) {
     cmd->add_option("--reference-point",
                     args->reference,
                     "X,Y[,Z]: reference point in vessel axes [m] whose offset is reported "
-                    "(default: the ATA's reference point)")
-        ->delimiter(',');
+                    "(default: the ATA's reference point)");
     return [args] { return run_equilibrium(*args); };
 }
 
@@ -415,6 +198,11 @@ Runner add_stiffness_command(CLI::App& app) {
                      "Positioning-system stiffness at the vessel's position (lines and ATA)",
                      *args);
     cmd->add_flag("--json", args->json, "{\"order\": [...], \"stiffness\": [[...]]}, SI units");
+    cmd->add_option("--axes",
+                    args->axes,
+                    "vessel: -dF/d(body translation, rotation), force in vessel axes (default); "
+                    "global: the same in inertial axes, the form of published mooring matrices")
+        ->check(CLI::IsMember({"vessel", "global"}));
     add_broken_option(cmd, *args);
     return [args] { return run_stiffness(*args); };
 }
@@ -448,16 +236,18 @@ Runner add_transient_command(CLI::App& app) {
     cmd->add_option("--dt", args->time_step, "time step [s] (default 2)");
     cmd->add_option("--duration", args->duration, "duration [s] (default 200)");
     cmd->add_flag("--rk4", args->rk4, "fourth-order Runge-Kutta instead of modified Euler");
-    cmd->add_flag("--csv", args->csv, "time series and the point's trajectory as CSV, SI units");
-    cmd->add_option("--point", args->point, "X,Y[,Z]: followed point in vessel axes [m] (origin)")
-        ->delimiter(',');
+    auto* csv = cmd->add_flag(
+        "--csv", args->csv, "time series and the point's trajectory as CSV, SI units");
+    auto* json = cmd->add_flag("--json", args->json, "one JSON object, SI units");
+    json->excludes(csv);
+    cmd->add_option("--point", args->point, "X,Y[,Z]: followed point in vessel axes [m] (origin)");
     cmd->add_option("--direction",
                     args->direction_deg,
                     "global direction of the point's offset, from north clockwise [deg] (0)");
-    cmd->add_option("--fixed-point",
-                    args->fixed_point,
-                    "N,E[,Z]: fixed global point for the distance extremes [m] (the point's start)")
-        ->delimiter(',');
+    cmd->add_option(
+        "--fixed-point",
+        args->fixed_point,
+        "N,E[,Z]: fixed global point for the distance extremes [m] (the point's start)");
     cmd->add_option("--keep-final",
                     args->keep_final,
                     "OUT.mim: the vessel remains in its last position; write the mooring file "

@@ -7,25 +7,21 @@
 #include <iostream>
 #include <memory>
 #include <optional>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
-#include <fmt/format.h>
-
+#include "hawser/analysis/motion.hpp"
 #include "hawser/cli/case_system.hpp"
 #include "hawser/cli/commands.hpp"
+#include "hawser/cli/number_options.hpp"
 #include "hawser/core/units.hpp"
-#include "hawser/io/case_loader.hpp"
-#include "hawser/mooring/static_equilibrium.hpp"
+#include "hawser/report/equilibrium_report.hpp"
+#include "hawser/report/json.hpp"
 #include "hawser/report/motion_report.hpp"
-#include "hawser/response/motion.hpp"
 
 namespace hawser::cli {
 
 namespace {
-
-constexpr int json_indent = 2;
 
 struct MotionArgs {
     std::string case_file;
@@ -42,96 +38,46 @@ struct MotionArgs {
     std::vector<int> broken;
 };
 
-/// "X,Y,Z" in m, vessel axes.
-Vec3 parse_point(const std::string& text) {
-    Vec3 p;
-    std::size_t start = 0;
-    for (int i = 0; i < 3; ++i) {
-        const auto end = text.find(',', start);
-        const bool last = i == 2;
-        if ((end == std::string::npos) != last)
-            throw InputError({},
-                             fmt::format("--point '{}': expects three numbers X,Y,Z in m", text));
-        const std::string item = text.substr(start, last ? std::string::npos : end - start);
-        std::size_t used = 0;
-        try {
-            p[i] = std::stod(item, &used);
-        } catch (const std::exception&) {
-            used = 0;
-        }
-        if (used == 0 || used != item.size() || !std::isfinite(p[i]))
-            throw InputError(
-                {},
-                fmt::format(
-                    "--point '{}': item {} '{}' is not a number (X,Y,Z in m)", text, i + 1, item));
-        start = end + 1;
-    }
-    return p * units::metre;
-}
-
 int run_motion(const MotionArgs& args) {
-    const LoadedSystem l = load_system(args.case_file, args.ata_off, args.broken);
-    const io::LoadedCase& c = l.c;
-    const mooring::PositioningSystem& system = l.system;
-    const SourceLocation at{c.file.path.string(), 0, 0};
-    if (!c.vessel) throw InputError(at, "the motion needs a vessel (its RAOs and mass)");
-
-    response::MotionOptions options = c.file.motion_options;
+    const auto c = load_case(args.case_file);
+    response::MotionOptions options = c.file().motion_options;
     if (args.wf_only || args.lf_only) {
         options.wf = args.wf_only;
         options.lf = args.lf_only;
     }
     if (args.both) options.wf = options.lf = true;
     if (args.point) {
-        options.point = parse_point(*args.point);
+        options.point = parse_point("--point", *args.point);
         options.direction.reset(); // a new point: the case's direction belonged to its point
     }
     if (args.direction_deg) {
         if (!options.point)
-            throw InputError(
-                {}, "--direction needs a point: --point X,Y,Z or [motion] point_m in the case");
+            throw InputError({"--direction"},
+                             "needs a point: --point X,Y[,Z] or [motion] point_m in the case");
         if (!std::isfinite(*args.direction_deg))
-            throw InputError({}, "--direction expects a number (degrees)");
+            throw InputError({"--direction"}, "expects a number (degrees)");
         options.direction = units::from_degrees(*args.direction_deg);
     }
 
-    const auto equilibrium = mooring::find_equilibrium(system, l.loads);
-    if (!equilibrium.ok()) {
-        fmt::print(stderr,
-                   "*** Equilibrium position not found ***\n{}\n",
-                   equilibrium.solution.ok() ? equilibrium.forces.message
-                                             : equilibrium.solution.message);
+    analysis::MotionRequest request;
+    request.system = system_variant(args.ata_off, args.broken);
+    request.options = options;
+    const auto r = analysis::motion(c, request);
+    if (!r.equilibrium.ok()) {
+        std::cerr << report::equilibrium_not_found(r.equilibrium);
         return 1;
-    }
-
-    response::MotionResult result;
-    try {
-        result = response::motion_analysis(
-            system, l.loads, *c.vessel, equilibrium.solution.pose, options);
-    } catch (const std::invalid_argument& e) {
-        throw InputError(at, e.what());
     }
     report::MotionReportOptions shown;
     shown.velocity = args.velocity;
     shown.acceleration = args.acceleration;
     shown.matrices = args.matrices;
-    shown.wave_drift_damping = report::wave_drift_damping_label(c.file.force_options);
-    const bool lf_failed = options.lf && (!result.lf || !result.lf->ok());
-    if (args.json) {
-        auto j = report::motion_json(result, shown);
-        j["equilibrium"] = {{"converged", equilibrium.ok()},
-                            {"iterations", equilibrium.solution.iterations},
-                            {"residual", equilibrium.solution.residual_norm}};
-        std::cout << j.dump(json_indent) << '\n';
-    } else {
-        std::cout << report::motion_report(result, shown);
-    }
-    if (lf_failed && result.lf)
-        fmt::print(stderr,
-                   "LF analysis did not converge ({}): {}\n",
-                   to_string(result.lf->status),
-                   result.lf->message);
-    return lf_failed ? 1 : 0;
+    shown.wave_drift_damping = report::wave_drift_damping_label(c.file().force_options);
+    if (args.json)
+        std::cout << report::dump(report::motion_json(r.motion, shown, &r.equilibrium));
+    else
+        std::cout << report::motion_report(r.motion, shown);
+    std::cerr << report::lf_not_converged(r.motion);
+    return r.lf_failed ? 1 : 0;
 }
 
 } // namespace
@@ -150,7 +96,7 @@ Runner add_motion_command(CLI::App& app) {
     lf->excludes(both);
     cmd->add_option("--point",
                     args->point,
-                    "response point X,Y,Z in vessel axes [m] (replaces [motion] point_m)");
+                    "response point X,Y[,Z] in vessel axes [m] (replaces [motion] point_m)");
     cmd->add_option("--direction",
                     args->direction_deg,
                     "with a point: its motion along this vessel direction, from x1 towards x2 "

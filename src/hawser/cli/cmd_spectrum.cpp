@@ -4,16 +4,16 @@
 #include <iostream>
 #include <memory>
 #include <optional>
-#include <stdexcept>
 
 #include <fmt/format.h>
 
+#include "hawser/analysis/environment.hpp"
 #include "hawser/cli/commands.hpp"
-#include "hawser/env/spectrum_summary.hpp"
 #include "hawser/io/case_file.hpp"
 #include "hawser/io/environment_line.hpp"
 #include "hawser/io/frequency_grid.hpp"
 #include "hawser/report/environment_report.hpp"
+#include "hawser/report/json.hpp"
 
 namespace hawser::cli {
 
@@ -23,8 +23,6 @@ namespace {
 /// the ISO spectrum's cut-off.
 constexpr std::string_view default_omega = "0.02:2.0:0.02";       // [rad/s]
 constexpr std::string_view default_frequency = "0.001:0.5:0.001"; // [Hz]
-/// JSON output indentation.
-constexpr int json_indent = 2;
 
 struct SpectrumArgs {
     std::string case_file;
@@ -53,19 +51,14 @@ int run_spectrum(const SpectrumArgs& args) {
     const env::SeaState sea_state = read_sea_state(args);
     const auto omega = io::parse_grid("--omega", args.omega);
     const auto frequency = io::parse_grid("--freq", args.frequency);
-    env::SpectrumSummary summary;
-    try {
-        summary = env::summarise_spectra(sea_state, omega, frequency);
-    } catch (const std::invalid_argument& e) {
-        throw InputError({}, fmt::format("environment: {}", e.what()));
-    }
+    const auto r = analysis::spectrum(sea_state, {omega, frequency});
+    const env::SpectrumSummary& summary = r.summary;
     if (args.json)
-        std::cout << report::spectrum_json(summary).dump(json_indent) << '\n';
+        std::cout << report::dump(report::spectrum_json(summary));
     else if (args.csv)
         std::cout << report::spectrum_csv(summary);
     else
-        std::cout << report::environment_block(sea_state) << '\n'
-                  << report::spectrum_tables(summary);
+        std::cout << report::spectrum_report(sea_state, summary);
     return 0;
 }
 

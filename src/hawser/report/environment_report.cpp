@@ -125,9 +125,6 @@ std::string wave_system_block(std::string_view title,
 }
 
 nlohmann::json wave_system_json(const env::WaveSystemSummary& s) {
-    nlohmann::json directions = nlohmann::json::array();
-    for (const double d : s.directions)
-        directions.push_back(units::to_degrees(d));
     nlohmann::json j = {{"S", s.density},
                         {"m0", s.m0},
                         {"m1", s.m1},
@@ -135,7 +132,7 @@ nlohmann::json wave_system_json(const env::WaveSystemSummary& s) {
                         {"Tz", s.Tz},
                         {"Tm01", s.Tm01},
                         {"Hm0", s.Hm0},
-                        {"directions", directions},
+                        {"directions", s.directions},
                         {"weights", s.weights}};
     if (s.peak) j["Tp"] = s.peak->period();
     return j;
@@ -233,6 +230,10 @@ std::string spectrum_tables(const env::SpectrumSummary& summary) {
     }
     if (text.empty()) text = " No waves, swell or wind in this environment.\n";
     return text;
+}
+
+std::string spectrum_report(const env::SeaState& sea_state, const env::SpectrumSummary& summary) {
+    return environment_block(sea_state) + '\n' + spectrum_tables(summary);
 }
 
 std::string spectrum_csv(const env::SpectrumSummary& summary) {
