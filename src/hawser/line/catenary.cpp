@@ -7,7 +7,6 @@
 #include "hawser/line/catenary.hpp"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -51,10 +50,14 @@ Elasticity Elasticity::from_stress_strain(const std::vector<StressStrainPoint>& 
 }
 
 std::size_t Elasticity::piece_index(double tension) const {
-    std::size_t j = 0;
-    while (j + 1 < pieces_.size() && tension >= pieces_[j + 1].tension_start)
-        ++j;
-    return j;
+    // The last piece starting at or below the tension (the first for a NaN); a binary search,
+    // since a measured curve may have many points.
+    if (pieces_.size() == 1 || !(tension >= pieces_[1].tension_start)) return 0;
+    const auto after = std::upper_bound(
+        pieces_.begin() + 2, pieces_.end(), tension, [](double t, const ElasticPiece& p) {
+            return t < p.tension_start;
+        });
+    return static_cast<std::size_t>(after - pieces_.begin()) - 1;
 }
 
 double Elasticity::strain(double tension) const {
@@ -245,40 +248,49 @@ Projection<T> suspended_projection(
     const bool rising = value_of(V_up) > value_of(V_low);
     const T v_min = rising ? V_low : V_up;
     const T v_max = rising ? V_up : V_low;
-    std::array<T, 2 * 10 + 2> cuts{};
-    std::size_t n = 0;
-    cuts[n++] = v_min;
-    for (std::size_t j = 1; j < pieces.size() && n + 2 < cuts.size(); ++j) {
-        const double tj = pieces[j].tension_start;
-        if (tj <= value_of(H)) continue;
-        const T vj = sqrt(tj * tj - H * H);
-        if (value_of(vj) < value_of(v_max) && value_of(vj) > value_of(v_min)) cuts[n++] = vj;
-        if (-value_of(vj) < value_of(v_max) && -value_of(vj) > value_of(v_min)) cuts[n++] = -vj;
-    }
-    cuts[n++] = v_max;
-    std::sort(cuts.begin() + 1,
-              cuts.begin() + static_cast<std::ptrdiff_t>(n) - 1,
-              [](const T& a, const T& b) { return value_of(a) < value_of(b); });
     const double abs_w = std::abs(w);
-    for (std::size_t i = 0; i + 1 < n; ++i) {
-        const T& v1 = cuts[i];
-        const T& v2 = cuts[i + 1];
-        const T length = (v2 - v1) / abs_w;
-        const double v_mid = 0.5 * (value_of(v1) + value_of(v2));
-        const auto& piece =
-            pieces[elasticity.piece_index(std::sqrt(square(value_of(H)) + v_mid * v_mid))];
-        const T b1 = v1 / H;
-        const T b2 = v2 / H;
-        const Divided<T> divided = divided_differences(b2, b1);
-        p.x += length * (piece.slope * H + piece.offset * divided.asinh);
-        p.z += length * (piece.slope * 0.5 * (v1 + v2) + piece.offset * divided.hypot);
+    const double h = value_of(H);
+    // The piece of V from `from` to `to`, on which the tension stays on one piece of the law.
+    T from = v_min;
+    const auto integrate_to = [&](const T& to) {
+        const T length = (to - from) / abs_w;
+        const double v_mid = 0.5 * (value_of(from) + value_of(to));
+        const auto& piece = pieces[elasticity.piece_index(std::sqrt(h * h + v_mid * v_mid))];
+        const T b1 = from / H;
+        const T b2 = to / H;
+        const Divided<T> cut_divided = divided_differences(b2, b1);
+        p.x += length * (piece.slope * H + piece.offset * cut_divided.asinh);
+        p.z += length * (piece.slope * 0.5 * (from + to) + piece.offset * cut_divided.hypot);
         // Stretched arc: the strain k T + c integrated exactly, the tension integral as in
         // linear_arc().
-        const double h = value_of(H);
         const double mean_tension =
-            0.5 * h * (divided_x_hypot(value_of(b2), value_of(b1)) + value_of(divided.asinh));
+            0.5 * h * (divided_x_hypot(value_of(b2), value_of(b1)) + value_of(cut_divided.asinh));
         p.arc += value_of(length) * (1.0 + piece.slope * mean_tension + piece.offset);
+        from = to;
+    };
+    // The tension crosses breakpoint T_j > H where |V| = sqrt(T_j^2 - H^2). In increasing V
+    // these cuts are first the negative ones (T_j falling), then the positive ones (T_j rising):
+    // generated in that order, so any number of breakpoints is integrated with no storage.
+    const auto cut = [&](std::size_t j) {
+        const double tj = pieces[j].tension_start;
+        return sqrt(tj * tj - H * H);
+    };
+    if (value_of(v_min) < 0.0) {
+        for (std::size_t j = pieces.size(); j-- > 1 && pieces[j].tension_start > h;) {
+            const T vj = -cut(j);
+            if (value_of(vj) >= value_of(v_max)) break;
+            if (value_of(vj) > value_of(v_min)) integrate_to(vj);
+        }
     }
+    if (value_of(v_max) > 0.0) {
+        for (std::size_t j = 1; j < pieces.size(); ++j) {
+            if (pieces[j].tension_start <= h) continue;
+            const T vj = cut(j);
+            if (value_of(vj) >= value_of(v_max)) break;
+            if (value_of(vj) > value_of(v_min)) integrate_to(vj);
+        }
+    }
+    integrate_to(v_max);
     return p;
 }
 
@@ -994,9 +1006,9 @@ LineSolution solve_line_ends(const LineModel& line,
     }
     double H = 0.0;
     double V = 0.0;
-    const bool usable_start =
-        start && start->x() > 0.0 && std::isfinite(start->x()) && std::isfinite(start->y()) &&
-        (!line.seabed_contact || start->y() > start->x() * problem.tan_slope);
+    const bool usable_start = start && start->x() > 0.0 && std::isfinite(start->x()) &&
+                              std::isfinite(start->y()) &&
+                              (!line.seabed_contact || start->y() > start->x() * problem.tan_slope);
     if (usable_start) {
         H = start->x();
         V = start->y();

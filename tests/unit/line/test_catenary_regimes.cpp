@@ -1,7 +1,9 @@
 // Sloping seabed, non-linear elasticity and depth-dependent buoys: each checked against an
 // independent computation (closed form, brute-force integration, finite differences).
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -171,6 +173,103 @@ TEST(CatenaryNonlinear, StiffnessMatchesFiniteDifferences) {
         s.stiffness(0, 0), (p.fairlead_horizontal - m.fairlead_horizontal) / (2 * d), 1e-4, 0.0));
     EXPECT_TRUE(is_close(
         s.stiffness(1, 0), (p.fairlead_vertical - m.fairlead_vertical) / (2 * d), 1e-4, 0.0));
+}
+
+// A measured curve of many points: a stiffening rope sampled every 0.25 % strain up to 10 %,
+// stress = a e + b e^2 (40 pieces).
+std::vector<StressStrainPoint> many_point_curve() {
+    constexpr double a = 1.2e9;  // [Pa]
+    constexpr double b = 2.0e10; // [Pa]
+    std::vector<StressStrainPoint> points;
+    for (int i = 0; i <= 40; ++i) {
+        const double strain = 0.0025 * i;
+        points.push_back({a * strain + b * strain * strain, strain});
+    }
+    return points;
+}
+
+// The strain at tension T read straight from the table (linear between its points, the last
+// piece extended), written apart from Elasticity so that the brute force below shares nothing
+// with the solver.
+double table_strain(const std::vector<StressStrainPoint>& points, double area, double T) {
+    const double stress = T / area;
+    std::size_t j = 1;
+    while (j + 1 < points.size() && stress > points[j].stress)
+        ++j;
+    const auto& p0 = points[j - 1];
+    const auto& p1 = points[j];
+    return p0.strain + (p1.strain - p0.strain) * (stress - p0.stress) / (p1.stress - p0.stress);
+}
+
+// Landing point and stretched length of a suspended line hanging from (H, V_top), by the
+// midpoint rule on dx/ds = H/T (1 + e), dz/ds = V/T (1 + e), d(arc)/ds = 1 + e.
+struct BruteForce {
+    double x = 0.0, z = 0.0, arc = 0.0;
+};
+BruteForce brute_force(const std::vector<StressStrainPoint>& points,
+                       double area,
+                       double L,
+                       double w,
+                       double H,
+                       double V_top) {
+    // Midpoint rule with ds = 3 mm, second order: its error is about ds^2/24 times the jumps
+    // of the integrands' slopes (at the ends and at the 40 kinks of the law), below 1e-9 m on
+    // these 3 km lines (four times the steps move the ends by less than that).
+    constexpr int steps = 1000000;
+    BruteForce r;
+    const double ds = L / steps;
+    for (int i = 0; i < steps; ++i) {
+        const double V = V_top - w * ds * (i + 0.5);
+        const double T = std::sqrt(H * H + V * V);
+        const double stretch = 1.0 + table_strain(points, area, T);
+        r.x += H / T * stretch * ds;
+        r.z += V / T * stretch * ds;
+        r.arc += stretch * ds;
+    }
+    return r;
+}
+
+TEST(CatenaryNonlinear, ManyBreakpointsMatchBruteForceIntegration) {
+    // 40 pieces, the tension crossing more than 10 breakpoints on each side of V = 0 (the
+    // anchor pulled down) and more than 20 on one side (the anchor lifted): every breakpoint
+    // counts, however many.
+    const auto points = many_point_curve();
+    const double area = 0.0177; // 150 mm rope
+    const auto e = Elasticity::from_stress_strain(points, area);
+    ASSERT_EQ(e.pieces().size(), 40u);
+    const double L = 3000;
+    struct Trial {
+        double w, H, V;
+    };
+    for (const auto& [w, H, V] : {Trial{1200.0, 0.4e6, 2.0e6}, Trial{1250.0, 0.5e6, 3.9e6}}) {
+        const auto breakpoints_below = [&](double T) {
+            return std::count_if(points.begin(), points.end(), [&](const StressStrainPoint& p) {
+                return p.stress * area > H && p.stress * area < T;
+            });
+        };
+        const double V_low = V - w * L;
+        if (V_low < 0.0) {
+            ASSERT_GT(breakpoints_below(std::hypot(H, V_low)), 10); // crossed twice
+        } else {
+            ASSERT_GT(breakpoints_below(std::hypot(H, V)) - breakpoints_below(std::hypot(H, V_low)),
+                      20);
+        }
+        const auto span = brute_force(points, area, L, w, H, V);
+        LineModel line;
+        line.segments = {segment(L, w, e)};
+        line.seabed_contact = false;
+        const LineEnds ends{span.x, 0.0, span.z};
+        const auto s = solve_line_ends(line, ends);
+        ASSERT_TRUE(s.ok()) << s.message;
+        // At the solution's own (H, V) the brute force lands on the anchor within the closure
+        // tolerance (1e-10 of the length, 3e-7 m) plus its quadrature error (< 1e-9 m).
+        const auto at = brute_force(points, area, L, w, s.fairlead_horizontal, s.fairlead_vertical);
+        EXPECT_LT(std::hypot(at.x - span.x, at.z - span.z), 4e-7) << "V = " << V;
+        EXPECT_TRUE(is_close(s.suspended_length, at.arc, 1e-12, 1e-9)) << "V = " << V;
+        // The tensions themselves: the closure error divided by the line's compliance.
+        EXPECT_TRUE(is_close(s.fairlead_horizontal, H, 1e-6, 0.0)) << "V = " << V;
+        EXPECT_TRUE(is_close(s.fairlead_vertical, V, 1e-6, 0.0)) << "V = " << V;
+    }
 }
 
 TEST(CatenaryBuoy, DepthDependentBuoyStiffnessMatchesFiniteDifferences) {
