@@ -351,7 +351,8 @@ struct LineTrace {
     double suspended_x = 0.0;
     double suspended_z = 0.0;
     double suspended_arc = 0.0;
-    double grounded_length = 0.0; // stretched
+    double grounded_length = 0.0;      // stretched
+    double grounded_top_tension = 0.0; // at the top of the grounded part, below a resting load
     double anchor_tension = 0.0;
     double anchor_horizontal = 0.0;
     double anchor_vertical = 0.0;
@@ -373,6 +374,7 @@ struct LineTrace {
         touchdown = -1;
         first_suspended = 0;
         touchdown_suspended = suspended_x = suspended_z = suspended_arc = grounded_length = 0.0;
+        grounded_top_tension = 0.0;
         anchor_tension = anchor_horizontal = anchor_vertical = 0.0;
     }
 
@@ -530,8 +532,18 @@ Landing<T> shoot(const Problem& problem,
     const double drop_factor = problem.sin_slope + line.friction * cos_slope;
     T tension = H / cos_slope;
     T grounded{0.0};
-    if (trace && touchdown + 1 < static_cast<int>(n) && value_of(suspended_in_touchdown) == 0.0)
-        trace->joint_below[static_cast<std::size_t>(touchdown) + 1] = value_of(tension);
+    if (touchdown + 1 < static_cast<int>(n) && value_of(suspended_in_touchdown) == 0.0) {
+        // Touchdown at a joint: the point load there rests on the seabed with the part of it
+        // that the suspended line does not lift, H tan(slope) - V_top of the grounded segment
+        // (>= 0, zero when the load just lifts off, its whole force when the line above just
+        // touches down), and friction acts on that part only, so the tension is continuous as
+        // the touchdown passes through the joint.
+        const auto k = static_cast<std::size_t>(touchdown);
+        tension = tension - (threshold - V_top[k]) * drop_factor;
+        if (value_of(tension) < 0.0) tension = T(0.0);
+        if (trace) trace->joint_below[k + 1] = value_of(tension);
+    }
+    if (trace) trace->grounded_top_tension = value_of(tension);
     const std::size_t top_grounded =
         std::min<std::size_t>(static_cast<std::size_t>(touchdown), n - 1);
     for (std::size_t k = top_grounded + 1; k-- > 0;) {
@@ -1270,7 +1282,7 @@ line_profile(const LineModel& line, const LineEnds& ends, const LineSolution& so
     }
     // Grounded part: straight along the seabed from the anchor to the touchdown point.
     if (touchdown >= 0) {
-        double tension = solution.fairlead_horizontal / std::cos(slope);
+        double tension = trace.grounded_top_tension;
         std::vector<ProfilePoint> grounded;
         double ground_arc = arc;
         double along = solution.length_on_seabed;

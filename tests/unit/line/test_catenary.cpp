@@ -340,6 +340,41 @@ TEST(Catenary, ClumpOnTheSeabed) {
     EXPECT_TRUE(is_close(s.joint_tensions_below[0], std::max(0.0, at_joint - 0.5 * F), 1e-9, 1e-6));
 }
 
+TEST(Catenary, ClumpAtTheTouchdownRestsWithWhatTheLineDoesNotLift) {
+    // The touchdown at a clump whose upper segment lifts part of it: V_b = V - w L2 at the
+    // segment's lower end, 0 < V_b < F. The seabed carries F - V_b, friction acts on that, and
+    // the grounded segment's tension falls linearly from H - mu (F - V_b).
+    const double L1 = 1000, L2 = 600, F = 4.0e5, mu = 0.2, H = 5.0e5, V_b = 1.5e5;
+    const double V = V_b + chain_w * L2;
+    const auto upper = suspended_closed_form(L2, chain_w, chain_EA, H, V);
+    const double below_clump = H - mu * (F - V_b);
+    const double at_anchor = below_clump - mu * chain_w * L1;
+    ASSERT_GT(at_anchor, 0.0);
+    const double grounded = L1 * (1.0 + 0.5 * (below_clump + at_anchor) / chain_EA);
+    LineModel line;
+    line.segments = {chain_segment(L1, chain_w, chain_EA), chain_segment(L2, chain_w, chain_EA)};
+    Buoy clump;
+    clump.number = 1;
+    clump.force = {{0.0, F}};
+    line.segments[1].load = clump;
+    line.friction = mu;
+    const LineEnds ends{upper.x + grounded, 20.0, 20.0 + upper.z};
+    const auto s = solve_line_ends(line, ends);
+    ASSERT_TRUE(s.ok()) << s.message;
+    EXPECT_EQ(s.regime, LineRegime::touchdown);
+    EXPECT_EQ(s.touchdown_segment, 1);
+    EXPECT_TRUE(is_close(s.fairlead_horizontal, H, solve_rtol, 0.0));
+    EXPECT_TRUE(is_close(s.fairlead_vertical, V, solve_rtol, 0.0));
+    ASSERT_EQ(s.joint_tensions_below.size(), 1u);
+    EXPECT_TRUE(is_close(s.joint_tensions[0], std::hypot(H, V_b), solve_rtol, 0.0));
+    EXPECT_TRUE(is_close(s.joint_tensions_below[0], below_clump, solve_rtol, 0.0));
+    EXPECT_TRUE(is_close(s.anchor_tension, at_anchor, solve_rtol, 0.0));
+    EXPECT_TRUE(is_close(s.length_on_seabed, grounded, solve_rtol, 0.0));
+    const auto profile = line_profile(line, ends, s);
+    ASSERT_FALSE(profile.empty());
+    EXPECT_TRUE(is_close(profile.front().tension, at_anchor, solve_rtol, 0.0));
+}
+
 TEST(Catenary, SlackLineHangsStraightDown) {
     // Anchor closer than L - h: the line hangs vertically, the surplus folds on the seabed.
     const auto line = single(2000, chain_w, inextensible, true, 1.0);
