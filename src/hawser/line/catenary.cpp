@@ -661,6 +661,27 @@ double min_horizontal(const LineModel& line, const CatenaryOptions& options) {
     return options.min_horizontal_fraction * line_weight_scale(line);
 }
 
+// The largest anchor closure error a solution may have [m].
+double closure_allowance(const LineModel& line, const CatenaryOptions& options) {
+    return options.closure_tolerance * line.total_length();
+}
+
+// Why the options cannot be used, or nothing.
+std::optional<std::string> invalid_options(const CatenaryOptions& options) {
+    if (!(options.closure_tolerance > 0.0) || !std::isfinite(options.closure_tolerance))
+        return fmt::format("closure_tolerance {} must be finite and > 0",
+                           options.closure_tolerance);
+    if (options.max_newton_iterations < 0 || options.max_bracket_iterations < 1)
+        return fmt::format("max_newton_iterations {} must be >= 0 and max_bracket_iterations {} "
+                           ">= 1",
+                           options.max_newton_iterations,
+                           options.max_bracket_iterations);
+    if (!(options.min_horizontal_fraction > 0.0) || !(options.min_horizontal_fraction < 1.0))
+        return fmt::format("min_horizontal_fraction {} must lie in (0, 1)",
+                           options.min_horizontal_fraction);
+    return std::nullopt;
+}
+
 std::string describe(const Problem& problem, double X, double Z) {
     return fmt::format("line of {} segments, {:.6g} m long, horizontal distance {:.6g} m, vertical "
                        "span {:.6g} m",
@@ -724,8 +745,7 @@ bool newton_ends(const Problem& problem,
                  int& iterations,
                  double& residual,
                  Linearised* last = nullptr) {
-    const double length = problem.line->total_length();
-    const double tolerance = options.closure_tolerance * length;
+    const double tolerance = closure_allowance(*problem.line, options);
     const double tan_slope = problem.tan_slope;
     const bool seabed = problem.line->seabed_contact;
     constexpr double max_log_step = 2.0; // at most a factor e^2 on H per step
@@ -991,6 +1011,11 @@ LineSolution solve_line_ends(const LineModel& line,
     const double Z = ends.vertical_span();
     const Problem problem{&line, ends.fairlead_depth, ends.anchor_depth};
     std::string why;
+    if (auto bad = invalid_options(options)) {
+        s.status = SolveStatus::invalid_input;
+        s.message = *bad;
+        return s;
+    }
     if (!valid_line(line, why) || !(X >= 0.0) || !std::isfinite(Z)) {
         s.status = SolveStatus::invalid_input;
         s.message = why.empty()
@@ -1062,12 +1087,8 @@ LineSolution solve_line_ends(const LineModel& line,
     }
     s.iterations = iterations;
     s.residual = residual;
-    const double tolerance = std::max(options.closure_tolerance * line.total_length(), 1e-9);
-    // Bracketing lands to round-off, which may sit a little above a very tight tolerance.
-    constexpr double bracketing_slack = 1e3;
-    const bool ok = residual <= tolerance || (s.method == LineMethod::bracketing &&
-                                              residual <= bracketing_slack * tolerance);
-    if (!ok) {
+    // One rule for every method: the closure tolerance the options state.
+    if (!(residual <= closure_allowance(line, options))) {
         s.status = SolveStatus::numerical_failure;
         s.message = fmt::format("catenary (both ends given) did not converge: {}; anchor closure "
                                 "error {:.3g} m after {} iterations (H {:.6g} N, V {:.6g} N; last "
@@ -1095,6 +1116,11 @@ LineSolution solve_hanging_line(const LineModel& line,
     std::string why;
     const Problem problem{&line, fairlead_depth, anchor_depth};
     const double Z = anchor_depth - fairlead_depth;
+    if (auto bad = invalid_options(options)) {
+        s.status = SolveStatus::invalid_input;
+        s.message = *bad;
+        return s;
+    }
     if (!valid_line(line, why) || !std::isfinite(Z)) {
         s.status = SolveStatus::invalid_input;
         s.message = why.empty() ? "invalid depths" : why;
@@ -1125,8 +1151,7 @@ slack_solution(const Problem& problem, double X, double Z, const CatenaryOptions
         // No seabed: only the vertical hanging line itself (X ~ 0) is "slack".
         auto hanging =
             solve_hanging_line(line, problem.fairlead_depth, problem.anchor_depth, options);
-        if (!hanging.ok() ||
-            X > hanging.horizontal_distance + options.closure_tolerance * line.total_length())
+        if (!hanging.ok() || X > hanging.horizontal_distance + closure_allowance(line, options))
             return std::nullopt;
         hanging.horizontal_distance = X;
         return hanging;
@@ -1139,7 +1164,7 @@ slack_solution(const Problem& problem, double X, double Z, const CatenaryOptions
     auto hanging = solve_hanging_line(
         flat, problem.fairlead_depth, problem.fairlead_depth + height_below_fairlead, options);
     const double needed = X / std::cos(slope); // seabed path from the anchor to below the fairlead
-    const double tolerance = options.closure_tolerance * line.total_length();
+    const double tolerance = closure_allowance(line, options);
     if (!hanging.ok() || hanging.length_on_seabed < needed - tolerance) return std::nullopt;
     const double surplus = hanging.length_on_seabed - needed;
     hanging.method = LineMethod::bracketing;
@@ -1168,6 +1193,11 @@ LineSolution solve_line_tension(const LineModel& line,
     const Problem problem{&line, fairlead_depth, anchor_depth};
     const double Z = anchor_depth - fairlead_depth;
     const double T = fairlead_tension;
+    if (auto bad = invalid_options(options)) {
+        s.status = SolveStatus::invalid_input;
+        s.message = *bad;
+        return s;
+    }
     if (!valid_line(line, why) || !(T > 0.0) || !std::isfinite(T) || !std::isfinite(Z)) {
         s.status = SolveStatus::invalid_input;
         s.message = why.empty() ? fmt::format("invalid fairlead tension {} N", T) : why;

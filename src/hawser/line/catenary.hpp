@@ -87,7 +87,9 @@ struct LineEnds {
 };
 
 struct CatenaryOptions {
-    /// Converged when the anchor closure error is below this fraction of the line length [-].
+    /// Converged when the anchor closure error is at most this fraction of the line length,
+    /// whichever method found the solution; must be > 0. 1e-10 (0.2 um on 2 km) is far below
+    /// any physical effect and some thousand times the round-off of a shot [-].
     double closure_tolerance = 1e-10;
     /// Newton iterations before the bracketing fallback takes over.
     int max_newton_iterations = 60;

@@ -408,6 +408,38 @@ TEST(Catenary, NonConvergenceIsReportedWithNumbers) {
     EXPECT_EQ(bad.status, SolveStatus::invalid_input);
 }
 
+TEST(Catenary, ConvergedMeansWithinTheClosureTolerance) {
+    // Newton off, so the bracketing fallback alone solves, stopped after 1, 2, ... iterations:
+    // some stops land close to the anchor but not within the tolerance (here 1e-8 of the
+    // length, 20 um). Converged must mean within it, whatever the method; otherwise the
+    // solve fails with its numbers.
+    const auto line = single(2000, chain_w, chain_EA, true, 1.0);
+    const double tolerance = 1e-8;
+    for (int cap = 1; cap <= 30; ++cap) {
+        const CatenaryOptions options{.closure_tolerance = tolerance,
+                                      .max_newton_iterations = 0,
+                                      .max_bracket_iterations = cap};
+        const auto s = solve_line_ends(line, {1800.0, 20.0, 420.0}, options);
+        if (s.ok()) {
+            EXPECT_LE(s.residual, tolerance * 2000.0) << "cap " << cap;
+        } else {
+            EXPECT_GT(s.residual, tolerance * 2000.0) << "cap " << cap;
+            EXPECT_NE(s.message.find("closure error"), std::string::npos) << s.message;
+        }
+    }
+    const auto enough = solve_line_ends(
+        line, {1800.0, 20.0, 420.0}, {.closure_tolerance = tolerance, .max_newton_iterations = 0});
+    ASSERT_TRUE(enough.ok()) << enough.message;
+    EXPECT_EQ(enough.method, LineMethod::bracketing);
+    EXPECT_LE(enough.residual, tolerance * 2000.0);
+    for (const double bad : {0.0, -1e-10, std::nan("")}) {
+        const auto refused =
+            solve_line_ends(line, {1800.0, 20.0, 420.0}, {.closure_tolerance = bad});
+        EXPECT_EQ(refused.status, SolveStatus::invalid_input) << bad;
+        EXPECT_NE(refused.message.find("closure_tolerance"), std::string::npos) << refused.message;
+    }
+}
+
 TEST(Catenary, ProfileEndsAtBothEnds) {
     const auto line = single(2000, chain_w, chain_EA, true, 1.0);
     const LineEnds ends{1800.0, 20.0, 420.0};
