@@ -6,7 +6,6 @@
 #include <exception>
 #include <numeric>
 #include <optional>
-#include <vector>
 
 #include <boost/math/tools/toms748_solve.hpp>
 #include <fmt/format.h>
@@ -70,8 +69,9 @@ RootResult finished(SolveStatus status, double x, double fx, Bracket bracket, in
     result.bracket = bracket;
     result.iterations = iterations;
     if (status == SolveStatus::converged) {
-        result.message = fmt::format(
-            "converged in {} iterations: x = {:.12g}, f(x) = {:.3g}", iterations, x, fx);
+        // x, f and iterations carry the numbers; formatting them on every success cost more
+        // than a cheap f (and allocated), in solvers called thousands of times per analysis.
+        result.message = "converged";
     } else {
         result.message = fmt::format(
             "no convergence after {} iterations: x = {:.12g}, f(x) = {:.3g}, bracket [{:.12g}, "
@@ -213,31 +213,51 @@ RootResult toms748(FunctionRef<double(double)> f, Bracket bracket, const RootOpt
         return failed(SolveStatus::invalid_input, *problem, bracket);
     if (auto problem = check_bracket(bracket))
         return failed(SolveStatus::invalid_input, *problem, bracket);
-    const double f_lower = f(bracket.lower);
-    const double f_upper = f(bracket.upper);
+    return toms748(f, bracket, f(bracket.lower), f(bracket.upper), options);
+}
+
+RootResult toms748(FunctionRef<double(double)> f,
+                   Bracket bracket,
+                   double f_lower,
+                   double f_upper,
+                   const RootOptions& options) {
+    if (auto problem = check_options(options))
+        return failed(SolveStatus::invalid_input, *problem, bracket);
+    if (auto problem = check_bracket(bracket))
+        return failed(SolveStatus::invalid_input, *problem, bracket);
     if (auto early = screen_ends(bracket, f_lower, f_upper, options)) return *early;
 
-    // Every evaluation is logged so that f is known at the ends Boost returns. Boost stops on
-    // an exact zero only; a value within f_tolerance is passed to it as zero, which makes the
+    // f is needed at the ends Boost returns. Each new point replaces the end of the bracket
+    // whose f has its sign, so those ends are the last point evaluated on each side of zero
+    // (or one where f was taken as zero): three records, no log to allocate. Boost stops on an
+    // exact zero only; a value within f_tolerance is passed to it as zero, which makes the
     // f_tolerance rule stop it as well.
     struct Evaluation {
-        double x;
-        double f;
+        double x = std::numeric_limits<double>::quiet_NaN();
+        double f = std::numeric_limits<double>::quiet_NaN();
     };
-    std::vector<Evaluation> log{{bracket.lower, f_lower}, {bracket.upper, f_upper}};
+    Evaluation negative =
+        f_lower < 0.0 ? Evaluation{bracket.lower, f_lower} : Evaluation{bracket.upper, f_upper};
+    Evaluation positive =
+        f_lower < 0.0 ? Evaluation{bracket.upper, f_upper} : Evaluation{bracket.lower, f_lower};
+    Evaluation zero;
     const auto g = [&](double x) {
         const double value = f(x);
-        log.push_back({x, value});
         if (!std::isfinite(value)) throw NonFiniteValue{x, value};
-        return std::abs(value) <= options.f_tolerance ? 0.0 : value;
+        if (std::abs(value) <= options.f_tolerance) {
+            zero = {x, value};
+            return 0.0;
+        }
+        (value < 0.0 ? negative : positive) = {x, value};
+        return value;
     };
     const auto narrow_enough = [&](double a, double b) {
         return std::abs(b - a) <= x_allowance(std::min(std::abs(a), std::abs(b)), options);
     };
     const auto value_at = [&](double x) {
-        const auto hit =
-            std::find_if(log.rbegin(), log.rend(), [x](const Evaluation& e) { return e.x == x; });
-        return hit != log.rend() ? hit->f : f(x);
+        for (const Evaluation& e : {zero, negative, positive})
+            if (e.x == x) return e.f;
+        return f(x);
     };
 
     auto evaluations = static_cast<std::uintmax_t>(options.max_iterations);

@@ -95,7 +95,9 @@ struct RootResult {
     Bracket bracket;    ///< last interval known to hold a sign change of f
     int iterations = 0; ///< evaluations after the two at the bracket ends
     SolveStatus status = SolveStatus::invalid_input;
-    std::string message; ///< "converged in 6 iterations: x = 1.41421356237, f(x) = 4e-16"
+    /// "converged" (x, f and iterations carry the numbers), or what stopped the solver, with
+    /// its numbers: "no convergence after 2 iterations: x = 0.7390851, f(x) = 3e-09, ...".
+    std::string message;
 
     [[nodiscard]] bool ok() const noexcept { return status == SolveStatus::converged; }
 };
@@ -119,6 +121,14 @@ struct RootResult {
 /// final bracket with the smaller |f|.
 [[nodiscard]] RootResult
 toms748(FunctionRef<double(double)> f, Bracket bracket, const RootOptions& options = {});
+
+/// The same with f already known at the ends, f_lower = f(bracket.lower) and f_upper =
+/// f(bracket.upper) (as expand_bracket returns them), so that they are not evaluated again.
+[[nodiscard]] RootResult toms748(FunctionRef<double(double)> f,
+                                 Bracket bracket,
+                                 double f_lower,
+                                 double f_upper,
+                                 const RootOptions& options = {});
 
 /// How expand_bracket searches.
 struct BracketOptions {

@@ -195,6 +195,45 @@ TEST(Toms748, HonoursTheTolerances) {
     EXPECT_LE(by_value.iterations, loose.iterations);
 }
 
+TEST(Toms748, KnowsFAtItsAnswerWithoutEvaluatingItAgain) {
+    // The residual returned is f at the returned x, from the evaluations the solver made: one
+    // call per iteration after the two at the bracket ends, none more.
+    for (const double f_tolerance : {0.0, 1e-6}) {
+        int calls = 0;
+        const auto f = [&calls](double x) {
+            ++calls;
+            return std::exp(x) - 10.0;
+        };
+        const auto r = hawser::toms748(f, {0.0, 5.0}, {.f_tolerance = f_tolerance});
+        ASSERT_TRUE(r.ok()) << r.message;
+        EXPECT_EQ(calls, r.iterations + 2) << f_tolerance;
+        EXPECT_EQ(r.f, std::exp(r.x) - 10.0) << f_tolerance;
+        EXPECT_TRUE(r.x == r.bracket.lower || r.x == r.bracket.upper);
+        EXPECT_LE(std::exp(r.bracket.lower) - 10.0, f_tolerance);
+        EXPECT_GE(std::exp(r.bracket.upper) - 10.0, -f_tolerance);
+    }
+}
+
+TEST(Toms748, TakesTheValuesAtTheEndsWhenTheyAreKnown) {
+    // After expand_bracket f is known at both ends: the solver evaluates it only inside, and
+    // finds the same root as when it evaluates the ends itself.
+    int calls = 0;
+    const auto f = [&calls](double x) {
+        ++calls;
+        return x * x * x - 1000.0; // root 10
+    };
+    const auto found = hawser::expand_bracket(f, {0.0, 1.0});
+    ASSERT_TRUE(found.ok()) << found.message;
+    calls = 0;
+    const auto r = hawser::toms748(f, found.bracket, found.f_lower, found.f_upper);
+    ASSERT_TRUE(r.ok()) << r.message;
+    EXPECT_EQ(calls, r.iterations);
+    const auto again = hawser::toms748(f, found.bracket);
+    EXPECT_EQ(again.x, r.x);
+    EXPECT_TRUE(is_close(r.x, 10.0, 0.0, allowed(1e-12, 10.0)));
+    EXPECT_EQ(hawser::toms748(f, found.bracket, 1.0, 2.0).status, SolveStatus::no_bracket);
+}
+
 TEST(Toms748, ReportsNonConvergence) {
     const auto r = hawser::toms748(
         [](double x) { return std::cos(x) - x; }, {-1.0, 3.0}, {.max_iterations = 2});
