@@ -13,10 +13,11 @@
 #include <stdexcept>
 
 #include <boost/container/small_vector.hpp>
-#include <boost/math/tools/roots.hpp>
+#include <boost/math/tools/toms748_solve.hpp>
 #include <fmt/format.h>
 
 #include "hawser/core/dual.hpp"
+#include "hawser/core/roots.hpp"
 
 namespace hawser::line {
 
@@ -671,6 +672,10 @@ std::optional<std::string> invalid_options(const CatenaryOptions& options) {
     if (!(options.closure_tolerance > 0.0) || !std::isfinite(options.closure_tolerance))
         return fmt::format("closure_tolerance {} must be finite and > 0",
                            options.closure_tolerance);
+    if (!(options.bracket_tolerance >= std::numeric_limits<double>::epsilon()) ||
+        !std::isfinite(options.bracket_tolerance))
+        return fmt::format("bracket_tolerance {} must be finite and at least machine epsilon",
+                           options.bracket_tolerance);
     if (options.max_newton_iterations < 0 || options.max_bracket_iterations < 1)
         return fmt::format("max_newton_iterations {} must be >= 0 and max_bracket_iterations {} "
                            ">= 1",
@@ -796,62 +801,117 @@ bool newton_ends(const Problem& problem,
     return true;
 }
 
-struct BracketResult {
-    double x = 0.0;
-    bool ok = false;
-    int iterations = 0;
-};
-
-// Root of f on [lo, hi] (f(lo), f(hi) of opposite signs) by TOMS 748.
-template <class F>
-BracketResult bracketed_root(F f, double lo, double hi, double f_lo, double f_hi, int max_iter) {
-    BracketResult r;
-    if (f_lo == 0.0) return {lo, true, 0};
-    if (f_hi == 0.0) return {hi, true, 0};
-    if ((f_lo > 0.0) == (f_hi > 0.0)) return r;
-    auto iterations = static_cast<std::uintmax_t>(max_iter);
-    const auto tol = boost::math::tools::eps_tolerance<double>(50);
-    try {
-        const auto [a, b] =
-            boost::math::tools::toms748_solve(f, lo, hi, f_lo, f_hi, tol, iterations);
-        r.x = 0.5 * (a + b);
-        r.ok = true;
-    } catch (const std::exception&) {
-        r.ok = false;
-    }
-    r.iterations = static_cast<int>(iterations);
-    return r;
+// The stopping rules of the solver's bracketed 1-D solves.
+RootOptions bracket_options(const CatenaryOptions& options) {
+    return {.x_tolerance = options.bracket_tolerance,
+            .f_tolerance = 0.0,
+            .max_iterations = options.max_bracket_iterations};
 }
 
-// For a given H, the fairlead V that gives vertical span Z (Z increases with V).
-BracketResult
-vertical_for_span(const Problem& problem, double H, double Z, const CatenaryOptions& options) {
+// For a given H, the fairlead values of V at which the line spans Z vertically, in increasing
+// V (so the first is the least tension): `on_root` is called with each, as a converged
+// RootResult, until it returns true; the result is the root it accepted, or why none was found.
+// Z rises with V while the touchdown stays in one segment or at one joint, and may jump where it
+// moves to another: a buoy that lifts the line below it off the seabed, a clump that settles.
+// With such loads several V may give Z, one per shape of the line. The touchdown moves where V
+// at the top or the lower end of a segment passes the seabed tangent H tan(slope); V there is
+// the fairlead's less the loads above it, so these values of V are known before any shot. The
+// regimes between them are searched in increasing V, and each over which Z crosses the target
+// holds a root.
+template <class OnRoot>
+RootResult vertical_roots(
+    const Problem& problem, double H, double Z, const CatenaryOptions& options, OnRoot on_root) {
     const LineModel& line = *problem.line;
     const double scale = line_weight_scale(line);
+    // Shots this close to a regime boundary are in the regime on their side of it, whatever
+    // the round-off of the loads summed from the fairlead (about 1e-16 of them).
+    const double margin = 1e-12 * scale;
+    int iterations = 0;
     const auto span = [&](double V) {
+        ++iterations;
         return value_of(shoot(problem, H, V, problem.fairlead_depth, nullptr).z) - Z;
     };
-    double lo = line.seabed_contact ? H * std::tan(line.seabed_slope) : -scale;
-    lo += 1e-12 * std::max(scale, std::abs(lo));
-    double f_lo = span(lo);
-    constexpr int max_expansions = 80;
-    for (int i = 0; f_lo > 0.0 && !line.seabed_contact && i < max_expansions; ++i) {
-        lo = lo * 2.0 - scale;
-        f_lo = span(lo);
+    RootResult none;
+    none.status = SolveStatus::no_bracket;
+    none.message = fmt::format("no fairlead V spans {:.6g} m at H = {:.6g} N", Z, H);
+    // A converged root is offered; true when it was taken.
+    const auto offer = [&](RootResult r) {
+        if (!r.ok()) {
+            none = std::move(r);
+            return false;
+        }
+        return on_root(r);
+    };
+    const auto finish = [&](RootResult r) {
+        r.iterations = iterations;
+        return r;
+    };
+    // The last regime reaches to any V: expand a bracket upwards (and downwards without a
+    // seabed), then solve on it.
+    const auto open_ended = [&](Bracket start, const BracketOptions& expansion) {
+        const auto found = expand_bracket(span, start, expansion);
+        if (!found.ok()) {
+            none.status = found.status;
+            none.message = fmt::format("{}: {}", none.message, found.message);
+            return finish(none);
+        }
+        RootResult r =
+            toms748(span, found.bracket, found.f_lower, found.f_upper, bracket_options(options));
+        return finish(offer(r) ? r : none);
+    };
+    if (!line.seabed_contact) // no regimes: one continuous function of V
+        return open_ended({-scale, scale}, {});
+    const double threshold = H * problem.tan_slope;
+    // The boundaries: V at the fairlead with V_top or V_bottom of a segment at the threshold.
+    // A depth-dependent load enters with its force at the joint's depth in a mid-range shot
+    // (the boundary is then approximate, which the check of each root below allows for).
+    LineTrace trace;
+    if (problem.depth_dependent)
+        (void)shoot(problem, H, threshold + scale, problem.fairlead_depth, &trace);
+    boost::container::small_vector<double, 2 * inline_segments> boundaries;
+    double above = 0.0; // the loads from the fairlead down to the current point
+    for (std::size_t k = line.segments.size(); k-- > 0;) {
+        const auto& seg = line.segments[k];
+        boundaries.push_back(threshold + above);
+        above += seg.w * seg.length;
+        boundaries.push_back(threshold + above);
+        if (k > 0 && seg.load)
+            above += problem.depth_dependent ? trace.node_force[k]
+                                             : seg.load->force_at(problem.fairlead_depth);
     }
-    double hi = std::max(lo, 0.0) + scale + H;
-    double f_hi = span(hi);
-    for (int i = 0; f_hi < 0.0 && i < max_expansions; ++i) {
-        lo = hi;
-        f_lo = f_hi;
-        hi = 2.0 * hi + scale;
-        f_hi = span(hi);
+    std::sort(boundaries.begin(), boundaries.end());
+    // A bracket that closes on a jump of Z (an approximate boundary) is not a root.
+    const double allowance = closure_allowance(line, options);
+    double from = threshold + margin;
+    double f_from = span(from);
+    for (const double boundary : boundaries) {
+        if (boundary + margin <= from) continue; // below the lowest V, or met already
+        const double to = boundary - margin;
+        if (to > from) {
+            const double f_to = span(to);
+            if (f_from <= 0.0 && f_to >= 0.0) {
+                RootResult r = toms748(span, {from, to}, f_from, f_to, bracket_options(options));
+                if (!r.ok() || std::abs(r.f) <= allowance) {
+                    if (offer(r)) return finish(r);
+                }
+            }
+        }
+        from = boundary + margin;
+        f_from = span(from);
     }
-    return bracketed_root(span, lo, hi, f_lo, f_hi, options.max_bracket_iterations);
+    // The last regime: the line clear of the seabed, or V beyond every boundary.
+    return open_ended({from, from + scale + H}, {.lower_limit = from});
 }
 
-// Robust fallback for both ends given: nested bracketing, outer on ln H (distance increases with
-// H at a fixed vertical span), inner on V.
+// The least fairlead V at which the line with horizontal tension H spans Z vertically.
+RootResult
+vertical_for_span(const Problem& problem, double H, double Z, const CatenaryOptions& options) {
+    return vertical_roots(problem, H, Z, options, [](const RootResult&) { return true; });
+}
+
+// The fallback for both ends given: nested bracketing, outer on ln H (distance increases
+// with H at a fixed vertical span), inner on the least V. It needs the line hanging straight
+// down (H = h_min) to fall short of X.
 bool bracket_ends(const Problem& problem,
                   double X,
                   double Z,
@@ -859,33 +919,37 @@ bool bracket_ends(const Problem& problem,
                   double& V,
                   const CatenaryOptions& options,
                   int& iterations) {
-    const double h_min = min_horizontal(*problem.line, options);
     iterations = 0;
     const auto distance = [&](double log_h) {
         const double h = std::exp(log_h);
         const auto inner = vertical_for_span(problem, h, Z, options);
-        ++iterations;
-        if (!inner.ok) return std::numeric_limits<double>::quiet_NaN();
+        iterations += inner.iterations;
+        if (!inner.ok()) return std::numeric_limits<double>::quiet_NaN();
         return value_of(shoot(problem, h, inner.x, problem.fairlead_depth, nullptr).x) - X;
     };
-    double lo = std::log(h_min);
-    double f_lo = distance(lo);
-    if (!std::isfinite(f_lo)) return false;
-    double hi = std::log(std::max(line_weight_scale(*problem.line), h_min * 10.0));
-    double f_hi = distance(hi);
-    constexpr int max_expansions = 60;
-    for (int i = 0; std::isfinite(f_hi) && f_hi < 0.0 && i < max_expansions; ++i) {
-        lo = hi;
-        f_lo = f_hi;
-        hi += 1.0;
-        f_hi = distance(hi);
-    }
-    if (!std::isfinite(f_hi)) return false;
-    const auto root = bracketed_root(distance, lo, hi, f_lo, f_hi, options.max_bracket_iterations);
-    if (!root.ok) return false;
+    // From the hanging line upwards, a factor of about e on H per expansion (growing by 5 %
+    // each), so that the first H beyond the root is not so large that no V spans Z any more (a
+    // line stretched along a sloping seabed rises with its stretch); a line is never pulled by
+    // 1e12 times its weight.
+    const double log_min = std::log(min_horizontal(*problem.line, options));
+    const double log_scale = std::log(line_weight_scale(*problem.line));
+    const double f_min = distance(log_min);
+    if (!(f_min < 0.0)) return false;
+    const Bracket start{log_min, std::max(log_scale, log_min + 1.0)};
+    constexpr double max_log_tension_over_weight = 27.6; // ln 1e12
+    const BracketOptions expansion{.growth_factor = 1.0 / start.width(),
+                                   .max_expansions = 80,
+                                   .lower_limit = log_min,
+                                   .upper_limit = log_scale + max_log_tension_over_weight};
+    const auto found = expand_bracket(distance, start, expansion);
+    if (!found.ok()) return false;
+    const auto root =
+        toms748(distance, found.bracket, found.f_lower, found.f_upper, bracket_options(options));
+    if (!root.ok()) return false;
     H = std::exp(root.x);
     const auto inner = vertical_for_span(problem, H, Z, options);
-    if (!inner.ok) return false;
+    iterations += inner.iterations;
+    if (!inner.ok()) return false;
     V = inner.x;
     return true;
 }
@@ -910,7 +974,9 @@ std::optional<Vec2> touchdown_estimate(double L, double w, double EA, double X, 
     const double f_lo = span(lo);
     const double f_hi = span(hi);
     if (!(f_lo < 0.0 && f_hi > 0.0)) return std::nullopt;
-    // A start for Newton needs no more than a few digits.
+    // A start for Newton needs no more than a few digits. Every cold solve makes this estimate:
+    // Boost's TOMS 748 with the function inlined costs some 400 instructions (4 % of a
+    // single-segment solve) less than core/roots' through its function reference.
     constexpr int estimate_bits = 20;
     constexpr int estimate_iterations = 30;
     auto iterations = static_cast<std::uintmax_t>(estimate_iterations);
@@ -1072,18 +1138,27 @@ LineSolution solve_line_ends(const LineModel& line,
             slack->iterations += iterations;
             return *slack;
         }
-        int bracket_iterations = 0;
-        if (bracket_ends(problem, X, Z, H, V, options, bracket_iterations)) {
-            s.method = LineMethod::bracketing;
-            iterations += bracket_iterations;
+        // Newton's last iterate, for the message should the fallbacks fail as well.
+        const double H_newton = H;
+        const double V_newton = V;
+        const char* fallback = nullptr;
+        int fallback_iterations = 0;
+        if (bracket_ends(problem, X, Z, H, V, options, fallback_iterations)) {
             int polish = 0;
-            newton_ends(problem, X, Z, H, V, options, polish, residual);
-            iterations += polish;
+            converged = newton_ends(problem, X, Z, H, V, options, polish, residual, &last);
+            fallback_iterations += polish;
+            fallback = "bracketing on the horizontal tension";
         }
-    }
-    if (!converged) {
-        const auto landing = shoot(problem, H, V, problem.fairlead_depth, nullptr);
-        residual = std::hypot(landing.x - X, landing.z - Z);
+        iterations += fallback_iterations;
+        if (converged) {
+            s.method = LineMethod::bracketing;
+            s.message = fmt::format("Newton stalled; found by {}", fallback);
+        } else {
+            H = H_newton;
+            V = V_newton;
+            const auto landing = shoot(problem, H, V, problem.fairlead_depth, nullptr);
+            residual = std::hypot(landing.x - X, landing.z - Z);
+        }
     }
     s.iterations = iterations;
     s.residual = residual;
@@ -1130,10 +1205,12 @@ LineSolution solve_hanging_line(const LineModel& line,
     const auto root = vertical_for_span(problem, H, Z, options);
     s.method = LineMethod::tension_given;
     s.iterations = root.iterations;
-    if (!root.ok) {
-        s.status = SolveStatus::no_bracket;
-        s.message = fmt::format("no hanging configuration reaches the anchor: {}",
-                                describe(problem, 0.0, Z));
+    if (!root.ok()) {
+        s.status =
+            root.status == SolveStatus::max_iterations ? root.status : SolveStatus::no_bracket;
+        s.message = fmt::format("no hanging configuration reaches the anchor: {} ({})",
+                                describe(problem, 0.0, Z),
+                                root.message);
         return s;
     }
     fill_solution(problem, H, root.x, s);
@@ -1180,6 +1257,7 @@ slack_solution(const Problem& problem, double X, double Z, const CatenaryOptions
     }
     return hanging;
 }
+
 } // namespace
 
 LineSolution solve_line_tension(const LineModel& line,
@@ -1237,13 +1315,15 @@ LineSolution solve_line_tension(const LineModel& line,
                                 Z);
         return s;
     }
-    const auto root = bracketed_root(span, V_lo, V_hi, f_lo, f_hi, options.max_bracket_iterations);
+    const RootResult root = toms748(span, {V_lo, V_hi}, f_lo, f_hi, bracket_options(options));
     s.iterations = root.iterations;
-    if (!root.ok) {
-        s.status = SolveStatus::max_iterations;
-        s.message = fmt::format("catenary (tension given) did not converge in {} iterations: {}",
+    if (!root.ok()) {
+        s.status = root.status;
+        s.message = fmt::format("catenary (tension given) did not converge in {} iterations: {} "
+                                "({})",
                                 root.iterations,
-                                describe(problem, 0.0, Z));
+                                describe(problem, 0.0, Z),
+                                root.message);
         return s;
     }
     const double V = root.x;

@@ -95,6 +95,10 @@ struct CatenaryOptions {
     int max_newton_iterations = 60;
     /// Iterations of each bracketing solve of the fallback and of the tension-given problem.
     int max_bracket_iterations = 200;
+    /// A bracketing solve stops when its bracket is this narrow relative to 1 + |unknown| (V in
+    /// N, or ln H); at least machine epsilon. 1e-14, some 50 round-offs: the closure error it
+    /// leaves is then the shot's round-off, not the stop's [-].
+    double bracket_tolerance = 1e-14;
     /// Smallest horizontal tension the solver uses, relative to the line's total weight: the
     /// limit of a line hanging straight down [-].
     double min_horizontal_fraction = 1e-9;

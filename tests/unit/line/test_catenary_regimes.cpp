@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -270,6 +271,48 @@ TEST(CatenaryNonlinear, ManyBreakpointsMatchBruteForceIntegration) {
         EXPECT_TRUE(is_close(s.fairlead_horizontal, H, 1e-6, 0.0)) << "V = " << V;
         EXPECT_TRUE(is_close(s.fairlead_vertical, V, 1e-6, 0.0)) << "V = " << V;
     }
+}
+
+TEST(CatenaryBuoy, TheHangingLineIsItsLeastTensionShape) {
+    // Chain L1 (w1) at the anchor, rope L2 (w2) above, a buoy of net uplift B at their joint,
+    // inextensible, flat seabed, hanging straight down (H -> 0) through a height Z with
+    // L2 - 2B/w2 < Z < L2 - B/w2. Two shapes span Z:
+    //  - the buoy held on the seabed by the rope lying beyond it: V = w2 Z;
+    //  - the buoy lifting the chain, the rope folded down and up again below the fairlead:
+    //    Z = 2V/w2 - L2 + (V - w2 L2 + B)/w1 (its fold would reach below the seabed).
+    // The hanging line is the first, the least tension; ends closer than it reaches are slack.
+    const double L1 = 500, w1 = 1000, L2 = 800, w2 = 100, B = 2.0e4, Z = 550;
+    ASSERT_GT(Z, L2 - 2 * B / w2);
+    ASSERT_LT(Z, L2 - B / w2);
+    LineModel line;
+    line.segments = {segment(L1, w1, Elasticity::linear(1e15)),
+                     segment(L2, w2, Elasticity::linear(1e15))};
+    Buoy buoy;
+    buoy.number = 1;
+    buoy.force = {{0.0, -B}};
+    line.segments[1].load = buoy;
+    line.friction = 0.5;
+    const double V_held = w2 * Z;
+    const double V_lifting = (Z + L2 + (w2 * L2 - B) / w1) / (2.0 / w2 + 1.0 / w1);
+    ASSERT_GT(V_lifting, V_held); // both shapes exist, the held one is the lesser tension
+    // The hanging line keeps H at 1e-9 of the line's weight (min_horizontal_fraction): V then
+    // exceeds w2 Z by about H, and the grounded length falls short by about H/w2.
+    const double H = 1e-9 * (w1 * L1 + w2 * L2);
+    const auto hanging = solve_hanging_line(line, 20.0, 20.0 + Z);
+    ASSERT_TRUE(hanging.ok()) << hanging.message;
+    EXPECT_TRUE(is_close(hanging.fairlead_tension, V_held, 0.0, 2.0 * H));
+    EXPECT_TRUE(is_close(hanging.length_on_seabed, L1 + L2 - Z, 0.0, 2.0 * H / w2));
+    // The lifting shape spans only L1 - (V - w2 L2 + B)/w1 along the seabed: ends between the
+    // two reaches are slack on the held shape, with the surplus its longer reach leaves.
+    const double X = 700;
+    ASSERT_LT(L1 - (V_lifting - w2 * L2 + B) / w1, X);
+    ASSERT_GT(L1 + L2 - Z, X);
+    const auto s = solve_line_ends(line, {X, 20.0, 20.0 + Z});
+    ASSERT_TRUE(s.ok()) << s.message;
+    EXPECT_EQ(s.regime, LineRegime::slack);
+    EXPECT_TRUE(is_close(s.fairlead_tension, V_held, 0.0, 2.0 * H));
+    EXPECT_TRUE(is_close(s.length_on_seabed, L1 + L2 - Z, 0.0, 2.0 * H / w2));
+    EXPECT_NE(s.message.find("50 m of surplus"), std::string::npos) << s.message;
 }
 
 TEST(CatenaryBuoy, DepthDependentBuoyStiffnessMatchesFiniteDifferences) {
