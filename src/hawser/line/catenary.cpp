@@ -1240,9 +1240,21 @@ slack_solution(const Problem& problem, double X, double Z, const CatenaryOptions
     flat.seabed_slope = 0.0;
     auto hanging = solve_hanging_line(
         flat, problem.fairlead_depth, problem.fairlead_depth + height_below_fairlead, options);
+    if (!hanging.ok()) return std::nullopt;
+    // What lies on the seabed, stretched as on the real one: a seabed that rises towards the
+    // anchor more steeply than friction holds makes the grounded line carry tension, and
+    // stretch, even with H -> 0. The flat seabed of the hanging line misses that; the shot
+    // counts it, and so the test agrees with the touchdown solutions as H -> 0.
+    LineTrace trace;
+    (void)shoot(problem,
+                hanging.fairlead_horizontal,
+                hanging.fairlead_vertical,
+                problem.fairlead_depth,
+                &trace);
+    hanging.length_on_seabed = trace.grounded_length;
     const double needed = X / std::cos(slope); // seabed path from the anchor to below the fairlead
     const double tolerance = closure_allowance(line, options);
-    if (!hanging.ok() || hanging.length_on_seabed < needed - tolerance) return std::nullopt;
+    if (hanging.length_on_seabed < needed - tolerance) return std::nullopt;
     const double surplus = hanging.length_on_seabed - needed;
     hanging.method = LineMethod::bracketing;
     hanging.horizontal_distance = X;

@@ -58,6 +58,35 @@ TEST(CatenarySlope, SlopingSeabedMatchesClosedForm) {
     }
 }
 
+TEST(CatenarySlope, JustSlackOnASeabedRisingMoreSteeplyThanFrictionHolds) {
+    // One elastic chain, the seabed rising 5 deg towards the anchor, friction 0.02 < tan 5 deg:
+    // hanging straight down over the seabed below the fairlead (H -> 0), the grounded part is
+    // held by the anchor against sliding down, its tension rising from zero at the bottom at
+    // r = w (sin 5 deg - mu cos 5 deg) per metre, and it stretches by r Lg^2 / (2 EA). Ends
+    // that this stretch alone covers are slack, the surplus half of it.
+    const double L = 1000, w = 1350, EA = 1e8, mu = 0.02, slope = -5.0 * M_PI / 180.0;
+    const double hanging = 350; // unstretched length hanging straight down [m]
+    const double height = hanging + w * hanging * hanging / (2 * EA); // fairlead above seabed
+    const double grounded = L - hanging;
+    const double rate = w * (-std::sin(slope) - mu * std::cos(slope));
+    const double stretch = rate * grounded * grounded / (2 * EA);
+    const double X = std::cos(slope) * (grounded + 0.5 * stretch);
+    const double Z = height + X * std::tan(slope);
+    LineModel line;
+    line.segments = {segment(L, w, Elasticity::linear(EA))};
+    line.seabed_slope = slope;
+    line.friction = mu;
+    const auto s = solve_line_ends(line, {X, 10.0, 10.0 + Z});
+    ASSERT_TRUE(s.ok()) << s.message;
+    EXPECT_EQ(s.regime, LineRegime::slack);
+    // The hanging line keeps H at 1e-9 of the weight: V exceeds w times the hanging length
+    // by about that H, the lengths move by about H/w.
+    const double H = 1e-9 * w * L;
+    EXPECT_TRUE(is_close(s.fairlead_tension, w * hanging, 0.0, 2.0 * H));
+    EXPECT_TRUE(is_close(s.length_on_seabed, grounded + stretch, 0.0, 2.0 * H / w));
+    ASSERT_GT(stretch, 0.1); // the band is real: 18 cm here
+}
+
 // Brute-force integration of the suspended elastic line from the fairlead down:
 // dx/ds = H/T (1 + e(T)), dz/ds = V/T (1 + e(T)), V(s) = V_top - w s.
 struct Span {
