@@ -1,5 +1,7 @@
 // The long robustness sweep (ctest label `long`, not in `make test`):
 // ctest --test-dir build/release -L long --output-on-failure
+// Every case of it that once failed is kept as a unit test (tests/unit/line/
+// test_catenary_sweep.cpp), regenerated from its seed and index.
 
 #include <iostream>
 
@@ -12,8 +14,7 @@ TEST(CatenaryLongSweep, HundredThousandCases) {
         const auto summary = hawser::test::run_catenary_sweep(seed, 25000);
         std::cout << "seed " << seed << ": " << summary.report() << '\n';
         EXPECT_EQ(summary.unexplained, 0) << summary.report();
-        // Known gap (docs/validation.md): about 1 case in 20 000 - lines with buoys or clumps
-        // near the hanging limit - still fails, with its message; more is a regression.
-        EXPECT_LE(summary.failures, summary.cases / 10000) << summary.report();
+        // Every physical line solves, near-hanging lines with buoys and clumps included.
+        EXPECT_EQ(summary.failures, 0) << summary.report();
     }
 }

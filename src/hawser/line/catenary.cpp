@@ -681,6 +681,11 @@ std::optional<std::string> invalid_options(const CatenaryOptions& options) {
                            ">= 1",
                            options.max_newton_iterations,
                            options.max_bracket_iterations);
+    if (options.max_continuation_steps < 0 || !(options.min_continuation_step > 0.0))
+        return fmt::format("max_continuation_steps {} must be >= 0 and min_continuation_step {} "
+                           "> 0",
+                           options.max_continuation_steps,
+                           options.min_continuation_step);
     if (!(options.min_horizontal_fraction > 0.0) || !(options.min_horizontal_fraction < 1.0))
         return fmt::format("min_horizontal_fraction {} must lie in (0, 1)",
                            options.min_horizontal_fraction);
@@ -909,9 +914,9 @@ vertical_for_span(const Problem& problem, double H, double Z, const CatenaryOpti
     return vertical_roots(problem, H, Z, options, [](const RootResult&) { return true; });
 }
 
-// The fallback for both ends given: nested bracketing, outer on ln H (distance increases
+// The first fallback for both ends given: nested bracketing, outer on ln H (distance increases
 // with H at a fixed vertical span), inner on the least V. It needs the line hanging straight
-// down (H = h_min) to fall short of X.
+// down (H = h_min) to fall short of X; the continuation below does not.
 bool bracket_ends(const Problem& problem,
                   double X,
                   double Z,
@@ -952,6 +957,84 @@ bool bracket_ends(const Problem& problem,
     if (!inner.ok()) return false;
     V = inner.x;
     return true;
+}
+
+// The second fallback, homotopy in the horizontal distance: from a line hanging straight down
+// (H = h_min) that spans X0 < X, the fairlead is moved out to X in steps, each solved by Newton
+// from the solution of the step before, so that the solution followed stays on one shape of
+// the line. A step that fails is halved, one that converges lets the next double; a step below
+// the smallest means that shape ends there (the landing point jumps). `last` receives the
+// converged shot.
+bool continue_in_distance(const Problem& problem,
+                          double X,
+                          double Z,
+                          double X0,
+                          double& H,
+                          double& V,
+                          const CatenaryOptions& options,
+                          int& iterations,
+                          double& residual,
+                          Linearised* last) {
+    const double smallest = options.min_continuation_step * problem.line->total_length();
+    double done = X0;
+    double step = X - X0;
+    for (int n = 0; n < options.max_continuation_steps; ++n) {
+        const bool final_step = X - done <= step;
+        const double next = final_step ? X : done + step;
+        double h = H;
+        double v = V;
+        int newton = 0;
+        double res = 0.0;
+        const bool ok =
+            newton_ends(problem, next, Z, h, v, options, newton, res, final_step ? last : nullptr);
+        iterations += newton;
+        if (ok) {
+            H = h;
+            V = v;
+            done = next;
+            if (final_step) {
+                residual = res;
+                return true;
+            }
+            step *= 2.0;
+        } else {
+            step *= 0.5;
+            if (step < smallest) return false;
+        }
+    }
+    return false;
+}
+
+// The continuation from each way the line can hang straight down at these depths that falls
+// short of X, in increasing tension, until one reaches X.
+bool continue_from_hanging(const Problem& problem,
+                           double X,
+                           double Z,
+                           double& H,
+                           double& V,
+                           const CatenaryOptions& options,
+                           int& iterations,
+                           double& residual,
+                           Linearised* last) {
+    const double h_min = min_horizontal(*problem.line, options);
+    const double allowance = closure_allowance(*problem.line, options);
+    bool reached = false;
+    const auto hanging = vertical_roots(problem, h_min, Z, options, [&](const RootResult& root) {
+        const double X0 =
+            value_of(shoot(problem, h_min, root.x, problem.fairlead_depth, nullptr).x);
+        if (!(X0 < X - allowance)) return false; // slack on this shape: nothing to pull out
+        double h = h_min;
+        double v = root.x;
+        reached =
+            continue_in_distance(problem, X, Z, X0, h, v, options, iterations, residual, last);
+        if (reached) {
+            H = h;
+            V = v;
+        }
+        return reached;
+    });
+    iterations += hanging.iterations;
+    return reached;
 }
 
 // The equivalent homogeneous line (weight w per metre, axial stiffness EA, length L) resting on a
@@ -1148,6 +1231,12 @@ LineSolution solve_line_ends(const LineModel& line,
             converged = newton_ends(problem, X, Z, H, V, options, polish, residual, &last);
             fallback_iterations += polish;
             fallback = "bracketing on the horizontal tension";
+        }
+        if (!converged && continue_from_hanging(
+                              problem, X, Z, H, V, options, fallback_iterations, residual, &last)) {
+            converged = true;
+            fallback = "continuation in the horizontal distance from the line hanging straight "
+                       "down";
         }
         iterations += fallback_iterations;
         if (converged) {

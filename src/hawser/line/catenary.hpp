@@ -102,6 +102,16 @@ struct CatenaryOptions {
     /// Smallest horizontal tension the solver uses, relative to the line's total weight: the
     /// limit of a line hanging straight down [-].
     double min_horizontal_fraction = 1e-9;
+    /// Newton solves the continuation fallback may make from one hanging shape, each up to
+    /// max_newton_iterations. A step that fails is halved and one that converges doubles the
+    /// next: the random lines of the long sweep needed at most 13; 100 leaves room for a long
+    /// way round before a shape of the line is given up [-].
+    int max_continuation_steps = 100;
+    /// The continuation gives up on a shape of the line when a step of this fraction of the
+    /// line length fails: its landing point jumps there, as where a buoy lifts the line below
+    /// it off the seabed. 1e-6 (2 mm on 2 km) is a thousand times below the smallest step the
+    /// long sweep's lines needed (2e-3 of the length), and far above round-off [-].
+    double min_continuation_step = 1e-6;
 };
 
 /// Shape of the solution.
@@ -115,7 +125,9 @@ enum class LineRegime {
 /// How the solution was found (recorded because fallbacks exist, style.md 3.6).
 enum class LineMethod {
     newton,        ///< Newton on both ends
-    bracketing,    ///< the nested bracketing fallback, or the hanging line
+    bracketing,    ///< a fallback after Newton stalled (the message says which: bracketing on
+                   ///< H, or continuation in the distance from the hanging line), or the
+                   ///< hanging line
     tension_given, ///< boundary-value problem 1
     table,         ///< interpolated in a characteristic table (LINPTY = 1)
 };
