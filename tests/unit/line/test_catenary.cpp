@@ -104,10 +104,35 @@ TEST(Catenary, StretchedSuspendedLengthMatchesClosedForm) {
     }
 }
 
-TEST(Catenary, StretchedSuspendedLengthWithTouchdown) {
-    const double L = 2000, H = 6.0e5, V = 9.0e5;
-    const auto span = grounded_closed_form(L, chain_w, chain_EA, H, V);
-    const auto s = solve_line_ends(single(L, chain_w, chain_EA), {span.x, 15.0, 15.0 + span.z});
+// 2000 m of chain on a flat frictionless seabed, its ends placed by the closed form for
+// (H, V) = (600, 900) kN at the fairlead, solved once for each test below.
+class GroundedChain : public ::testing::Test {
+protected:
+    static constexpr double L = 2000, H = 6.0e5, V = 9.0e5;
+    const Span span = grounded_closed_form(L, chain_w, chain_EA, H, V);
+    const LineSolution s =
+        solve_line_ends(single(L, chain_w, chain_EA), {span.x, 15.0, 15.0 + span.z});
+};
+
+TEST_F(GroundedChain, MatchesClosedForm) {
+    ASSERT_TRUE(s.ok()) << s.message;
+    EXPECT_EQ(s.regime, LineRegime::touchdown);
+    EXPECT_TRUE(is_close(s.fairlead_horizontal, H, solve_rtol, 0.0));
+    EXPECT_TRUE(is_close(s.fairlead_vertical, V, solve_rtol, 0.0));
+    // Without friction the whole grounded part carries H to the anchor.
+    EXPECT_TRUE(is_close(s.anchor_tension, H, solve_rtol, 0.0));
+    EXPECT_TRUE(is_close(s.anchor_vertical, 0.0, 0.0, 1e-9));
+    // Length on seabed = unstretched grounded length stretched under H.
+    const double grounded = L - V / chain_w;
+    EXPECT_TRUE(is_close(s.length_on_seabed, grounded * (1 + H / chain_EA), solve_rtol, 0.0));
+    // Manual 3.6.2 consistency: distance = seabed length + suspended horizontal projection.
+    EXPECT_TRUE(
+        is_close(s.horizontal_distance, s.length_on_seabed + s.suspended_horizontal, 1e-12, 1e-9));
+    EXPECT_TRUE(is_close(s.fairlead_tension, std::hypot(H, V), solve_rtol, 0.0));
+    EXPECT_TRUE(is_close(s.top_angle_from_vertical, std::atan2(H, V), solve_rtol, 0.0));
+}
+
+TEST_F(GroundedChain, StretchedSuspendedLengthMatchesClosedForm) {
     ASSERT_TRUE(s.ok()) << s.message;
     ASSERT_EQ(s.regime, LineRegime::touchdown);
     const double H_s = s.fairlead_horizontal, V_s = s.fairlead_vertical;
@@ -118,12 +143,9 @@ TEST(Catenary, StretchedSuspendedLengthWithTouchdown) {
                          0.0));
 }
 
-TEST(Catenary, HomogeneousLineOnTheSeabedStartsAtItsSolution) {
+TEST_F(GroundedChain, NewtonStartsAtItsSolution) {
     // Newton starts from the touchdown catenary of the equivalent homogeneous line: for a line
     // that is one, the start is the answer to a few digits and two steps close it.
-    const double L = 2000, H = 6.0e5, V = 9.0e5;
-    const auto span = grounded_closed_form(L, chain_w, chain_EA, H, V);
-    const auto s = solve_line_ends(single(L, chain_w, chain_EA), {span.x, 15.0, 15.0 + span.z});
     ASSERT_TRUE(s.ok()) << s.message;
     EXPECT_LE(s.iterations, 2);
     EXPECT_TRUE(is_close(s.fairlead_horizontal, H, solve_rtol, 0.0));
@@ -150,27 +172,6 @@ TEST(Catenary, InextensibleSuspendedMatchesClosedForm) {
     ASSERT_TRUE(s.ok()) << s.message;
     EXPECT_TRUE(is_close(s.fairlead_horizontal, H, solve_rtol, 0.0));
     EXPECT_TRUE(is_close(s.fairlead_vertical, V, solve_rtol, 0.0));
-}
-
-TEST(Catenary, SeabedContactWithoutFrictionMatchesClosedForm) {
-    const double L = 2000, H = 6.0e5, V = 9.0e5;
-    const auto span = grounded_closed_form(L, chain_w, chain_EA, H, V);
-    const auto s = solve_line_ends(single(L, chain_w, chain_EA), {span.x, 15.0, 15.0 + span.z});
-    ASSERT_TRUE(s.ok()) << s.message;
-    EXPECT_EQ(s.regime, LineRegime::touchdown);
-    EXPECT_TRUE(is_close(s.fairlead_horizontal, H, solve_rtol, 0.0));
-    EXPECT_TRUE(is_close(s.fairlead_vertical, V, solve_rtol, 0.0));
-    // Without friction the whole grounded part carries H to the anchor.
-    EXPECT_TRUE(is_close(s.anchor_tension, H, solve_rtol, 0.0));
-    EXPECT_TRUE(is_close(s.anchor_vertical, 0.0, 0.0, 1e-9));
-    // Length on seabed = unstretched grounded length stretched under H.
-    const double grounded = L - V / chain_w;
-    EXPECT_TRUE(is_close(s.length_on_seabed, grounded * (1 + H / chain_EA), solve_rtol, 0.0));
-    // Manual 3.6.2 consistency: distance = seabed length + suspended horizontal projection.
-    EXPECT_TRUE(
-        is_close(s.horizontal_distance, s.length_on_seabed + s.suspended_horizontal, 1e-12, 1e-9));
-    EXPECT_TRUE(is_close(s.fairlead_tension, std::hypot(H, V), solve_rtol, 0.0));
-    EXPECT_TRUE(is_close(s.top_angle_from_vertical, std::atan2(H, V), solve_rtol, 0.0));
 }
 
 TEST(Catenary, FrictionReducesAnchorTensionUntilZero) {
