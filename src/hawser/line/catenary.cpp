@@ -686,6 +686,9 @@ std::optional<std::string> invalid_options(const CatenaryOptions& options) {
                            "> 0",
                            options.max_continuation_steps,
                            options.min_continuation_step);
+    if (!(options.max_tension_over_weight > 1.0) || !std::isfinite(options.max_tension_over_weight))
+        return fmt::format("max_tension_over_weight {} must be finite and > 1",
+                           options.max_tension_over_weight);
     if (!(options.min_horizontal_fraction > 0.0) || !(options.min_horizontal_fraction < 1.0))
         return fmt::format("min_horizontal_fraction {} must lie in (0, 1)",
                            options.min_horizontal_fraction);
@@ -933,19 +936,21 @@ bool bracket_ends(const Problem& problem,
         return value_of(shoot(problem, h, inner.x, problem.fairlead_depth, nullptr).x) - X;
     };
     // From the hanging line upwards, a factor of about e on H per expansion (growing by 5 %
-    // each), so that the first H beyond the root is not so large that no V spans Z any more (a
-    // line stretched along a sloping seabed rises with its stretch); a line is never pulled by
-    // 1e12 times its weight.
+    // each from the usual start), so that the first H beyond the root is not so large that no V
+    // spans Z any more (a line stretched along a sloping seabed rises with its stretch), up to
+    // max_tension_over_weight: some 20 expansions at most, far fewer than allowed.
     const double log_min = std::log(min_horizontal(*problem.line, options));
     const double log_scale = std::log(line_weight_scale(*problem.line));
     const double f_min = distance(log_min);
     if (!(f_min < 0.0)) return false;
     const Bracket start{log_min, std::max(log_scale, log_min + 1.0)};
-    constexpr double max_log_tension_over_weight = 27.6; // ln 1e12
-    const BracketOptions expansion{.growth_factor = 1.0 / start.width(),
-                                   .max_expansions = 80,
-                                   .lower_limit = log_min,
-                                   .upper_limit = log_scale + max_log_tension_over_weight};
+    constexpr int max_expansions = 80;
+    const BracketOptions expansion{
+        .growth_factor = 1.0 / start.width(),
+        .max_expansions = max_expansions,
+        .lower_limit = log_min,
+        .upper_limit =
+            std::max(log_scale + std::log(options.max_tension_over_weight), start.upper)};
     const auto found = expand_bracket(distance, start, expansion);
     if (!found.ok()) return false;
     const auto root =

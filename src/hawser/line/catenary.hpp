@@ -102,6 +102,11 @@ struct CatenaryOptions {
     /// Smallest horizontal tension the solver uses, relative to the line's total weight: the
     /// limit of a line hanging straight down [-].
     double min_horizontal_fraction = 1e-9;
+    /// The bracketing fallback searches H up to this multiple of the line's weight (or its
+    /// largest point load); > 1. A mooring line breaks at a few times (a long chain) to some
+    /// thousands of times (a short light rope) its weight: 1e12 only keeps the search finite
+    /// [-].
+    double max_tension_over_weight = 1e12;
     /// Newton solves the continuation fallback may make from one hanging shape, each up to
     /// max_newton_iterations. A step that fails is halved and one that converges doubles the
     /// next: the random lines of the long sweep needed at most 13; 100 leaves room for a long

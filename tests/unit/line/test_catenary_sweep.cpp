@@ -158,11 +158,18 @@ TEST(CatenarySweepCase, WithoutTheContinuationAShapeOfTheLineIsMissed) {
     EXPECT_NE(without.message.find("closure error"), std::string::npos) << without.message;
     const auto with = solve_line_ends(c.line, c.ends);
     EXPECT_TRUE(with.ok()) << with.message;
-    for (const CatenaryOptions bad : {CatenaryOptions{.max_continuation_steps = -1},
-                                      CatenaryOptions{.min_continuation_step = 0.0}}) {
-        const auto refused = solve_line_ends(c.line, c.ends, bad);
-        EXPECT_EQ(refused.status, SolveStatus::invalid_input);
-        EXPECT_NE(refused.message.find("continuation"), std::string::npos) << refused.message;
+    // Fallback options that cannot work are refused, naming the option.
+    struct Bad {
+        CatenaryOptions options;
+        std::string name;
+    };
+    for (const auto& [options, name] :
+         {Bad{{.max_tension_over_weight = 0.5}, "max_tension_over_weight"},
+          Bad{{.max_continuation_steps = -1}, "max_continuation_steps"},
+          Bad{{.min_continuation_step = 0.0}, "min_continuation_step"}}) {
+        const auto refused = solve_line_ends(c.line, c.ends, options);
+        EXPECT_EQ(refused.status, SolveStatus::invalid_input) << name;
+        EXPECT_NE(refused.message.find(name), std::string::npos) << refused.message;
     }
 }
 
