@@ -7,17 +7,17 @@
 #include "hawser/line/catenary.hpp"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <limits>
 #include <numbers>
 #include <stdexcept>
 
 #include <boost/container/small_vector.hpp>
-#include <boost/math/tools/roots.hpp>
+#include <boost/math/tools/toms748_solve.hpp>
 #include <fmt/format.h>
 
 #include "hawser/core/dual.hpp"
+#include "hawser/core/roots.hpp"
 
 namespace hawser::line {
 
@@ -51,10 +51,14 @@ Elasticity Elasticity::from_stress_strain(const std::vector<StressStrainPoint>& 
 }
 
 std::size_t Elasticity::piece_index(double tension) const {
-    std::size_t j = 0;
-    while (j + 1 < pieces_.size() && tension >= pieces_[j + 1].tension_start)
-        ++j;
-    return j;
+    // The last piece starting at or below the tension (the first for a NaN); a binary search,
+    // since a measured curve may have many points.
+    if (pieces_.size() == 1 || !(tension >= pieces_[1].tension_start)) return 0;
+    const auto after = std::upper_bound(
+        pieces_.begin() + 2, pieces_.end(), tension, [](double t, const ElasticPiece& p) {
+            return t < p.tension_start;
+        });
+    return static_cast<std::size_t>(after - pieces_.begin()) - 1;
 }
 
 double Elasticity::strain(double tension) const {
@@ -245,40 +249,49 @@ Projection<T> suspended_projection(
     const bool rising = value_of(V_up) > value_of(V_low);
     const T v_min = rising ? V_low : V_up;
     const T v_max = rising ? V_up : V_low;
-    std::array<T, 2 * 10 + 2> cuts{};
-    std::size_t n = 0;
-    cuts[n++] = v_min;
-    for (std::size_t j = 1; j < pieces.size() && n + 2 < cuts.size(); ++j) {
-        const double tj = pieces[j].tension_start;
-        if (tj <= value_of(H)) continue;
-        const T vj = sqrt(tj * tj - H * H);
-        if (value_of(vj) < value_of(v_max) && value_of(vj) > value_of(v_min)) cuts[n++] = vj;
-        if (-value_of(vj) < value_of(v_max) && -value_of(vj) > value_of(v_min)) cuts[n++] = -vj;
-    }
-    cuts[n++] = v_max;
-    std::sort(cuts.begin() + 1,
-              cuts.begin() + static_cast<std::ptrdiff_t>(n) - 1,
-              [](const T& a, const T& b) { return value_of(a) < value_of(b); });
     const double abs_w = std::abs(w);
-    for (std::size_t i = 0; i + 1 < n; ++i) {
-        const T& v1 = cuts[i];
-        const T& v2 = cuts[i + 1];
-        const T length = (v2 - v1) / abs_w;
-        const double v_mid = 0.5 * (value_of(v1) + value_of(v2));
-        const auto& piece =
-            pieces[elasticity.piece_index(std::sqrt(square(value_of(H)) + v_mid * v_mid))];
-        const T b1 = v1 / H;
-        const T b2 = v2 / H;
-        const Divided<T> divided = divided_differences(b2, b1);
-        p.x += length * (piece.slope * H + piece.offset * divided.asinh);
-        p.z += length * (piece.slope * 0.5 * (v1 + v2) + piece.offset * divided.hypot);
+    const double h = value_of(H);
+    // The piece of V from `from` to `to`, on which the tension stays on one piece of the law.
+    T from = v_min;
+    const auto integrate_to = [&](const T& to) {
+        const T length = (to - from) / abs_w;
+        const double v_mid = 0.5 * (value_of(from) + value_of(to));
+        const auto& piece = pieces[elasticity.piece_index(std::sqrt(h * h + v_mid * v_mid))];
+        const T b1 = from / H;
+        const T b2 = to / H;
+        const Divided<T> cut_divided = divided_differences(b2, b1);
+        p.x += length * (piece.slope * H + piece.offset * cut_divided.asinh);
+        p.z += length * (piece.slope * 0.5 * (from + to) + piece.offset * cut_divided.hypot);
         // Stretched arc: the strain k T + c integrated exactly, the tension integral as in
         // linear_arc().
-        const double h = value_of(H);
         const double mean_tension =
-            0.5 * h * (divided_x_hypot(value_of(b2), value_of(b1)) + value_of(divided.asinh));
+            0.5 * h * (divided_x_hypot(value_of(b2), value_of(b1)) + value_of(cut_divided.asinh));
         p.arc += value_of(length) * (1.0 + piece.slope * mean_tension + piece.offset);
+        from = to;
+    };
+    // The tension crosses breakpoint T_j > H where |V| = sqrt(T_j^2 - H^2). In increasing V
+    // these cuts are first the negative ones (T_j falling), then the positive ones (T_j rising):
+    // generated in that order, so any number of breakpoints is integrated with no storage.
+    const auto cut = [&](std::size_t j) {
+        const double tj = pieces[j].tension_start;
+        return sqrt(tj * tj - H * H);
+    };
+    if (value_of(v_min) < 0.0) {
+        for (std::size_t j = pieces.size(); j-- > 1 && pieces[j].tension_start > h;) {
+            const T vj = -cut(j);
+            if (value_of(vj) >= value_of(v_max)) break;
+            if (value_of(vj) > value_of(v_min)) integrate_to(vj);
+        }
     }
+    if (value_of(v_max) > 0.0) {
+        for (std::size_t j = 1; j < pieces.size(); ++j) {
+            if (pieces[j].tension_start <= h) continue;
+            const T vj = cut(j);
+            if (value_of(vj) >= value_of(v_max)) break;
+            if (value_of(vj) > value_of(v_min)) integrate_to(vj);
+        }
+    }
+    integrate_to(v_max);
     return p;
 }
 
@@ -339,7 +352,8 @@ struct LineTrace {
     double suspended_x = 0.0;
     double suspended_z = 0.0;
     double suspended_arc = 0.0;
-    double grounded_length = 0.0; // stretched
+    double grounded_length = 0.0;      // stretched
+    double grounded_top_tension = 0.0; // at the top of the grounded part, below a resting load
     double anchor_tension = 0.0;
     double anchor_horizontal = 0.0;
     double anchor_vertical = 0.0;
@@ -361,6 +375,7 @@ struct LineTrace {
         touchdown = -1;
         first_suspended = 0;
         touchdown_suspended = suspended_x = suspended_z = suspended_arc = grounded_length = 0.0;
+        grounded_top_tension = 0.0;
         anchor_tension = anchor_horizontal = anchor_vertical = 0.0;
     }
 
@@ -518,8 +533,18 @@ Landing<T> shoot(const Problem& problem,
     const double drop_factor = problem.sin_slope + line.friction * cos_slope;
     T tension = H / cos_slope;
     T grounded{0.0};
-    if (trace && touchdown + 1 < static_cast<int>(n) && value_of(suspended_in_touchdown) == 0.0)
-        trace->joint_below[static_cast<std::size_t>(touchdown) + 1] = value_of(tension);
+    if (touchdown + 1 < static_cast<int>(n) && value_of(suspended_in_touchdown) == 0.0) {
+        // Touchdown at a joint: the point load there rests on the seabed with the part of it
+        // that the suspended line does not lift, H tan(slope) - V_top of the grounded segment
+        // (>= 0, zero when the load just lifts off, its whole force when the line above just
+        // touches down), and friction acts on that part only, so the tension is continuous as
+        // the touchdown passes through the joint.
+        const auto k = static_cast<std::size_t>(touchdown);
+        tension = tension - (threshold - V_top[k]) * drop_factor;
+        if (value_of(tension) < 0.0) tension = T(0.0);
+        if (trace) trace->joint_below[k + 1] = value_of(tension);
+    }
+    if (trace) trace->grounded_top_tension = value_of(tension);
     const std::size_t top_grounded =
         std::min<std::size_t>(static_cast<std::size_t>(touchdown), n - 1);
     for (std::size_t k = top_grounded + 1; k-- > 0;) {
@@ -637,6 +662,39 @@ double min_horizontal(const LineModel& line, const CatenaryOptions& options) {
     return options.min_horizontal_fraction * line_weight_scale(line);
 }
 
+// The largest anchor closure error a solution may have [m].
+double closure_allowance(const LineModel& line, const CatenaryOptions& options) {
+    return options.closure_tolerance * line.total_length();
+}
+
+// Why the options cannot be used, or nothing.
+std::optional<std::string> invalid_options(const CatenaryOptions& options) {
+    if (!(options.closure_tolerance > 0.0) || !std::isfinite(options.closure_tolerance))
+        return fmt::format("closure_tolerance {} must be finite and > 0",
+                           options.closure_tolerance);
+    if (!(options.bracket_tolerance >= std::numeric_limits<double>::epsilon()) ||
+        !std::isfinite(options.bracket_tolerance))
+        return fmt::format("bracket_tolerance {} must be finite and at least machine epsilon",
+                           options.bracket_tolerance);
+    if (options.max_newton_iterations < 0 || options.max_bracket_iterations < 1)
+        return fmt::format("max_newton_iterations {} must be >= 0 and max_bracket_iterations {} "
+                           ">= 1",
+                           options.max_newton_iterations,
+                           options.max_bracket_iterations);
+    if (options.max_continuation_steps < 0 || !(options.min_continuation_step > 0.0))
+        return fmt::format("max_continuation_steps {} must be >= 0 and min_continuation_step {} "
+                           "> 0",
+                           options.max_continuation_steps,
+                           options.min_continuation_step);
+    if (!(options.max_tension_over_weight > 1.0) || !std::isfinite(options.max_tension_over_weight))
+        return fmt::format("max_tension_over_weight {} must be finite and > 1",
+                           options.max_tension_over_weight);
+    if (!(options.min_horizontal_fraction > 0.0) || !(options.min_horizontal_fraction < 1.0))
+        return fmt::format("min_horizontal_fraction {} must lie in (0, 1)",
+                           options.min_horizontal_fraction);
+    return std::nullopt;
+}
+
 std::string describe(const Problem& problem, double X, double Z) {
     return fmt::format("line of {} segments, {:.6g} m long, horizontal distance {:.6g} m, vertical "
                        "span {:.6g} m",
@@ -700,8 +758,7 @@ bool newton_ends(const Problem& problem,
                  int& iterations,
                  double& residual,
                  Linearised* last = nullptr) {
-    const double length = problem.line->total_length();
-    const double tolerance = options.closure_tolerance * length;
+    const double tolerance = closure_allowance(*problem.line, options);
     const double tan_slope = problem.tan_slope;
     const bool seabed = problem.line->seabed_contact;
     constexpr double max_log_step = 2.0; // at most a factor e^2 on H per step
@@ -752,62 +809,117 @@ bool newton_ends(const Problem& problem,
     return true;
 }
 
-struct BracketResult {
-    double x = 0.0;
-    bool ok = false;
-    int iterations = 0;
-};
-
-// Root of f on [lo, hi] (f(lo), f(hi) of opposite signs) by TOMS 748.
-template <class F>
-BracketResult bracketed_root(F f, double lo, double hi, double f_lo, double f_hi, int max_iter) {
-    BracketResult r;
-    if (f_lo == 0.0) return {lo, true, 0};
-    if (f_hi == 0.0) return {hi, true, 0};
-    if ((f_lo > 0.0) == (f_hi > 0.0)) return r;
-    auto iterations = static_cast<std::uintmax_t>(max_iter);
-    const auto tol = boost::math::tools::eps_tolerance<double>(50);
-    try {
-        const auto [a, b] =
-            boost::math::tools::toms748_solve(f, lo, hi, f_lo, f_hi, tol, iterations);
-        r.x = 0.5 * (a + b);
-        r.ok = true;
-    } catch (const std::exception&) {
-        r.ok = false;
-    }
-    r.iterations = static_cast<int>(iterations);
-    return r;
+// The stopping rules of the solver's bracketed 1-D solves.
+RootOptions bracket_options(const CatenaryOptions& options) {
+    return {.x_tolerance = options.bracket_tolerance,
+            .f_tolerance = 0.0,
+            .max_iterations = options.max_bracket_iterations};
 }
 
-// For a given H, the fairlead V that gives vertical span Z (Z increases with V).
-BracketResult
-vertical_for_span(const Problem& problem, double H, double Z, const CatenaryOptions& options) {
+// For a given H, the fairlead values of V at which the line spans Z vertically, in increasing
+// V (so the first is the least tension): `on_root` is called with each, as a converged
+// RootResult, until it returns true; the result is the root it accepted, or why none was found.
+// Z rises with V while the touchdown stays in one segment or at one joint, and may jump where it
+// moves to another: a buoy that lifts the line below it off the seabed, a clump that settles.
+// With such loads several V may give Z, one per shape of the line. The touchdown moves where V
+// at the top or the lower end of a segment passes the seabed tangent H tan(slope); V there is
+// the fairlead's less the loads above it, so these values of V are known before any shot. The
+// regimes between them are searched in increasing V, and each over which Z crosses the target
+// holds a root.
+template <class OnRoot>
+RootResult vertical_roots(
+    const Problem& problem, double H, double Z, const CatenaryOptions& options, OnRoot on_root) {
     const LineModel& line = *problem.line;
     const double scale = line_weight_scale(line);
+    // Shots this close to a regime boundary are in the regime on their side of it, whatever
+    // the round-off of the loads summed from the fairlead (about 1e-16 of them).
+    const double margin = 1e-12 * scale;
+    int iterations = 0;
     const auto span = [&](double V) {
+        ++iterations;
         return value_of(shoot(problem, H, V, problem.fairlead_depth, nullptr).z) - Z;
     };
-    double lo = line.seabed_contact ? H * std::tan(line.seabed_slope) : -scale;
-    lo += 1e-12 * std::max(scale, std::abs(lo));
-    double f_lo = span(lo);
-    constexpr int max_expansions = 80;
-    for (int i = 0; f_lo > 0.0 && !line.seabed_contact && i < max_expansions; ++i) {
-        lo = lo * 2.0 - scale;
-        f_lo = span(lo);
+    RootResult none;
+    none.status = SolveStatus::no_bracket;
+    none.message = fmt::format("no fairlead V spans {:.6g} m at H = {:.6g} N", Z, H);
+    // A converged root is offered; true when it was taken.
+    const auto offer = [&](RootResult r) {
+        if (!r.ok()) {
+            none = std::move(r);
+            return false;
+        }
+        return on_root(r);
+    };
+    const auto finish = [&](RootResult r) {
+        r.iterations = iterations;
+        return r;
+    };
+    // The last regime reaches to any V: expand a bracket upwards (and downwards without a
+    // seabed), then solve on it.
+    const auto open_ended = [&](Bracket start, const BracketOptions& expansion) {
+        const auto found = expand_bracket(span, start, expansion);
+        if (!found.ok()) {
+            none.status = found.status;
+            none.message = fmt::format("{}: {}", none.message, found.message);
+            return finish(none);
+        }
+        RootResult r =
+            toms748(span, found.bracket, found.f_lower, found.f_upper, bracket_options(options));
+        return finish(offer(r) ? r : none);
+    };
+    if (!line.seabed_contact) // no regimes: one continuous function of V
+        return open_ended({-scale, scale}, {});
+    const double threshold = H * problem.tan_slope;
+    // The boundaries: V at the fairlead with V_top or V_bottom of a segment at the threshold.
+    // A depth-dependent load enters with its force at the joint's depth in a mid-range shot
+    // (the boundary is then approximate, which the check of each root below allows for).
+    LineTrace trace;
+    if (problem.depth_dependent)
+        (void)shoot(problem, H, threshold + scale, problem.fairlead_depth, &trace);
+    boost::container::small_vector<double, 2 * inline_segments> boundaries;
+    double above = 0.0; // the loads from the fairlead down to the current point
+    for (std::size_t k = line.segments.size(); k-- > 0;) {
+        const auto& seg = line.segments[k];
+        boundaries.push_back(threshold + above);
+        above += seg.w * seg.length;
+        boundaries.push_back(threshold + above);
+        if (k > 0 && seg.load)
+            above += problem.depth_dependent ? trace.node_force[k]
+                                             : seg.load->force_at(problem.fairlead_depth);
     }
-    double hi = std::max(lo, 0.0) + scale + H;
-    double f_hi = span(hi);
-    for (int i = 0; f_hi < 0.0 && i < max_expansions; ++i) {
-        lo = hi;
-        f_lo = f_hi;
-        hi = 2.0 * hi + scale;
-        f_hi = span(hi);
+    std::sort(boundaries.begin(), boundaries.end());
+    // A bracket that closes on a jump of Z (an approximate boundary) is not a root.
+    const double allowance = closure_allowance(line, options);
+    double from = threshold + margin;
+    double f_from = span(from);
+    for (const double boundary : boundaries) {
+        if (boundary + margin <= from) continue; // below the lowest V, or met already
+        const double to = boundary - margin;
+        if (to > from) {
+            const double f_to = span(to);
+            if (f_from <= 0.0 && f_to >= 0.0) {
+                RootResult r = toms748(span, {from, to}, f_from, f_to, bracket_options(options));
+                if (!r.ok() || std::abs(r.f) <= allowance) {
+                    if (offer(r)) return finish(r);
+                }
+            }
+        }
+        from = boundary + margin;
+        f_from = span(from);
     }
-    return bracketed_root(span, lo, hi, f_lo, f_hi, options.max_bracket_iterations);
+    // The last regime: the line clear of the seabed, or V beyond every boundary.
+    return open_ended({from, from + scale + H}, {.lower_limit = from});
 }
 
-// Robust fallback for both ends given: nested bracketing, outer on ln H (distance increases with
-// H at a fixed vertical span), inner on V.
+// The least fairlead V at which the line with horizontal tension H spans Z vertically.
+RootResult
+vertical_for_span(const Problem& problem, double H, double Z, const CatenaryOptions& options) {
+    return vertical_roots(problem, H, Z, options, [](const RootResult&) { return true; });
+}
+
+// The first fallback for both ends given: nested bracketing, outer on ln H (distance increases
+// with H at a fixed vertical span), inner on the least V. It needs the line hanging straight
+// down (H = h_min) to fall short of X; the continuation below does not.
 bool bracket_ends(const Problem& problem,
                   double X,
                   double Z,
@@ -815,35 +927,119 @@ bool bracket_ends(const Problem& problem,
                   double& V,
                   const CatenaryOptions& options,
                   int& iterations) {
-    const double h_min = min_horizontal(*problem.line, options);
     iterations = 0;
     const auto distance = [&](double log_h) {
         const double h = std::exp(log_h);
         const auto inner = vertical_for_span(problem, h, Z, options);
-        ++iterations;
-        if (!inner.ok) return std::numeric_limits<double>::quiet_NaN();
+        iterations += inner.iterations;
+        if (!inner.ok()) return std::numeric_limits<double>::quiet_NaN();
         return value_of(shoot(problem, h, inner.x, problem.fairlead_depth, nullptr).x) - X;
     };
-    double lo = std::log(h_min);
-    double f_lo = distance(lo);
-    if (!std::isfinite(f_lo)) return false;
-    double hi = std::log(std::max(line_weight_scale(*problem.line), h_min * 10.0));
-    double f_hi = distance(hi);
-    constexpr int max_expansions = 60;
-    for (int i = 0; std::isfinite(f_hi) && f_hi < 0.0 && i < max_expansions; ++i) {
-        lo = hi;
-        f_lo = f_hi;
-        hi += 1.0;
-        f_hi = distance(hi);
-    }
-    if (!std::isfinite(f_hi)) return false;
-    const auto root = bracketed_root(distance, lo, hi, f_lo, f_hi, options.max_bracket_iterations);
-    if (!root.ok) return false;
+    // From the hanging line upwards, a factor of about e on H per expansion (growing by 5 %
+    // each from the usual start), so that the first H beyond the root is not so large that no V
+    // spans Z any more (a line stretched along a sloping seabed rises with its stretch), up to
+    // max_tension_over_weight: some 20 expansions at most, far fewer than allowed.
+    const double log_min = std::log(min_horizontal(*problem.line, options));
+    const double log_scale = std::log(line_weight_scale(*problem.line));
+    const double f_min = distance(log_min);
+    if (!(f_min < 0.0)) return false;
+    const Bracket start{log_min, std::max(log_scale, log_min + 1.0)};
+    constexpr int max_expansions = 80;
+    const BracketOptions expansion{
+        .growth_factor = 1.0 / start.width(),
+        .max_expansions = max_expansions,
+        .lower_limit = log_min,
+        .upper_limit =
+            std::max(log_scale + std::log(options.max_tension_over_weight), start.upper)};
+    const auto found = expand_bracket(distance, start, expansion);
+    if (!found.ok()) return false;
+    const auto root =
+        toms748(distance, found.bracket, found.f_lower, found.f_upper, bracket_options(options));
+    if (!root.ok()) return false;
     H = std::exp(root.x);
     const auto inner = vertical_for_span(problem, H, Z, options);
-    if (!inner.ok) return false;
+    iterations += inner.iterations;
+    if (!inner.ok()) return false;
     V = inner.x;
     return true;
+}
+
+// The second fallback, homotopy in the horizontal distance: from a line hanging straight down
+// (H = h_min) that spans X0 < X, the fairlead is moved out to X in steps, each solved by Newton
+// from the solution of the step before, so that the solution followed stays on one shape of
+// the line. A step that fails is halved, one that converges lets the next double; a step below
+// the smallest means that shape ends there (the landing point jumps). `last` receives the
+// converged shot.
+bool continue_in_distance(const Problem& problem,
+                          double X,
+                          double Z,
+                          double X0,
+                          double& H,
+                          double& V,
+                          const CatenaryOptions& options,
+                          int& iterations,
+                          double& residual,
+                          Linearised* last) {
+    const double smallest = options.min_continuation_step * problem.line->total_length();
+    double done = X0;
+    double step = X - X0;
+    for (int n = 0; n < options.max_continuation_steps; ++n) {
+        const bool final_step = X - done <= step;
+        const double next = final_step ? X : done + step;
+        double h = H;
+        double v = V;
+        int newton = 0;
+        double res = 0.0;
+        const bool ok =
+            newton_ends(problem, next, Z, h, v, options, newton, res, final_step ? last : nullptr);
+        iterations += newton;
+        if (ok) {
+            H = h;
+            V = v;
+            done = next;
+            if (final_step) {
+                residual = res;
+                return true;
+            }
+            step *= 2.0;
+        } else {
+            step *= 0.5;
+            if (step < smallest) return false;
+        }
+    }
+    return false;
+}
+
+// The continuation from each way the line can hang straight down at these depths that falls
+// short of X, in increasing tension, until one reaches X.
+bool continue_from_hanging(const Problem& problem,
+                           double X,
+                           double Z,
+                           double& H,
+                           double& V,
+                           const CatenaryOptions& options,
+                           int& iterations,
+                           double& residual,
+                           Linearised* last) {
+    const double h_min = min_horizontal(*problem.line, options);
+    const double allowance = closure_allowance(*problem.line, options);
+    bool reached = false;
+    const auto hanging = vertical_roots(problem, h_min, Z, options, [&](const RootResult& root) {
+        const double X0 =
+            value_of(shoot(problem, h_min, root.x, problem.fairlead_depth, nullptr).x);
+        if (!(X0 < X - allowance)) return false; // slack on this shape: nothing to pull out
+        double h = h_min;
+        double v = root.x;
+        reached =
+            continue_in_distance(problem, X, Z, X0, h, v, options, iterations, residual, last);
+        if (reached) {
+            H = h;
+            V = v;
+        }
+        return reached;
+    });
+    iterations += hanging.iterations;
+    return reached;
 }
 
 // The equivalent homogeneous line (weight w per metre, axial stiffness EA, length L) resting on a
@@ -866,7 +1062,9 @@ std::optional<Vec2> touchdown_estimate(double L, double w, double EA, double X, 
     const double f_lo = span(lo);
     const double f_hi = span(hi);
     if (!(f_lo < 0.0 && f_hi > 0.0)) return std::nullopt;
-    // A start for Newton needs no more than a few digits.
+    // A start for Newton needs no more than a few digits. Every cold solve makes this estimate:
+    // Boost's TOMS 748 with the function inlined costs some 400 instructions (4 % of a
+    // single-segment solve) less than core/roots' through its function reference.
     constexpr int estimate_bits = 20;
     constexpr int estimate_iterations = 30;
     auto iterations = static_cast<std::uintmax_t>(estimate_iterations);
@@ -967,6 +1165,11 @@ LineSolution solve_line_ends(const LineModel& line,
     const double Z = ends.vertical_span();
     const Problem problem{&line, ends.fairlead_depth, ends.anchor_depth};
     std::string why;
+    if (auto bad = invalid_options(options)) {
+        s.status = SolveStatus::invalid_input;
+        s.message = *bad;
+        return s;
+    }
     if (!valid_line(line, why) || !(X >= 0.0) || !std::isfinite(Z)) {
         s.status = SolveStatus::invalid_input;
         s.message = why.empty()
@@ -994,9 +1197,9 @@ LineSolution solve_line_ends(const LineModel& line,
     }
     double H = 0.0;
     double V = 0.0;
-    const bool usable_start =
-        start && start->x() > 0.0 && std::isfinite(start->x()) && std::isfinite(start->y()) &&
-        (!line.seabed_contact || start->y() > start->x() * problem.tan_slope);
+    const bool usable_start = start && start->x() > 0.0 && std::isfinite(start->x()) &&
+                              std::isfinite(start->y()) &&
+                              (!line.seabed_contact || start->y() > start->x() * problem.tan_slope);
     if (usable_start) {
         H = start->x();
         V = start->y();
@@ -1023,27 +1226,38 @@ LineSolution solve_line_ends(const LineModel& line,
             slack->iterations += iterations;
             return *slack;
         }
-        int bracket_iterations = 0;
-        if (bracket_ends(problem, X, Z, H, V, options, bracket_iterations)) {
-            s.method = LineMethod::bracketing;
-            iterations += bracket_iterations;
+        // Newton's last iterate, for the message should the fallbacks fail as well.
+        const double H_newton = H;
+        const double V_newton = V;
+        const char* fallback = nullptr;
+        int fallback_iterations = 0;
+        if (bracket_ends(problem, X, Z, H, V, options, fallback_iterations)) {
             int polish = 0;
-            newton_ends(problem, X, Z, H, V, options, polish, residual);
-            iterations += polish;
+            converged = newton_ends(problem, X, Z, H, V, options, polish, residual, &last);
+            fallback_iterations += polish;
+            fallback = "bracketing on the horizontal tension";
         }
-    }
-    if (!converged) {
-        const auto landing = shoot(problem, H, V, problem.fairlead_depth, nullptr);
-        residual = std::hypot(landing.x - X, landing.z - Z);
+        if (!converged && continue_from_hanging(
+                              problem, X, Z, H, V, options, fallback_iterations, residual, &last)) {
+            converged = true;
+            fallback = "continuation in the horizontal distance from the line hanging straight "
+                       "down";
+        }
+        iterations += fallback_iterations;
+        if (converged) {
+            s.method = LineMethod::bracketing;
+            s.message = fmt::format("Newton stalled; found by {}", fallback);
+        } else {
+            H = H_newton;
+            V = V_newton;
+            const auto landing = shoot(problem, H, V, problem.fairlead_depth, nullptr);
+            residual = std::hypot(landing.x - X, landing.z - Z);
+        }
     }
     s.iterations = iterations;
     s.residual = residual;
-    const double tolerance = std::max(options.closure_tolerance * line.total_length(), 1e-9);
-    // Bracketing lands to round-off, which may sit a little above a very tight tolerance.
-    constexpr double bracketing_slack = 1e3;
-    const bool ok = residual <= tolerance || (s.method == LineMethod::bracketing &&
-                                              residual <= bracketing_slack * tolerance);
-    if (!ok) {
+    // One rule for every method: the closure tolerance the options state.
+    if (!(residual <= closure_allowance(line, options))) {
         s.status = SolveStatus::numerical_failure;
         s.message = fmt::format("catenary (both ends given) did not converge: {}; anchor closure "
                                 "error {:.3g} m after {} iterations (H {:.6g} N, V {:.6g} N; last "
@@ -1071,6 +1285,11 @@ LineSolution solve_hanging_line(const LineModel& line,
     std::string why;
     const Problem problem{&line, fairlead_depth, anchor_depth};
     const double Z = anchor_depth - fairlead_depth;
+    if (auto bad = invalid_options(options)) {
+        s.status = SolveStatus::invalid_input;
+        s.message = *bad;
+        return s;
+    }
     if (!valid_line(line, why) || !std::isfinite(Z)) {
         s.status = SolveStatus::invalid_input;
         s.message = why.empty() ? "invalid depths" : why;
@@ -1080,10 +1299,12 @@ LineSolution solve_hanging_line(const LineModel& line,
     const auto root = vertical_for_span(problem, H, Z, options);
     s.method = LineMethod::tension_given;
     s.iterations = root.iterations;
-    if (!root.ok) {
-        s.status = SolveStatus::no_bracket;
-        s.message = fmt::format("no hanging configuration reaches the anchor: {}",
-                                describe(problem, 0.0, Z));
+    if (!root.ok()) {
+        s.status =
+            root.status == SolveStatus::max_iterations ? root.status : SolveStatus::no_bracket;
+        s.message = fmt::format("no hanging configuration reaches the anchor: {} ({})",
+                                describe(problem, 0.0, Z),
+                                root.message);
         return s;
     }
     fill_solution(problem, H, root.x, s);
@@ -1101,8 +1322,7 @@ slack_solution(const Problem& problem, double X, double Z, const CatenaryOptions
         // No seabed: only the vertical hanging line itself (X ~ 0) is "slack".
         auto hanging =
             solve_hanging_line(line, problem.fairlead_depth, problem.anchor_depth, options);
-        if (!hanging.ok() ||
-            X > hanging.horizontal_distance + options.closure_tolerance * line.total_length())
+        if (!hanging.ok() || X > hanging.horizontal_distance + closure_allowance(line, options))
             return std::nullopt;
         hanging.horizontal_distance = X;
         return hanging;
@@ -1114,9 +1334,21 @@ slack_solution(const Problem& problem, double X, double Z, const CatenaryOptions
     flat.seabed_slope = 0.0;
     auto hanging = solve_hanging_line(
         flat, problem.fairlead_depth, problem.fairlead_depth + height_below_fairlead, options);
+    if (!hanging.ok()) return std::nullopt;
+    // What lies on the seabed, stretched as on the real one: a seabed that rises towards the
+    // anchor more steeply than friction holds makes the grounded line carry tension, and
+    // stretch, even with H -> 0. The flat seabed of the hanging line misses that; the shot
+    // counts it, and so the test agrees with the touchdown solutions as H -> 0.
+    LineTrace trace;
+    (void)shoot(problem,
+                hanging.fairlead_horizontal,
+                hanging.fairlead_vertical,
+                problem.fairlead_depth,
+                &trace);
+    hanging.length_on_seabed = trace.grounded_length;
     const double needed = X / std::cos(slope); // seabed path from the anchor to below the fairlead
-    const double tolerance = options.closure_tolerance * line.total_length();
-    if (!hanging.ok() || hanging.length_on_seabed < needed - tolerance) return std::nullopt;
+    const double tolerance = closure_allowance(line, options);
+    if (hanging.length_on_seabed < needed - tolerance) return std::nullopt;
     const double surplus = hanging.length_on_seabed - needed;
     hanging.method = LineMethod::bracketing;
     hanging.horizontal_distance = X;
@@ -1131,6 +1363,7 @@ slack_solution(const Problem& problem, double X, double Z, const CatenaryOptions
     }
     return hanging;
 }
+
 } // namespace
 
 LineSolution solve_line_tension(const LineModel& line,
@@ -1144,6 +1377,11 @@ LineSolution solve_line_tension(const LineModel& line,
     const Problem problem{&line, fairlead_depth, anchor_depth};
     const double Z = anchor_depth - fairlead_depth;
     const double T = fairlead_tension;
+    if (auto bad = invalid_options(options)) {
+        s.status = SolveStatus::invalid_input;
+        s.message = *bad;
+        return s;
+    }
     if (!valid_line(line, why) || !(T > 0.0) || !std::isfinite(T) || !std::isfinite(Z)) {
         s.status = SolveStatus::invalid_input;
         s.message = why.empty() ? fmt::format("invalid fairlead tension {} N", T) : why;
@@ -1183,13 +1421,15 @@ LineSolution solve_line_tension(const LineModel& line,
                                 Z);
         return s;
     }
-    const auto root = bracketed_root(span, V_lo, V_hi, f_lo, f_hi, options.max_bracket_iterations);
+    const RootResult root = toms748(span, {V_lo, V_hi}, f_lo, f_hi, bracket_options(options));
     s.iterations = root.iterations;
-    if (!root.ok) {
-        s.status = SolveStatus::max_iterations;
-        s.message = fmt::format("catenary (tension given) did not converge in {} iterations: {}",
+    if (!root.ok()) {
+        s.status = root.status;
+        s.message = fmt::format("catenary (tension given) did not converge in {} iterations: {} "
+                                "({})",
                                 root.iterations,
-                                describe(problem, 0.0, Z));
+                                describe(problem, 0.0, Z),
+                                root.message);
         return s;
     }
     const double V = root.x;
@@ -1258,7 +1498,7 @@ line_profile(const LineModel& line, const LineEnds& ends, const LineSolution& so
     }
     // Grounded part: straight along the seabed from the anchor to the touchdown point.
     if (touchdown >= 0) {
-        double tension = solution.fairlead_horizontal / std::cos(slope);
+        double tension = trace.grounded_top_tension;
         std::vector<ProfilePoint> grounded;
         double ground_arc = arc;
         double along = solution.length_on_seabed;

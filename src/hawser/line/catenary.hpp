@@ -87,15 +87,36 @@ struct LineEnds {
 };
 
 struct CatenaryOptions {
-    /// Converged when the anchor closure error is below this fraction of the line length [-].
+    /// Converged when the anchor closure error is at most this fraction of the line length,
+    /// whichever method found the solution; must be > 0. 1e-10 (0.2 um on 2 km) is far below
+    /// any physical effect and some thousand times the round-off of a shot [-].
     double closure_tolerance = 1e-10;
     /// Newton iterations before the bracketing fallback takes over.
     int max_newton_iterations = 60;
     /// Iterations of each bracketing solve of the fallback and of the tension-given problem.
     int max_bracket_iterations = 200;
+    /// A bracketing solve stops when its bracket is this narrow relative to 1 + |unknown| (V in
+    /// N, or ln H); at least machine epsilon. 1e-14, some 50 round-offs: the closure error it
+    /// leaves is then the shot's round-off, not the stop's [-].
+    double bracket_tolerance = 1e-14;
     /// Smallest horizontal tension the solver uses, relative to the line's total weight: the
     /// limit of a line hanging straight down [-].
     double min_horizontal_fraction = 1e-9;
+    /// The bracketing fallback searches H up to this multiple of the line's weight (or its
+    /// largest point load); > 1. A mooring line breaks at a few times (a long chain) to some
+    /// thousands of times (a short light rope) its weight: 1e12 only keeps the search finite
+    /// [-].
+    double max_tension_over_weight = 1e12;
+    /// Newton solves the continuation fallback may make from one hanging shape, each up to
+    /// max_newton_iterations. A step that fails is halved and one that converges doubles the
+    /// next: the random lines of the long sweep needed at most 13; 100 leaves room for a long
+    /// way round before a shape of the line is given up [-].
+    int max_continuation_steps = 100;
+    /// The continuation gives up on a shape of the line when a step of this fraction of the
+    /// line length fails: its landing point jumps there, as where a buoy lifts the line below
+    /// it off the seabed. 1e-6 (2 mm on 2 km) is a thousand times below the smallest step the
+    /// long sweep's lines needed (2e-3 of the length), and far above round-off [-].
+    double min_continuation_step = 1e-6;
 };
 
 /// Shape of the solution.
@@ -109,7 +130,9 @@ enum class LineRegime {
 /// How the solution was found (recorded because fallbacks exist, style.md 3.6).
 enum class LineMethod {
     newton,        ///< Newton on both ends
-    bracketing,    ///< the nested bracketing fallback, or the hanging line
+    bracketing,    ///< a fallback after Newton stalled (the message says which: bracketing on
+                   ///< H, or continuation in the distance from the hanging line), or the
+                   ///< hanging line
     tension_given, ///< boundary-value problem 1
     table,         ///< interpolated in a characteristic table (LINPTY = 1)
 };

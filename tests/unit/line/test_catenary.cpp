@@ -104,10 +104,35 @@ TEST(Catenary, StretchedSuspendedLengthMatchesClosedForm) {
     }
 }
 
-TEST(Catenary, StretchedSuspendedLengthWithTouchdown) {
-    const double L = 2000, H = 6.0e5, V = 9.0e5;
-    const auto span = grounded_closed_form(L, chain_w, chain_EA, H, V);
-    const auto s = solve_line_ends(single(L, chain_w, chain_EA), {span.x, 15.0, 15.0 + span.z});
+// 2000 m of chain on a flat frictionless seabed, its ends placed by the closed form for
+// (H, V) = (600, 900) kN at the fairlead, solved once for each test below.
+class GroundedChain : public ::testing::Test {
+protected:
+    static constexpr double L = 2000, H = 6.0e5, V = 9.0e5;
+    const Span span = grounded_closed_form(L, chain_w, chain_EA, H, V);
+    const LineSolution s =
+        solve_line_ends(single(L, chain_w, chain_EA), {span.x, 15.0, 15.0 + span.z});
+};
+
+TEST_F(GroundedChain, MatchesClosedForm) {
+    ASSERT_TRUE(s.ok()) << s.message;
+    EXPECT_EQ(s.regime, LineRegime::touchdown);
+    EXPECT_TRUE(is_close(s.fairlead_horizontal, H, solve_rtol, 0.0));
+    EXPECT_TRUE(is_close(s.fairlead_vertical, V, solve_rtol, 0.0));
+    // Without friction the whole grounded part carries H to the anchor.
+    EXPECT_TRUE(is_close(s.anchor_tension, H, solve_rtol, 0.0));
+    EXPECT_TRUE(is_close(s.anchor_vertical, 0.0, 0.0, 1e-9));
+    // Length on seabed = unstretched grounded length stretched under H.
+    const double grounded = L - V / chain_w;
+    EXPECT_TRUE(is_close(s.length_on_seabed, grounded * (1 + H / chain_EA), solve_rtol, 0.0));
+    // Manual 3.6.2 consistency: distance = seabed length + suspended horizontal projection.
+    EXPECT_TRUE(
+        is_close(s.horizontal_distance, s.length_on_seabed + s.suspended_horizontal, 1e-12, 1e-9));
+    EXPECT_TRUE(is_close(s.fairlead_tension, std::hypot(H, V), solve_rtol, 0.0));
+    EXPECT_TRUE(is_close(s.top_angle_from_vertical, std::atan2(H, V), solve_rtol, 0.0));
+}
+
+TEST_F(GroundedChain, StretchedSuspendedLengthMatchesClosedForm) {
     ASSERT_TRUE(s.ok()) << s.message;
     ASSERT_EQ(s.regime, LineRegime::touchdown);
     const double H_s = s.fairlead_horizontal, V_s = s.fairlead_vertical;
@@ -118,12 +143,9 @@ TEST(Catenary, StretchedSuspendedLengthWithTouchdown) {
                          0.0));
 }
 
-TEST(Catenary, HomogeneousLineOnTheSeabedStartsAtItsSolution) {
+TEST_F(GroundedChain, NewtonStartsAtItsSolution) {
     // Newton starts from the touchdown catenary of the equivalent homogeneous line: for a line
     // that is one, the start is the answer to a few digits and two steps close it.
-    const double L = 2000, H = 6.0e5, V = 9.0e5;
-    const auto span = grounded_closed_form(L, chain_w, chain_EA, H, V);
-    const auto s = solve_line_ends(single(L, chain_w, chain_EA), {span.x, 15.0, 15.0 + span.z});
     ASSERT_TRUE(s.ok()) << s.message;
     EXPECT_LE(s.iterations, 2);
     EXPECT_TRUE(is_close(s.fairlead_horizontal, H, solve_rtol, 0.0));
@@ -150,27 +172,6 @@ TEST(Catenary, InextensibleSuspendedMatchesClosedForm) {
     ASSERT_TRUE(s.ok()) << s.message;
     EXPECT_TRUE(is_close(s.fairlead_horizontal, H, solve_rtol, 0.0));
     EXPECT_TRUE(is_close(s.fairlead_vertical, V, solve_rtol, 0.0));
-}
-
-TEST(Catenary, SeabedContactWithoutFrictionMatchesClosedForm) {
-    const double L = 2000, H = 6.0e5, V = 9.0e5;
-    const auto span = grounded_closed_form(L, chain_w, chain_EA, H, V);
-    const auto s = solve_line_ends(single(L, chain_w, chain_EA), {span.x, 15.0, 15.0 + span.z});
-    ASSERT_TRUE(s.ok()) << s.message;
-    EXPECT_EQ(s.regime, LineRegime::touchdown);
-    EXPECT_TRUE(is_close(s.fairlead_horizontal, H, solve_rtol, 0.0));
-    EXPECT_TRUE(is_close(s.fairlead_vertical, V, solve_rtol, 0.0));
-    // Without friction the whole grounded part carries H to the anchor.
-    EXPECT_TRUE(is_close(s.anchor_tension, H, solve_rtol, 0.0));
-    EXPECT_TRUE(is_close(s.anchor_vertical, 0.0, 0.0, 1e-9));
-    // Length on seabed = unstretched grounded length stretched under H.
-    const double grounded = L - V / chain_w;
-    EXPECT_TRUE(is_close(s.length_on_seabed, grounded * (1 + H / chain_EA), solve_rtol, 0.0));
-    // Manual 3.6.2 consistency: distance = seabed length + suspended horizontal projection.
-    EXPECT_TRUE(
-        is_close(s.horizontal_distance, s.length_on_seabed + s.suspended_horizontal, 1e-12, 1e-9));
-    EXPECT_TRUE(is_close(s.fairlead_tension, std::hypot(H, V), solve_rtol, 0.0));
-    EXPECT_TRUE(is_close(s.top_angle_from_vertical, std::atan2(H, V), solve_rtol, 0.0));
 }
 
 TEST(Catenary, FrictionReducesAnchorTensionUntilZero) {
@@ -340,6 +341,41 @@ TEST(Catenary, ClumpOnTheSeabed) {
     EXPECT_TRUE(is_close(s.joint_tensions_below[0], std::max(0.0, at_joint - 0.5 * F), 1e-9, 1e-6));
 }
 
+TEST(Catenary, ClumpAtTheTouchdownRestsWithWhatTheLineDoesNotLift) {
+    // The touchdown at a clump whose upper segment lifts part of it: V_b = V - w L2 at the
+    // segment's lower end, 0 < V_b < F. The seabed carries F - V_b, friction acts on that, and
+    // the grounded segment's tension falls linearly from H - mu (F - V_b).
+    const double L1 = 1000, L2 = 600, F = 4.0e5, mu = 0.2, H = 5.0e5, V_b = 1.5e5;
+    const double V = V_b + chain_w * L2;
+    const auto upper = suspended_closed_form(L2, chain_w, chain_EA, H, V);
+    const double below_clump = H - mu * (F - V_b);
+    const double at_anchor = below_clump - mu * chain_w * L1;
+    ASSERT_GT(at_anchor, 0.0);
+    const double grounded = L1 * (1.0 + 0.5 * (below_clump + at_anchor) / chain_EA);
+    LineModel line;
+    line.segments = {chain_segment(L1, chain_w, chain_EA), chain_segment(L2, chain_w, chain_EA)};
+    Buoy clump;
+    clump.number = 1;
+    clump.force = {{0.0, F}};
+    line.segments[1].load = clump;
+    line.friction = mu;
+    const LineEnds ends{upper.x + grounded, 20.0, 20.0 + upper.z};
+    const auto s = solve_line_ends(line, ends);
+    ASSERT_TRUE(s.ok()) << s.message;
+    EXPECT_EQ(s.regime, LineRegime::touchdown);
+    EXPECT_EQ(s.touchdown_segment, 1);
+    EXPECT_TRUE(is_close(s.fairlead_horizontal, H, solve_rtol, 0.0));
+    EXPECT_TRUE(is_close(s.fairlead_vertical, V, solve_rtol, 0.0));
+    ASSERT_EQ(s.joint_tensions_below.size(), 1u);
+    EXPECT_TRUE(is_close(s.joint_tensions[0], std::hypot(H, V_b), solve_rtol, 0.0));
+    EXPECT_TRUE(is_close(s.joint_tensions_below[0], below_clump, solve_rtol, 0.0));
+    EXPECT_TRUE(is_close(s.anchor_tension, at_anchor, solve_rtol, 0.0));
+    EXPECT_TRUE(is_close(s.length_on_seabed, grounded, solve_rtol, 0.0));
+    const auto profile = line_profile(line, ends, s);
+    ASSERT_FALSE(profile.empty());
+    EXPECT_TRUE(is_close(profile.front().tension, at_anchor, solve_rtol, 0.0));
+}
+
 TEST(Catenary, SlackLineHangsStraightDown) {
     // Anchor closer than L - h: the line hangs vertically, the surplus folds on the seabed.
     const auto line = single(2000, chain_w, inextensible, true, 1.0);
@@ -371,6 +407,38 @@ TEST(Catenary, NonConvergenceIsReportedWithNumbers) {
     }
     const auto bad = solve_line_ends(line, {-5.0, 20.0, 420.0});
     EXPECT_EQ(bad.status, SolveStatus::invalid_input);
+}
+
+TEST(Catenary, ConvergedMeansWithinTheClosureTolerance) {
+    // Newton off, so the bracketing fallback alone solves, stopped after 1, 2, ... iterations:
+    // some stops land close to the anchor but not within the tolerance (here 1e-8 of the
+    // length, 20 um). Converged must mean within it, whatever the method; otherwise the
+    // solve fails with its numbers.
+    const auto line = single(2000, chain_w, chain_EA, true, 1.0);
+    const double tolerance = 1e-8;
+    for (int cap = 1; cap <= 30; ++cap) {
+        const CatenaryOptions options{.closure_tolerance = tolerance,
+                                      .max_newton_iterations = 0,
+                                      .max_bracket_iterations = cap};
+        const auto s = solve_line_ends(line, {1800.0, 20.0, 420.0}, options);
+        if (s.ok()) {
+            EXPECT_LE(s.residual, tolerance * 2000.0) << "cap " << cap;
+        } else {
+            EXPECT_GT(s.residual, tolerance * 2000.0) << "cap " << cap;
+            EXPECT_NE(s.message.find("closure error"), std::string::npos) << s.message;
+        }
+    }
+    const auto enough = solve_line_ends(
+        line, {1800.0, 20.0, 420.0}, {.closure_tolerance = tolerance, .max_newton_iterations = 0});
+    ASSERT_TRUE(enough.ok()) << enough.message;
+    EXPECT_EQ(enough.method, LineMethod::bracketing);
+    EXPECT_LE(enough.residual, tolerance * 2000.0);
+    for (const double bad : {0.0, -1e-10, std::nan("")}) {
+        const auto refused =
+            solve_line_ends(line, {1800.0, 20.0, 420.0}, {.closure_tolerance = bad});
+        EXPECT_EQ(refused.status, SolveStatus::invalid_input) << bad;
+        EXPECT_NE(refused.message.find("closure_tolerance"), std::string::npos) << refused.message;
+    }
 }
 
 TEST(Catenary, ProfileEndsAtBothEnds) {
