@@ -81,10 +81,8 @@ public:
 };
 
 namespace detail {
-[[noreturn]] void assertion_failed(const char* condition,
-                                   const char* file,
-                                   int line,
-                                   std::string_view message);
+[[noreturn]] void
+assertion_failed(const char* condition, const char* file, int line, std::string_view message);
 } // namespace detail
 
 } // namespace hawser
@@ -92,8 +90,8 @@ namespace detail {
 /// Checks an invariant the code relies on (not user input: that is InputError). Active in every
 /// build type, because a wrong tension is worse than none; throws hawser::InternalError naming
 /// the condition, the source file and line.
-#define HAWSER_ASSERT(condition, message)                                                         \
-    do {                                                                                          \
-        if (!(condition)) [[unlikely]]                                                            \
-            ::hawser::detail::assertion_failed(#condition, __FILE__, __LINE__, (message));        \
+#define HAWSER_ASSERT(condition, message)                                                          \
+    do {                                                                                           \
+        if (!(condition)) [[unlikely]]                                                             \
+            ::hawser::detail::assertion_failed(#condition, __FILE__, __LINE__, (message));         \
     } while (false)

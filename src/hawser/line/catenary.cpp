@@ -994,9 +994,9 @@ LineSolution solve_line_ends(const LineModel& line,
     }
     double H = 0.0;
     double V = 0.0;
-    const bool usable_start =
-        start && start->x() > 0.0 && std::isfinite(start->x()) && std::isfinite(start->y()) &&
-        (!line.seabed_contact || start->y() > start->x() * problem.tan_slope);
+    const bool usable_start = start && start->x() > 0.0 && std::isfinite(start->x()) &&
+                              std::isfinite(start->y()) &&
+                              (!line.seabed_contact || start->y() > start->x() * problem.tan_slope);
     if (usable_start) {
         H = start->x();
         V = start->y();

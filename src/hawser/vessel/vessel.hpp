@@ -6,13 +6,13 @@
 // is a propagation ("going to") direction relative to the vessel x1 axis, in radians, measured
 // towards x2 (starboard). Components are indexed 0..5 = surge, sway, heave, roll, pitch, yaw.
 
-#include "hawser/core/error.hpp"
-#include "hawser/core/vec.hpp"
-
 #include <complex>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include "hawser/core/error.hpp"
+#include "hawser/core/vec.hpp"
 
 namespace hawser::vessel {
 
@@ -31,8 +31,9 @@ enum class Symmetry {
 /// 231xx/232xx/241xx): one value per component per direction.
 struct DirectionalCoefficients {
     std::vector<double> directions; ///< going-to, relative, increasing [rad]
-    std::vector<Vec6> values;       ///< per direction; units per the model (N·s²/m², N·m·s²/m², ...)
-    bool six_dof = false;           ///< the file gave all six components (else 1, 2, 6 only)
+    /// Per direction; units per the model (N·s²/m², N·m·s²/m², ...).
+    std::vector<Vec6> values;
+    bool six_dof = false; ///< the file gave all six components (else 1, 2, 6 only)
     /// Symmetry of the data: MOSSI conjectures it from the last direction given (formats.md 3.5,
     /// 3.7); interpolation mirrors the directions given to the full circle accordingly.
     Symmetry symmetry = Symmetry::none;
@@ -65,9 +66,9 @@ struct MotionTransferFunctions {
 /// Mean wave-drift coefficients (force per squared wave amplitude in regular waves, MOSSI 41xxx)
 /// and, optionally, wave-drift damping coefficients (42xxx).
 struct DriftCoefficients {
-    std::vector<double> frequencies; ///< strictly increasing [rad/s]
-    std::vector<double> directions;  ///< going-to, relative, as given [rad]
-    Symmetry symmetry = Symmetry::none; ///< inferred from the last direction (manual B.4)
+    std::vector<double> frequencies;       ///< strictly increasing [rad/s]
+    std::vector<double> directions;        ///< going-to, relative, as given [rad]
+    Symmetry symmetry = Symmetry::none;    ///< inferred from the last direction (manual B.4)
     std::vector<std::vector<Vec6>> values; ///< [direction][frequency], N/m², N·m/m²
     bool six_dof = false;                  ///< given with six components (else 1, 2, 6)
     /// Optional [direction][frequency] 3x3 matrices B_ij, rows and columns surge, sway, yaw
@@ -81,10 +82,12 @@ struct Vessel {
     std::string name; ///< file or data-set name, for reports
 
     // Group 1 of MOSSI
-    std::optional<Mat6> mass;        ///< structural mass about the vessel origin [kg, kg·m, kg·m²]
-    std::optional<Mat6> added_mass;  ///< zero/low-frequency added mass [kg, kg·m, kg·m²]
-    bool mass_six_dof = false;       ///< mass and added mass were given as 6x6 (else 1, 2, 6)
-    std::optional<Mat3> hydrostatic; ///< heave, roll, pitch restoring incl. gravity [N/m, N, N·m/rad]
+    /// Structural mass about the vessel origin [kg, kg·m, kg·m²].
+    std::optional<Mat6> mass;
+    std::optional<Mat6> added_mass; ///< zero/low-frequency added mass [kg, kg·m, kg·m²]
+    bool mass_six_dof = false;      ///< mass and added mass were given as 6x6 (else 1, 2, 6)
+    /// Heave, roll, pitch restoring including gravity [N/m, N, N·m/rad].
+    std::optional<Mat3> hydrostatic;
 
     // Group 2
     DirectionalCoefficients current_quadratic; ///< C_Q [N·s²/m², N·m·s²/m²]
