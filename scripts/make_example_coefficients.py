@@ -1,7 +1,9 @@
 #!/usr/bin/python3
 """Estimates the current and wind coefficients of the example semisubmersible
-(examples/semi-400m) and prints them as a MOSSI file (formats.md 3.5, group 2, 3-DOF form:
-Dir C1 C2 C6), ready to be merged with the WAMIT hydrodynamics by `hawser convert`.
+(examples/semi-400m) and prints them as a MOSSI file (formats.md 3.5, group 2, 6-DOF form:
+Dir C1 .. C6 with C3, C4 and C5 zero), ready to be merged with the WAMIT hydrodynamics by
+`hawser convert`. The estimate is of the horizontal plane only; the zeros say so in the file, so
+that the 6-DOF model takes them as given rather than as missing.
 
 The hull is the MSS WAMIT semisub (../shared/data/mss-semisub-wamit, IGDEF = -10):
 two pontoons of 115 m x 18 m x 10 m (y = 22..40 m either side, z = -21..-11 m) with semicircular
@@ -337,7 +339,8 @@ def table(function):
 
 
 def mossi_lines(identifier, rows):
-    return [f"{identifier + i + 1} {d:5.1f} {c1:11.4E} {c2:11.4E} {c6:11.4E}"
+    """6-DOF form: heave, roll and pitch written as zeros (see HEADER)."""
+    return [f"{identifier + i + 1} {d:5.1f} {c1:11.4E} {c2:11.4E} 0. 0. 0. {c6:11.4E}"
             for i, (d, c1, c2, c6) in enumerate(rows)]
 
 
@@ -345,7 +348,9 @@ HEADER = """\
 ' Current and wind coefficients of the example semisubmersible
 ' (examples/semi-400m), estimated from its geometry by
 ' scripts/make_example_coefficients.py; regenerate with
-' scripts/make_example_vessel.sh, do not edit. MOSSI group 2, 3-DOF form.
+' scripts/make_example_vessel.sh, do not edit. MOSSI group 2, 6-DOF form.
+' The estimate covers the horizontal plane (surge, sway, yaw): heave, roll
+' and pitch (components 3-5) are zero by choice, also in the 6-DOF model.
 ' Current 231xx: going-to direction relative to the vessel [deg];
 '   CQ1 CQ2 [N s2/m2], CQ6 [N m s2/m2].
 ' Wind 241xx: coming-from direction relative to the vessel [deg];
@@ -370,11 +375,11 @@ def print_mossi():
     wind = table(wind_coefficients)
     print("' NDIRCU NDIRLI")
     print(f"23100 {len(current)} 0")
-    print("' Dir CQ1 CQ2 CQ6")
+    print("' Dir CQ1 CQ2 CQ3 CQ4 CQ5 CQ6")
     print("\n".join(mossi_lines(23100, current)))
     print("' NDIRWI")
     print(f"24100 {len(wind)}")
-    print("' Dir WQ1 WQ2 WQ6")
+    print("' Dir WQ1 WQ2 WQ3 WQ4 WQ5 WQ6")
     print("\n".join(mossi_lines(24100, wind)))
     damping, ratio = vertical_damping()
     print(f"' Linear damping, 6-DOF form: heave, roll, pitch at {100 * ratio:.1f} % of critical")
