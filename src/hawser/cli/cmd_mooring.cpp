@@ -149,7 +149,7 @@ void print_tension_columns(const std::vector<mooring::LineState>& lines) {
 }
 
 int run_yaw_restoring(const CaseArgs& args, const LoadedSystem& l) {
-    const auto rotations_deg = io::parse_signed_grid("--yaw", args.yaw);
+    const auto rotations_deg = io::parse_signed_grid("--yaw", args.yaw, io::grid_limits::restoring);
     std::vector<double> rotations;
     for (const double r : rotations_deg)
         rotations.push_back(units::from_degrees(r));
@@ -197,7 +197,8 @@ int run_yaw_restoring(const CaseArgs& args, const LoadedSystem& l) {
 int run_restoring(const CaseArgs& args) {
     const auto l = load(args);
     if (!args.yaw.empty()) return run_yaw_restoring(args, l);
-    const auto offsets = io::parse_signed_grid("--offsets", args.offsets);
+    const auto offsets =
+        io::parse_signed_grid("--offsets", args.offsets, io::grid_limits::restoring);
     const auto points =
         mooring::positioning_restoring(l.system, units::from_degrees(args.direction_deg), offsets);
     int failures = 0;
@@ -273,7 +274,29 @@ std::string point_motion_block(const Vec3& point, const mooring::PointMotionSumm
     return text;
 }
 
+/// --dt and --duration, refused before anything is computed when they are not positive or ask
+/// for more steps than the limit (TimeIntegrationOptions::max_steps).
+mooring::TimeIntegrationOptions integration_options(const CaseArgs& args) {
+    mooring::TimeIntegrationOptions o;
+    o.time_step = args.time_step;
+    o.duration = args.duration;
+    o.integrator =
+        args.rk4 ? mooring::Integrator::runge_kutta_4 : mooring::Integrator::modified_euler;
+    try {
+        (void)mooring::step_count(o);
+    } catch (const InputError& e) {
+        const auto& field = e.where().field;
+        if (field == "TimeIntegrationOptions::time_step") throw invalid_value("--dt", e.what());
+        if (field == "TimeIntegrationOptions::duration")
+            throw invalid_value("--duration", e.what());
+        throw invalid_value(
+            "--duration", fmt::format("{}; give a longer --dt or a shorter --duration", e.what()));
+    }
+    return o;
+}
+
 int run_transient(const CaseArgs& args) {
+    const auto integration = integration_options(args);
     const auto l = load(args);
     if (!l.c.vessel)
         throw InputError({l.c.file.path.string(), 0, 0},
@@ -286,10 +309,7 @@ int run_transient(const CaseArgs& args) {
     }
     mooring::TransientOptions o;
     o.broken_lines = args.broken;
-    o.integration.time_step = args.time_step;
-    o.integration.duration = args.duration;
-    o.integration.integrator =
-        args.rk4 ? mooring::Integrator::runge_kutta_4 : mooring::Integrator::modified_euler;
+    o.integration = integration;
     o.point = vector_option("--point", args.point);
     o.offset_direction = units::from_degrees(args.direction_deg);
     if (!args.fixed_point.empty()) o.fixed_point = vector_option("--fixed-point", args.fixed_point);

@@ -51,8 +51,8 @@ env::SeaState read_sea_state(const SpectrumArgs& args) {
 
 int run_spectrum(const SpectrumArgs& args) {
     const env::SeaState sea_state = read_sea_state(args);
-    const auto omega = io::parse_grid("--omega", args.omega);
-    const auto frequency = io::parse_grid("--freq", args.frequency);
+    const auto omega = io::parse_grid("--omega", args.omega, io::grid_limits::spectrum);
+    const auto frequency = io::parse_grid("--freq", args.frequency, io::grid_limits::spectrum);
     env::SpectrumSummary summary;
     try {
         summary = env::summarise_spectra(sea_state, omega, frequency);

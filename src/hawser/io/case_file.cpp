@@ -126,21 +126,25 @@ double number_in_range(const toml::table& table,
     return *value;
 }
 
-/// An integer key >= least (and <= largest when given); `fallback` when absent.
-int integer_at_least(const toml::table& table,
+/// An integer key in [least, largest]; `fallback` when absent. `limit` names where `largest`
+/// is defined, for the message.
+int integer_in_range(const toml::table& table,
                      std::string_view key,
                      int fallback,
                      int least,
-                     std::optional<int> largest,
+                     int largest,
+                     std::string_view limit,
                      const std::filesystem::path& file) {
     const auto* node = table.get(key);
     if (!node) return fallback;
     const auto value = node->value<std::int64_t>();
-    if (!node->is_integer() || !value || *value < least || (largest && *value > *largest))
-        throw InputError(
-            location(file, node->source()),
-            largest ? fmt::format("key '{}' expects an integer from {} to {}", key, least, *largest)
-                    : fmt::format("key '{}' expects an integer >= {}", key, least));
+    if (!node->is_integer() || !value || *value < least || *value > largest)
+        throw InputError(location(file, node->source()),
+                         fmt::format("key '{}' expects an integer from {} to {} (the limit {})",
+                                     key,
+                                     least,
+                                     largest,
+                                     limit));
     return static_cast<int>(*value);
 }
 
@@ -229,16 +233,27 @@ void read_motion(const toml::table& table,
     refuse_unknown_keys(table, motion_keys, "[motion]", file);
     auto& lf = options.lf_analysis;
     auto& quadrature = lf.linearisation.quadrature;
-    quadrature.points = integer_at_least(table,
+    quadrature.points = integer_in_range(table,
                                          "gauss_hermite_points",
                                          quadrature.points,
                                          response::linearisation_defaults::min_points,
                                          response::linearisation_defaults::max_points,
+                                         "linearisation_defaults::max_points",
                                          file);
-    options.wf_grid.frequencies = integer_at_least(
-        table, "wf_frequencies", options.wf_grid.frequencies, least_wf_frequencies, {}, file);
-    lf.max_iterations =
-        integer_at_least(table, "lf_max_iterations", lf.max_iterations, 1, {}, file);
+    options.wf_grid.frequencies = integer_in_range(table,
+                                                   "wf_frequencies",
+                                                   options.wf_grid.frequencies,
+                                                   least_wf_frequencies,
+                                                   response::wf_defaults::frequencies_limit,
+                                                   "wf_defaults::frequencies_limit",
+                                                   file);
+    lf.max_iterations = integer_in_range(table,
+                                         "lf_max_iterations",
+                                         lf.max_iterations,
+                                         1,
+                                         response::lf_analysis_defaults::max_iterations_limit,
+                                         "lf_analysis_defaults::max_iterations_limit",
+                                         file);
     lf.tolerance = number_in_range(
         table, "lf_tolerance", lf.tolerance, 0.0, 1.0, true, "a relative change", file);
     lf.grid.omega_max = positive_number(table, "lf_omega_max", lf.grid.omega_max, file);

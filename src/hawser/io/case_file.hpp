@@ -25,8 +25,8 @@
 //     lf_extremes = "non_gaussian"  # or "rayleigh" (LF wave part)
 //     [motion]                    # optional
 //     gauss_hermite_points = 2    # 2..20, of the LF stochastic linearisation
-//     wf_frequencies = 200        # WF grid points
-//     lf_max_iterations = 50      # of the LF fixed point
+//     wf_frequencies = 200        # WF grid points, 2..10000
+//     lf_max_iterations = 50      # of the LF fixed point, 1..1000
 //     lf_tolerance = 1e-3         # relative change of the LF standard deviations
 //     lf_omega_max = 0.6          # rad/s, upper end of the LF grid
 //     point_m = [0, 0, -20]       # optional response point, vessel axes

@@ -40,7 +40,15 @@ std::vector<std::string_view> split(std::string_view text, char separator) {
 
 } // namespace
 
-std::vector<double> parse_signed_grid(std::string_view option, std::string_view text) {
+std::vector<double>
+parse_signed_grid(std::string_view option, std::string_view text, const GridLimit& limit) {
+    const auto too_many = [&](double count) {
+        refuse(
+            option,
+            text,
+            fmt::format(
+                "{:.6g} points, more than the limit of {} ({})", count, limit.points, limit.name));
+    };
     std::vector<double> values;
     if (text.find(':') != std::string_view::npos) {
         const auto items = split(text, ':');
@@ -51,23 +59,23 @@ std::vector<double> parse_signed_grid(std::string_view option, std::string_view 
         if (!(step > 0.0)) refuse(option, text, "STEP must be positive");
         if (b < a) refuse(option, text, "B must not be below A");
         const double count = std::floor((b - a) / step + end_tolerance) + 1.0;
-        if (count > static_cast<double>(max_grid_points))
-            refuse(option, text, fmt::format("more than {} points", max_grid_points));
+        if (!(count <= static_cast<double>(limit.points))) too_many(count);
         for (std::size_t i = 0; i < static_cast<std::size_t>(count); ++i)
             values.push_back(a + static_cast<double>(i) * step);
     } else {
-        for (const auto item : split(text, ','))
+        const auto items = split(text, ',');
+        if (items.size() > limit.points) too_many(static_cast<double>(items.size()));
+        for (const auto item : items)
             values.push_back(number(option, text, item));
-        if (values.size() > max_grid_points)
-            refuse(option, text, fmt::format("more than {} points", max_grid_points));
         for (std::size_t i = 1; i < values.size(); ++i)
             if (!(values[i] > values[i - 1])) refuse(option, text, "values must increase strictly");
     }
     return values;
 }
 
-std::vector<double> parse_grid(std::string_view option, std::string_view text) {
-    auto values = parse_signed_grid(option, text);
+std::vector<double>
+parse_grid(std::string_view option, std::string_view text, const GridLimit& limit) {
+    auto values = parse_signed_grid(option, text, limit);
     if (values.front() < 0.0) refuse(option, text, "frequencies must not be negative");
     return values;
 }

@@ -8,8 +8,8 @@
 namespace hawser::line {
 
 namespace {
-constexpr int min_points = 3;
-constexpr int max_points = 40;
+using characteristic_limits::max_points;
+using characteristic_limits::min_points;
 
 CharacteristicLevel tabulate_level(const LineModel& line,
                                    double fairlead_depth,
@@ -152,8 +152,9 @@ ComputedCharacteristic compute_characteristic(const LineModel& line,
                                               const CharacteristicOptions& options) {
     ComputedCharacteristic result;
     if (points < min_points || points > max_points || levels < 1 || levels > 2) {
-        result.message = fmt::format("a characteristic has {}..{} points and 1 or 2 vertical "
-                                     "levels (asked for {} points, {} levels)",
+        result.message = fmt::format("a characteristic has {}..{} points "
+                                     "(characteristic_limits) and 1 or 2 vertical levels (asked "
+                                     "for {} points, {} levels)",
                                      min_points,
                                      max_points,
                                      points,

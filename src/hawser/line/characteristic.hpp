@@ -20,6 +20,13 @@ struct CharacteristicLevel {
     std::vector<CharacteristicPoint> rows;
 };
 
+/// The rows a computed characteristic may have: MIMOSA's NPOCHA range (formats.md LC-2), the same
+/// as the mooring file's (io::mooring_limits::max_table_points); each row is one line solve.
+namespace characteristic_limits {
+inline constexpr int min_points = 3;
+inline constexpr int max_points = 40;
+} // namespace characteristic_limits
+
 struct CharacteristicOptions {
     /// The second vertical level (NVL = 2) has its fairlead this much deeper than the first,
     /// i.e. a vertical span this much smaller [m].
@@ -38,8 +45,9 @@ struct ComputedCharacteristic {
     [[nodiscard]] bool ok() const noexcept { return status == SolveStatus::converged; }
 };
 
-/// Tabulates `points` rows (3..40) evenly spaced in fairlead tension from the least possible
-/// tension (or options.min_tension) to `max_tension`, for `levels` vertical levels (1 or 2).
+/// Tabulates `points` rows (characteristic_limits: 3..40) evenly spaced in fairlead tension from
+/// the least possible tension (or options.min_tension) to `max_tension`, for `levels` vertical
+/// levels (1 or 2).
 [[nodiscard]] ComputedCharacteristic
 compute_characteristic(const LineModel& line,
                        double fairlead_depth,

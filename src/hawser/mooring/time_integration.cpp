@@ -1,9 +1,12 @@
 #include "hawser/mooring/time_integration.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
 #include <fmt/format.h>
+
+#include "hawser/core/error.hpp"
 
 namespace hawser::mooring {
 
@@ -44,16 +47,35 @@ step(const AccelerationModel& a, double t, const MotionState& s, double dt, Inte
     throw std::invalid_argument("unknown integrator");
 }
 
+std::size_t step_count(const TimeIntegrationOptions& options) {
+    if (!(options.time_step > 0.0) || !std::isfinite(options.time_step))
+        throw invalid_value(
+            "TimeIntegrationOptions::time_step",
+            fmt::format("time step must be positive, found {} s", options.time_step));
+    if (!(options.duration > 0.0) || !std::isfinite(options.duration))
+        throw invalid_value("TimeIntegrationOptions::duration",
+                            fmt::format("duration must be positive, found {} s", options.duration));
+    // As the loop of integrate(): a last piece shorter than the merge fraction is no step. In
+    // doubles first, so that a count beyond any integer is refused, not wrapped.
+    const double steps =
+        std::max(1.0, std::ceil(options.duration / options.time_step - step_merge_fraction));
+    if (steps > static_cast<double>(options.max_steps))
+        throw invalid_value(
+            "TimeIntegrationOptions::max_steps",
+            fmt::format("{:.4g} s in steps of {:.4g} s is {:.4g} steps, more than the limit of {} "
+                        "(TimeIntegrationOptions::max_steps)",
+                        options.duration,
+                        options.time_step,
+                        steps,
+                        options.max_steps));
+    return static_cast<std::size_t>(steps);
+}
+
 double integrate(const AccelerationModel& a,
                  const MotionState& initial,
                  const TimeIntegrationOptions& options,
                  const StepObserver& observer) {
-    if (!(options.time_step > 0.0) || !std::isfinite(options.time_step))
-        throw std::invalid_argument(
-            fmt::format("time step must be positive, found {} s", options.time_step));
-    if (!(options.duration > 0.0) || !std::isfinite(options.duration))
-        throw std::invalid_argument(
-            fmt::format("duration must be positive, found {} s", options.duration));
+    (void)step_count(options);
     MotionState s = initial;
     double t = 0.0;
     if (!observer(t, s)) return t;

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include "hawser/core/error.hpp"
 #include "hawser/env/spectrum.hpp"
 #include "hawser/loads/wind_load.hpp"
 #include "hawser/mooring/positioning.hpp"
@@ -189,6 +190,12 @@ void validate(const LfAnalysisOptions& o) {
     if (o.max_iterations < 1)
         throw std::invalid_argument(
             fmt::format("LF analysis: max_iterations {} is below 1", o.max_iterations));
+    if (o.max_iterations > lf_analysis_defaults::max_iterations_limit)
+        throw invalid_value("LfAnalysisOptions::max_iterations",
+                            fmt::format("LF analysis: max_iterations {} is more than the limit of "
+                                        "{} (lf_analysis_defaults::max_iterations_limit)",
+                                        o.max_iterations,
+                                        lf_analysis_defaults::max_iterations_limit));
     if (!(o.relaxation > 0.0 && o.relaxation <= 1.0))
         throw std::invalid_argument(
             fmt::format("LF analysis: relaxation {} is not in (0, 1]", o.relaxation));

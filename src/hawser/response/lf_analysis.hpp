@@ -40,6 +40,10 @@ namespace lf_analysis_defaults {
 /// of itself between two iterations [-].
 inline constexpr double tolerance = 1e-3;
 inline constexpr int max_iterations = 50; ///< then stop with status max_iterations
+/// Largest max_iterations accepted: the under-relaxed fixed point converges in tens of
+/// iterations or not at all, and each iteration solves the LF model on its grid (milliseconds in
+/// 6 DOF), so 1000 iterations bound a run to seconds [-].
+inline constexpr int max_iterations_limit = 1000;
 /// Under-relaxation factor of K and C once the change grows between two iterations [-].
 inline constexpr double relaxation = 0.5;
 /// A DOF the tangent model leaves without damping (quadratic damping has no slope at v = 0) gets
@@ -70,7 +74,7 @@ struct LfAnalysisOptions {
     /// replaced by the one of the static system's load options.
     loads::SlowDriftOptions drift;
     double tolerance = lf_analysis_defaults::tolerance;                     ///< (0, 1)
-    int max_iterations = lf_analysis_defaults::max_iterations;              ///< >= 1
+    int max_iterations = lf_analysis_defaults::max_iterations;              ///< [1, ..._limit]
     double relaxation = lf_analysis_defaults::relaxation;                   ///< (0, 1]
     double start_damping_ratio = lf_analysis_defaults::start_damping_ratio; ///< >= 0
     /// Iterate on the coarser grid below, then answer on `grid`; false: every step on `grid`.

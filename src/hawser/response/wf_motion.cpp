@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "hawser/core/error.hpp"
 #include "hawser/loads/frames.hpp"
 
 namespace hawser::response {
@@ -17,6 +18,13 @@ void validate(const WfGridOptions& grid) {
     if (grid.frequencies < 2) {
         throw std::invalid_argument(
             fmt::format("WF grid: at least 2 frequencies needed, found {}", grid.frequencies));
+    }
+    if (grid.frequencies > wf_defaults::frequencies_limit) {
+        throw invalid_value("WfGridOptions::frequencies",
+                            fmt::format("WF grid: {} frequencies, more than the limit of {} "
+                                        "(wf_defaults::frequencies_limit)",
+                                        grid.frequencies,
+                                        wf_defaults::frequencies_limit));
     }
     if (grid.scan_points < 2) {
         throw std::invalid_argument(

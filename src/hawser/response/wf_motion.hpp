@@ -41,6 +41,10 @@ namespace hawser::response {
 /// trapezoid).
 namespace wf_defaults {
 inline constexpr int frequencies = 200; ///< grid points (MIMOSA's 200)
+/// Most grid points a grid may have: 50 times MIMOSA's 200, far past where the trapezoid's moments
+/// stop changing, while the grid's transfer functions (points x components x 6 complex numbers)
+/// stay some ten megabytes for a spread sea [-].
+inline constexpr int frequencies_limit = 10'000;
 /// The grid covers where sum_k S_k exceeds this share of its largest value on the scan; the
 /// flanks of wave spectra fall fast, so the energy cut off is far below this share [-].
 inline constexpr double density_cutoff = 1e-6;
@@ -51,7 +55,7 @@ inline constexpr double outside_energy_warning = 0.01;
 
 /// The WF frequency grid.
 struct WfGridOptions {
-    int frequencies = wf_defaults::frequencies; ///< >= 2
+    int frequencies = wf_defaults::frequencies; ///< in [2, wf_defaults::frequencies_limit]
     /// Explicit range [rad/s]; when absent, the range is the RAO table's [w_first, w_last]
     /// intersected with the range where the spectrum has energy (density_cutoff).
     std::optional<double> omega_min;

@@ -1,9 +1,11 @@
 // Time stepping against the closed-form motion of a damped oscillator.
 
 #include <cmath>
+#include <string>
 
 #include <gtest/gtest.h>
 
+#include "hawser/core/error.hpp"
 #include "hawser/mooring/time_integration.hpp"
 
 namespace hawser::mooring {
@@ -93,7 +95,40 @@ TEST(TimeIntegration, RefusesANonPositiveStep) {
     EXPECT_THROW(
         integrate(
             oscillator, {}, {.time_step = 0.0}, [](double, const MotionState&) { return true; }),
-        std::invalid_argument);
+        InputError);
+}
+
+TEST(TimeIntegration, StepCountRoundsTheLastStepUp) {
+    EXPECT_EQ(step_count({}), 100u); // MIMOSA's default: 200 s in 2 s steps
+    EXPECT_EQ(step_count({.time_step = 2.0, .duration = 5.0}), 3u); // t = 2, 4, 5
+    EXPECT_EQ(step_count({.time_step = 2.0, .duration = 1.0}), 1u);
+}
+
+TEST(TimeIntegration, RefusesMoreStepsThanTheLimitBeforeTheFirstStep) {
+    const TimeIntegrationOptions at_limit{.time_step = 0.1, .duration = 10'000.0};
+    EXPECT_EQ(step_count(at_limit), default_max_time_steps);
+    // One step more, and a request no integer holds: refused, the observer never called.
+    for (const TimeIntegrationOptions& o :
+         {TimeIntegrationOptions{.time_step = 0.1, .duration = 10'000.1},
+          TimeIntegrationOptions{.time_step = 1e-9, .duration = 1e300}}) {
+        int calls = 0;
+        try {
+            (void)integrate(oscillator, {}, o, [&](double, const MotionState&) {
+                ++calls;
+                return true;
+            });
+            ADD_FAILURE() << "not refused: " << o.duration << " s in steps of " << o.time_step;
+        } catch (const InputError& e) {
+            EXPECT_EQ(e.where().field, "TimeIntegrationOptions::max_steps");
+            EXPECT_NE(std::string(e.what()).find("max_steps"), std::string::npos) << e.what();
+        }
+        EXPECT_EQ(calls, 0);
+    }
+    // A caller may allow more.
+    TimeIntegrationOptions more = at_limit;
+    more.duration = 20'000.0;
+    more.max_steps = 2 * default_max_time_steps;
+    EXPECT_EQ(step_count(more), 2 * default_max_time_steps);
 }
 
 } // namespace

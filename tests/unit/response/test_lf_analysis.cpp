@@ -7,9 +7,11 @@
 #include <cmath>
 #include <complex>
 #include <numbers>
+#include <string>
 
 #include <gtest/gtest.h>
 
+#include "hawser/core/error.hpp"
 #include "hawser/env/current.hpp"
 #include "hawser/io/case_loader.hpp"
 #include "hawser/loads/frames.hpp"
@@ -134,6 +136,22 @@ ExampleCase example(bool six_dof, std::optional<env::SeaState> sea = std::nullop
         e.loaded.mooring, &*e.loaded.vessel, sea.value_or(e.loaded.sea_state), options);
     e.equilibrium = mooring::find_equilibrium(e.system);
     return e;
+}
+
+TEST(LfAnalysis, RefusesAnIterationCapBeyondItsLimit) {
+    const LinearCase c = linear_case();
+    LfAnalysisOptions options;
+    options.max_iterations = lf_analysis_defaults::max_iterations_limit + 1;
+    try {
+        (void)lf_analysis(c.system, c.vessel, Vec6::Zero(), options);
+        ADD_FAILURE() << "max_iterations beyond the limit must be refused";
+    } catch (const InputError& e) {
+        EXPECT_EQ(e.where().field, "LfAnalysisOptions::max_iterations");
+        EXPECT_NE(std::string(e.what()).find("max_iterations_limit"), std::string::npos)
+            << e.what();
+    }
+    options.max_iterations = lf_analysis_defaults::max_iterations_limit;
+    EXPECT_TRUE(lf_analysis(c.system, c.vessel, Vec6::Zero(), options).ok());
 }
 
 TEST(LfAnalysis, SecantLineStiffnessTendsToTheTangentInASmallSea) {

@@ -6,11 +6,13 @@
 #include <complex>
 #include <functional>
 #include <numbers>
+#include <string>
 #include <vector>
 
 #include <boost/math/quadrature/gauss_kronrod.hpp>
 #include <gtest/gtest.h>
 
+#include "hawser/core/error.hpp"
 #include "hawser/env/sea_state.hpp"
 #include "hawser/response/wf_motion.hpp"
 
@@ -331,6 +333,18 @@ TEST(WfMotion, ExplicitGridAndItsValidation) {
     grid = {};
     grid.frequencies = 1;
     EXPECT_THROW((void)wf_spectral_data(motion, sea, 0.0, grid), std::invalid_argument);
+    // The largest grid is made; one point more is refused before any point is.
+    grid.frequencies = wf_defaults::frequencies_limit;
+    EXPECT_EQ(wf_spectral_data(motion, sea, 0.0, grid).omega.size(),
+              static_cast<std::size_t>(wf_defaults::frequencies_limit));
+    grid.frequencies = wf_defaults::frequencies_limit + 1;
+    try {
+        (void)wf_spectral_data(motion, sea, 0.0, grid);
+        ADD_FAILURE() << "a grid beyond the limit must be refused";
+    } catch (const InputError& e) {
+        EXPECT_EQ(e.where().field, "WfGridOptions::frequencies");
+        EXPECT_NE(std::string(e.what()).find("frequencies_limit"), std::string::npos) << e.what();
+    }
 }
 
 } // namespace
