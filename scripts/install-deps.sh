@@ -14,6 +14,7 @@ packages=(
     libgtest-dev libgmock-dev
     libbenchmark-dev
     clang libclang-rt-14-dev # libFuzzer targets
+    clang-format       # the format test (Debian 12: version 14, the pinned one)
 )
 
 missing=()

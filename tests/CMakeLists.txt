@@ -70,3 +70,11 @@ add_test(NAME cli_motion_command
                  ${PROJECT_SOURCE_DIR}/examples/semi-400m/case.toml
                  ${CMAKE_CURRENT_BINARY_DIR}/motion-out)
 set_tests_properties(cli_motion_command PROPERTIES LABELS regression)
+
+# Every exit code of the command line (README, "Exit codes"), and requests beyond a limit refused
+# at once.
+add_test(NAME cli_exit_codes
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/cli/exit_codes.sh $<TARGET_FILE:hawser>
+                 ${PROJECT_SOURCE_DIR}/examples/semi-400m ${PROJECT_SOURCE_DIR}/tests/data/cases
+                 ${CMAKE_CURRENT_BINARY_DIR}/exit-codes-out)
+set_tests_properties(cli_exit_codes PROPERTIES LABELS regression TIMEOUT 120)

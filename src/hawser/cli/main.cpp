@@ -1,5 +1,5 @@
-// hawser's command line. Exit codes: 0 ok, 1 some computations failed, 2 bad input,
-// 3 internal error; bad arguments keep CLI11's own codes.
+// hawser's command line. Exit codes (README, "Exit codes"): 0 ok, 1 an analysis failed, 2 bad
+// input (a file, a case, or the command line itself), 3 internal error.
 
 #include <exception>
 
@@ -7,6 +7,18 @@
 
 #include "hawser/cli/commands.hpp"
 #include "hawser/core/error.hpp"
+
+namespace {
+
+/// The process's exit codes.
+enum ExitCode : int {
+    exit_ok = 0,
+    exit_analysis_failed = 1,
+    exit_bad_input = 2,
+    exit_internal_error = 3,
+};
+
+} // namespace
 
 int main(int argc, char** argv) {
     CLI::App app{"hawser: static and dynamic analysis of moored vessels"};
@@ -23,7 +35,13 @@ int main(int argc, char** argv) {
     const auto run_motion = hawser::cli::add_motion_command(app);
     const auto run_convert = hawser::cli::add_convert_command(app);
     const auto run_move = hawser::cli::add_move_command(app);
-    CLI11_PARSE(app, argc, argv);
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        // CLI11 prints the help (--help, exit 0) or the error naming the option; any error of
+        // the command line itself is bad input, not one of CLI11's own codes (100-127).
+        return app.exit(e) == 0 ? exit_ok : exit_bad_input;
+    }
     try {
         if (app.got_subcommand("line")) return run_line();
         if (app.got_subcommand("characteristics")) return run_characteristics();
@@ -37,18 +55,25 @@ int main(int argc, char** argv) {
         if (app.got_subcommand("motion")) return run_motion();
         if (app.got_subcommand("convert")) return run_convert();
         if (app.got_subcommand("move")) return run_move();
-        return 0;
+        return exit_ok;
     } catch (const hawser::InputError& e) {
         fmt::print(stderr, "{}\n", e.describe());
-        return 2;
+        return exit_bad_input;
     } catch (const hawser::ConvergenceError& e) {
         fmt::print(stderr, "error: {}\n", e.what());
-        return 1;
+        return exit_analysis_failed;
     } catch (const hawser::NotApplicable& e) {
         fmt::print(stderr, "** Chosen method of calculation not applicable ** ({})\n", e.what());
-        return 1;
+        return exit_analysis_failed;
+    } catch (const hawser::InternalError& e) {
+        // HAWSER_ASSERT: the message already says "internal error at FILE:LINE".
+        fmt::print(stderr, "{}\nthis is a bug in hawser, not in the input\n", e.what());
+        return exit_internal_error;
     } catch (const std::exception& e) {
         fmt::print(stderr, "internal error: {}\n", e.what());
-        return 3;
+        return exit_internal_error;
+    } catch (...) {
+        fmt::print(stderr, "internal error: an unknown exception\n");
+        return exit_internal_error;
     }
 }
