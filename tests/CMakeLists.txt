@@ -29,6 +29,11 @@ add_test(NAME layering
          COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-layering.sh ${PROJECT_SOURCE_DIR}/src/hawser)
 set_tests_properties(layering PROPERTIES LABELS unit)
 
+# Every C++ file of the repository as .clang-format says (`make format` fixes a drift); skipped
+# (77) without the pinned clang-format, except in CI.
+add_test(NAME format COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-format.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(format PROPERTIES LABELS unit SKIP_RETURN_CODE 77)
+
 # The whole command line on the shipped example: every subcommand runs and writes valid output.
 add_test(NAME example_semi_400m
          COMMAND ${PROJECT_SOURCE_DIR}/scripts/run-example.sh $<TARGET_FILE:hawser>
