@@ -1,12 +1,26 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# Public data sets too large for tests/data, beside the repository (tests/support/shared_data.hpp:
+# the tests that need them are skipped without them, and fail in CI).
+set(HAWSER_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data"
+    CACHE PATH "The shared data folder of the tests")
+if(NOT IS_DIRECTORY "${HAWSER_SHARED_DATA_DIR}")
+    if("$ENV{CI}" STREQUAL "true")
+        message(WARNING "The shared data folder ${HAWSER_SHARED_DATA_DIR} is absent: the tests "
+                        "that need it will fail (CI=true)")
+    else()
+        message(WARNING "The shared data folder ${HAWSER_SHARED_DATA_DIR} is absent: the tests "
+                        "that need it will be skipped")
+    endif()
+endif()
+
 add_library(hawser_test_support INTERFACE)
 target_include_directories(hawser_test_support INTERFACE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(hawser_test_support INTERFACE
     HAWSER_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
     HAWSER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    HAWSER_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+    HAWSER_SHARED_DATA_DIR="${HAWSER_SHARED_DATA_DIR}")
 
 # One executable per tier; the tier is the ctest label.
 function(hawser_test_tier name label)

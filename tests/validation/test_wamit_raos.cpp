@@ -13,6 +13,8 @@
 
 #include "hawser/io/wamit.hpp"
 
+#include "support/shared_data.hpp"
+
 namespace hawser::io {
 namespace {
 
@@ -91,11 +93,11 @@ TEST(WamitRaos, SemisubExternalRollMatrixOfTheFrcIsItsDamping) {
 TEST(WamitRaos, FpsoSolvedMatchesFour) {
     // The full MSS FPSO set (alternative form 1: the mass is rho VOLZ, the centre of gravity above
     // the centre of buoyancy at VCG, the radii of gyration about the origin's axes). Too large to
-    // copy (2.5 MB): run only where the shared data set is present. Measured deviations 1.5e-3
+    // copy (2.5 MB): read from the shared data folder. Measured deviations 1.5e-3
     // (roll) to 4.0e-2 (yaw, in short waves where the yaw RAO is 1 % of its largest value);
     // allowed 5e-2.
-    const fs::path out = fs::path(HAWSER_SHARED_DATA_DIR) / "mss-fpso-wamit" / "fpso.out";
-    if (!fs::exists(out)) GTEST_SKIP() << "shared data set not present: " << out;
+    const fs::path out = test::shared_data("mss-fpso-wamit/fpso.out");
+    HAWSER_REQUIRE_SHARED_DATA(out);
     const auto dev = solved_against_file(out);
     for (std::size_t c = 0; c < 6; ++c)
         EXPECT_LE(dev[c], 5e-2) << "component " << c + 1;

@@ -1,6 +1,6 @@
 // The vessel of examples/semi-400m (scripts/make_example_vessel.sh): it reads with the blocks
 // it is meant to have, and it is exactly the conversion of the shared MSS WAMIT set merged with
-// the estimated coefficients (checked when the shared data set is present).
+// the estimated coefficients (needs the shared data set: skipped without it, a failure in CI).
 
 #include <cmath>
 #include <filesystem>
@@ -16,14 +16,15 @@
 #include "hawser/io/vessel_file.hpp"
 #include "hawser/io/vessel_merge.hpp"
 
+#include "support/shared_data.hpp"
+
 namespace hawser::io {
 namespace {
 
 namespace fs = std::filesystem;
 
 const fs::path example_dir = fs::path(HAWSER_SOURCE_DIR) / "examples" / "semi-400m";
-const fs::path shared_semisub =
-    fs::path(HAWSER_SHARED_DATA_DIR) / "mss-semisub-wamit" / "semisub.out";
+const fs::path shared_semisub = test::shared_data("mss-semisub-wamit/semisub.out");
 
 std::string slurp(const fs::path& path) {
     std::ifstream in(path, std::ios::binary);
@@ -86,7 +87,7 @@ TEST(ExampleVessel, CoefficientsKeepTheirConventions) {
 }
 
 TEST(ExampleVessel, IsTheConversionOfTheSharedDataSetAndTheCoefficients) {
-    if (!fs::exists(shared_semisub)) GTEST_SKIP() << "shared data set not present";
+    HAWSER_REQUIRE_SHARED_DATA(shared_semisub);
     const auto wamit = read_vessel_file(shared_semisub);
     const auto coefficients = read_vessel_file(example_dir / "coefficients.mos");
     const std::string rebuilt = write_mossi_file(merge_vessel(wamit, coefficients));
