@@ -1,12 +1,26 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# Public data sets too large for tests/data, beside the repository (tests/support/shared_data.hpp:
+# the tests that need them are skipped without them, and fail in CI).
+set(HAWSER_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data"
+    CACHE PATH "The shared data folder of the tests")
+if(NOT IS_DIRECTORY "${HAWSER_SHARED_DATA_DIR}")
+    if("$ENV{CI}" STREQUAL "true")
+        message(WARNING "The shared data folder ${HAWSER_SHARED_DATA_DIR} is absent: the tests "
+                        "that need it will fail (CI=true)")
+    else()
+        message(WARNING "The shared data folder ${HAWSER_SHARED_DATA_DIR} is absent: the tests "
+                        "that need it will be skipped")
+    endif()
+endif()
+
 add_library(hawser_test_support INTERFACE)
 target_include_directories(hawser_test_support INTERFACE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(hawser_test_support INTERFACE
     HAWSER_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
     HAWSER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    HAWSER_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+    HAWSER_SHARED_DATA_DIR="${HAWSER_SHARED_DATA_DIR}")
 
 # One executable per tier; the tier is the ctest label.
 function(hawser_test_tier name label)
@@ -29,6 +43,11 @@ hawser_test_tier(hawser_long_tests long ${CMAKE_CURRENT_SOURCE_DIR}/long/*.cpp)
 add_test(NAME layering
          COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-layering.sh ${PROJECT_SOURCE_DIR}/src/hawser)
 set_tests_properties(layering PROPERTIES LABELS unit)
+
+# Every C++ file of the repository as .clang-format says (`make format` fixes a drift); skipped
+# (77) without the pinned clang-format, except in CI.
+add_test(NAME format COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-format.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(format PROPERTIES LABELS unit SKIP_RETURN_CODE 77)
 
 # The whole command line on the shipped example: every subcommand runs and writes valid output.
 add_test(NAME example_semi_400m
@@ -90,3 +109,11 @@ endforeach()
 add_test(NAME golden_comparator_self_test
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regression/test_golden.py)
 set_tests_properties(golden_comparator_self_test PROPERTIES LABELS unit)
+
+# Every exit code of the command line (README, "Exit codes"), and requests beyond a limit refused
+# at once.
+add_test(NAME cli_exit_codes
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/cli/exit_codes.sh $<TARGET_FILE:hawser>
+                 ${PROJECT_SOURCE_DIR}/examples/semi-400m ${PROJECT_SOURCE_DIR}/tests/data/cases
+                 ${CMAKE_CURRENT_BINARY_DIR}/exit-codes-out)
+set_tests_properties(cli_exit_codes PROPERTIES LABELS regression TIMEOUT 120)

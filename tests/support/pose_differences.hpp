@@ -10,8 +10,8 @@
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
-#include "hawser/core/vec.hpp"
 #include "hawser/core/dof.hpp"
+#include "hawser/core/vec.hpp"
 
 #include "support/close.hpp"
 

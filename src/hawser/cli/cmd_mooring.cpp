@@ -91,7 +91,7 @@ int run_yaw_restoring(const CaseArgs& args, const analysis::Case& c) {
     analysis::RestoringRequest request;
     request.system = variant(args);
     request.yaw = true;
-    for (const double r : io::parse_signed_grid("--yaw", args.yaw))
+    for (const double r : io::parse_signed_grid("--yaw", args.yaw, io::grid_limits::restoring))
         request.offsets.push_back(units::from_degrees(r));
     const auto r = analysis::restoring(c, request);
     const auto& lines = c.positioning().lines;
@@ -110,7 +110,7 @@ int run_restoring(const CaseArgs& args) {
     if (!args.yaw.empty()) return run_yaw_restoring(args, c);
     analysis::RestoringRequest request;
     request.system = variant(args);
-    request.offsets = io::parse_signed_grid("--offsets", args.offsets);
+    request.offsets = io::parse_signed_grid("--offsets", args.offsets, io::grid_limits::restoring);
     request.direction = units::from_degrees(args.direction_deg);
     const auto r = analysis::restoring(c, request);
     const auto& lines = c.positioning().lines;
@@ -124,16 +124,34 @@ int run_restoring(const CaseArgs& args) {
     return r.ok() ? 0 : 1;
 }
 
+/// --dt and --duration, refused before anything is computed when they are not positive or ask
+/// for more steps than the limit (TimeIntegrationOptions::max_steps).
+mooring::TimeIntegrationOptions integration_options(const CaseArgs& args) {
+    mooring::TimeIntegrationOptions o;
+    o.time_step = args.time_step;
+    o.duration = args.duration;
+    o.integrator =
+        args.rk4 ? mooring::Integrator::runge_kutta_4 : mooring::Integrator::modified_euler;
+    try {
+        (void)mooring::step_count(o);
+    } catch (const InputError& e) {
+        const auto& field = e.where().field;
+        if (field == "TimeIntegrationOptions::time_step") throw invalid_value("--dt", e.what());
+        if (field == "TimeIntegrationOptions::duration")
+            throw invalid_value("--duration", e.what());
+        throw invalid_value(
+            "--duration", fmt::format("{}; give a longer --dt or a shorter --duration", e.what()));
+    }
+    return o;
+}
+
 int run_transient(const CaseArgs& args) {
     analysis::TransientRequest request;
     mooring::TransientOptions& o = request.transient;
     o.point = point_option("--point", args.point).value_or(Vec3::Zero());
     o.fixed_point = point_option("--fixed-point", args.fixed_point);
     o.broken_lines = args.broken;
-    o.integration.time_step = args.time_step;
-    o.integration.duration = args.duration;
-    o.integration.integrator =
-        args.rk4 ? mooring::Integrator::runge_kutta_4 : mooring::Integrator::modified_euler;
+    o.integration = integration_options(args);
     o.offset_direction = units::from_degrees(args.direction_deg);
     const auto c = load_case(args.case_file);
     request.system = variant(args);

@@ -25,8 +25,8 @@
 //     lf_extremes = "non_gaussian"  # or "rayleigh" (LF wave part)
 //     [motion]                    # optional
 //     gauss_hermite_points = 2    # 2..20, of the LF stochastic linearisation
-//     wf_frequencies = 200        # WF grid points
-//     lf_max_iterations = 50      # of the LF fixed point
+//     wf_frequencies = 200        # WF grid points, 2..10000
+//     lf_max_iterations = 50      # of the LF fixed point, 1..1000
 //     lf_tolerance = 1e-3         # relative change of the LF standard deviations
 //     lf_omega_max = 0.6          # rad/s, upper end of the LF grid
 //     point_m = [0, 0, -20]       # optional response point, vessel axes
@@ -61,8 +61,8 @@ struct CaseFile {
     int dof = 3;                            ///< 3 (surge, sway, yaw) or 6
     std::optional<std::string> environment; ///< LTS new-form keyword line
     Constants constants;
-    /// How the environment forces are computed: [loads], [fixed_force], with the DOF model and gravity
-    /// set from `dof` and [constants].
+    /// How the environment forces are computed: [loads], [fixed_force], with the DOF model and
+    /// gravity set from `dof` and [constants].
     loads::EnvironmentForceOptions force_options;
     /// The motion analysis: [statistics] (duration in s, the extreme statistic, q, the LF
     /// extreme method) and [motion] (grids, the LF iteration, the response point); the rest at

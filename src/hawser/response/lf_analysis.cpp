@@ -190,6 +190,11 @@ void validate(const LfAnalysisOptions& o) {
     };
     if (!(o.tolerance > 0.0 && o.tolerance < 1.0)) refuse("tolerance", o.tolerance, "in (0, 1)");
     if (o.max_iterations < 1) refuse("max_iterations", o.max_iterations, "at least 1");
+    if (o.max_iterations > lf_analysis_defaults::max_iterations_limit)
+        refuse("max_iterations",
+               o.max_iterations,
+               fmt::format("at most lf_analysis_defaults::max_iterations_limit ({})",
+                           lf_analysis_defaults::max_iterations_limit));
     if (!(o.relaxation > 0.0 && o.relaxation <= 1.0))
         refuse("relaxation", o.relaxation, "in (0, 1]");
     if (!(o.iteration_base_share > 0.0 && o.iteration_base_share <= 1.0))

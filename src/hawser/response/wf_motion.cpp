@@ -20,6 +20,13 @@ void validate(const WfGridOptions& grid) {
             "WfGridOptions::frequencies",
             fmt::format("the WF grid needs at least 2 frequencies, found {}", grid.frequencies));
     }
+    if (grid.frequencies > wf_defaults::frequencies_limit) {
+        throw invalid_value("WfGridOptions::frequencies",
+                            fmt::format("WF grid: {} frequencies, more than the limit of {} "
+                                        "(wf_defaults::frequencies_limit)",
+                                        grid.frequencies,
+                                        wf_defaults::frequencies_limit));
+    }
     if (grid.scan_points < 2) {
         throw invalid_value(
             "WfGridOptions::scan_points",

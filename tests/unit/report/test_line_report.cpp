@@ -58,8 +58,8 @@ line::CatenarySegment segment(double length, double w, double EA) {
     return s;
 }
 
-// The line of this test: 2000 m of 84 mm chain on a seabed with friction 1, 400 m of water below the
-// fairlead.
+// The line of this test: 2000 m of 84 mm chain on a seabed with friction 1, 400 m of water below
+// the fairlead.
 line::LineModel chain_line() {
     line::LineModel m;
     m.segments.push_back(segment(2000.0, 1350.0, 6.0e8));

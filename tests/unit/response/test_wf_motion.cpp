@@ -6,11 +6,13 @@
 #include <complex>
 #include <functional>
 #include <numbers>
+#include <string>
 #include <vector>
 
 #include <boost/math/quadrature/gauss_kronrod.hpp>
 #include <gtest/gtest.h>
 
+#include "hawser/core/error.hpp"
 #include "hawser/env/sea_state.hpp"
 #include "hawser/response/wf_motion.hpp"
 
@@ -344,6 +346,18 @@ TEST(WfMotion, ExplicitGridAndItsValidation) {
     EXPECT_TRUE(throws_input_error([&] { (void)wf_spectral_data(motion, sea, 0.0, grid); },
                                    "WfGridOptions::frequencies",
                                    "found 1"));
+    // The largest grid is made; one point more is refused before any point is.
+    grid.frequencies = wf_defaults::frequencies_limit;
+    EXPECT_EQ(wf_spectral_data(motion, sea, 0.0, grid).omega.size(),
+              static_cast<std::size_t>(wf_defaults::frequencies_limit));
+    grid.frequencies = wf_defaults::frequencies_limit + 1;
+    try {
+        (void)wf_spectral_data(motion, sea, 0.0, grid);
+        ADD_FAILURE() << "a grid beyond the limit must be refused";
+    } catch (const InputError& e) {
+        EXPECT_EQ(e.where().field, "WfGridOptions::frequencies");
+        EXPECT_NE(std::string(e.what()).find("frequencies_limit"), std::string::npos) << e.what();
+    }
     grid = {};
     EXPECT_TRUE(throws_input_error([&] { (void)wf_spectral_data(motion, sea, std::nan(""), grid); },
                                    "wf_spectral_data(heading)"));
