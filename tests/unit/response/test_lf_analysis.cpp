@@ -191,7 +191,7 @@ TEST(LfAnalysis, RefusesAnIterationCapBeyondItsLimit) {
     LfAnalysisOptions options;
     options.max_iterations = lf_analysis_defaults::max_iterations_limit + 1;
     try {
-        (void)lf_analysis(c.system, c.vessel, Vec6::Zero(), options);
+        (void)lf_analysis(c.system, c.loads(), c.vessel, Vec6::Zero(), options);
         ADD_FAILURE() << "max_iterations beyond the limit must be refused";
     } catch (const InputError& e) {
         EXPECT_EQ(e.where().field, "LfAnalysisOptions::max_iterations");
@@ -199,7 +199,7 @@ TEST(LfAnalysis, RefusesAnIterationCapBeyondItsLimit) {
             << e.what();
     }
     options.max_iterations = lf_analysis_defaults::max_iterations_limit;
-    EXPECT_TRUE(lf_analysis(c.system, c.vessel, Vec6::Zero(), options).ok());
+    EXPECT_TRUE(lf_analysis(c.system, c.loads(), c.vessel, Vec6::Zero(), options).ok());
 }
 
 TEST(LfAnalysis, SecantLineStiffnessTendsToTheTangentInASmallSea) {
