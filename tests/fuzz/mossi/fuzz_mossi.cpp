@@ -40,11 +40,15 @@ bool contains(const std::string& text, std::string_view part) {
 }
 
 /// True when the writer says the file cannot give the model back exactly: records with fewer
-/// digits to fit 80 columns. Any other writer warning for a model the reader made is a bug.
+/// digits to fit 80 columns, or transfer functions whose file form (a modulus and a phase in
+/// (-180, 180] deg, the rotations divided by the wave number) converts back only to round-off,
+/// as a negative amplitude or a phase beyond one turn read from a file does. Any other writer
+/// warning for a model the reader made is a bug.
 bool shortened(const std::vector<hawser::io::Diagnostic>& warnings, const std::string& written) {
     bool lossy = false;
     for (const auto& w : warnings) {
-        if (contains(w.message, "written with fewer digits")) {
+        if (contains(w.message, "written with fewer digits") ||
+            contains(w.message, "converts back to exactly the same double")) {
             lossy = true;
         } else {
             fail("the writer warns about a model the reader made", w.describe() + "\n" + written);
