@@ -5,6 +5,10 @@ FUZZ_BUILD := build/fuzz
 HAWSER := $(BUILD)/hawser
 EXAMPLE := examples/semi-400m
 FUZZ_SECONDS ?= 10
+# Warnings are errors in CI (the environment has CI=true), never for users: another compiler
+# version may warn where CI's does not.
+WERROR := $(if $(filter true 1,$(CI)),ON,OFF)
+CONFIGURE = cmake --preset $(1) -DHAWSER_WERROR=$(WERROR) > /dev/null
 
 .PHONY: all deps build run test fuzz bench format clean
 
@@ -14,7 +18,7 @@ deps:
 	@scripts/install-deps.sh
 
 build: deps
-	@cmake --preset release > /dev/null
+	@$(call CONFIGURE,release)
 	@cmake --build --preset release -j $(JOBS)
 
 run: build
@@ -26,7 +30,7 @@ test: build fuzz
 # Short libFuzzer runs of every reader (seeded with the example decks); FUZZ_SECONDS each, JOBS
 # readers at a time (each run is one process on one core).
 fuzz: deps
-	@cmake --preset fuzz > /dev/null
+	@$(call CONFIGURE,fuzz)
 	@cmake --build --preset fuzz -j $(JOBS)
 	@scripts/run-fuzz.sh $(FUZZ_BUILD) $(FUZZ_SECONDS) $(JOBS)
 

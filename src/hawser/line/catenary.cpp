@@ -269,14 +269,14 @@ Projection<T> suspended_projection(
             pieces[elasticity.piece_index(std::sqrt(square(value_of(H)) + v_mid * v_mid))];
         const T b1 = v1 / H;
         const T b2 = v2 / H;
-        const Divided<T> divided = divided_differences(b2, b1);
-        p.x += length * (piece.slope * H + piece.offset * divided.asinh);
-        p.z += length * (piece.slope * 0.5 * (v1 + v2) + piece.offset * divided.hypot);
+        const Divided<T> cut = divided_differences(b2, b1);
+        p.x += length * (piece.slope * H + piece.offset * cut.asinh);
+        p.z += length * (piece.slope * 0.5 * (v1 + v2) + piece.offset * cut.hypot);
         // Stretched arc: the strain k T + c integrated exactly, the tension integral as in
         // linear_arc().
         const double h = value_of(H);
         const double mean_tension =
-            0.5 * h * (divided_x_hypot(value_of(b2), value_of(b1)) + value_of(divided.asinh));
+            0.5 * h * (divided_x_hypot(value_of(b2), value_of(b1)) + value_of(cut.asinh));
         p.arc += value_of(length) * (1.0 + piece.slope * mean_tension + piece.offset);
     }
     return p;
