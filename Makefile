@@ -10,18 +10,25 @@ FUZZ_SECONDS ?= 10
 WERROR := $(if $(filter true 1,$(CI)),ON,OFF)
 CONFIGURE = cmake --preset $(1) -DHAWSER_WERROR=$(WERROR) > /dev/null
 
-.PHONY: all deps build run test fuzz bench format clean
+.PHONY: all deps configure build cli run test fuzz bench format clean
 
 all: build
 
 deps:
 	@scripts/install-deps.sh
 
-build: deps
+configure: deps
 	@$(call CONFIGURE,release)
+
+# Everything: the library, the command line, the tests and the benchmarks.
+build: configure
 	@cmake --build --preset release -j $(JOBS)
 
-run: build
+# Only what `make run` runs: the hawser executable (scripts/run-example.sh needs nothing else).
+cli: configure
+	@cmake --build --preset release -j $(JOBS) --target hawser
+
+run: cli
 	@scripts/run-example.sh $(HAWSER) $(EXAMPLE) out
 
 test: build fuzz
