@@ -10,8 +10,10 @@ option(HAWSER_BUILD_TESTS "Build the tests" ${PROJECT_IS_TOP_LEVEL})
 option(HAWSER_BUILD_BENCH "Build the benchmarks" ${PROJECT_IS_TOP_LEVEL})
 option(HAWSER_BUILD_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 option(HAWSER_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(HAWSER_PCH "Precompile the third-party headers most sources include" ON)
 
 include(cmake/warnings.cmake)
+include(cmake/pch.cmake)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(fmt REQUIRED)
@@ -48,11 +50,13 @@ target_link_libraries(hawser_core
                       PUBLIC Eigen3::Eigen fmt::fmt Boost::headers nlohmann_json::nlohmann_json
                              tomlplusplus::tomlplusplus
                       PRIVATE hawser_warnings)
+hawser_precompile_headers(hawser_core ${hawser_pch_library})
 
 if(NOT HAWSER_BUILD_FUZZ)
     file(GLOB hawser_cli_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/hawser/cli/*.cpp)
     add_executable(hawser ${hawser_cli_sources})
     target_link_libraries(hawser PRIVATE hawser_core CLI11::CLI11 hawser_warnings)
+    hawser_precompile_headers(hawser ${hawser_pch_library} ${hawser_pch_cli})
 endif()
 
 if(HAWSER_BUILD_TESTS)

@@ -31,6 +31,12 @@ function(hawser_test_tier name label)
     add_executable(${name} ${sources})
     target_link_libraries(${name} PRIVATE hawser_core hawser_test_support hawser_warnings
                                           GTest::gtest GTest::gtest_main GTest::gmock)
+    if(HAWSER_PCH AND TARGET hawser_unit_tests AND NOT name STREQUAL "hawser_unit_tests")
+        # The same flags as the unit tests: their precompiled header serves.
+        target_precompile_headers(${name} REUSE_FROM hawser_unit_tests)
+    else()
+        hawser_precompile_headers(${name} ${hawser_pch_library} ${hawser_pch_tests})
+    endif()
     gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
 endfunction()
 

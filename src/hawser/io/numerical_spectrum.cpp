@@ -134,12 +134,13 @@ env::NumericalSpectrum read_numerical_spectrum_file(const std::filesystem::path&
 
 std::string write_numerical_spectrum(const env::NumericalSpectrum& spectrum) {
     env::validate(env::WaveSpectrum{spectrum});
-    std::string out;
-    out += "' Numerical wave spectrum (hawser)\n";
-    out += "' First column except entry (1,1) is frequency (rad/s)\n";
-    out += "' First row except entry (1,1) is direction (degrees, going to)\n";
-    out += "' Entry (1,1) is not used; densities in m^2 s/rad\n";
-    out += "0.";
+    // The header as one literal: appending its lines one by one trips GCC 12's
+    // -Wstringop-overflow false positive on std::string in builds with a precompiled header.
+    std::string out = "' Numerical wave spectrum (hawser)\n"
+                      "' First column except entry (1,1) is frequency (rad/s)\n"
+                      "' First row except entry (1,1) is direction (degrees, going to)\n"
+                      "' Entry (1,1) is not used; densities in m^2 s/rad\n"
+                      "0.";
     for (const double direction : spectrum.directions) {
         out += ' ';
         out += format_real(direction, units::degree).readable;

@@ -292,7 +292,8 @@ LfResponse lf_response(const LfModel& model,
         result.warnings.push_back("eigensystem not available (" + result.eigensystem.message +
                                   "): the grid is not refined around the natural frequencies");
     } else if (!result.eigensystem.stable) {
-        result.warnings.push_back("the LF model is not stable (an eigenvalue has real part >= 0)");
+        result.warnings.emplace_back(
+            "the LF model is not stable (an eigenvalue has real part >= 0)");
     }
     result.omega = lf_frequency_grid(result.eigensystem, options);
 
