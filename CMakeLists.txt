@@ -28,8 +28,10 @@ if(HAWSER_BUILD_FUZZ)
     add_link_options(-fsanitize=address,undefined)
 endif()
 if(HAWSER_SANITIZE)
-    add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
-    add_link_options(-fsanitize=address,undefined)
+    # No recovery: undefined behaviour aborts the test that meets it instead of only printing.
+    add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
+                        -fno-omit-frame-pointer)
+    add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
 endif()
 
 # One library for every layer; the `layering` test keeps the layers apart.

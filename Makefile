@@ -1,6 +1,7 @@
 # Thin wrapper over CMake presets. `make run` and `make test` are the two commands of the README.
 JOBS ?= 2
 BUILD := build/release
+ASAN_BUILD := build/asan
 FUZZ_BUILD := build/fuzz
 HAWSER := $(BUILD)/hawser
 EXAMPLE := examples/semi-400m
@@ -10,7 +11,7 @@ FUZZ_SECONDS ?= 10
 WERROR := $(if $(filter true 1,$(CI)),ON,OFF)
 CONFIGURE = cmake --preset $(1) -DHAWSER_WERROR=$(WERROR) > /dev/null
 
-.PHONY: all deps configure build cli run test fuzz bench format clean
+.PHONY: all deps configure build cli run test asan fuzz bench format clean
 
 all: build
 
@@ -31,8 +32,16 @@ cli: configure
 run: cli
 	@scripts/run-example.sh $(HAWSER) $(EXAMPLE) out
 
-test: build fuzz
+# Every test but the long sweeps; the unit tests also under AddressSanitizer and UBSan.
+test: build fuzz asan
 	@ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS) -LE long
+
+# The unit tests in the asan preset (Debug, -fsanitize=address,undefined: any report fails the
+# test), as two shards of one process each (ctest label sanitized).
+asan: deps
+	@$(call CONFIGURE,asan)
+	@cmake --build --preset asan -j $(JOBS) --target hawser_unit_tests
+	@ctest --test-dir $(ASAN_BUILD) --output-on-failure -j $(JOBS) -L sanitized
 
 # Short libFuzzer runs of every reader (seeded with the example decks); FUZZ_SECONDS each, JOBS
 # readers at a time (each run is one process on one core).

@@ -37,7 +37,20 @@ function(hawser_test_tier name label)
     else()
         hawser_precompile_headers(${name} ${hawser_pch_library} ${hawser_pch_tests})
     endif()
-    gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+    if(HAWSER_SANITIZE AND label STREQUAL "unit")
+        # Under the sanitizers a process costs about a second to start (shadow memory), so one
+        # ctest test per GoogleTest test would take 20 times as long as the tests themselves
+        # (490 s against 26 s in one process): the unit tests run as two shards, label
+        # `sanitized` (`make asan`).
+        foreach(shard 0 1)
+            add_test(NAME ${name}_sanitized_${shard} COMMAND ${name} --gtest_brief=1)
+            set_tests_properties(${name}_sanitized_${shard} PROPERTIES
+                LABELS sanitized
+                ENVIRONMENT "GTEST_TOTAL_SHARDS=2;GTEST_SHARD_INDEX=${shard}")
+        endforeach()
+    else()
+        gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+    endif()
 endfunction()
 
 hawser_test_tier(hawser_unit_tests unit ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
