@@ -52,13 +52,16 @@ target_link_libraries(hawser_core
                       PUBLIC Eigen3::Eigen fmt::fmt Boost::headers nlohmann_json::nlohmann_json
                              tomlplusplus::tomlplusplus
                       PRIVATE hawser_warnings)
-hawser_precompile_headers(hawser_core ${hawser_pch_library})
+hawser_precompile_headers(hawser_core PRIVATE ${hawser_pch_library})
 
 if(NOT HAWSER_BUILD_FUZZ)
     file(GLOB hawser_cli_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/hawser/cli/*.cpp)
     add_executable(hawser ${hawser_cli_sources})
     target_link_libraries(hawser PRIVATE hawser_core CLI11::CLI11 hawser_warnings)
-    hawser_precompile_headers(hawser ${hawser_pch_library} ${hawser_pch_cli})
+    # The library's precompiled header, not one of its own: CLI11's cost in each source is the
+    # code it makes, not its parsing, and a header of the command line's own would be one more
+    # serial step before its sources (docs/performance.md, "Build time").
+    hawser_precompile_headers(hawser REUSE_FROM hawser_core)
 endif()
 
 if(HAWSER_BUILD_TESTS)

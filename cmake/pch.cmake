@@ -9,17 +9,15 @@ set(hawser_pch_library
     <algorithm> <array> <cmath> <functional> <memory> <optional> <span> <stdexcept> <string>
     <string_view> <vector>
     <Eigen/Dense> <boost/container/small_vector.hpp> <fmt/format.h>)
-# The command line: every subcommand's source includes CLI11 (2 s to parse) and most the
-# report's JSON.
-set(hawser_pch_cli <CLI/CLI.hpp> <nlohmann/json.hpp>)
 # The tests: GoogleTest in every source.
 set(hawser_pch_tests <gtest/gtest.h>)
 
-# hawser_precompile_headers(TARGET HEADER...): TARGET's sources are compiled with HEADERs
-# precompiled, when HAWSER_PCH is on.
+# hawser_precompile_headers(TARGET PRIVATE HEADER...): TARGET's sources are compiled with
+# HEADERs precompiled, when HAWSER_PCH is on; hawser_precompile_headers(TARGET REUSE_FROM OTHER):
+# with OTHER's precompiled header (OTHER has the same compile flags).
 function(hawser_precompile_headers target)
     if(HAWSER_PCH)
-        target_precompile_headers(${target} PRIVATE ${ARGN})
+        target_precompile_headers(${target} ${ARGN})
     endif()
 endfunction()
 

@@ -35,7 +35,7 @@ function(hawser_test_tier name label)
         # The same flags as the unit tests: their precompiled header serves.
         target_precompile_headers(${name} REUSE_FROM hawser_unit_tests)
     else()
-        hawser_precompile_headers(${name} ${hawser_pch_library} ${hawser_pch_tests})
+        hawser_precompile_headers(${name} PRIVATE ${hawser_pch_library} ${hawser_pch_tests})
     endif()
     if(HAWSER_SANITIZE AND label STREQUAL "unit")
         # Under the sanitizers a process costs about a second to start (shadow memory), so one
