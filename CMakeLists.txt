@@ -10,8 +10,10 @@ option(HAWSER_BUILD_TESTS "Build the tests" ${PROJECT_IS_TOP_LEVEL})
 option(HAWSER_BUILD_BENCH "Build the benchmarks" ${PROJECT_IS_TOP_LEVEL})
 option(HAWSER_BUILD_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 option(HAWSER_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(HAWSER_PCH "Precompile the third-party headers most sources include" ON)
 
 include(cmake/warnings.cmake)
+include(cmake/pch.cmake)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(fmt REQUIRED)
@@ -26,8 +28,10 @@ if(HAWSER_BUILD_FUZZ)
     add_link_options(-fsanitize=address,undefined)
 endif()
 if(HAWSER_SANITIZE)
-    add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
-    add_link_options(-fsanitize=address,undefined)
+    # No recovery: undefined behaviour aborts the test that meets it instead of only printing.
+    add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
+                        -fno-omit-frame-pointer)
+    add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
 endif()
 
 # One library for every layer; the `layering` test keeps the layers apart.
@@ -48,6 +52,7 @@ target_link_libraries(hawser_core
                       PUBLIC Eigen3::Eigen fmt::fmt Boost::headers nlohmann_json::nlohmann_json
                              tomlplusplus::tomlplusplus
                       PRIVATE hawser_warnings)
+hawser_precompile_headers(hawser_core PRIVATE ${hawser_pch_library})
 
 if(NOT HAWSER_BUILD_FUZZ)
     # The command line's code as a library, so that the unit tests reach its option parsers.
@@ -57,6 +62,10 @@ if(NOT HAWSER_BUILD_FUZZ)
     target_link_libraries(hawser_cli PUBLIC hawser_core CLI11::CLI11 PRIVATE hawser_warnings)
     add_executable(hawser ${PROJECT_SOURCE_DIR}/src/hawser/cli/main.cpp)
     target_link_libraries(hawser PRIVATE hawser_cli hawser_warnings)
+    # The library's precompiled header, not one of its own: CLI11's cost in each source is the
+    # code it makes, not its parsing, and a header of the command line's own would be one more
+    # serial step before its sources (docs/performance.md, "Build time").
+    hawser_precompile_headers(hawser_cli REUSE_FROM hawser_core)
 endif()
 
 if(HAWSER_BUILD_TESTS)

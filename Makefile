@@ -1,39 +1,59 @@
 # Thin wrapper over CMake presets. `make run` and `make test` are the two commands of the README.
 JOBS ?= 2
 BUILD := build/release
+ASAN_BUILD := build/asan
 FUZZ_BUILD := build/fuzz
 HAWSER := $(BUILD)/hawser
 EXAMPLE := examples/semi-400m
 FUZZ_SECONDS ?= 10
+# Warnings are errors in CI (the environment has CI=true), never for users: another compiler
+# version may warn where CI's does not.
+WERROR := $(if $(filter true 1,$(CI)),ON,OFF)
+CONFIGURE = cmake --preset $(1) -DHAWSER_WERROR=$(WERROR) > /dev/null
 
-.PHONY: all deps build run test regold fuzz bench format clean
+.PHONY: all deps configure build cli run test regold asan fuzz bench format clean
 
 all: build
 
 deps:
 	@scripts/install-deps.sh
 
-build: deps
-	@cmake --preset release > /dev/null
+configure: deps
+	@$(call CONFIGURE,release)
+
+# Everything: the library, the command line, the tests and the benchmarks.
+build: configure
 	@cmake --build --preset release -j $(JOBS)
 
-run: build
+# Only what `make run` runs: the hawser executable (scripts/run-example.sh needs nothing else).
+cli: configure
+	@cmake --build --preset release -j $(JOBS) --target hawser
+
+run: cli
 	@scripts/run-example.sh $(HAWSER) $(EXAMPLE) out
 
-test: build fuzz
+# Every test but the long sweeps; the unit tests also under AddressSanitizer and UBSan.
+test: build fuzz asan
 	@ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS) -LE long
 
 # Rewrites the expected part of every golden file (tests/regression/) from the current executable,
 # keeping the tolerances; review the diff (`git diff tests/regression`) like code.
 regold:
-	@cmake --preset release > /dev/null
+	@$(call CONFIGURE,release)
 	@cmake --build --preset release -j $(JOBS) --target hawser
 	@scripts/golden.py regen --hawser $(HAWSER)
+
+# The unit tests in the asan preset (Debug, -fsanitize=address,undefined: any report fails the
+# test), as two shards of one process each (ctest label sanitized).
+asan: deps
+	@$(call CONFIGURE,asan)
+	@cmake --build --preset asan -j $(JOBS) --target hawser_unit_tests
+	@ctest --test-dir $(ASAN_BUILD) --output-on-failure -j $(JOBS) -L sanitized
 
 # Short libFuzzer runs of every reader (seeded with the example decks); FUZZ_SECONDS each, JOBS
 # readers at a time (each run is one process on one core).
 fuzz: deps
-	@cmake --preset fuzz > /dev/null
+	@$(call CONFIGURE,fuzz)
 	@cmake --build --preset fuzz -j $(JOBS)
 	@scripts/run-fuzz.sh $(FUZZ_BUILD) $(FUZZ_SECONDS) $(JOBS)
 

@@ -32,10 +32,11 @@ ForcesAnalysis forces(const Case& c) {
                                           Vec6::Zero())
                        .force;
     }
-    r.warnings = r.environment.warnings;
     if (!c.vessel())
-        r.warnings.insert(r.warnings.begin(),
-                          "the case has no vessel: wind, current and wave forces need its data");
+        r.warnings.emplace_back(
+            "the case has no vessel: wind, current and wave forces need its data");
+    r.warnings.insert(
+        r.warnings.end(), r.environment.warnings.begin(), r.environment.warnings.end());
     return r;
 }
 
