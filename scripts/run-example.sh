@@ -47,6 +47,13 @@ if [ -f "$example/case.toml" ]; then
     # The same in the 6-DOF model.
     "$hawser" motion "$example/case-6dof.toml" --matrices > "$out/motion-6dof.txt"
     "$hawser" motion "$example/case-6dof.toml" --json > "$out/motion-6dof.json"
+    # Line tensions in the storm: maximum per line and per segment, anchor loads, minimum
+    # tensions (quasi-static LF and WF tension, manual 2.6.1.4), 3 and 6 DOF.
+    "$hawser" tension "$example/case.toml" > "$out/tension.txt"
+    "$hawser" tension "$example/case.toml" --json > "$out/tension.json"
+    "$hawser" tension "$example/case.toml" --csv > "$out/tension.csv"
+    "$hawser" tension "$example/case-6dof.toml" > "$out/tension-6dof.txt" 2> /dev/null
+    "$hawser" tension "$example/case-6dof.toml" --json > "$out/tension-6dof.json" 2> /dev/null
 fi
 
 # Every line at its initialised position: the manual's line data blocks, and JSON in SI.
@@ -65,7 +72,7 @@ done
 
 # Check what was written: JSON parses, every line converged, tensions are positive.
 python3 - "$out" <<'PY'
-import glob, json, math, sys
+import glob, json, math, re, sys
 out = sys.argv[1]
 lines = json.load(open(f"{out}/lines.json"))["lines"]
 assert lines, "no lines solved"
@@ -121,5 +128,15 @@ assert len(motion6["lf"]) == 6 and len(motion6["lf_eigen"]) == 12, sorted(motion
 print(f"hawser: 6-DOF motion heave LF std {motion6['lf']['heave']['std']:.3f} m, pitch LF std "
       f"{math.degrees(motion6['lf']['pitch']['std']):.2f} deg, surge total max "
       f"{motion6['total']['surge']['max']:.2f} m")
+tension = json.load(open(f"{out}/tension.json"))
+assert all(t["status"] == "converged" for t in tension["lines"]), tension["lines"]
+for t in tension["lines"]:
+    assert t["max_total"] >= t["static"] >= t["min_total"] >= 0, t
+    assert t["least_segment_safety_factor"] > 0, t
+tension6 = json.load(open(f"{out}/tension-6dof.json"))
+assert all(t["status"] == "converged" for t in tension6["lines"]), tension6["lines"]
+# The storm's tension tables, without the per-segment one (it is in tension.txt).
+tables = re.split(r"(?m)^(?= \* )", open(f"{out}/tension.txt").read())
+print("".join(t for t in tables if " Line Seg. " not in t and "OPTIONS" not in t).rstrip())
 print(f"hawser: {len(lines)} lines solved; sea Hm0 {waves['Hm0']:.2f} m, Tz {waves['Tz']:.2f} s; outputs in {out}/")
 PY

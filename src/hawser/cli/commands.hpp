@@ -35,6 +35,9 @@ Runner add_transient_command(CLI::App& app);
 /// [--matrices] [--velocity] [--acceleration] [--ata-off] [--broken N,...]` (exit 1 when the
 /// equilibrium or the LF analysis fails)
 Runner add_motion_command(CLI::App& app);
+/// `hawser tension case.toml [--method quasi-static|sam|external] [--line N] [--json | --csv]
+/// [--ata-off] [--broken N,...]` (exit 1 when the equilibrium, the LF motion or a line fails)
+Runner add_tension_command(CLI::App& app);
 /// `hawser convert VESSEL OUT.mos [--merge EXTRA]... [--replace]`
 Runner add_convert_command(CLI::App& app);
 /// `hawser move case.toml (--to X1,X2,HEADING | --by DX1,DX2,DPSI) [--winches | --locked |

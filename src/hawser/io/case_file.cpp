@@ -1,6 +1,7 @@
 #include "hawser/io/case_file.hpp"
 
 #include <array>
+#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <optional>
@@ -18,15 +19,16 @@ namespace {
 
 constexpr int three_dof = 3;
 constexpr int six_dof = 6;
-constexpr std::array<std::string_view, 9> top_level_keys = {"mooring",
-                                                            "vessel",
-                                                            "dof",
-                                                            "environment",
-                                                            "constants",
-                                                            "fixed_force",
-                                                            "loads",
-                                                            "statistics",
-                                                            "motion"};
+constexpr std::array<std::string_view, 10> top_level_keys = {"mooring",
+                                                             "vessel",
+                                                             "dof",
+                                                             "environment",
+                                                             "constants",
+                                                             "fixed_force",
+                                                             "loads",
+                                                             "statistics",
+                                                             "motion",
+                                                             "tension"};
 constexpr std::array<std::string_view, 2> constant_keys = {"gravity", "water_density"};
 constexpr std::array<std::string_view, 3> fixed_force_keys = {"force_kN", "moment_kNm", "point_m"};
 constexpr std::array<std::string_view, 4> load_keys = {
@@ -226,6 +228,48 @@ void read_statistics(const toml::table& table,
                               : response::LfExtremeChoice::rayleigh;
 }
 
+constexpr std::array<std::string_view, 2> tension_keys = {"method", "lines"};
+
+tension::TensionMethod
+method_word(const toml::node& node, std::string_view key, const std::filesystem::path& file) {
+    const auto text = node.value<std::string>();
+    if (const auto method = text ? tension::tension_method(*text) : std::nullopt) return *method;
+    throw InputError(
+        location(file, node.source()),
+        fmt::format("key '{}' expects one of \"quasi-static\", \"sam\", \"external\"", key));
+}
+
+/// A line number written as a TOML key: digits only.
+std::optional<int> line_number_key(std::string_view key) {
+    int value = 0;
+    const auto [end, error] = std::from_chars(key.data(), key.data() + key.size(), value);
+    if (error != std::errc() || end != key.data() + key.size() || value < 1) return std::nullopt;
+    return value;
+}
+
+/// [tension]: the method of every line, and of some lines their own (`lines = {"3" = "sam"}`).
+void read_tension(const toml::table& table,
+                  tension::TensionOptions& options,
+                  const std::filesystem::path& file) {
+    refuse_unknown_keys(table, tension_keys, "[tension]", file);
+    if (const auto* node = table.get("method")) options.method = method_word(*node, "method", file);
+    if (const auto* node = table.get("lines")) {
+        const auto* lines = node->as_table();
+        if (!lines)
+            throw InputError(location(file, node->source()),
+                             "key 'lines' expects a table of line number = method");
+        for (const auto& [key, value] : *lines) {
+            const std::string name(key.str());
+            const auto number = line_number_key(name);
+            if (!number)
+                throw InputError(
+                    location(file, value.source()),
+                    fmt::format("[tension.lines] key '{}' is not a line number", name));
+            options.line_methods[*number] = method_word(value, name, file);
+        }
+    }
+}
+
 void read_motion(const toml::table& table,
                  response::MotionOptions& options,
                  const std::filesystem::path& file) {
@@ -342,6 +386,8 @@ CaseFile read_case_text(std::string_view text, const std::filesystem::path& path
         read_statistics(sub_table(*node, "statistics", path), c.motion_options, path);
     if (const auto* node = root.get("motion"))
         read_motion(sub_table(*node, "motion", path), c.motion_options, path);
+    if (const auto* node = root.get("tension"))
+        read_tension(sub_table(*node, "tension", path), c.tension_options, path);
     c.force_options.dof = DofModel::with_six_dof(c.dof == six_dof);
     c.force_options.gravity = c.constants.gravity;
     return c;

@@ -31,6 +31,9 @@
 //     lf_omega_max = 0.6          # rad/s, upper end of the LF grid
 //     point_m = [0, 0, -20]       # optional response point, vessel axes
 //     direction_deg = 90          # optional, with point_m: the point's motion along it
+//     [tension]                   # optional
+//     method = "quasi-static"     # WF tension: "quasi-static", "sam" or "external"
+//     lines = { "3" = "sam" }     # optional: some lines' own method
 //
 // docs/user/case-file.md describes every key.
 #include <filesystem>
@@ -44,6 +47,7 @@
 #include "hawser/env/sea_state.hpp"
 #include "hawser/loads/environment_forces.hpp"
 #include "hawser/response/motion.hpp"
+#include "hawser/tension/line_tension.hpp"
 
 namespace hawser::io {
 
@@ -68,6 +72,8 @@ struct CaseFile {
     /// extreme method) and [motion] (grids, the LF iteration, the response point); the rest at
     /// the response layer's defaults.
     response::MotionOptions motion_options;
+    /// The line tensions: [tension] (the method of every line and of single lines).
+    tension::TensionOptions tension_options;
     SourceLocation mooring_at, vessel_at, environment_at; ///< where each key stood
 };
 

@@ -21,33 +21,6 @@ Mat3 cross_matrix(const Vec3& v) {
     return m;
 }
 
-// The line solved at its new ends. A table line (LINPTY = 1) depends on the horizontal distance
-// only (one vertical level, manual 2.6.1.3): its stiffness column for the vertical span is zero.
-line::LineSolution solve_at(const LineState& state,
-                            double distance,
-                            double fairlead_depth,
-                            const PositioningOptions& options) {
-    if (state.table) {
-        // The winch moves a table line's anchor away (decisions.md D-2).
-        auto s = state.table->solution_at(distance + state.winch_run);
-        s.horizontal_distance = distance;
-        return s;
-    }
-    const line::LineEnds ends{
-        distance, fairlead_depth, state.anchor_depth.value_or(state.fairlead.z())};
-    const auto& last = state.solution;
-    std::optional<Vec2> start;
-    if (options.start_from_last_solution && last.ok() && last.regime != line::LineRegime::slack) {
-        // First-order prediction from the last solution and its stiffness: the Newton iteration
-        // then starts a step closer (its error is second order in the move).
-        const Vec2 move(distance - last.horizontal_distance,
-                        ends.vertical_span() - last.vertical_span);
-        start = Vec2(last.fairlead_horizontal, last.fairlead_vertical) + last.stiffness * move;
-        if (!(start->x() > 0.0)) start = Vec2(last.fairlead_horizontal, last.fairlead_vertical);
-    }
-    return line::solve_line_ends(state.model, ends, options.catenary, start);
-}
-
 std::optional<double> ratio(double strength, double tension) {
     if (!(strength > 0.0) || !(tension > 0.0)) return std::nullopt;
     return strength / tension;
@@ -136,6 +109,31 @@ void record_failure(MooringForce& result, const LineForce& lf) {
 
 } // namespace
 
+line::LineSolution solve_line_at(const LineState& state,
+                                 double distance,
+                                 double fairlead_depth,
+                                 const PositioningOptions& options) {
+    if (state.table) {
+        // The winch moves a table line's anchor away (decisions.md D-2).
+        auto s = state.table->solution_at(distance + state.winch_run);
+        s.horizontal_distance = distance;
+        return s;
+    }
+    const line::LineEnds ends{
+        distance, fairlead_depth, state.anchor_depth.value_or(state.fairlead.z())};
+    const auto& last = state.solution;
+    std::optional<Vec2> start;
+    if (options.start_from_last_solution && last.ok() && last.regime != line::LineRegime::slack) {
+        // First-order prediction from the last solution and its stiffness: the Newton iteration
+        // then starts a step closer (its error is second order in the move).
+        const Vec2 move(distance - last.horizontal_distance,
+                        ends.vertical_span() - last.vertical_span);
+        start = Vec2(last.fairlead_horizontal, last.fairlead_vertical) + last.stiffness * move;
+        if (!(start->x() > 0.0)) start = Vec2(last.fairlead_horizontal, last.fairlead_vertical);
+    }
+    return line::solve_line_ends(state.model, ends, options.catenary, start);
+}
+
 Vec6 initial_pose(const MooringSystem& system) {
     Vec6 pose = Vec6::Zero();
     if (system.vessel) {
@@ -199,7 +197,7 @@ MooringForce mooring_force(const std::vector<LineState>& lines,
         const Vec2 e =
             vertical_line ? Vec2(std::cos(state.azimuth), std::sin(state.azimuth)) : Vec2(d / L);
         lf.azimuth = std::atan2(e.y(), e.x());
-        lf.solution = solve_at(state, L, lf.fairlead.z(), options);
+        lf.solution = solve_line_at(state, L, lf.fairlead.z(), options);
         result.iterations += lf.solution.iterations;
         result.residual = std::max(result.residual, lf.solution.residual);
         if (!lf.solution.ok()) {

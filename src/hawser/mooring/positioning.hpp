@@ -52,6 +52,16 @@ struct PositioningOptions {
 /// the origin with heading 0 when the file has no VESSEL POSITION.
 [[nodiscard]] Vec6 initial_pose(const MooringSystem& system);
 
+/// The line `state` solved with its fairlead at `distance` [m] horizontally from its anchor and at
+/// depth `fairlead_depth` [m] (global, down), in the line's vertical plane; the winch run and the
+/// start of the Newton iteration as options say. A table line (LINPTY = 1) depends on the
+/// horizontal distance only (one vertical level, manual 2.6.1.3): its stiffness column for the
+/// vertical span is zero. A failure is returned with its status.
+[[nodiscard]] line::LineSolution solve_line_at(const LineState& state,
+                                               double distance,
+                                               double fairlead_depth,
+                                               const PositioningOptions& options = {});
+
 /// One line at one pose.
 struct LineForce {
     int number = 0;               ///< ILINE

@@ -153,6 +153,19 @@ SpecificForceStatistics specific_force(const std::optional<WfSpectralData>& wf,
 
 } // namespace
 
+ResponseStatistics motion_response_statistics(const MotionResult& motion,
+                                              const ResponseDefinition& wf,
+                                              const Vec6& weights) {
+    return MotionContext(motion.options, motion.wf_data, motion.lf).statistics(wf, weights);
+}
+
+ResponseDefinition directed_point_response(const Vec3& point, const Vec3& direction) {
+    ResponseDefinition r;
+    for (int axis = 0; axis < translations; ++axis)
+        r.displacement += direction(axis) * point_response(point, axis).displacement;
+    return r;
+}
+
 std::string_view to_string(LfExtremeChoice choice) noexcept {
     switch (choice) {
     case LfExtremeChoice::non_gaussian:
@@ -202,7 +215,8 @@ MotionResult motion_analysis(const mooring::PositioningSystem& system,
             result.warnings.push_back(w);
     }
 
-    const MotionContext context(options, wf, result.lf);
+    result.wf_data = std::move(wf);
+    const MotionContext context(options, result.wf_data, result.lf);
     for (int j = 0; j < vessel::dof; ++j) {
         Vec6 unit = Vec6::Zero();
         unit(j) = 1.0;
@@ -236,8 +250,8 @@ MotionResult motion_analysis(const mooring::PositioningSystem& system,
     }
     std::array<SpecificForceStatistics, translations> s;
     for (int axis = 0; axis < translations; ++axis)
-        s[static_cast<std::size_t>(axis)] =
-            specific_force(wf, result.lf, point, axis, result.gravity, options.statistics);
+        s[static_cast<std::size_t>(axis)] = specific_force(
+            result.wf_data, result.lf, point, axis, result.gravity, options.statistics);
     result.specific_force = s;
     return result;
 }

@@ -106,7 +106,22 @@ struct MotionResult {
     std::optional<std::array<SpecificForceStatistics, 3>> specific_force;
     double gravity = 0.0;              ///< the g of the specific force [m/s^2]
     std::vector<std::string> warnings; ///< of the WF grid, the LF analysis, the loads
+    /// The sea state's transfer functions and spectra on the WF grid (when WF was computed): what
+    /// the statistics of any further WF response need (motion_response_statistics).
+    std::optional<WfSpectralData> wf_data;
 };
+
+/// The statistics of a further response of the motion `motion` found: WF from the definition
+/// `wf`, LF from the motion weights `weights` (the six components' weights of the response, the
+/// LF model's DOFs taken from them), with the options the motion was computed with. Parts the
+/// motion lacks are absent. E.g. a fairlead's motion along a line direction for the line tension.
+[[nodiscard]] ResponseStatistics motion_response_statistics(const MotionResult& motion,
+                                                            const ResponseDefinition& wf,
+                                                            const Vec6& weights);
+
+/// The WF motion of vessel point `point` (vessel axes) along the unit vector `direction` (vessel
+/// axes): sum_i direction_i H_P,i (wf_motion.hpp's point motion).
+[[nodiscard]] ResponseDefinition directed_point_response(const Vec3& point, const Vec3& direction);
 
 /// The motion of the vessel moored by `system` in the sea state of `loads` about its equilibrium
 /// pose `mean_pose`. Throws InputError at the member of `options` that is out of range, at

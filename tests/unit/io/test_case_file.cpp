@@ -32,6 +32,19 @@ water_density = 1026
     EXPECT_EQ(c.environment_at.line, 4u);
 }
 
+TEST(CaseFile, TensionTableSetsEveryLineAndSomeLinesOwnMethod) {
+    const auto c = read_case_text(R"(mooring = "m.mim"
+[tension]
+method = "sam"
+lines = { "3" = "quasi-static", "12" = "external" }
+)",
+                                  "case.toml");
+    EXPECT_EQ(c.tension_options.method, tension::TensionMethod::sam);
+    ASSERT_EQ(c.tension_options.line_methods.size(), 2u);
+    EXPECT_EQ(c.tension_options.line_methods.at(3), tension::TensionMethod::quasi_static);
+    EXPECT_EQ(c.tension_options.line_methods.at(12), tension::TensionMethod::external);
+}
+
 TEST(CaseFile, DefaultsWhenOnlyTheMooringIsGiven) {
     const auto c = read_case_text("mooring = \"/abs/m.mim\"\n", "case.toml");
     EXPECT_EQ(c.mooring, std::filesystem::path("/abs/m.mim"));
@@ -91,6 +104,22 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{
             "negative_gravity", "mooring = \"m\"\n[constants]\ngravity = -9.81\n", 3, "positive"},
         BadCase{"unknown_constant", "mooring = \"m\"\n[constants]\nrho = 1025\n", 3, "rho"},
+        BadCase{"unknown_tension_method",
+                "mooring = \"m\"\n[tension]\nmethod = \"fem\"\n",
+                3,
+                "\"quasi-static\", \"sam\", \"external\""},
+        BadCase{"tension_line_not_number",
+                "mooring = \"m\"\n[tension]\nlines = { \"first\" = \"sam\" }\n",
+                3,
+                "'first' is not a line number"},
+        BadCase{"tension_lines_not_table",
+                "mooring = \"m\"\n[tension]\nlines = \"sam\"\n",
+                3,
+                "table of line number = method"},
+        BadCase{"unknown_tension_key",
+                "mooring = \"m\"\n[tension]\nmethods = \"sam\"\n",
+                3,
+                "unknown key 'methods' in [tension]"},
         BadCase{"statistics_not_table",
                 "mooring = \"m\"\nstatistics = 3\n",
                 2,

@@ -1,0 +1,56 @@
+#include "hawser/tension/fairlead_motion.hpp"
+
+#include "hawser/core/dof.hpp"
+
+namespace hawser::tension {
+
+namespace {
+
+const std::vector<double> no_grid;
+
+} // namespace
+
+FairleadMotion::FairleadMotion(const response::MotionResult& motion,
+                               const Vec3& fairlead,
+                               const Vec2& towards_anchor)
+    : motion_(motion), fairlead_(fairlead), towards_anchor_(towards_anchor),
+      rotation_(motion.dof.rotation(motion.mean_pose)) {}
+
+Vec3 FairleadMotion::vessel_direction(const Vec2& u) const {
+    const Vec3 global(-u.x() * towards_anchor_.x(), -u.x() * towards_anchor_.y(), -u.y());
+    return rotation_.transpose() * global;
+}
+
+OffsetStatistics FairleadMotion::lf(const Vec2& u) const {
+    const response::ResponseDefinition along =
+        response::directed_point_response(fairlead_, vessel_direction(u));
+    const response::ResponseStatistics s =
+        response::motion_response_statistics(motion_, {}, along.displacement);
+    if (!s.lf) return {};
+    return {s.lf->sigma, s.lf->significant, s.lf->max};
+}
+
+OffsetStatistics FairleadMotion::wf(const Vec2& u) const {
+    if (!motion_.wf_data) return {};
+    const response::ResponseDefinition along =
+        response::directed_point_response(fairlead_, vessel_direction(u));
+    const response::WfResponseStatistics s =
+        response::wf_response_statistics(*motion_.wf_data, along, motion_.options.statistics);
+    return {s.position.sigma, s.position.significant, s.position.extreme.value};
+}
+
+std::vector<double> FairleadMotion::wf_spectrum(const Vec2& u) const {
+    if (!motion_.wf_data) return {};
+    return response::response_spectrum(
+        *motion_.wf_data, response::directed_point_response(fairlead_, vessel_direction(u)));
+}
+
+const std::vector<double>& FairleadMotion::wf_omega() const {
+    return motion_.wf_data ? motion_.wf_data->omega : no_grid;
+}
+
+FairleadOffsets FairleadMotion::offsets() const {
+    return {[this](const Vec2& u) { return lf(u); }, [this](const Vec2& u) { return wf(u); }};
+}
+
+} // namespace hawser::tension

@@ -1,0 +1,120 @@
+#pragma once
+// Line tensions in a sea state (manual 2.6.1.4, 2.6.3, 3.7.6, 3.7.7; docs/theory/tension.md): for
+// every intact line the static, LF and WF tension at the fairlead, at the anchor and in every
+// segment, their maximum and minimum totals, safety factors against the breaking strength, and
+// the anchor load. The LF part is always quasi-static (2.71). The WF part is quasi-static about
+// the WF base point (2.75), or dynamic: the simplified analytic model (SAM, 2.79-2.91) or an
+// external motion-to-tension transfer function (Appendix C), both at the WF base point, their
+// dynamic tension the same along the line.
+
+#include <map>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "hawser/core/dof.hpp"
+#include "hawser/core/solve_status.hpp"
+#include "hawser/mooring/static_equilibrium.hpp"
+#include "hawser/response/motion.hpp"
+#include "hawser/tension/quasi_static.hpp"
+
+namespace hawser::tension {
+
+/// How the WF tension of a line is computed (manual 2.6.3).
+enum class TensionMethod {
+    quasi_static, ///< (2.75): the line's static tension at the WF offsets
+    sam,          ///< simplified analytic model (2.79)-(2.91)
+    external,     ///< an external transfer function file (Appendix C)
+};
+/// "quasi-static", "sam", "external".
+[[nodiscard]] std::string_view to_string(TensionMethod method) noexcept;
+/// The method of a name as to_string writes it; nullopt for another name.
+[[nodiscard]] std::optional<TensionMethod> tension_method(std::string_view name) noexcept;
+
+struct TensionOptions {
+    TensionMethod method = TensionMethod::quasi_static; ///< every line without its own below
+    std::map<int, TensionMethod> line_methods;          ///< by line number
+};
+
+/// One place's tension as the tables print it (dialogue.md 8.2-8.5). On the minimum side the
+/// increments are negative.
+struct TensionRow {
+    double static_tension = 0.0; ///< at the mean position [N]
+    double lf_sdev = 0.0;        ///< T(r0 + sigma u0) - T(r0) [N]
+    double lf_significant = 0.0; ///< T(r1) - T(r0) [N]
+    double lf_extreme = 0.0;     ///< T(r0 + xi_extr u0) - T(r0) [N]
+    double wf_base = 0.0;        ///< T(r_b) [N]
+    double wf_sdev = 0.0;        ///< quasi-static increment or dynamic standard deviation [N]
+    double wf_significant = 0.0; ///< [N]
+    double wf_extreme = 0.0;     ///< [N]
+    double total = 0.0;          ///< static + LF + WF maximum (or minimum, at least 0) [N]
+};
+
+struct SegmentTension {
+    int segment = 0;                ///< 1-based, from the anchor
+    double breaking_strength = 0.0; ///< [N]
+    TensionRow max;
+    TensionRow min;
+    std::optional<double> safety_factor; ///< breaking strength / max.total [-]
+};
+
+struct AnchorLoad {
+    TensionRow max; ///< the anchor tension's row (no safety factor, manual 8.4)
+    TensionRow min;
+    double max_horizontal = 0.0; ///< at the maximum [N]
+    double max_vertical = 0.0;   ///< upward pull at the maximum [N]
+    /// The anchor is lifted at the maximum: no line length rests on the seabed and the line
+    /// pulls the anchor upwards.
+    bool uplift = false;
+};
+
+/// One line's tensions.
+struct LineTension {
+    int line = 0;
+    TensionMethod method = TensionMethod::quasi_static; ///< the method asked for
+    /// Why the method does not apply (the WF values are then quasi-static); absent when it does.
+    std::optional<std::string> not_applicable;
+    TensionRow max; ///< at the fairlead
+    TensionRow min;
+    std::vector<SegmentTension> segments; ///< empty for a direct-table line
+    AnchorLoad anchor;
+    double breaking_strength = 0.0;      ///< weakest segment, or the table line's [N]
+    std::optional<double> safety_factor; ///< breaking strength / max.total [-]
+    /// The least of the segments' safety factors and its segment (segment 1 with the line's
+    /// strength for a direct-table line).
+    std::optional<double> least_segment_safety_factor;
+    int least_segment = 0;
+    /// Against the minimum (dialogue.md 8.5, D-09): the least over the segments of breaking
+    /// strength / static segment tension [-].
+    std::optional<double> min_safety_factor;
+    int min_safety_segment = 0;
+    bool slack = false; ///< the minimum total reaches zero or the line hangs slack there
+    QuasiStaticTension quasi_static; ///< the positions and solutions of (2.70)-(2.75)
+    SolveStatus status = SolveStatus::converged;
+    std::string message;
+    std::vector<std::string> warnings;
+    [[nodiscard]] bool ok() const noexcept { return status == SolveStatus::converged; }
+};
+
+/// Every intact line's tensions, in the order of the mooring file.
+struct TensionResult {
+    DofModel dof;
+    bool lf = false; ///< the motion had an LF part (else the LF columns are 0)
+    bool wf = false; ///< the motion had a WF part
+    TensionOptions options;
+    response::StatisticalParameters statistics;
+    response::LfExtremeChoice lf_extremes = response::LfExtremeChoice::non_gaussian;
+    std::vector<LineTension> lines;
+    int failed_lines = 0;
+    std::vector<std::string> warnings;
+};
+
+/// The tensions of every intact line of `system` in the motion `motion` about its mean pose (the
+/// equilibrium). A line that does not solve at one of its positions is kept with its status; the
+/// others are still computed.
+[[nodiscard]] TensionResult line_tensions(const mooring::PositioningSystem& system,
+                                          const response::MotionResult& motion,
+                                          const TensionOptions& options = {});
+
+} // namespace hawser::tension
