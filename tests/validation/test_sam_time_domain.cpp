@@ -81,10 +81,10 @@ TEST(SamTimeDomain, TheDragBasedPeakDistributionIsConservativeForTheSamEquation)
     // pure-drag limit, exponential peaks.
     EXPECT_TRUE(d.pure_drag);
     const double n = static_cast<double>(peaks.size());
-    // The record's peaks have a tail far lighter than (2.88): above 3 sigma_TD 1.6 % of them
-    // against 7.4 %; the binomial std of the share over ~1500 peaks is 0.3 %, so the gap is
-    // 15 of them. (2.88) assumes a Gaussian u' of the linearised std, while the quadratic drag
-    // clips the large velocities and the series spring kE passes on a Gaussian x_t.
+    // The record's peaks have a tail far lighter than (2.88): above 3 sigma_TD 1.3 % to 1.7 % of
+    // them (8 seeds) against 7.4 %; the binomial std of that share under (2.88) over ~1500 peaks is
+    // 0.7 %, so the gap is 8 of them. (2.88) assumes a Gaussian u' of the linearised std, while the
+    // quadratic drag clips the large velocities and the series spring kE passes on a Gaussian x_t.
     for (const double q : {2.5, 3.0, 3.5}) {
         const double predicted = 1.0 - d.cdf(q);
         const double binomial = std::sqrt(predicted * (1.0 - predicted) / n);

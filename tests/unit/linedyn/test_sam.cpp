@@ -143,10 +143,11 @@ TEST(Sam, TheModeShapeIsResolvedByTheDefaultProfile) {
     const auto fine =
         sam_coefficients(line.characteristic, line.model, line.base, storm_sigma, fine_options);
     ASSERT_TRUE(coarse.ok() && fine.ok()) << coarse.message << fine.message;
-    // Elements 4 times shorter move m* and c_Q by less than 1 % (the interpolation and midpoint
-    // errors fall with the square of the element length).
-    EXPECT_TRUE(is_close(coarse.coefficients.mass, fine.coefficients.mass, 1e-2, 0.0));
-    EXPECT_TRUE(is_close(coarse.coefficients.drag, fine.coefficients.drag, 1e-2, 0.0));
+    // Elements 4 times shorter (2.5 m) move m* and c_Q by 1.5e-4 and 1.9e-4 (1 m elements:
+    // 1.6e-4, 2.0e-4): the interpolation and midpoint errors fall with the square of the
+    // element length. 1e-3 fails 40 m elements (1.4e-3 and 2.6e-3 from the 2.5 m ones).
+    EXPECT_TRUE(is_close(coarse.coefficients.mass, fine.coefficients.mass, 1e-3, 0.0));
+    EXPECT_TRUE(is_close(coarse.coefficients.drag, fine.coefficients.drag, 1e-3, 0.0));
     // The stiffnesses come from the solutions, not from the profile.
     EXPECT_TRUE(is_close(coarse.coefficients.quasi_static_stiffness,
                          fine.coefficients.quasi_static_stiffness,
