@@ -37,6 +37,7 @@ void check_options(const SamOptions& o) {
     require_positive(o.max_element_length, "SamOptions::max_element_length");
     require_positive(o.max_stiffness_ratio, "SamOptions::max_stiffness_ratio");
     require_positive(o.velocity_tolerance, "SamOptions::velocity_tolerance");
+    require_positive(o.initial_velocity_ratio, "SamOptions::initial_velocity_ratio");
     if (!(o.added_mass_coefficient >= 0.0) || !std::isfinite(o.added_mass_coefficient))
         throw invalid_value(
             "SamOptions::added_mass_coefficient",
@@ -460,7 +461,8 @@ SamResult sam_dynamic_tension(const line::LineCharacteristic& characteristic,
     }
     SamCoefficients& c = r.coefficients;
     if (r.sigma_xt_dot > 0.0) {
-        const FixedPoint fp = solve_velocity(c, grid, r.sigma_xt_dot, options);
+        const FixedPoint fp =
+            solve_velocity(c, grid, options.initial_velocity_ratio * r.sigma_xt_dot, options);
         r.iterations = fp.iterations;
         r.residual = fp.residual;
         r.status = fp.status;

@@ -44,6 +44,9 @@ inline constexpr double max_element_length = 10.0;
 /// Largest ratio kG / kE: when the quasi-static secant stiffness reaches kE (a straight elastic
 /// line), kG is this multiple of kE, so that H_TD(0) errs by 1/(1 + ratio) at most [-].
 inline constexpr double max_stiffness_ratio = 1.0e6;
+/// The fixed point on sigma_u' starts from this multiple of sigma_xt': the velocity of an
+/// inelastic line that follows the top without drag [-].
+inline constexpr double initial_velocity_ratio = 1.0;
 /// The fixed point on sigma_u' stops when |g(sigma) - sigma| <= this · sigma [-].
 inline constexpr double velocity_tolerance = 1.0e-10;
 /// Iterations of the fixed point (it contracts by 1/2 or better, line-dynamics.md) [-].
@@ -60,8 +63,10 @@ struct SamOptions {
     int min_profile_elements = sam_defaults::min_profile_elements;  ///< per segment [-]
     double max_element_length = sam_defaults::max_element_length;   ///< [m]
     double max_stiffness_ratio = sam_defaults::max_stiffness_ratio; ///< largest kG / kE [-]
-    double velocity_tolerance = sam_defaults::velocity_tolerance;   ///< relative [-]
-    int max_iterations = sam_defaults::max_iterations;              ///< of the fixed point
+    /// sigma_u' where the fixed point starts, over sigma_xt' [-].
+    double initial_velocity_ratio = sam_defaults::initial_velocity_ratio;
+    double velocity_tolerance = sam_defaults::velocity_tolerance; ///< relative [-]
+    int max_iterations = sam_defaults::max_iterations;            ///< of the fixed point
 };
 
 /// The reason SAM does not apply to a line, worded as MIMOSA's rule: a directly given table
