@@ -155,6 +155,40 @@ TEST(Sam, TheModeShapeIsResolvedByTheDefaultProfile) {
                          0.0));
 }
 
+TEST(Sam, TheElasticStiffnessUsesTheWaveFrequencyModulusOfIstrain) {
+    // The wire given a stress-strain curve: with ISTRAIN 2 kE takes the curve's slope, with
+    // ISTRAIN 1 EMOD. A straight curve of slope EMOD changes nothing; one of slope 2 EMOD
+    // stiffens the wire for both the statics and (with ISTRAIN 2 only) kE.
+    const ExampleLine line;
+    const auto plain = sam_coefficients(line.characteristic, line.model, line.base, storm_sigma);
+    ASSERT_TRUE(plain.ok()) << plain.message;
+    const auto with_curve = [&](double slope, line::WaveFrequencyElasticity istrain) {
+        auto c = line.characteristic;
+        auto& wire = c.segments[1];
+        constexpr double stress = 1.0e9; // [Pa]
+        wire.stress_strain = {{0.0, 0.0}, {stress, stress / (slope * wire.modulus)}};
+        wire.wf_elasticity = istrain;
+        const auto model = line::make_line_model(c, {});
+        const auto r = sam_coefficients(c, model, line.base, storm_sigma);
+        EXPECT_TRUE(r.ok()) << r.message;
+        return r.coefficients.elastic_stiffness;
+    };
+    using line::WaveFrequencyElasticity;
+    // Same elasticity, written two ways: the solutions agree to their closure tolerance.
+    EXPECT_TRUE(is_close(with_curve(1.0, WaveFrequencyElasticity::tangent),
+                         plain.coefficients.elastic_stiffness,
+                         1e-9,
+                         0.0));
+    const double given = with_curve(2.0, WaveFrequencyElasticity::given_modulus);
+    const double tangent = with_curve(2.0, WaveFrequencyElasticity::tangent);
+    // EMOD for ISTRAIN 1: kE moves only with the suspended length (the stiffer wire lifts a
+    // little more chain), by well under 1 %.
+    EXPECT_TRUE(is_close(given, plain.coefficients.elastic_stiffness, 1e-2, 0.0));
+    // The wire's compliance is most of 1/kE (950 m of 4.0e8 N against 850 m of chain at
+    // 7.2e8 N), so doubling its EA raises kE by well over a third.
+    EXPECT_GT(tangent, 1.35 * given);
+}
+
 TEST(Sam, TheLinearisedDampingIsConsistentWithTheVelocityItProduces) {
     const ExampleLine line;
     const auto omega = test::frequency_grid(0.2, 2.0, 200);
