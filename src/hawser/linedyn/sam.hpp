@@ -49,7 +49,8 @@ inline constexpr double max_stiffness_ratio = 1.0e6;
 inline constexpr double initial_velocity_ratio = 1.0;
 /// The fixed point on sigma_u' stops when |g(sigma) - sigma| <= this · sigma [-].
 inline constexpr double velocity_tolerance = 1.0e-10;
-/// Iterations of the fixed point (it contracts by 1/2 or better, line-dynamics.md) [-].
+/// Evaluations of the fixed point (the safeguarded secant of line-dynamics.md needs 5-6 on
+/// the example line) [-].
 inline constexpr int max_iterations = 100;
 } // namespace sam_defaults
 
