@@ -40,10 +40,12 @@ file(GLOB_RECURSE hawser_core_sources CONFIGURE_DEPENDS
 list(FILTER hawser_core_sources EXCLUDE REGEX "/src/hawser/cli/")
 if(HAWSER_BUILD_FUZZ)
     # The fuzz targets exercise the readers: build, instrumented, only the layers readers use
-    # (the domain types of mooring/, not its analyses), which keeps `make test` short.
+    # (the domain types of mooring/ and linedyn/, not their analyses), which keeps `make test`
+    # short.
     list(FILTER hawser_core_sources EXCLUDE REGEX "/src/hawser/(loads|response|report|tension|linedyn|analysis|mais)/")
     list(FILTER hawser_core_sources EXCLUDE REGEX "/src/hawser/mooring/[^/]*\\.cpp$")
-    list(APPEND hawser_core_sources ${PROJECT_SOURCE_DIR}/src/hawser/mooring/system.cpp)
+    list(APPEND hawser_core_sources ${PROJECT_SOURCE_DIR}/src/hawser/mooring/system.cpp
+                ${PROJECT_SOURCE_DIR}/src/hawser/linedyn/transfer_table.cpp)
 endif()
 add_library(hawser_core STATIC ${hawser_core_sources})
 target_include_directories(hawser_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
