@@ -188,6 +188,33 @@ TEST(LineTransferFile, ErrorsNameTheFieldLineAndColumn) {
               "is out of range in SI (4e+306 kN)");
 }
 
+TEST(LineTransferFile, EveryErrorCarriesItsField) {
+    const std::string ok = example_text();
+    const auto reading = [](std::string text) {
+        return [text] { (void)read_line_transfer_table(text, "t.tf"); };
+    };
+    const auto at = [&](const std::string& from, const std::string& to) {
+        return reading(replaced(ok, from, to));
+    };
+    EXPECT_TRUE(throws_input_error(at("RAO - LINE", "RAO - LIME"), "identifier"));
+    EXPECT_TRUE(throws_input_error(reading(head(ok, 1)), "title"));
+    EXPECT_TRUE(throws_input_error(at("3.        Tension", "-1        Tension"), "NT"));
+    EXPECT_TRUE(throws_input_error(at("1.        St. dev.", "1.5       St. dev."), "NS"));
+    EXPECT_TRUE(throws_input_error(at("4.        Depths", ",         Depths"), "ND"));
+    EXPECT_TRUE(throws_input_error(at("8.        Freq", "/         Freq"), "NF"));
+    EXPECT_TRUE(throws_input_error(
+        at("400.   800.  3000.", "400.   800.  800."), "tension levels", "tension level 3 of 3"));
+    EXPECT_TRUE(throws_input_error(at("\n3.7\n", "\n3.7x\n"), "standard deviations"));
+    EXPECT_TRUE(throws_input_error(
+        at("150.   300.   450.   600.", "150.   300.   450.   -600."), "depths", "depth 4 of 4"));
+    EXPECT_TRUE(throws_input_error(at(".6   .8   1.", ".6   .8   .8"),
+                                   "frequencies",
+                                   "must be larger than the previous frequency's 0.8 rad/s"));
+    EXPECT_TRUE(throws_input_error(at("340.  360.  360.  360.", "340.  360.  360.  1e306"),
+                                   "curve 9 (T3, S1, D1) value 8",
+                                   "out of range"));
+}
+
 TEST(LineTransferFile, AFileEndingEarlySaysWhatIsMissing) {
     const std::string ok = example_text();
     EXPECT_EQ(error_of(head(ok, 2)),
