@@ -25,7 +25,8 @@ inline constexpr std::size_t max_frequencies = 8;      ///< NF
 
 /// The transfer function table of one line type (chain and wire need separate tables). SI.
 struct LineTransferTable {
-    std::string title;           ///< the file's title line ("" = none)
+    /// the file's title line (the writer needs one line of 1 to 72 characters, D-65)
+    std::string title;
     std::vector<double> tension; ///< tension levels T, strictly increasing, >= 0 [N]
     /// standard deviations S of the top motion along the line, strictly increasing, >= 0 [m]
     std::vector<double> deviation;
