@@ -52,6 +52,10 @@ if [ -f "$example/case.toml" ]; then
     "$hawser" tension "$example/case.toml" > "$out/tension.txt"
     "$hawser" tension "$example/case.toml" --json > "$out/tension.json"
     "$hawser" tension "$example/case.toml" --csv > "$out/tension.csv"
+    # The same with the simplified dynamic model (SAM) where it applies (not on lines with buoys
+    # or clump weights, nor on the direct-table line: those keep their quasi-static values).
+    "$hawser" tension "$example/case.toml" --method sam > "$out/tension-sam.txt" 2> "$out/tension-sam.warnings"
+    "$hawser" tension "$example/case.toml" --method sam --json > "$out/tension-sam.json" 2> /dev/null
     "$hawser" tension "$example/case-6dof.toml" > "$out/tension-6dof.txt" 2> /dev/null
     "$hawser" tension "$example/case-6dof.toml" --json > "$out/tension-6dof.json" 2> /dev/null
 fi
@@ -133,6 +137,10 @@ assert all(t["status"] == "converged" for t in tension["lines"]), tension["lines
 for t in tension["lines"]:
     assert t["max_total"] >= t["static"] >= t["min_total"] >= 0, t
     assert t["least_segment_safety_factor"] > 0, t
+sam = json.load(open(f"{out}/tension-sam.json"))
+dynamic = [t for t in sam["lines"] if t.get("dynamic")]
+assert dynamic and all(t["dynamic"]["maximum_side"]["std"] > 0 for t in dynamic), sam["lines"]
+assert all(t["not_applicable"] for t in sam["lines"] if not t.get("dynamic")), sam["lines"]
 tension6 = json.load(open(f"{out}/tension-6dof.json"))
 assert all(t["status"] == "converged" for t in tension6["lines"]), tension6["lines"]
 # The storm's tension tables, without the per-segment one (it is in tension.txt).

@@ -22,8 +22,10 @@ tension(const Case& c, const mooring::SeaStateLoads& loads, const TensionRequest
     if (!m.ok()) return r;
 
     const mooring::PositioningSystem system = system_for(c, request.system);
-    r.tension = tension::line_tensions(
-        system, r.motion, request.tension.value_or(c.file().tension_options));
+    r.tension = tension::line_tensions(system,
+                                       c.mooring().characteristics,
+                                       r.motion,
+                                       request.tension.value_or(c.file().tension_options));
     std::vector<int> failed;
     for (const auto& line : r.tension.lines) {
         if (!line.ok()) failed.push_back(line.line);

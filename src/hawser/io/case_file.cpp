@@ -34,8 +34,8 @@ constexpr std::array<std::string_view, 3> fixed_force_keys = {"force_kN", "momen
 constexpr std::array<std::string_view, 4> load_keys = {
     "wave_drift_damping", "ship_length", "wind_coefficient_height", "damping_model"};
 
-constexpr std::array<std::string_view, 4> statistics_keys = {
-    "duration_h", "extreme", "quantile", "lf_extremes"};
+constexpr std::array<std::string_view, 5> statistics_keys = {
+    "duration_h", "extreme", "quantile", "lf_extremes", "wf_tension_extremes"};
 constexpr std::array<std::string_view, 7> motion_keys = {"gauss_hermite_points",
                                                          "wf_frequencies",
                                                          "lf_max_iterations",
@@ -204,9 +204,12 @@ constexpr std::array<std::string_view, 2> damping_model_words = {"extended", "or
 // In the order of response::ExtremeStatistic and response::LfExtremeChoice.
 constexpr std::array<std::string_view, 3> extreme_words = {"expected", "most_probable", "quantile"};
 constexpr std::array<std::string_view, 2> lf_extreme_words = {"non_gaussian", "rayleigh"};
+// In the order of tension::WfTensionExtremes.
+constexpr std::array<std::string_view, 2> wf_tension_extreme_words = {"non_rayleigh", "rayleigh"};
 
 void read_statistics(const toml::table& table,
                      response::MotionOptions& options,
+                     tension::TensionOptions& tension_options,
                      const std::filesystem::path& file) {
     refuse_unknown_keys(table, statistics_keys, "[statistics]", file);
     auto& s = options.statistics;
@@ -226,9 +229,13 @@ void read_statistics(const toml::table& table,
     options.lf_extremes = word(table, "lf_extremes", lf_extreme_words, 0, file) == 0
                               ? response::LfExtremeChoice::non_gaussian
                               : response::LfExtremeChoice::rayleigh;
+    tension_options.wf_extremes =
+        word(table, "wf_tension_extremes", wf_tension_extreme_words, 0, file) == 0
+            ? tension::WfTensionExtremes::non_rayleigh
+            : tension::WfTensionExtremes::rayleigh;
 }
 
-constexpr std::array<std::string_view, 2> tension_keys = {"method", "lines"};
+constexpr std::array<std::string_view, 3> tension_keys = {"method", "lines", "external"};
 
 tension::TensionMethod
 method_word(const toml::node& node, std::string_view key, const std::filesystem::path& file) {
@@ -247,27 +254,47 @@ std::optional<int> line_number_key(std::string_view key) {
     return value;
 }
 
-/// [tension]: the method of every line, and of some lines their own (`lines = {"3" = "sam"}`).
-void read_tension(const toml::table& table,
-                  tension::TensionOptions& options,
-                  const std::filesystem::path& file) {
-    refuse_unknown_keys(table, tension_keys, "[tension]", file);
-    if (const auto* node = table.get("method")) options.method = method_word(*node, "method", file);
-    if (const auto* node = table.get("lines")) {
-        const auto* lines = node->as_table();
-        if (!lines)
-            throw InputError(location(file, node->source()),
-                             "key 'lines' expects a table of line number = method");
-        for (const auto& [key, value] : *lines) {
-            const std::string name(key.str());
-            const auto number = line_number_key(name);
-            if (!number)
-                throw InputError(
-                    location(file, value.source()),
-                    fmt::format("[tension.lines] key '{}' is not a line number", name));
-            options.line_methods[*number] = method_word(value, name, file);
-        }
+/// Calls `entry(line number, value)` for each key of the table at `key` (`{"3" = ...}`).
+template <class Entry>
+void for_each_line_key(const toml::table& table,
+                       std::string_view key,
+                       std::string_view expects,
+                       const std::filesystem::path& file,
+                       Entry entry) {
+    const auto* node = table.get(key);
+    if (!node) return;
+    const auto* lines = node->as_table();
+    if (!lines)
+        throw InputError(location(file, node->source()),
+                         fmt::format("key '{}' expects a table of line number = {}", key, expects));
+    for (const auto& [name, value] : *lines) {
+        const auto number = line_number_key(name.str());
+        if (!number)
+            throw InputError(
+                location(file, value.source()),
+                fmt::format("[tension.{}] key '{}' is not a line number", key, name.str()));
+        entry(*number, value);
     }
+}
+
+/// [tension]: the method of every line, of some lines their own (`lines = {"3" = "sam"}`), and
+/// the external transfer function files (`external = {"5" = "chain.tf"}`).
+void read_tension(const toml::table& table, CaseFile& c, const std::filesystem::path& file) {
+    refuse_unknown_keys(table, tension_keys, "[tension]", file);
+    auto& options = c.tension_options;
+    if (const auto* node = table.get("method")) options.method = method_word(*node, "method", file);
+    for_each_line_key(table, "lines", "method", file, [&](int line, const toml::node& value) {
+        options.line_methods[line] = method_word(value, std::to_string(line), file);
+    });
+    for_each_line_key(table, "external", "file", file, [&](int line, const toml::node& value) {
+        const auto text = value.value<std::string>();
+        if (!text)
+            throw InputError(location(file, value.source()),
+                             fmt::format("[tension.external] line {} expects a path", line));
+        const std::filesystem::path given(*text);
+        c.transfer_files[line] = {given.is_absolute() ? given : file.parent_path() / given,
+                                  location(file, value.source())};
+    });
 }
 
 void read_motion(const toml::table& table,
@@ -383,13 +410,16 @@ CaseFile read_case_text(std::string_view text, const std::filesystem::path& path
     if (const auto* node = root.get("fixed_force"))
         read_fixed_force(sub_table(*node, "fixed_force", path), c.force_options, path);
     if (const auto* node = root.get("statistics"))
-        read_statistics(sub_table(*node, "statistics", path), c.motion_options, path);
+        read_statistics(
+            sub_table(*node, "statistics", path), c.motion_options, c.tension_options, path);
     if (const auto* node = root.get("motion"))
         read_motion(sub_table(*node, "motion", path), c.motion_options, path);
     if (const auto* node = root.get("tension"))
-        read_tension(sub_table(*node, "tension", path), c.tension_options, path);
+        read_tension(sub_table(*node, "tension", path), c, path);
     c.force_options.dof = DofModel::with_six_dof(c.dof == six_dof);
     c.force_options.gravity = c.constants.gravity;
+    c.tension_options.sam.gravity = c.constants.gravity;
+    c.tension_options.sam.water_density = c.constants.water_density;
     return c;
 }
 

@@ -34,9 +34,11 @@
 //     [tension]                   # optional
 //     method = "quasi-static"     # WF tension: "quasi-static", "sam" or "external"
 //     lines = { "3" = "sam" }     # optional: some lines' own method
+//     external = { "5" = "chain.tf" }  # line transfer function files (Appendix C) by line
 //
 // docs/user/case-file.md describes every key.
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -72,8 +74,17 @@ struct CaseFile {
     /// extreme method) and [motion] (grids, the LF iteration, the response point); the rest at
     /// the response layer's defaults.
     response::MotionOptions motion_options;
-    /// The line tensions: [tension] (the method of every line and of single lines).
+    /// The line tensions: [tension] (the method of every line and of single lines) and the
+    /// extremes of a dynamic WF tension ([statistics] wf_tension_extremes); the external transfer
+    /// functions are read by load_case from `transfer_files`.
     tension::TensionOptions tension_options;
+    /// [tension] external: the line transfer function file (Appendix C) of each line, with where
+    /// its key stood.
+    struct TransferFile {
+        std::filesystem::path path;
+        SourceLocation at;
+    };
+    std::map<int, TransferFile> transfer_files;
     SourceLocation mooring_at, vessel_at, environment_at; ///< where each key stood
 };
 

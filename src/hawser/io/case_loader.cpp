@@ -1,5 +1,10 @@
 #include "hawser/io/case_loader.hpp"
 
+#include <algorithm>
+
+#include <fmt/format.h>
+
+#include "hawser/io/line_transfer_file.hpp"
 #include "hawser/io/mooring_file.hpp"
 #include "hawser/io/vessel_file.hpp"
 
@@ -12,6 +17,17 @@ LoadedCase load_case(const std::filesystem::path& path) {
     if (c.file.vessel)
         c.vessel = read_vessel_file(*c.file.vessel, vessel_file_options(c.file), &c.warnings);
     c.sea_state = read_case_environment(c.file);
+    for (const auto& [line, transfer] : c.file.transfer_files) {
+        const bool known =
+            std::ranges::any_of(c.mooring.lines, [&](const auto& l) { return l.number == line; });
+        if (!known)
+            throw InputError(transfer.at,
+                             fmt::format("[tension.external] names line {}, which the mooring "
+                                         "file does not have",
+                                         line));
+        c.file.tension_options.external_tables[line] =
+            read_line_transfer_file(transfer.path, &c.warnings);
+    }
     return c;
 }
 

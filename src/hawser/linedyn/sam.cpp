@@ -15,6 +15,10 @@ namespace hawser::linedyn {
 
 namespace {
 
+double cube(double x) {
+    return x * x * x;
+}
+
 using line::LineEnds;
 using line::LineSolution;
 using line::ProfilePoint;
@@ -180,9 +184,9 @@ ModalIntegrals modal_integrals(const line::LineModel& model,
         const double mid = 0.5 * (base[i].arc_length + base[i + 1].arc_length);
         const Section& sec = sections[segment_at(model, mid)];
         out.mass += ((sec.mass + sec.added_mass) * pn * pn + sec.mass * pt * pt) * ds;
-        out.drag += (sec.normal_drag * std::pow(std::abs(pn), 3) +
-                     sec.longitudinal_drag * std::pow(std::abs(pt), 3)) *
-                    ds;
+        out.drag +=
+            (sec.normal_drag * cube(std::abs(pn)) + sec.longitudinal_drag * cube(std::abs(pt))) *
+            ds;
     }
     return out;
 }

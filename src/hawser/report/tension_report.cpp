@@ -98,7 +98,21 @@ std::string footer(const TensionResult& r, std::string_view bound) {
             " {} LF: {} based\n",
             bound,
             r.lf_extremes == response::LfExtremeChoice::non_gaussian ? "Non-Rayleigh" : "Rayleigh");
-    if (r.wf) text += fmt::format(" {} WF: Rayleigh based\n", bound);
+    if (r.wf) {
+        const bool dynamic = by_method.contains(TensionMethod::sam);
+        const bool quasi_static = by_method.contains(TensionMethod::quasi_static) ||
+                                  by_method.contains(TensionMethod::external);
+        const std::string_view dynamic_words =
+            r.options.wf_extremes == tension::WfTensionExtremes::non_rayleigh ? "Non-Rayleigh"
+                                                                              : "Rayleigh";
+        if (dynamic && quasi_static)
+            text += fmt::format(" {} WF: {} based (simplified dynamic model), Rayleigh based "
+                                "(the other lines)\n",
+                                bound,
+                                dynamic_words);
+        else
+            text += fmt::format(" {} WF: {} based\n", bound, dynamic ? dynamic_words : "Rayleigh");
+    }
     text += fmt::format(" Maxima: {}\n", statistic_words(r.statistics));
     return text;
 }
@@ -133,6 +147,31 @@ nlohmann::json row_json(const TensionRow& row) {
             {"wf_base", row.wf_base},
             {"wf", statistics_json(row.wf_sdev, row.wf_significant, row.wf_extreme)},
             {"total", row.total}};
+}
+
+nlohmann::json dynamic_json(const linedyn::SamResult& sam, const tension::SamExtreme& extreme) {
+    const auto& c = sam.coefficients;
+    return {{"model", "sam"},
+            {"std", sam.sigma_td},
+            {"std_rate", sam.sigma_td_dot},
+            {"max", extreme.value},
+            {"extremes", std::string(to_string(extreme.method))},
+            {"statistic", std::string(response::to_string(extreme.statistic))},
+            {"cycles", extreme.cycles},
+            {"drag_parameter",
+             extreme.pure_drag ? nlohmann::json("pure_drag") : nlohmann::json(extreme.k)},
+            {"motion_std", sam.sigma_xt},
+            {"line_motion_std", sam.sigma_u},
+            {"line_velocity_std", sam.sigma_u_dot},
+            {"mass", c.mass},
+            {"quadratic_drag", c.drag},
+            {"damping", c.damping},
+            {"geometric_stiffness", c.geometric_stiffness},
+            {"elastic_stiffness", c.elastic_stiffness},
+            {"quasi_static_stiffness", c.quasi_static_stiffness},
+            {"tangent", {c.tangent.x(), c.tangent.y()}},
+            {"iterations", sam.iterations},
+            {"residual", sam.residual}};
 }
 
 nlohmann::json line_json(const LineTension& t) {
@@ -173,6 +212,9 @@ nlohmann::json line_json(const LineTension& t) {
                             {"maximum", row_json(s.max)},
                             {"minimum", row_json(s.min)}});
     j["segments"] = segments;
+    if (t.sam_max && t.dynamic_max)
+        j["dynamic"] = {{"maximum_side", dynamic_json(*t.sam_max, *t.dynamic_max)},
+                        {"minimum_side", dynamic_json(*t.sam_min, *t.dynamic_min)}};
     const auto& q = t.quasi_static;
     j["wf_base_point"] = {{"horizontal_distance", q.max.wf_base.position.x()},
                           {"height_above_anchor", q.max.wf_base.position.y()},
@@ -193,6 +235,10 @@ std::string tension_options_block(const TensionResult& r) {
     text += labelled_value(
         "Duration of short term statistics", r.statistics.duration / units::hour, "h");
     text += labelled_line("Maxima", statistic_words(r.statistics));
+    text += labelled_line("WF tension extremes (dynamic models)",
+                          r.options.wf_extremes == tension::WfTensionExtremes::non_rayleigh
+                              ? "Non-Rayleigh (drag-based peaks, 2.88)"
+                              : "Rayleigh");
     text += labelled_line("LF tension extremes",
                           r.lf_extremes == response::LfExtremeChoice::non_gaussian
                               ? "Non-Rayleigh (Stansberg-type, reconstructed)"
@@ -315,15 +361,17 @@ nlohmann::json tension_json(const TensionResult& r) {
     nlohmann::json methods = nlohmann::json::object();
     for (const auto& [line, method] : r.options.line_methods)
         methods[std::to_string(line)] = std::string(to_string(method));
-    nlohmann::json options = {{"dof", r.dof.six() ? 6 : 3},
-                              {"method", std::string(to_string(r.options.method))},
-                              {"line_methods", methods},
-                              {"duration", r.statistics.duration},
-                              {"extreme", std::string(response::to_string(r.statistics.statistic))},
-                              {"quantile", r.statistics.quantile},
-                              {"lf_extremes", std::string(response::to_string(r.lf_extremes))},
-                              {"lf", r.lf},
-                              {"wf", r.wf}};
+    nlohmann::json options = {
+        {"dof", r.dof.six() ? 6 : 3},
+        {"method", std::string(to_string(r.options.method))},
+        {"line_methods", methods},
+        {"duration", r.statistics.duration},
+        {"extreme", std::string(response::to_string(r.statistics.statistic))},
+        {"quantile", r.statistics.quantile},
+        {"lf_extremes", std::string(response::to_string(r.lf_extremes))},
+        {"wf_tension_extremes", std::string(to_string(r.options.wf_extremes))},
+        {"lf", r.lf},
+        {"wf", r.wf}};
     return {{"lines", lines}, {"options", options}, {"failed_lines", r.failed_lines}};
 }
 

@@ -62,14 +62,20 @@ public:
                                                 const Vec6& weights) const {
         ResponseStatistics r;
         if (wf_) r.wf = wf_response_statistics(*wf_, wf, options_.statistics);
-        if (lf_ && lf_->ok()) {
-            if (const auto c = lf_weights(*lf_, weights)) r.lf = lf_statistics(*c);
-        }
+        r.lf = lf_only(weights);
         if (r.wf && r.lf) {
             r.total_max = combined_wf_lf_extreme(
                 r.wf->position.sigma, r.wf->position.extreme.value, r.lf->sigma, r.lf->max);
         }
         return r;
+    }
+
+    /// The LF statistics alone; absent without a converged LF part or weights on its DOFs.
+    [[nodiscard]] std::optional<LfResponseStatistics> lf_only(const Vec6& weights) const {
+        if (!lf_ || !lf_->ok()) return std::nullopt;
+        const auto c = lf_weights(*lf_, weights);
+        if (!c) return std::nullopt;
+        return lf_statistics(*c);
     }
 
 private:
@@ -157,6 +163,11 @@ ResponseStatistics motion_response_statistics(const MotionResult& motion,
                                               const ResponseDefinition& wf,
                                               const Vec6& weights) {
     return MotionContext(motion.options, motion.wf_data, motion.lf).statistics(wf, weights);
+}
+
+std::optional<LfResponseStatistics> motion_lf_statistics(const MotionResult& motion,
+                                                         const Vec6& weights) {
+    return MotionContext(motion.options, motion.wf_data, motion.lf).lf_only(weights);
 }
 
 ResponseDefinition directed_point_response(const Vec3& point, const Vec3& direction) {

@@ -119,6 +119,11 @@ struct MotionResult {
                                                             const ResponseDefinition& wf,
                                                             const Vec6& weights);
 
+/// The LF statistics alone of the response with motion weights `weights` (as
+/// motion_response_statistics, without computing its WF part); absent without an LF part.
+[[nodiscard]] std::optional<LfResponseStatistics> motion_lf_statistics(const MotionResult& motion,
+                                                                       const Vec6& weights);
+
 /// The WF motion of vessel point `point` (vessel axes) along the unit vector `direction` (vessel
 /// axes): sum_i direction_i H_P,i (wf_motion.hpp's point motion).
 [[nodiscard]] ResponseDefinition directed_point_response(const Vec3& point, const Vec3& direction);

@@ -21,22 +21,33 @@ Vec3 FairleadMotion::vessel_direction(const Vec2& u) const {
     return rotation_.transpose() * global;
 }
 
+template <class Compute>
+OffsetStatistics
+FairleadMotion::cached(std::optional<Cached>& cache, const Vec2& u, Compute compute) const {
+    if (cache && (cache->direction == u || cache->direction == -u)) return cache->statistics;
+    cache = Cached{u, compute()};
+    return cache->statistics;
+}
+
 OffsetStatistics FairleadMotion::lf(const Vec2& u) const {
-    const response::ResponseDefinition along =
-        response::directed_point_response(fairlead_, vessel_direction(u));
-    const response::ResponseStatistics s =
-        response::motion_response_statistics(motion_, {}, along.displacement);
-    if (!s.lf) return {};
-    return {s.lf->sigma, s.lf->significant, s.lf->max};
+    return cached(lf_cache_, u, [&]() -> OffsetStatistics {
+        const response::ResponseDefinition along =
+            response::directed_point_response(fairlead_, vessel_direction(u));
+        const auto s = response::motion_lf_statistics(motion_, along.displacement);
+        if (!s) return {};
+        return {s->sigma, s->significant, s->max};
+    });
 }
 
 OffsetStatistics FairleadMotion::wf(const Vec2& u) const {
     if (!motion_.wf_data) return {};
-    const response::ResponseDefinition along =
-        response::directed_point_response(fairlead_, vessel_direction(u));
-    const response::WfResponseStatistics s =
-        response::wf_response_statistics(*motion_.wf_data, along, motion_.options.statistics);
-    return {s.position.sigma, s.position.significant, s.position.extreme.value};
+    return cached(wf_cache_, u, [&]() -> OffsetStatistics {
+        const response::ResponseDefinition along =
+            response::directed_point_response(fairlead_, vessel_direction(u));
+        const response::WfResponseStatistics s =
+            response::wf_response_statistics(*motion_.wf_data, along, motion_.options.statistics);
+        return {s.position.sigma, s.position.significant, s.position.extreme.value};
+    });
 }
 
 std::vector<double> FairleadMotion::wf_spectrum(const Vec2& u) const {

@@ -5,6 +5,7 @@
 // displacement d = -u_x e - u_z X3 with e the unit horizontal vector fairlead -> anchor and X3
 // down, turned into vessel axes at the mean pose.
 
+#include <optional>
 #include <vector>
 
 #include "hawser/core/vec.hpp"
@@ -13,6 +14,7 @@
 
 namespace hawser::tension {
 
+/// Not thread-safe (it keeps the statistics of the last direction): one per line and thread.
 class FairleadMotion {
 public:
     /// The fairlead `fairlead` (vessel axes) of a line whose anchor lies along the global
@@ -38,10 +40,23 @@ public:
     [[nodiscard]] FairleadOffsets offsets() const;
 
 private:
+    /// Statistics along a direction, kept for the opposite direction too: the offset along -u is
+    /// minus the one along u, with the same standard deviation, significant value and extreme
+    /// (the maximum and minimum sides share them wherever u0 and u1 are the same up to sign, as
+    /// always in 3 DOF).
+    struct Cached {
+        Vec2 direction;
+        OffsetStatistics statistics;
+    };
+    template <class Compute>
+    OffsetStatistics cached(std::optional<Cached>& cache, const Vec2& u, Compute compute) const;
+
     const response::MotionResult& motion_;
     Vec3 fairlead_;
     Vec2 towards_anchor_;
     Mat3 rotation_;
+    mutable std::optional<Cached> lf_cache_;
+    mutable std::optional<Cached> wf_cache_;
 };
 
 } // namespace hawser::tension

@@ -82,14 +82,130 @@ void fill_anchor_load(AnchorLoad& a, const line::LineSolution& at_max) {
     a.uplift = at_max.length_on_seabed <= 0.0 && at_max.anchor_vertical > 0.0;
 }
 
-LineTension quasi_static_line(const mooring::LineState& state,
-                              const mooring::LineForce& force,
-                              const response::MotionResult& motion,
-                              const mooring::PositioningOptions& positioning,
-                              TensionMethod method) {
+/// The WF part of a row replaced by a dynamic tension about the same base: standard deviation
+/// sigma_TD, significant 2 sigma_TD, extreme T_Dmax, the same along the line (2.6.3.1.1); `sign`
+/// -1 on the minimum side.
+void add_dynamic(TensionRow& row, double sigma, double extreme, int sign) {
+    row.wf_sdev = sign * sigma;
+    row.wf_significant = sign * 2.0 * sigma;
+    row.wf_extreme = sign * extreme;
+    row.total = std::max(0.0, row.wf_base + row.wf_extreme);
+}
+
+/// The rows of one side with the dynamic tension of standard deviation `sigma` and largest value
+/// `extreme` in place of the quasi-static WF part: at the fairlead, the anchor and every segment.
+void apply_dynamic(LineTension& t, int sign, double sigma, SamExtreme extreme) {
+    const double value = extreme.value;
+    const bool max_side = sign > 0;
+    add_dynamic(max_side ? t.max : t.min, sigma, value, sign);
+    add_dynamic(max_side ? t.anchor.max : t.anchor.min, sigma, value, sign);
+    for (auto& s : t.segments)
+        add_dynamic(max_side ? s.max : s.min, sigma, value, sign);
+    (max_side ? t.dynamic_max : t.dynamic_min) = std::move(extreme);
+}
+
+/// The dynamic tension of one side of line `t` by SAM about that side's WF base: the fairlead's
+/// WF motion along the line's top tangent there. False (the line's status set) when the model
+/// fails.
+bool sam_side(LineTension& t,
+              const QuasiStaticSide& side,
+              const line::LineCharacteristic& characteristic,
+              const mooring::LineState& state,
+              const FairleadMotion& fairlead,
+              const TensionOptions& options,
+              const response::StatisticalParameters& statistics,
+              const mooring::PositioningOptions& positioning) {
+    const line::LineSolution& base = side.wf_base.solution;
+    const Vec2 tangent = Vec2(base.fairlead_horizontal, base.fairlead_vertical).normalized();
+    const std::vector<double> spectrum = fairlead.wf_spectrum(tangent);
+    const double anchor_depth =
+        state.anchor_depth.value_or(state.fairlead.z() + base.vertical_span);
+    const line::LineEnds ends{
+        side.wf_base.position.x(), anchor_depth - side.wf_base.position.y(), anchor_depth};
+    linedyn::SamResult sam = linedyn::sam_dynamic_tension(characteristic,
+                                                          state.model,
+                                                          ends,
+                                                          fairlead.wf_omega(),
+                                                          spectrum,
+                                                          options.sam,
+                                                          positioning.catenary);
+    const bool max_side = side.sign > 0;
+    if (!sam.ok()) {
+        t.status = sam.status;
+        t.message =
+            fmt::format("line {}: the simplified dynamic model at the {} side's WF base: {}",
+                        t.line,
+                        max_side ? "maximum" : "minimum",
+                        sam.message);
+        (max_side ? t.sam_max : t.sam_min) = std::move(sam);
+        return false;
+    }
+    SamExtreme extreme = sam_extreme_tension(sam, options.wf_extremes, statistics);
+    if (!extreme.message.empty()) t.warnings.push_back(extreme.message);
+    if (extreme.pure_drag && extreme.method == WfTensionExtremes::non_rayleigh && max_side)
+        t.warnings.push_back(fmt::format(
+            "the drag-based WF tension extreme is at its pure-drag limit ((2.87) leaves no "
+            "variance to the inertia and stiffness part): {:.2f} standard deviations, which "
+            "time-domain simulations of (2.84) find conservative (docs/theory/line-dynamics.md); "
+            "[statistics] wf_tension_extremes = \"rayleigh\" gives the Rayleigh extreme",
+            extreme.value / sam.sigma_td));
+    if (sam.coefficients.stiffness_limited)
+        t.warnings.push_back(fmt::format(
+            "the line's quasi-static stiffness along its top reaches its elastic stiffness: kG "
+            "held at {:g} kE",
+            options.sam.max_stiffness_ratio));
+    apply_dynamic(t, side.sign, sam.sigma_td, extreme);
+    (max_side ? t.sam_max : t.sam_min) = std::move(sam);
+    return true;
+}
+
+/// The dynamic tension of one side of line `t` from its external transfer function (Appendix C)
+/// about that side's WF base: the table entered at the base's tension, the motion's standard
+/// deviation and the water depth at the anchor; Rayleigh extremes (the table gives no drag).
+void external_side(LineTension& t,
+                   const QuasiStaticSide& side,
+                   const linedyn::LineTransferTable& table,
+                   const mooring::LineState& state,
+                   const FairleadMotion& fairlead,
+                   const response::StatisticalParameters& statistics) {
+    const line::LineSolution& base = side.wf_base.solution;
+    const Vec2 tangent = Vec2(base.fairlead_horizontal, base.fairlead_vertical).normalized();
+    const double depth = state.anchor_depth.value_or(state.fairlead.z() + base.vertical_span);
+    linedyn::WfTensionStatistics stats = linedyn::wf_tension_statistics(
+        table, fairlead.wf_omega(), fairlead.wf_spectrum(tangent), base.fairlead_tension, depth);
+    for (const auto& w : stats.warnings)
+        t.warnings.push_back(w);
+    SamExtreme extreme = sam_extreme_tension(stats.sigma_tension,
+                                             stats.sigma_tension_rate,
+                                             0.0,
+                                             0.0,
+                                             WfTensionExtremes::rayleigh,
+                                             statistics);
+    if (!extreme.message.empty()) t.warnings.push_back(extreme.message);
+    apply_dynamic(t, side.sign, stats.sigma_tension, extreme);
+    (side.sign > 0 ? t.external_max : t.external_min) = std::move(stats);
+}
+
+/// The anchor's load at the maximum with a dynamic tension T_D on top of the base: T_D acts
+/// along the line at the anchor (along the seabed where the anchor carries no static tension).
+void fill_dynamic_anchor_load(AnchorLoad& a, const line::LineSolution& base, double dynamic) {
+    const double T = base.anchor_tension;
+    const double cos_a = T > 0.0 ? base.anchor_horizontal / T : 1.0;
+    const double sin_a = T > 0.0 ? base.anchor_vertical / T : 0.0;
+    a.max_horizontal = base.anchor_horizontal + dynamic * cos_a;
+    a.max_vertical = base.anchor_vertical + dynamic * sin_a;
+    a.uplift = base.length_on_seabed <= 0.0 && a.max_vertical > 0.0;
+}
+
+LineTension line_tension(const mooring::LineState& state,
+                         const line::LineCharacteristic* characteristic,
+                         const mooring::LineForce& force,
+                         const response::MotionResult& motion,
+                         const mooring::PositioningOptions& positioning,
+                         const TensionOptions& options) {
     LineTension t;
     t.line = state.number;
-    t.method = method;
+    t.method = options.method_of(state.number);
     t.breaking_strength = state.breaking_strength;
     const Vec2 towards_anchor(std::cos(force.azimuth), std::sin(force.azimuth));
     const FairleadMotion fairlead(motion, state.fairlead_local, towards_anchor);
@@ -115,13 +231,56 @@ LineTension quasi_static_line(const mooring::LineState& state,
             s.min = quasi_static_row(q.mean, q.min, segment_tension, k);
         }
     }
+    t.message = "quasi-static";
+    if (t.method == TensionMethod::sam && motion.wf_data) {
+        if (!characteristic || state.is_table()) {
+            t.not_applicable = "the simplified dynamic model needs the line's make-up; line " +
+                               std::to_string(t.line) + " has a direct characteristic table";
+        } else {
+            t.not_applicable = linedyn::sam_not_applicable(*characteristic);
+        }
+        if (!t.not_applicable) {
+            const auto& statistics = motion.options.statistics;
+            if (!sam_side(
+                    t, q.max, *characteristic, state, fairlead, options, statistics, positioning) ||
+                !sam_side(
+                    t, q.min, *characteristic, state, fairlead, options, statistics, positioning))
+                return t;
+            fill_dynamic_anchor_load(t.anchor, q.max.wf_base.solution, t.dynamic_max->value);
+            t.message = fmt::format("simplified dynamic model ({} extremes)",
+                                    to_string(options.wf_extremes));
+        }
+    } else if (t.method == TensionMethod::external && motion.wf_data) {
+        const auto table = options.external_tables.find(t.line);
+        if (table == options.external_tables.end()) {
+            t.not_applicable =
+                "no external transfer function is given for line " + std::to_string(t.line);
+        } else {
+            const auto& statistics = motion.options.statistics;
+            external_side(t, q.max, table->second, state, fairlead, statistics);
+            external_side(t, q.min, table->second, state, fairlead, statistics);
+            fill_dynamic_anchor_load(t.anchor, q.max.wf_base.solution, t.dynamic_max->value);
+            t.message = "external transfer function (" + table->second.file + ")";
+        }
+    }
     t.slack = t.min.total <= 0.0 || q.min.wf_extreme.solution.regime == line::LineRegime::slack;
     fill_safety_factors(t);
-    t.message = "quasi-static";
     return t;
 }
 
+const line::LineCharacteristic*
+find_characteristic(std::span<const line::LineCharacteristic> characteristics, int number) {
+    for (const auto& c : characteristics)
+        if (c.number == number) return &c;
+    return nullptr;
+}
+
 } // namespace
+
+TensionMethod TensionOptions::method_of(int number) const {
+    const auto own = line_methods.find(number);
+    return own == line_methods.end() ? method : own->second;
+}
 
 std::string_view to_string(TensionMethod method) noexcept {
     switch (method) {
@@ -143,6 +302,7 @@ std::optional<TensionMethod> tension_method(std::string_view name) noexcept {
 }
 
 TensionResult line_tensions(const mooring::PositioningSystem& system,
+                            std::span<const line::LineCharacteristic> characteristics,
                             const response::MotionResult& motion,
                             const TensionOptions& options) {
     TensionResult result;
@@ -157,9 +317,7 @@ TensionResult line_tensions(const mooring::PositioningSystem& system,
     for (std::size_t i = 0; i < system.lines.size(); ++i) {
         const mooring::LineState& state = system.lines[i];
         if (!state.intact) continue;
-        const auto own = options.line_methods.find(state.number);
-        const TensionMethod method =
-            own == options.line_methods.end() ? options.method : own->second;
+        const TensionMethod method = options.method_of(state.number);
         const mooring::LineForce& force = mean.lines[i];
         if (!force.solution.ok()) {
             LineTension& t = result.lines.emplace_back();
@@ -172,7 +330,12 @@ TensionResult line_tensions(const mooring::PositioningSystem& system,
             ++result.failed_lines;
             continue;
         }
-        LineTension t = quasi_static_line(state, force, motion, system.positioning, method);
+        LineTension t = line_tension(state,
+                                     find_characteristic(characteristics, state.characteristic),
+                                     force,
+                                     motion,
+                                     system.positioning,
+                                     options);
         if (!t.ok()) ++result.failed_lines;
         result.lines.push_back(std::move(t));
     }

@@ -9,15 +9,20 @@
 
 #include <map>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "hawser/core/dof.hpp"
 #include "hawser/core/solve_status.hpp"
+#include "hawser/line/line_type.hpp"
+#include "hawser/linedyn/sam.hpp"
+#include "hawser/linedyn/transfer_table.hpp"
 #include "hawser/mooring/static_equilibrium.hpp"
 #include "hawser/response/motion.hpp"
 #include "hawser/tension/quasi_static.hpp"
+#include "hawser/tension/sam_extreme.hpp"
 
 namespace hawser::tension {
 
@@ -35,6 +40,15 @@ enum class TensionMethod {
 struct TensionOptions {
     TensionMethod method = TensionMethod::quasi_static; ///< every line without its own below
     std::map<int, TensionMethod> line_methods;          ///< by line number
+    /// The extremes of a dynamic WF tension (manual 3.4.3.7 item 3, MIMOSA's default
+    /// non-Rayleigh); the quasi-static WF tension is always Rayleigh's.
+    WfTensionExtremes wf_extremes = WfTensionExtremes::non_rayleigh;
+    linedyn::SamOptions sam; ///< water density, gravity, added mass, the fixed point
+    /// The external motion-to-tension transfer functions (Appendix C) by line number: what the
+    /// method external uses.
+    std::map<int, linedyn::LineTransferTable> external_tables;
+    /// The method of line `number`.
+    [[nodiscard]] TensionMethod method_of(int number) const;
 };
 
 /// One place's tension as the tables print it (dialogue.md 8.2-8.5). On the minimum side the
@@ -91,6 +105,17 @@ struct LineTension {
     int min_safety_segment = 0;
     bool slack = false; ///< the minimum total reaches zero or the line hangs slack there
     QuasiStaticTension quasi_static; ///< the positions and solutions of (2.70)-(2.75)
+    /// The dynamic model at the maximum side's and at the minimum side's WF base (method sam,
+    /// where it applies).
+    std::optional<linedyn::SamResult> sam_max;
+    std::optional<linedyn::SamResult> sam_min;
+    /// The external transfer function's statistics at each side's WF base (method external).
+    std::optional<linedyn::WfTensionStatistics> external_max;
+    std::optional<linedyn::WfTensionStatistics> external_min;
+    /// The largest dynamic tension of each side (its method, statistic, cycles, drag parameter;
+    /// Rayleigh for an external transfer function, which gives no drag).
+    std::optional<SamExtreme> dynamic_max;
+    std::optional<SamExtreme> dynamic_min;
     SolveStatus status = SolveStatus::converged;
     std::string message;
     std::vector<std::string> warnings;
@@ -111,9 +136,11 @@ struct TensionResult {
 };
 
 /// The tensions of every intact line of `system` in the motion `motion` about its mean pose (the
-/// equilibrium). A line that does not solve at one of its positions is kept with its status; the
-/// others are still computed.
+/// equilibrium); `characteristics` are the mooring system's (their make-up: drag, diameter, mass
+/// for the dynamic models). A line that does not solve at one of its positions, or whose dynamic
+/// model fails, is kept with its status; the others are still computed.
 [[nodiscard]] TensionResult line_tensions(const mooring::PositioningSystem& system,
+                                          std::span<const line::LineCharacteristic> characteristics,
                                           const response::MotionResult& motion,
                                           const TensionOptions& options = {});
 

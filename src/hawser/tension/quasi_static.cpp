@@ -115,10 +115,18 @@ TensionSample LinePlane::sample(const Vec2& r) const {
     return s;
 }
 
+TensionSample LinePlane::mean_sample() const {
+    TensionSample s;
+    s.position = mean_position_;
+    s.solution = state_.solution;
+    if (s.solution.ok()) s.gradient = tension_gradient(s.solution, vertical_);
+    return s;
+}
+
 QuasiStaticTension quasi_static_tension(const LinePlane& plane, const FairleadOffsets& offsets) {
     QuasiStaticTension result;
     result.line = plane.state().number;
-    result.mean = plane.sample(plane.mean_position());
+    result.mean = plane.mean_sample();
     if (!result.mean.solution.ok()) {
         result.status = result.mean.solution.status;
         result.message = fmt::format("line {}: the line does not solve at its mean position: {}",

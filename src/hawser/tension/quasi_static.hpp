@@ -91,6 +91,8 @@ public:
 
     /// The line solved with its fairlead at r = (x, z); its status when the solve failed.
     [[nodiscard]] TensionSample sample(const Vec2& r) const;
+    /// The sample at the mean position: the mean solution itself.
+    [[nodiscard]] TensionSample mean_sample() const;
     [[nodiscard]] const Vec2& mean_position() const noexcept { return mean_position_; }
     [[nodiscard]] bool vertical() const noexcept { return vertical_; }
     [[nodiscard]] const mooring::LineState& state() const noexcept { return state_; }

@@ -1,0 +1,60 @@
+// Timings of the line tensions of the example case on top of its motion analysis
+// (docs/performance.md): examples/semi-400m in its 100-year storm, 3-DOF, every one of the 12
+// lines quasi-statically (15 line solves each), and with the simplified dynamic model where it
+// applies (7 lines, SAM at both sides' WF base; the others quasi-static).
+
+#include <filesystem>
+
+#include <benchmark/benchmark.h>
+
+#include "hawser/io/case_loader.hpp"
+#include "hawser/mooring/static_equilibrium.hpp"
+#include "hawser/response/motion.hpp"
+#include "hawser/tension/line_tension.hpp"
+
+namespace {
+
+using namespace hawser;
+
+struct Example {
+    io::LoadedCase parts;
+    mooring::PositioningSystem system;
+    response::MotionResult motion;
+};
+
+const Example& example() {
+    static const Example e = [] {
+        Example x;
+        x.parts = io::load_case(std::filesystem::path(HAWSER_SOURCE_DIR) / "examples" /
+                                "semi-400m" / "case.toml");
+        x.system = mooring::make_positioning_system(
+            x.parts.mooring, &*x.parts.vessel, x.parts.file.force_options);
+        const mooring::SeaStateLoads loads(x.system, x.parts.sea_state);
+        const Vec6 pose = mooring::find_equilibrium(x.system, loads).solution.pose;
+        x.motion = response::motion_analysis(x.system, loads, *x.parts.vessel, pose);
+        return x;
+    }();
+    return e;
+}
+
+void tensions(benchmark::State& state, tension::TensionMethod method) {
+    const Example& e = example();
+    tension::TensionOptions options = e.parts.file.tension_options;
+    options.method = method;
+    for (auto _ : state) {
+        const auto r =
+            tension::line_tensions(e.system, e.parts.mooring.characteristics, e.motion, options);
+        benchmark::DoNotOptimize(r.lines.data());
+    }
+}
+
+void BM_TensionsQuasiStatic12Lines(benchmark::State& state) {
+    tensions(state, tension::TensionMethod::quasi_static);
+}
+void BM_TensionsSam12Lines(benchmark::State& state) {
+    tensions(state, tension::TensionMethod::sam);
+}
+BENCHMARK(BM_TensionsQuasiStatic12Lines)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_TensionsSam12Lines)->Unit(benchmark::kMicrosecond);
+
+} // namespace
