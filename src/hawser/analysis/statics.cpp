@@ -1,5 +1,7 @@
 #include "hawser/analysis/statics.hpp"
 
+#include <algorithm>
+
 #include <fmt/format.h>
 
 namespace hawser::analysis {
@@ -178,6 +180,46 @@ MoveAnalysis move(const Case& c, const MoveRequest& request) {
     return move(c, c.loads(), request);
 }
 
+namespace {
+
+/// 3.7.10: the largest tension of the run with the significant WF and LF motion about the pose
+/// of that maximum, the system as the run left it (its broken lines broken).
+std::optional<tension::TransientTensionMaximum>
+transient_tension_maximum(const Case& c,
+                          const mooring::SeaStateLoads& loads,
+                          const mooring::PositioningSystem& system,
+                          const TransientAnalysis& r) {
+    const mooring::TransientResult& t = r.transient;
+    const auto step = std::ranges::find(t.time, t.max_tension.time);
+    if (t.max_tension.line == 0 || step == t.time.end()) return std::nullopt;
+    const Vec6& pose = t.pose[static_cast<std::size_t>(step - t.time.begin())];
+    mooring::PositioningSystem damaged = system;
+    damaged.lines = t.lines;
+    response::MotionOptions options = c.file().motion_options;
+    options.wf = c.vessel()->motion.has_value();
+    options.fairleads = false;
+    const response::MotionResult motion =
+        response::motion_analysis(damaged, loads, *c.vessel(), pose, options);
+    const mooring::MooringForce force =
+        mooring::mooring_force(damaged.lines, pose, damaged.positioning);
+    for (std::size_t i = 0; i < damaged.lines.size(); ++i) {
+        if (damaged.lines[i].number != t.max_tension.line) continue;
+        tension::TransientTensionMaximum m = tension::transient_tension_maximum(
+            damaged.lines[i], force.lines[i], t.max_tension.time, motion, damaged.positioning);
+        if (m.ok() && motion.lf && !motion.lf->ok()) {
+            m.status = motion.lf->status;
+            m.message = fmt::format("the LF analysis about the pose of the maximum did not "
+                                    "converge ({}): {}",
+                                    to_string(motion.lf->status),
+                                    motion.lf->message);
+        }
+        return m;
+    }
+    return std::nullopt;
+}
+
+} // namespace
+
 TransientAnalysis
 transient(const Case& c, const mooring::SeaStateLoads& loads, const TransientRequest& request) {
     const vessel::Vessel& vessel = require_vessel(c, "the transient motion (its mass)");
@@ -203,6 +245,8 @@ transient(const Case& c, const mooring::SeaStateLoads& loads, const TransientReq
     const auto placed =
         mooring::place_lines(r.transient.lines, r.transient.final_pose, system->positioning);
     r.final_system = mooring::mooring_system_at(c.mooring(), placed, r.transient.final_pose);
+    if (request.tension_with_motion)
+        r.tension_maximum = transient_tension_maximum(c, loads, *system, r);
     return r;
 }
 

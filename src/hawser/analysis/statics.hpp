@@ -13,6 +13,7 @@
 #include "hawser/mooring/moves.hpp"
 #include "hawser/mooring/static_equilibrium.hpp"
 #include "hawser/mooring/transient.hpp"
+#include "hawser/tension/transient_tension.hpp"
 
 namespace hawser::analysis {
 
@@ -124,6 +125,10 @@ move(const Case& c, const mooring::SeaStateLoads& loads, const MoveRequest& requ
 struct TransientRequest {
     SystemVariant system;                ///< lines broken before the transient starts
     mooring::TransientOptions transient; ///< the lines that break at t = 0, steps, the point
+    /// Also the maximum tension with the significant WF and LF motion added (3.7.10): the motion
+    /// about the pose of the maximum, the LF model linearised there (the case file's motion
+    /// options). Needs the vessel's RAOs for the WF part.
+    bool tension_with_motion = true;
 };
 
 struct TransientAnalysis : AnalysisStatus {
@@ -133,6 +138,9 @@ struct TransientAnalysis : AnalysisStatus {
     /// The mooring file of the last position, lines placed there, broken ones INTACT = 0 (the
     /// vessel remains in its last position, 3.7.10); none when the equilibrium failed.
     std::optional<mooring::MooringSystem> final_system;
+    /// The maximum tension with the significant motions (when asked and the run has a maximum);
+    /// a failure of its motion or line solves is its own status, not the transient's.
+    std::optional<tension::TransientTensionMaximum> tension_maximum;
 };
 
 /// The transient motion after options.broken_lines break with the vessel at rest in its intact

@@ -160,12 +160,19 @@ int run_transient(const CaseArgs& args) {
         std::cerr << report::equilibrium_not_found(r.intact);
         return 1;
     }
-    if (args.json)
-        std::cout << report::dump(report::transient_json(r.transient, o));
-    else if (args.csv)
+    if (args.json) {
+        nlohmann::json j = report::transient_json(r.transient, o);
+        j["max_tension_with_motion"] = r.tension_maximum
+                                           ? report::transient_tension_json(*r.tension_maximum)
+                                           : nlohmann::json();
+        std::cout << report::dump(j);
+    } else if (args.csv) {
         std::cout << report::transient_csv(r.transient);
-    else
+    } else {
         std::cout << report::transient_report(r.transient, o);
+        if (r.tension_maximum)
+            std::cout << "\n" << report::transient_tension_block(*r.tension_maximum);
+    }
     if (!args.keep_final.empty() && r.final_system) {
         // The vessel remains in its last position (manual 3.7.10): the mooring file the next
         // analysis reads, with the lines placed there and the broken ones INTACT = 0.

@@ -128,6 +128,25 @@ std::string failed_row(const LineTension& t) {
     return fmt::format("{:4d}   ** no tension: {} **\n", t.line, t.message);
 }
 
+/// The rows of the top-tension table of the maximum (or the minimum): a failed line says why, a
+/// line whose method does not apply says so before its quasi-static row.
+std::string top_tension_rows(const TensionResult& r, bool maximum) {
+    std::string text;
+    for (const auto& t : r.lines) {
+        if (!t.ok()) {
+            text += failed_row(t);
+            continue;
+        }
+        if (t.not_applicable) text += not_applicable_row(t);
+        text += fmt::format("{:4d}{}{}{:5d}\n",
+                            t.line,
+                            row_columns(maximum ? t.max : t.min),
+                            safety(maximum ? t.least_segment_safety_factor : t.min_safety_factor),
+                            maximum ? t.least_segment : t.min_safety_segment);
+    }
+    return text;
+}
+
 const LineTension* most_loaded(const TensionResult& r) {
     const LineTension* most = nullptr;
     for (const auto& t : r.lines) {
@@ -250,19 +269,7 @@ std::string max_line_tension_table(const TensionResult& r) {
     std::string text = title_block("MAXIMUM LINE TENSIONS. " + motion_title(r));
     text += " Line ----------------- Top tension (kN) ----------------------- Safety Segm.\n";
     text += " No.   Static   StD LF   Max LF  WF Base   StD WF   Max WF  Max Tot  factor  No.\n";
-    for (const auto& t : r.lines) {
-        if (!t.ok()) {
-            text += failed_row(t);
-            continue;
-        }
-        if (t.not_applicable) text += not_applicable_row(t);
-        text += fmt::format("{:4d}{}{}{:5d}\n",
-                            t.line,
-                            row_columns(t.max),
-                            safety(t.least_segment_safety_factor),
-                            t.least_segment);
-    }
-    return text + footer(r, "Max") + "\n";
+    return text + top_tension_rows(r, true) + footer(r, "Max") + "\n";
 }
 
 std::string max_segment_tension_table(const TensionResult& r) {
@@ -289,7 +296,7 @@ std::string max_anchor_load_table(const TensionResult& r) {
     text += " Line No.   Static   StD LF   Max LF  WF Base   StD WF   Max WF  Max Tot  Horiz.  "
             "Vert. Uplift\n";
     for (const auto& t : r.lines) {
-        if (!t.ok() || t.not_applicable) continue;
+        if (!t.ok()) continue; // a line whose method does not apply: its quasi-static load
         text += fmt::format("{:8d}{}{}{} {}\n",
                             t.line,
                             row_columns(t.anchor.max),
@@ -304,20 +311,10 @@ std::string min_line_tension_table(const TensionResult& r) {
     std::string text = title_block("MINIMUM LINE TENSIONS. " + motion_title(r));
     text += " Line ----------------- Top tension (kN) ----------------------- Safety Segm.\n";
     text += " No.   Static   StD LF   Min LF  WF Base   StD WF   Min WF  Min Tot  factor  No.\n";
+    text += top_tension_rows(r, false);
     std::vector<int> slack;
-    for (const auto& t : r.lines) {
-        if (!t.ok()) {
-            text += failed_row(t);
-            continue;
-        }
-        if (t.not_applicable) text += not_applicable_row(t);
-        text += fmt::format("{:4d}{}{}{:5d}\n",
-                            t.line,
-                            row_columns(t.min),
-                            safety(t.min_safety_factor),
-                            t.min_safety_segment);
-        if (t.slack) slack.push_back(t.line);
-    }
+    for (const auto& t : r.lines)
+        if (t.ok() && t.slack) slack.push_back(t.line);
     text += footer(r, "Min");
     if (!slack.empty())
         text += fmt::format(" WARNING: line(s) {} may go slack (minimum tension zero)\n",

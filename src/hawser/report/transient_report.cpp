@@ -7,6 +7,7 @@
 
 #include "hawser/core/units.hpp"
 #include "hawser/report/json.hpp"
+#include "hawser/report/tables.hpp"
 
 namespace hawser::report {
 
@@ -30,6 +31,45 @@ nlohmann::json time_extreme_json(const mooring::TransientExtreme& e) {
 }
 
 } // namespace
+
+std::string transient_tension_block(const tension::TransientTensionMaximum& m) {
+    std::string text = " MAXIMUM TENSION DURING TRANSIENT MOTION\n";
+    text += " " + std::string(39, '-') + "\n";
+    if (!m.ok()) return text + fmt::format(" ** not computed: {} **\n", m.message);
+    const auto pair = [&](std::string_view label, const tension::TransientTensionValue& v) {
+        return labelled_value(label, v.tension / units::kN, "kN") +
+               labelled_line("Corresponding safety factor",
+                             v.safety_factor ? fixed(*v.safety_factor, 8, 2) : "       -");
+    };
+    text += labelled_line(fmt::format("Line No. {:3d} at time", m.line),
+                          fmt::format("{:8.1f} s", m.time));
+    text += pair("Max. static tension", m.quasi_static) + "\n";
+    text += pair("Max. tension incl. sign. WF motion", m.with_wf) + "\n";
+    text += pair("Max. tension incl. sign. LF motion", m.with_lf) + "\n";
+    text += pair("Max. tension incl. sign. LF and WF motion", m.with_lf_and_wf);
+    text += fmt::format(" (significant offsets along the line: WF {:.2f} m, LF {:.2f} m)\n",
+                        m.wf_offset,
+                        m.lf_offset);
+    return text;
+}
+
+nlohmann::json transient_tension_json(const tension::TransientTensionMaximum& m) {
+    const auto value = [](const tension::TransientTensionValue& v) {
+        return nlohmann::json{{"tension", v.tension},
+                              {"safety_factor", optional_json(v.safety_factor)}};
+    };
+    return {{"line", m.line},
+            {"time", m.time},
+            {"quasi_static", value(m.quasi_static)},
+            {"with_wf", value(m.with_wf)},
+            {"with_lf", value(m.with_lf)},
+            {"with_lf_and_wf", value(m.with_lf_and_wf)},
+            {"wf_offset", m.wf_offset},
+            {"lf_offset", m.lf_offset},
+            {"breaking_strength", m.breaking_strength},
+            {"status", std::string(to_string(m.status))},
+            {"message", m.message}};
+}
 
 std::string point_motion_block(const Vec3& point, const mooring::PointMotionSummary& m) {
     const Vec3& f = m.fixed_point;

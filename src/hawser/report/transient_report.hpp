@@ -13,6 +13,7 @@
 
 #include "hawser/core/vec.hpp"
 #include "hawser/mooring/transient.hpp"
+#include "hawser/tension/transient_tension.hpp"
 
 namespace hawser::report {
 
@@ -40,6 +41,15 @@ namespace hawser::report {
 /// rad, s), global axes but the point.
 [[nodiscard]] nlohmann::json transient_json(const mooring::TransientResult& result,
                                             const mooring::TransientOptions& options);
+
+/// MAXIMUM TENSION DURING TRANSIENT MOTION (dialogue.md 8.6, manual 3.7.10): the largest
+/// quasi-static tension and its time, and the same with the significant WF, LF and LF + WF motion
+/// added, each with its safety factor; or why it could not be computed.
+[[nodiscard]] std::string transient_tension_block(const tension::TransientTensionMaximum& maximum);
+/// {"line", "time", "quasi_static", "with_wf", "with_lf", "with_lf_and_wf" (each {"tension",
+/// "safety_factor"}), "wf_offset", "lf_offset", "breaking_strength", "status", "message"}; SI.
+[[nodiscard]] nlohmann::json
+transient_tension_json(const tension::TransientTensionMaximum& maximum);
 
 /// "vessel kept at its last position (X1 m N, X2 m E, heading deg): <file>" (for stderr).
 [[nodiscard]] std::string final_position_note(const Vec6& pose, std::string_view file);
