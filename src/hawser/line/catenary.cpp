@@ -32,7 +32,9 @@ Elasticity Elasticity::linear(double EA) {
 
 Elasticity Elasticity::from_stress_strain(const std::vector<StressStrainPoint>& points,
                                           double area) {
-    if (points.size() < 2) throw std::invalid_argument("a stress-strain curve needs two points");
+    if (points.size() < 2)
+        throw invalid_value("Elasticity::from_stress_strain(points)",
+                            "a stress-strain curve needs two points");
     std::vector<std::pair<double, double>> curve; // (tension, strain)
     if (points.front().stress > 0.0) curve.emplace_back(0.0, 0.0);
     for (const auto& p : points)
@@ -42,7 +44,8 @@ Elasticity Elasticity::from_stress_strain(const std::vector<StressStrainPoint>& 
         const auto [t0, e0] = curve[j];
         const auto [t1, e1] = curve[j + 1];
         if (!(t1 > t0) || !(e1 > e0))
-            throw std::invalid_argument(
+            throw invalid_value(
+                "Elasticity::from_stress_strain(points)",
                 fmt::format("stress and strain must increase along the curve (point {})", j + 1));
         const double slope = (e1 - e0) / (t1 - t0);
         e.pieces_.push_back({t0, slope, e0 - slope * t0});
@@ -108,9 +111,8 @@ LineModel make_line_model(const LineCharacteristic& characteristic, std::span<co
             seg.elasticity = s.is_nonlinear() ? Elasticity::from_stress_strain(s.stress_strain,
                                                                                s.effective_area())
                                               : Elasticity::linear(s.axial_stiffness());
-        } catch (const std::invalid_argument& e) {
-            throw InputError(
-                s.at, fmt::format("line characteristic {}: {}", characteristic.number, e.what()));
+        } catch (const InputError& e) {
+            throw located(e, s.at, fmt::format("line characteristic {}", characteristic.number));
         }
         if (s.buoy > 0) {
             const auto it = std::find_if(

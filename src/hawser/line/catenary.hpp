@@ -36,8 +36,9 @@ public:
     /// strain = T / EA.
     static Elasticity linear(double EA);
     /// From stress–strain points (stress on the effective area `area`); a curve that does not start
-    /// at zero stress is joined to the origin. Throws std::invalid_argument on a curve whose
-    /// stress or strain does not increase.
+    /// at zero stress is joined to the origin. Throws InputError at
+    /// "Elasticity::from_stress_strain(points)" for fewer than two points or a curve whose stress
+    /// or strain does not increase.
     static Elasticity from_stress_strain(const std::vector<StressStrainPoint>& points, double area);
 
     [[nodiscard]] double strain(double tension) const;            ///< [-]

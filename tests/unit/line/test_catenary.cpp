@@ -7,6 +7,7 @@
 #include "hawser/line/catenary.hpp"
 
 #include "support/close.hpp"
+#include "support/input_error.hpp"
 
 namespace hawser::line {
 namespace {
@@ -57,6 +58,22 @@ Span grounded_closed_form(double L, double w, double EA, double H, double V) {
 constexpr double chain_w = 1.35e3;    // 84 mm studless chain in water [N/m]
 constexpr double chain_EA = 6.0e8;    // [N]
 constexpr double inextensible = 1e15; // EA making stretch negligible [N]
+
+TEST(Elasticity, ABadStressStrainCurveIsAnInputErrorAtItsParameter) {
+    constexpr double area = 0.01; // [m^2]
+    EXPECT_TRUE(test::throws_input_error(
+        [] {
+            (void)Elasticity::from_stress_strain({{1e8, 0.001}}, area);
+        },
+        "Elasticity::from_stress_strain(points)",
+        "two points"));
+    EXPECT_TRUE(test::throws_input_error(
+        [] {
+            (void)Elasticity::from_stress_strain({{1e8, 0.002}, {2e8, 0.001}}, area);
+        },
+        "Elasticity::from_stress_strain(points)",
+        "must increase"));
+}
 
 TEST(Catenary, FullySuspendedElasticMatchesClosedForm) {
     const double L = 1200, H = 8.0e5, V = 2.0e6;
