@@ -143,8 +143,9 @@ assert dynamic and all(t["dynamic"]["maximum_side"]["std"] > 0 for t in dynamic)
 assert all(t["not_applicable"] for t in sam["lines"] if not t.get("dynamic")), sam["lines"]
 tension6 = json.load(open(f"{out}/tension-6dof.json"))
 assert all(t["status"] == "converged" for t in tension6["lines"]), tension6["lines"]
-# The storm's tension tables, without the per-segment one (it is in tension.txt).
+print(f"hawser: {len(lines)} lines solved; sea Hm0 {waves['Hm0']:.2f} m, Tz {waves['Tz']:.2f} s; outputs in {out}/")
+# Last, the storm's tension tables (the per-segment one is in tension.txt) and the most loaded
+# line.
 tables = re.split(r"(?m)^(?= \* )", open(f"{out}/tension.txt").read())
 print("".join(t for t in tables if " Line Seg. " not in t and "OPTIONS" not in t).rstrip())
-print(f"hawser: {len(lines)} lines solved; sea Hm0 {waves['Hm0']:.2f} m, Tz {waves['Tz']:.2f} s; outputs in {out}/")
 PY
