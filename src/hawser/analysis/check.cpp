@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "hawser/io/line_transfer_file.hpp"
 #include "hawser/io/mooring_file.hpp"
 #include "hawser/io/vessel_file.hpp"
 #include "hawser/mooring/line_state.hpp"
@@ -99,6 +100,28 @@ void check_environment(CaseCheck& check) {
     }
 }
 
+/// Every line transfer function file of [tension] external reads.
+void check_transfer_files(CaseCheck& check) {
+    for (const auto& [line, transfer] : check.file.transfer_files) {
+        if (!std::filesystem::exists(transfer.path)) {
+            check.problems.push_back(fmt::format("{}: error: line {}'s transfer function file {} "
+                                                 "not found",
+                                                 transfer.at.to_string(),
+                                                 line,
+                                                 transfer.path.string()));
+            continue;
+        }
+        try {
+            std::vector<io::Diagnostic> warnings;
+            (void)io::read_line_transfer_file(transfer.path, &warnings);
+            for (const auto& w : warnings)
+                check.warnings.push_back(w.describe());
+        } catch (const InputError& e) {
+            check.problems.push_back(e.describe());
+        }
+    }
+}
+
 } // namespace
 
 CaseCheck check_case(const std::filesystem::path& path) {
@@ -107,6 +130,7 @@ CaseCheck check_case(const std::filesystem::path& path) {
     check_mooring(check);
     check_vessel(check);
     check_environment(check);
+    check_transfer_files(check);
     return check;
 }
 
