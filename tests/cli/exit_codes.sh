@@ -50,6 +50,11 @@ expect 2 "case: File does not exist" missing-case -- "$hawser" equilibrium "$wor
 expect 2 "--dt" bad-option-value -- "$hawser" transient "$case_file" --break 1 --dt fast
 expect 2 "--no-such-option" unknown-option -- "$hawser" equilibrium "$case_file" --no-such-option
 expect 2 "subcommand" no-subcommand -- "$hawser"
+expect 2 "expects quasi-static, sam or external" tension-method -- \
+    "$hawser" tension "$case_file" --method fem
+expect 2 "no intact line 99" tension-line -- "$hawser" tension "$case_file" --line 99
+expect 2 "needs a vessel" tension-without-vessel -- \
+    "$hawser" tension "$cases/no-equilibrium/case.toml"
 
 # 2: a bad number in a file, reported at its place.
 sed 's/ 1.4375 / 1.4375x /' "$example/mooring.mim" > "$work/bad-number.mim"
