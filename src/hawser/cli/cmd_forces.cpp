@@ -25,7 +25,7 @@ struct ForcesArgs {
 int run_forces(const ForcesArgs& args) {
     const auto c = load_case(args.case_file);
     const auto r = analysis::forces(c);
-    auto table = report::external_forces(r.environment, r.pose, r.dof.six(), r.thrust);
+    auto table = report::external_forces(r.environment, r.pose, r.dof, r.thrust);
     table.warnings = r.warnings;
     if (args.json) {
         std::cout << report::dump(report::external_forces_json(table));

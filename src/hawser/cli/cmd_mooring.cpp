@@ -62,12 +62,12 @@ int run_equilibrium(const CaseArgs& args) {
     const auto c = load_case(args.case_file);
     request.system = variant(args);
     const auto r = analysis::equilibrium(c, request);
-    const bool six = r.dof.six();
     if (args.json) {
-        std::cout << report::dump(report::equilibrium_json(r.equilibrium, six, r.reference_point));
+        std::cout << report::dump(
+            report::equilibrium_json(r.equilibrium, r.dof, r.reference_point));
     } else {
         std::cerr << report::warning_lines(r.warnings);
-        std::cout << report::equilibrium_report(r.equilibrium, six, r.reference_point);
+        std::cout << report::equilibrium_report(r.equilibrium, r.dof, r.reference_point);
     }
     return r.ok() ? 0 : 1;
 }
@@ -80,9 +80,9 @@ int run_stiffness(const CaseArgs& args) {
         args.axes == "global" ? mooring::StiffnessAxes::global : mooring::StiffnessAxes::vessel;
     const auto r = analysis::stiffness(c, request);
     if (args.json)
-        std::cout << report::dump(report::stiffness_json(r.stiffness, r.dof.six()));
+        std::cout << report::dump(report::stiffness_json(r.stiffness, r.dof));
     else
-        std::cout << report::stiffness_report(r.stiffness, r.dof.six(), r.axes);
+        std::cout << report::stiffness_report(r.stiffness, r.dof, r.axes);
     return r.ok() ? 0 : 1;
 }
 

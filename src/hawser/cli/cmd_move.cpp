@@ -83,11 +83,10 @@ int run_move(const MoveArgs& args) {
         fmt::print(stderr, "error: {}\n", r.move.message);
         return 2;
     }
-    const bool six = r.dof.six();
     if (args.json)
-        std::cout << report::dump(report::move_json(r.move, six, r.equilibrium));
+        std::cout << report::dump(report::move_json(r.move, r.dof, r.equilibrium));
     else
-        std::cout << report::move_report(r.move, six, r.equilibrium);
+        std::cout << report::move_report(r.move, r.dof, r.equilibrium);
     if (!args.write_mooring.empty() && r.moved_system) {
         // The state the next analysis starts from: at the equilibrium when it was asked for
         // ("Move vessel to equilibrium position? (Y)"), else where the move put the vessel.

@@ -41,9 +41,9 @@ std::string factor(const std::optional<double>& f) {
     return f ? fmt::format("{:>8.2f}", *f) : fmt::format("{:>8}", "n/a");
 }
 
-std::string force_row(std::string_view name, const Vec6& v, bool six_dof) {
+std::string force_row(std::string_view name, const Vec6& v, DofModel dof) {
     std::string text = fmt::format(" {:<{}}", name, name_width);
-    for_force_columns(six_dof, [&](const ForceColumn& c) {
+    for_force_columns(dof, [&](const ForceColumn& c) {
         text += fixed(c.in_kilo(v[c.component]), force_width, force_decimals);
     });
     return text + '\n';
@@ -51,7 +51,7 @@ std::string force_row(std::string_view name, const Vec6& v, bool six_dof) {
 
 } // namespace
 
-std::string equilibrium_position_block(const mooring::Equilibrium& e, bool six_dof) {
+std::string equilibrium_position_block(const mooring::Equilibrium& e, DofModel dof) {
     std::string text;
     if (!e.ok()) {
         text += " *** Equilibrium position not found ***\n";
@@ -62,7 +62,7 @@ std::string equilibrium_position_block(const mooring::Equilibrium& e, bool six_d
     text += title_block("EQUILIBRIUM POSITION");
     text += labelled_line("Position X1 (north)", metres(p[0]));
     text += labelled_line("Position X2 (east)", metres(p[1]));
-    if (six_dof) {
+    if (dof.six()) {
         text += labelled_line("Position X3 (down)", metres(p[2]));
         text += labelled_line("Roll", degrees(p[3]));
         text += labelled_line("Pitch", degrees(p[4]));
@@ -108,18 +108,17 @@ std::string line_tensions_table(const mooring::MooringForce& mooring, std::strin
     return text;
 }
 
-std::string force_balance_table(const mooring::StaticForces& f, bool six_dof) {
+std::string force_balance_table(const mooring::StaticForces& f, DofModel dof) {
     std::string text = title_block("FORCE BALANCE");
     text += fmt::format(" {:<{}}", "", name_width);
-    for_force_columns(six_dof, [&](const ForceColumn& c) {
-        text += fmt::format("{:>{}}", c.heading, force_width);
-    });
+    for_force_columns(
+        dof, [&](const ForceColumn& c) { text += fmt::format("{:>{}}", c.heading, force_width); });
     text += '\n';
-    text += force_row("Mooring lines", f.mooring.force, six_dof);
-    text += force_row("Thrusters", f.thrust.force, six_dof);
-    text += force_row("Environment", f.environment.total(), six_dof);
-    if (six_dof) text += force_row("Hydrostatics", f.hydrostatic, six_dof);
-    text += force_row("Residual", f.total, six_dof);
+    text += force_row("Mooring lines", f.mooring.force, dof);
+    text += force_row("Thrusters", f.thrust.force, dof);
+    text += force_row("Environment", f.environment.total(), dof);
+    if (dof.six()) text += force_row("Hydrostatics", f.hydrostatic, dof);
+    text += force_row("Residual", f.total, dof);
     return text;
 }
 
@@ -157,10 +156,10 @@ std::string thruster_forces_table(const mooring::ThrustForces& thrust) {
     return text;
 }
 
-nlohmann::json equilibrium_state_json(const mooring::Equilibrium& e, bool six_dof) {
+nlohmann::json equilibrium_state_json(const mooring::Equilibrium& e, DofModel dof) {
     const auto& f = e.forces;
     const auto source = [&](const loads::SourceForce& s) {
-        return s.present ? force_components_json(s.force, six_dof) : nlohmann::json(nullptr);
+        return s.present ? force_components_json(s.force, dof) : nlohmann::json(nullptr);
     };
     nlohmann::json lines = nlohmann::json::array();
     for (const auto& line : f.mooring.lines) {
@@ -188,36 +187,36 @@ nlohmann::json equilibrium_state_json(const mooring::Equilibrium& e, bool six_do
             {"offset", e.offset_distance},
             {"offset_direction", e.offset_direction},
             {"forces",
-             {{"order", force_order_json(six_dof)},
-              {"mooring", force_components_json(f.mooring.force, six_dof)},
-              {"thrusters", force_components_json(f.thrust.force, six_dof)},
+             {{"order", force_order_json(dof)},
+              {"mooring", force_components_json(f.mooring.force, dof)},
+              {"thrusters", force_components_json(f.thrust.force, dof)},
               {"wind", source(f.environment.wind)},
               {"current", source(f.environment.current)},
               {"wave_drift", source(f.environment.wave_drift)},
               {"fixed", source(f.environment.fixed)},
-              {"hydrostatic", force_components_json(f.hydrostatic, six_dof)},
-              {"total", force_components_json(f.total, six_dof)}}},
+              {"hydrostatic", force_components_json(f.hydrostatic, dof)},
+              {"total", force_components_json(f.total, dof)}}},
             {"lines", lines}};
 }
 
 nlohmann::json equilibrium_json(const mooring::Equilibrium& e,
-                                bool six_dof,
+                                DofModel dof,
                                 const std::optional<mooring::ReferencePointForce>& point) {
-    auto j = equilibrium_state_json(e, six_dof);
-    j["reference_point"] = point ? reference_point_json(*point, six_dof) : nlohmann::json(nullptr);
+    auto j = equilibrium_state_json(e, dof);
+    j["reference_point"] = point ? reference_point_json(*point, dof) : nlohmann::json(nullptr);
     return j;
 }
 
 std::string equilibrium_report(const mooring::Equilibrium& e,
-                               bool six_dof,
+                               DofModel dof,
                                const std::optional<mooring::ReferencePointForce>& point) {
-    std::string text = equilibrium_position_block(e, six_dof) + '\n';
-    if (point) text += reference_point_block(*point, six_dof) + '\n';
-    text += external_forces_table(external_forces(e.forces.environment, e.solution.pose, six_dof),
+    std::string text = equilibrium_position_block(e, dof) + '\n';
+    if (point) text += reference_point_block(*point, dof) + '\n';
+    text += external_forces_table(external_forces(e.forces.environment, e.solution.pose, dof),
                                   "ENVIRONMENTAL FORCES AT EQUILIBRIUM");
     text += '\n';
     text += line_tensions_table(e.forces.mooring) + '\n';
-    text += force_balance_table(e.forces, six_dof);
+    text += force_balance_table(e.forces, dof);
     const auto thrusters = thruster_forces_table(e.forces.thrust);
     if (!thrusters.empty()) text += '\n' + thrusters;
     return text;
@@ -237,7 +236,7 @@ double offset_direction(const Vec3& offset) {
 
 } // namespace
 
-std::string reference_point_block(const mooring::ReferencePointForce& r, bool six_dof) {
+std::string reference_point_block(const mooring::ReferencePointForce& r, DofModel dof) {
     std::string text = title_block("REFERENCE POINT");
     text += labelled_line("Point in the vessel x, y, z",
                           fmt::format("{} {} {} m",
@@ -246,10 +245,10 @@ std::string reference_point_block(const mooring::ReferencePointForce& r, bool si
                                       fixed(r.point.z(), value_width, value_decimals)));
     text += labelled_line("Position X1 (north)", metres(r.position.x()));
     text += labelled_line("Position X2 (east)", metres(r.position.y()));
-    if (six_dof) text += labelled_line("Position X3 (down)", metres(r.position.z()));
+    if (dof.six()) text += labelled_line("Position X3 (down)", metres(r.position.z()));
     text += labelled_line("Offset X1 (north)", metres(r.offset.x()));
     text += labelled_line("Offset X2 (east)", metres(r.offset.y()));
-    if (six_dof) text += labelled_line("Offset X3 (down)", metres(r.offset.z()));
+    if (dof.six()) text += labelled_line("Offset X3 (down)", metres(r.offset.z()));
     text += labelled_line("Horizontal offset", metres(r.offset.head<2>().norm()));
     text += labelled_line(
         "Direction of offset",
@@ -258,13 +257,13 @@ std::string reference_point_block(const mooring::ReferencePointForce& r, bool si
     return text;
 }
 
-nlohmann::json reference_point_json(const mooring::ReferencePointForce& r, bool six_dof) {
+nlohmann::json reference_point_json(const mooring::ReferencePointForce& r, DofModel dof) {
     return {{"point", {r.point.x(), r.point.y(), r.point.z()}},
             {"position", {r.position.x(), r.position.y(), r.position.z()}},
             {"offset", {r.offset.x(), r.offset.y(), r.offset.z()}},
             {"horizontal_offset", r.offset.head<2>().norm()},
             {"offset_direction", bearing(offset_direction(r.offset))},
-            {"force", force_components_json(r.force, six_dof)}};
+            {"force", force_components_json(r.force, dof)}};
 }
 
 } // namespace hawser::report

@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "hawser/core/dof.hpp"
 #include "hawser/mooring/static_equilibrium.hpp"
 
 namespace hawser::report {
@@ -20,14 +21,14 @@ namespace hawser::report {
 /// the thruster forces (when there are thrusters or an ATA), separated by blank lines.
 [[nodiscard]] std::string
 equilibrium_report(const mooring::Equilibrium& equilibrium,
-                   bool six_dof,
+                   DofModel dof,
                    const std::optional<mooring::ReferencePointForce>& reference_point);
 
 /// equilibrium_state_json plus "reference_point": reference_point_json, or null without a
 /// point.
 [[nodiscard]] nlohmann::json
 equilibrium_json(const mooring::Equilibrium& equilibrium,
-                 bool six_dof,
+                 DofModel dof,
                  const std::optional<mooring::ReferencePointForce>& reference_point);
 
 /// "*** Equilibrium position not found ***" and the solver's message (for stderr, by the
@@ -38,7 +39,7 @@ equilibrium_json(const mooring::Equilibrium& equilibrium,
 /// direction; a failed solve prints "*** Equilibrium position not found ***" and the solver's
 /// message, then the best position found.
 [[nodiscard]] std::string equilibrium_position_block(const mooring::Equilibrium& equilibrium,
-                                                     bool six_dof);
+                                                     DofModel dof);
 
 /// " * LINE TENSIONS AT EQUILIBRIUM *": per line the fairlead tension, horizontal and vertical
 /// components, horizontal distance, global azimuth, the safety factor at the fairlead and the
@@ -48,7 +49,7 @@ line_tensions_table(const mooring::MooringForce& mooring,
                     std::string_view title = "LINE TENSIONS AT EQUILIBRIUM");
 
 /// " * FORCE BALANCE *": mooring, thrusters, environment, hydrostatics (6-DOF) and the residual.
-[[nodiscard]] std::string force_balance_table(const mooring::StaticForces& forces, bool six_dof);
+[[nodiscard]] std::string force_balance_table(const mooring::StaticForces& forces, DofModel dof);
 
 /// " * THRUSTER FORCES *": each thruster's force, direction and utilisation, and the ATA's
 /// demand and saturation. Empty when there are neither thrusters nor an ATA.
@@ -61,18 +62,18 @@ line_tensions_table(const mooring::MooringForce& mooring,
 /// "least_segment_safety_factor", "regime", "status"}]}; SI (directions are global bearings in
 /// [0, 2 pi) rad), forces in vessel axes.
 [[nodiscard]] nlohmann::json equilibrium_state_json(const mooring::Equilibrium& equilibrium,
-                                                    bool six_dof);
+                                                    DofModel dof);
 
 /// " * REFERENCE POINT *" (manual 3.4.3.8, 3.7.5): the point in vessel axes, its global position
 /// and its offset from its position at the initial pose, global axes (X3 in 6-DOF), and its
 /// horizontal offset and direction.
 [[nodiscard]] std::string reference_point_block(const mooring::ReferencePointForce& point,
-                                                bool six_dof);
+                                                DofModel dof);
 
 /// {"point": [x, y, z], "position": [X1, X2, X3], "offset": [dX1, dX2, dX3],
 /// "horizontal_offset", "offset_direction" (global bearing [rad]), "force": [...]} (mooring force
 /// about the point, vessel axes); SI.
 [[nodiscard]] nlohmann::json reference_point_json(const mooring::ReferencePointForce& point,
-                                                  bool six_dof);
+                                                  DofModel dof);
 
 } // namespace hawser::report

@@ -4,6 +4,7 @@
 
 #include <array>
 
+#include "hawser/core/dof.hpp"
 #include "hawser/core/units.hpp"
 #include "hawser/core/vec.hpp"
 
@@ -21,22 +22,22 @@ struct ForceColumn {
     }
 };
 
-inline constexpr std::array<ForceColumn, 6> six_dof_columns = {{{0, "Surge (kN)", "surge", false},
-                                                                {1, "Sway (kN)", "sway", false},
-                                                                {2, "Heave (kN)", "heave", false},
-                                                                {3, "Roll (kNm)", "roll", true},
-                                                                {4, "Pitch (kNm)", "pitch", true},
-                                                                {5, "Yaw (kNm)", "yaw", true}}};
-inline constexpr std::array<ForceColumn, 3> three_dof_columns = {
-    {six_dof_columns[0], six_dof_columns[1], six_dof_columns[5]}};
+inline constexpr std::array<ForceColumn, 6> full_columns = {{{0, "Surge (kN)", "surge", false},
+                                                             {1, "Sway (kN)", "sway", false},
+                                                             {2, "Heave (kN)", "heave", false},
+                                                             {3, "Roll (kNm)", "roll", true},
+                                                             {4, "Pitch (kNm)", "pitch", true},
+                                                             {5, "Yaw (kNm)", "yaw", true}}};
+inline constexpr std::array<ForceColumn, 3> planar_columns = {
+    {full_columns[0], full_columns[1], full_columns[5]}};
 
-/// Calls f(column) for the columns of the model.
-template <class F> void for_force_columns(bool six_dof, F&& f) {
-    if (six_dof)
-        for (const auto& c : six_dof_columns)
+/// Calls f(column) for the columns of the model `dof`: planar_columns or full_columns.
+template <class F> void for_force_columns(DofModel dof, F&& f) {
+    if (dof.six())
+        for (const auto& c : full_columns)
             f(c);
     else
-        for (const auto& c : three_dof_columns)
+        for (const auto& c : planar_columns)
             f(c);
 }
 

@@ -23,9 +23,9 @@ constexpr int value_width = 8;
 constexpr int value_decimals = 2;
 constexpr double full_circle = 2.0 * std::numbers::pi;
 
-std::string row(std::string_view name, const Vec6& force, bool six_dof) {
+std::string row(std::string_view name, const Vec6& force, DofModel dof) {
     std::string text = fmt::format(" {:<{}}", name, name_width);
-    for_force_columns(six_dof, [&](const ForceColumn& c) {
+    for_force_columns(dof, [&](const ForceColumn& c) {
         text += fixed(c.in_kilo(force[c.component]), column_width, decimals);
     });
     return text + '\n';
@@ -54,11 +54,11 @@ double ExternalForces::direction() const {
 
 ExternalForces external_forces(const loads::EnvironmentForces& forces,
                                const Vec6& pose,
-                               bool six_dof,
+                               DofModel dof,
                                const std::optional<Vec6>& thrusters) {
     ExternalForces out;
     out.pose = pose;
-    out.six_dof = six_dof;
+    out.dof = dof;
     out.rows = {
         {"Wind", "wind", forces.wind.present, forces.wind.force},
         {"Current", "current", forces.current.present, forces.current.force},
@@ -72,16 +72,16 @@ ExternalForces external_forces(const loads::EnvironmentForces& forces,
 std::string external_forces_table(const ExternalForces& forces, std::string_view title) {
     std::string text = title_block(title);
     text += fmt::format(" {:<{}}", "", name_width);
-    for_force_columns(forces.six_dof, [&](const ForceColumn& c) {
+    for_force_columns(forces.dof, [&](const ForceColumn& c) {
         text += fmt::format("{:>{}}", c.heading, column_width);
     });
     text += '\n';
     for (const auto& r : forces.rows)
         text += r.present
-                    ? row(r.name, r.force, forces.six_dof)
+                    ? row(r.name, r.force, forces.dof)
                     : fmt::format(" {:<{}}{:>{}}\n", r.name, name_width, "none", column_width);
     const Vec6 total = forces.total();
-    text += row("Total", total, forces.six_dof);
+    text += row("Total", total, forces.dof);
     text += labelled_line(
         "Total environmental force",
         fmt::format(
@@ -104,12 +104,12 @@ nlohmann::json external_forces_json(const ExternalForces& forces) {
     nlohmann::json sources = nlohmann::json::object();
     for (const auto& r : forces.rows)
         sources[r.key] =
-            r.present ? force_components_json(r.force, forces.six_dof) : nlohmann::json(nullptr);
+            r.present ? force_components_json(r.force, forces.dof) : nlohmann::json(nullptr);
     const Vec6 total = forces.total();
-    return {{"order", force_order_json(forces.six_dof)},
+    return {{"order", force_order_json(forces.dof)},
             {"pose", pose_json(forces.pose)},
             {"sources", sources},
-            {"total", force_components_json(total, forces.six_dof)},
+            {"total", force_components_json(total, forces.dof)},
             {"horizontal_force", std::hypot(total[0], total[1])},
             {"direction", forces.direction()},
             {"yaw_moment", total[5]},

@@ -13,6 +13,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "hawser/core/dof.hpp"
 #include "hawser/core/vec.hpp"
 #include "hawser/env/sea_state.hpp"
 #include "hawser/loads/environment_forces.hpp"
@@ -29,8 +30,8 @@ struct ForceRow {
 
 /// The static external forces at one pose.
 struct ExternalForces {
-    Vec6 pose = Vec6::Zero(); ///< global (X1, X2, X3 [m], roll, pitch, heading [rad])
-    bool six_dof = false;
+    Vec6 pose = Vec6::Zero();          ///< global (X1, X2, X3 [m], roll, pitch, heading [rad])
+    DofModel dof = DofModel::planar(); ///< the columns: surge, sway, yaw, or all six
     std::vector<ForceRow> rows;
     std::vector<std::string> warnings;
 
@@ -43,7 +44,7 @@ struct ExternalForces {
 /// The rows of `forces` (wind, current, wave drift, fixed force), then thrusters when given.
 [[nodiscard]] ExternalForces external_forces(const loads::EnvironmentForces& forces,
                                              const Vec6& pose,
-                                             bool six_dof,
+                                             DofModel dof,
                                              const std::optional<Vec6>& thrusters = std::nullopt);
 
 /// The table: one row per source present with surge, sway (heave, roll, pitch in 6-DOF) and yaw,

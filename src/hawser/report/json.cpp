@@ -50,15 +50,15 @@ nlohmann::json pose_json(const Vec6& p) {
             {"heading", p[5]}};
 }
 
-nlohmann::json force_order_json(bool six_dof) {
+nlohmann::json force_order_json(DofModel dof) {
     nlohmann::json order = nlohmann::json::array();
-    for_force_columns(six_dof, [&](const ForceColumn& c) { order.push_back(c.json); });
+    for_force_columns(dof, [&](const ForceColumn& c) { order.push_back(c.json); });
     return order;
 }
 
-nlohmann::json force_components_json(const Vec6& force, bool six_dof) {
+nlohmann::json force_components_json(const Vec6& force, DofModel dof) {
     nlohmann::json a = nlohmann::json::array();
-    for_force_columns(six_dof, [&](const ForceColumn& c) { a.push_back(force[c.component]); });
+    for_force_columns(dof, [&](const ForceColumn& c) { a.push_back(force[c.component]); });
     return a;
 }
 

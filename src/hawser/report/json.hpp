@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "hawser/core/dof.hpp"
 #include "hawser/core/vec.hpp"
 #include "hawser/line/catenary.hpp"
 
@@ -31,10 +32,10 @@ inline constexpr int json_indent = 2;
 
 /// The names of the force components in the force tables' order: ["surge", "sway", "yaw"] in
 /// the 3-DOF model, all six in the 6-DOF model.
-[[nodiscard]] nlohmann::json force_order_json(bool six_dof);
+[[nodiscard]] nlohmann::json force_order_json(DofModel dof);
 
 /// A force (vessel or global axes) in the order of force_order_json [N, N m].
-[[nodiscard]] nlohmann::json force_components_json(const Vec6& force, bool six_dof);
+[[nodiscard]] nlohmann::json force_components_json(const Vec6& force, DofModel dof);
 
 /// [x, y, z].
 [[nodiscard]] nlohmann::json vec3_json(const Vec3& v);

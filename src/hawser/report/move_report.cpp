@@ -24,7 +24,7 @@ std::string pose_pair(double before, double after, std::string_view unit) {
 }
 
 /// The move's own tables (without the equilibrium after it).
-std::string move_tables(const mooring::MoveResult& r, bool six_dof) {
+std::string move_tables(const mooring::MoveResult& r, DofModel dof) {
     std::string text;
     if (!r.ok()) text += fmt::format(" *** Move not completed ***\n {}\n", r.message);
     text += title_block("VESSEL MOVED");
@@ -33,7 +33,7 @@ std::string move_tables(const mooring::MoveResult& r, bool six_dof) {
     const Vec6& b = r.pose_after;
     text += labelled_line("Position X1 (north)", pose_pair(a[0], b[0], "m"));
     text += labelled_line("Position X2 (east)", pose_pair(a[1], b[1], "m"));
-    if (six_dof) {
+    if (dof.six()) {
         text += labelled_line("Position X3 (down)", pose_pair(a[2], b[2], "m"));
         text += labelled_line("Roll",
                               pose_pair(units::to_degrees(a[3]), units::to_degrees(b[3]), "deg"));
@@ -82,20 +82,20 @@ std::string move_tables(const mooring::MoveResult& r, bool six_dof) {
 } // namespace
 
 std::string move_report(const mooring::MoveResult& r,
-                        bool six_dof,
+                        DofModel dof,
                         const std::optional<mooring::Equilibrium>& e) {
-    std::string text = move_tables(r, six_dof);
+    std::string text = move_tables(r, dof);
     if (e) {
         text += '\n';
-        text += equilibrium_position_block(*e, six_dof) + '\n';
+        text += equilibrium_position_block(*e, dof) + '\n';
         text += line_tensions_table(e->forces.mooring) + '\n';
-        text += force_balance_table(e->forces, six_dof);
+        text += force_balance_table(e->forces, dof);
     }
     return text;
 }
 
 nlohmann::json move_json(const mooring::MoveResult& r,
-                         bool six_dof,
+                         DofModel dof,
                          const std::optional<mooring::Equilibrium>& e) {
     nlohmann::json lines = nlohmann::json::array();
     for (const auto& m : r.moves) {
@@ -128,11 +128,11 @@ nlohmann::json move_json(const mooring::MoveResult& r,
                         {"residual", r.residual},
                         {"pose_before", pose_json(r.pose_before)},
                         {"pose_after", pose_json(r.pose_after)},
-                        {"force_order", force_order_json(six_dof)},
-                        {"force_before", force_components_json(r.force_before.force, six_dof)},
-                        {"force_after", force_components_json(r.force_after.force, six_dof)},
+                        {"force_order", force_order_json(dof)},
+                        {"force_before", force_components_json(r.force_before.force, dof)},
+                        {"force_after", force_components_json(r.force_after.force, dof)},
                         {"lines", lines}};
-    if (e) j["equilibrium"] = equilibrium_state_json(*e, six_dof);
+    if (e) j["equilibrium"] = equilibrium_state_json(*e, dof);
     return j;
 }
 

@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "hawser/core/dof.hpp"
 #include "hawser/mooring/moves.hpp"
 #include "hawser/mooring/static_equilibrium.hpp"
 
@@ -21,7 +22,7 @@ namespace hawser::report {
 /// With `equilibrium` (of the moved system), a blank line and its position block, line tensions
 /// and force balance follow.
 [[nodiscard]] std::string move_report(const mooring::MoveResult& move,
-                                      bool six_dof,
+                                      DofModel dof,
                                       const std::optional<mooring::Equilibrium>& equilibrium);
 
 /// {"mode", "converged", "message", "iterations", "residual", "pose_before": {...},
@@ -32,7 +33,7 @@ namespace hawser::report {
 /// "winch_run", "safety_factor", "status"}]}; with `equilibrium` also "equilibrium":
 /// equilibrium_state_json. SI.
 [[nodiscard]] nlohmann::json move_json(const mooring::MoveResult& move,
-                                       bool six_dof,
+                                       DofModel dof,
                                        const std::optional<mooring::Equilibrium>& equilibrium);
 
 } // namespace hawser::report

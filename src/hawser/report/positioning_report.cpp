@@ -14,9 +14,9 @@ namespace {
 
 constexpr std::array<const char*, 6> dof_names = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
 
-std::vector<Eigen::Index> stiffness_order(bool six_dof) {
-    return six_dof ? std::vector<Eigen::Index>{0, 1, 2, 3, 4, 5}
-                   : std::vector<Eigen::Index>{0, 1, 5};
+std::vector<Eigen::Index> stiffness_order(DofModel dof) {
+    return dof.six() ? std::vector<Eigen::Index>{0, 1, 2, 3, 4, 5}
+                     : std::vector<Eigen::Index>{0, 1, 5};
 }
 
 const char* dof_name(Eigen::Index i) {
@@ -94,8 +94,8 @@ nlohmann::json offsets_of(const std::vector<mooring::PositioningPoint>& points) 
 
 } // namespace
 
-std::string stiffness_report(const Mat6& k, bool six_dof, mooring::StiffnessAxes axes) {
-    const auto order = stiffness_order(six_dof);
+std::string stiffness_report(const Mat6& k, DofModel dof, mooring::StiffnessAxes axes) {
+    const auto order = stiffness_order(dof);
     std::string text =
         fmt::format(" * POSITIONING SYSTEM STIFFNESS ({} axes, about the vessel origin) *\n"
                     " Units: N/m, N/rad, N m/m, N m/rad\n",
@@ -113,8 +113,8 @@ std::string stiffness_report(const Mat6& k, bool six_dof, mooring::StiffnessAxes
     return text;
 }
 
-nlohmann::json stiffness_json(const Mat6& k, bool six_dof) {
-    const auto order = stiffness_order(six_dof);
+nlohmann::json stiffness_json(const Mat6& k, DofModel dof) {
+    const auto order = stiffness_order(dof);
     nlohmann::json j;
     for (const auto i : order)
         j["order"].push_back(dof_name(i));

@@ -13,6 +13,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "hawser/core/dof.hpp"
 #include "hawser/core/vec.hpp"
 #include "hawser/mooring/line_state.hpp"
 #include "hawser/mooring/static_equilibrium.hpp"
@@ -22,11 +23,11 @@ namespace hawser::report {
 /// " * POSITIONING SYSTEM STIFFNESS (<vessel|global> axes, about the vessel origin) *", the
 /// units, and the matrix (surge, sway, yaw in 3-DOF; all six in 6-DOF) in %14.5g.
 [[nodiscard]] std::string
-stiffness_report(const Mat6& stiffness, bool six_dof, mooring::StiffnessAxes axes);
+stiffness_report(const Mat6& stiffness, DofModel dof, mooring::StiffnessAxes axes);
 
 /// {"order": ["surge", "sway", "yaw"] (or all six), "stiffness": [[...], ...]}; SI (N/m, N/rad,
 /// N m/m, N m/rad).
-[[nodiscard]] nlohmann::json stiffness_json(const Mat6& stiffness, bool six_dof);
+[[nodiscard]] nlohmann::json stiffness_json(const Mat6& stiffness, DofModel dof);
 
 /// " * RESTORING FORCE, OFFSET TOWARDS <direction> DEG *": per offset the surge, sway and yaw
 /// force (vessel axes) and the largest line tension. `direction`: global, from north clockwise

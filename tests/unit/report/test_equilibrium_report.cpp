@@ -44,7 +44,7 @@ TEST(EquilibriumReport, BlocksInOrderAndJsonInSi) {
     const auto point =
         mooring::reference_point_force(e.forces.mooring, Vec3(10.0, 0.0, 0.0), s.initial_pose);
 
-    const std::string text = equilibrium_report(e, false, point);
+    const std::string text = equilibrium_report(e, DofModel::planar(), point);
     EXPECT_LT(position(text, "* EQUILIBRIUM POSITION *"), position(text, "* REFERENCE POINT *"));
     EXPECT_LT(position(text, "* REFERENCE POINT *"),
               position(text, "* ENVIRONMENTAL FORCES AT EQUILIBRIUM *"));
@@ -53,12 +53,12 @@ TEST(EquilibriumReport, BlocksInOrderAndJsonInSi) {
     EXPECT_LT(position(text, "* LINE TENSIONS AT EQUILIBRIUM *"),
               position(text, "* FORCE BALANCE *"));
     EXPECT_EQ(text.find("THRUSTER FORCES"), std::string::npos); // none in this system
-    EXPECT_EQ(equilibrium_report(e, false, std::nullopt).find("REFERENCE POINT"),
+    EXPECT_EQ(equilibrium_report(e, DofModel::planar(), std::nullopt).find("REFERENCE POINT"),
               std::string::npos);
     EXPECT_NE(text.find(fmt::format("{:8.2f} deg", units::to_degrees(e.offset_direction))),
               std::string::npos);
 
-    const auto j = equilibrium_json(e, false, point);
+    const auto j = equilibrium_json(e, DofModel::planar(), point);
     EXPECT_TRUE(test::non_si_keys(j).empty()) << j.dump();
     // Pushed towards 225 deg: the offset goes that way, in rad.
     EXPECT_NEAR(j.at("offset_direction").get<double>(), units::from_degrees(225.0), 1e-3);
@@ -73,8 +73,9 @@ TEST(EquilibriumReport, BlocksInOrderAndJsonInSi) {
                 std::atan2(rp.at("offset")[1].get<double>(), rp.at("offset")[0].get<double>()) +
                     full_circle,
                 1e-12); // south-west: atan2 is negative, the bearing is 2 pi more
-    EXPECT_TRUE(equilibrium_json(e, false, std::nullopt).at("reference_point").is_null());
-    EXPECT_EQ(equilibrium_state_json(e, false).count("reference_point"), 0u);
+    EXPECT_TRUE(
+        equilibrium_json(e, DofModel::planar(), std::nullopt).at("reference_point").is_null());
+    EXPECT_EQ(equilibrium_state_json(e, DofModel::planar()).count("reference_point"), 0u);
 }
 
 TEST(EquilibriumReport, NotFoundQuotesTheSolver) {
@@ -96,18 +97,18 @@ TEST(MoveReport, TheMovedSystemsEquilibriumFollowsTheMove) {
     const auto e = mooring::find_equilibrium(moved, mooring::SeaStateLoads{}, move.pose_after);
     ASSERT_TRUE(e.ok()) << e.solution.message;
 
-    const std::string alone = move_report(move, false, std::nullopt);
-    const std::string text = move_report(move, false, e);
+    const std::string alone = move_report(move, DofModel::planar(), std::nullopt);
+    const std::string text = move_report(move, DofModel::planar(), e);
     EXPECT_EQ(text.substr(0, alone.size()), alone);
     EXPECT_LT(position(text, "* LINE TENSIONS AFTER MOVE *"),
               position(text, "* EQUILIBRIUM POSITION *"));
     EXPECT_NE(text.find("* FORCE BALANCE *"), std::string::npos);
     EXPECT_EQ(text.find("ENVIRONMENTAL FORCES"), std::string::npos);
 
-    const auto j = move_json(move, false, e);
+    const auto j = move_json(move, DofModel::planar(), e);
     EXPECT_TRUE(test::non_si_keys(j).empty()) << j.dump();
-    EXPECT_EQ(j.at("equilibrium"), equilibrium_state_json(e, false));
-    EXPECT_FALSE(move_json(move, false, std::nullopt).contains("equilibrium"));
+    EXPECT_EQ(j.at("equilibrium"), equilibrium_state_json(e, DofModel::planar()));
+    EXPECT_FALSE(move_json(move, DofModel::planar(), std::nullopt).contains("equilibrium"));
     for (const auto& line : j.at("lines")) {
         EXPECT_GE(line.at("azimuth_after").get<double>(), 0.0);
         EXPECT_LT(line.at("azimuth_after").get<double>(), full_circle);

@@ -24,10 +24,10 @@ TEST(Json, PoseAndForceComponentsInTheForceTablesOrder) {
     v << 1.0, 2.0, 3.0, 4.0, 5.0, 6.0;
     EXPECT_EQ(pose_json(v).dump(),
               R"({"heading":6.0,"pitch":5.0,"roll":4.0,"x1":1.0,"x2":2.0,"x3":3.0})");
-    EXPECT_EQ(force_order_json(false).dump(), R"(["surge","sway","yaw"])");
-    EXPECT_EQ(force_components_json(v, false).dump(), "[1.0,2.0,6.0]");
-    EXPECT_EQ(force_order_json(true).size(), 6u);
-    EXPECT_EQ(force_components_json(v, true).dump(), "[1.0,2.0,3.0,4.0,5.0,6.0]");
+    EXPECT_EQ(force_order_json(DofModel::planar()).dump(), R"(["surge","sway","yaw"])");
+    EXPECT_EQ(force_components_json(v, DofModel::planar()).dump(), "[1.0,2.0,6.0]");
+    EXPECT_EQ(force_order_json(DofModel::full()).size(), 6u);
+    EXPECT_EQ(force_components_json(v, DofModel::full()).dump(), "[1.0,2.0,3.0,4.0,5.0,6.0]");
     EXPECT_TRUE(optional_json(std::nullopt).is_null());
     EXPECT_EQ(optional_json(2.0).get<double>(), 2.0);
 }

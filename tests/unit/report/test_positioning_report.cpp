@@ -44,7 +44,8 @@ TEST(StiffnessReport, TitleNamesTheAxesAndTheMatrixIsSi) {
     k(0, 5) = -1.0183e6;
     k(5, 5) = 2.5e9;
     k(2, 2) = 7.0; // not shown in 3-DOF
-    const std::string vessel = stiffness_report(k, false, mooring::StiffnessAxes::vessel);
+    const std::string vessel =
+        stiffness_report(k, DofModel::planar(), mooring::StiffnessAxes::vessel);
     EXPECT_EQ(vessel,
               " * POSITIONING SYSTEM STIFFNESS (vessel axes, about the vessel origin) *\n"
               " Units: N/m, N/rad, N m/m, N m/rad\n"
@@ -52,17 +53,17 @@ TEST(StiffnessReport, TitleNamesTheAxesAndTheMatrixIsSi) {
               "  surge    3.2279e+05             0   -1.0183e+06\n"
               "   sway             0             0             0\n"
               "    yaw             0             0       2.5e+09\n");
-    EXPECT_NE(stiffness_report(k, false, mooring::StiffnessAxes::global)
+    EXPECT_NE(stiffness_report(k, DofModel::planar(), mooring::StiffnessAxes::global)
                   .find("STIFFNESS (global axes, about the vessel origin)"),
               std::string::npos);
-    EXPECT_NE(stiffness_report(k, true, mooring::StiffnessAxes::vessel).find("  heave"),
+    EXPECT_NE(stiffness_report(k, DofModel::full(), mooring::StiffnessAxes::vessel).find("  heave"),
               std::string::npos);
 
-    const auto j = stiffness_json(k, false);
+    const auto j = stiffness_json(k, DofModel::planar());
     EXPECT_EQ(j.at("order").dump(), R"(["surge","sway","yaw"])");
     EXPECT_EQ(j.at("stiffness")[0][2].get<double>(), -1.0183e6);
     EXPECT_EQ(j.at("stiffness")[2][2].get<double>(), 2.5e9);
-    EXPECT_EQ(stiffness_json(k, true).at("stiffness")[2][2].get<double>(), 7.0);
+    EXPECT_EQ(stiffness_json(k, DofModel::full()).at("stiffness")[2][2].get<double>(), 7.0);
 }
 
 TEST(RestoringReport, KilonewtonsInTheTableSiInCsvAndJson) {
