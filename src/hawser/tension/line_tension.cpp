@@ -1,7 +1,6 @@
 #include "hawser/tension/line_tension.hpp"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -51,7 +50,7 @@ std::optional<double> ratio(double strength, double tension) {
     return strength / tension;
 }
 
-/// Safety factors, least segment and slack flag from the rows.
+/// Safety factors and the least segment from the rows.
 void fill_safety_factors(LineTension& t) {
     t.safety_factor = ratio(t.breaking_strength, t.max.total);
     if (t.segments.empty()) {
@@ -197,6 +196,76 @@ void fill_dynamic_anchor_load(AnchorLoad& a, const line::LineSolution& base, dou
     a.uplift = base.length_on_seabed <= 0.0 && a.max_vertical > 0.0;
 }
 
+/// What one line's dynamic WF tension needs besides its rows.
+struct LineContext {
+    const mooring::LineState& state;
+    const line::LineCharacteristic* characteristic;
+    const FairleadMotion& fairlead;
+    const response::MotionResult& motion;
+    const mooring::PositioningOptions& positioning;
+    const TensionOptions& options;
+};
+
+/// SAM on both sides where it applies; false when the model failed (the line's status set).
+bool sam_line(LineTension& t, const LineContext& x) {
+    if (!x.characteristic || x.state.is_table())
+        t.not_applicable = "the simplified dynamic model needs the line's make-up; line " +
+                           std::to_string(t.line) + " has a direct characteristic table";
+    else
+        t.not_applicable = linedyn::sam_not_applicable(*x.characteristic);
+    if (t.not_applicable) return true;
+    const QuasiStaticTension& q = t.quasi_static;
+    const auto& statistics = x.motion.options.statistics;
+    for (const QuasiStaticSide* side : {&q.max, &q.min})
+        if (!sam_side(t,
+                      *side,
+                      *x.characteristic,
+                      x.state,
+                      x.fairlead,
+                      x.options,
+                      statistics,
+                      x.positioning))
+            return false;
+    fill_dynamic_anchor_load(t.anchor, q.max.wf_base.solution, t.dynamic_max->value);
+    t.message =
+        fmt::format("simplified dynamic model ({} extremes)", to_string(x.options.wf_extremes));
+    return true;
+}
+
+/// The external transfer function of the line on both sides, when it has one.
+void external_line(LineTension& t, const LineContext& x) {
+    const auto table = x.options.external_tables.find(t.line);
+    if (table == x.options.external_tables.end()) {
+        t.not_applicable =
+            "no external transfer function is given for line " + std::to_string(t.line);
+        return;
+    }
+    const QuasiStaticTension& q = t.quasi_static;
+    const auto& statistics = x.motion.options.statistics;
+    external_side(t, q.max, table->second, x.state, x.fairlead, statistics);
+    external_side(t, q.min, table->second, x.state, x.fairlead, statistics);
+    fill_dynamic_anchor_load(t.anchor, q.max.wf_base.solution, t.dynamic_max->value);
+    t.message = "external transfer function (" + table->second.file + ")";
+}
+
+/// The quasi-static rows of the fairlead, the anchor and every segment.
+void fill_quasi_static_rows(LineTension& t, const mooring::LineState& state) {
+    const QuasiStaticTension& q = t.quasi_static;
+    t.max = quasi_static_row(q.mean, q.max, fairlead_tension, 0);
+    t.min = quasi_static_row(q.mean, q.min, fairlead_tension, 0);
+    t.anchor.max = quasi_static_row(q.mean, q.max, anchor_tension, 0);
+    t.anchor.min = quasi_static_row(q.mean, q.min, anchor_tension, 0);
+    fill_anchor_load(t.anchor, q.max.wf_extreme.solution);
+    if (state.is_table()) return;
+    for (std::size_t k = 0; k < state.model.segments.size(); ++k) {
+        SegmentTension& s = t.segments.emplace_back();
+        s.segment = static_cast<int>(k) + 1;
+        s.breaking_strength = state.model.segments[k].breaking_strength;
+        s.max = quasi_static_row(q.mean, q.max, segment_tension, k);
+        s.min = quasi_static_row(q.mean, q.min, segment_tension, k);
+    }
+}
+
 LineTension line_tension(const mooring::LineState& state,
                          const line::LineCharacteristic* characteristic,
                          const mooring::LineForce& force,
@@ -216,53 +285,12 @@ LineTension line_tension(const mooring::LineState& state,
         t.message = t.quasi_static.message;
         return t;
     }
-    const QuasiStaticTension& q = t.quasi_static;
-    t.max = quasi_static_row(q.mean, q.max, fairlead_tension, 0);
-    t.min = quasi_static_row(q.mean, q.min, fairlead_tension, 0);
-    t.anchor.max = quasi_static_row(q.mean, q.max, anchor_tension, 0);
-    t.anchor.min = quasi_static_row(q.mean, q.min, anchor_tension, 0);
-    fill_anchor_load(t.anchor, q.max.wf_extreme.solution);
-    if (!state.is_table()) {
-        for (std::size_t k = 0; k < state.model.segments.size(); ++k) {
-            SegmentTension& s = t.segments.emplace_back();
-            s.segment = static_cast<int>(k) + 1;
-            s.breaking_strength = state.model.segments[k].breaking_strength;
-            s.max = quasi_static_row(q.mean, q.max, segment_tension, k);
-            s.min = quasi_static_row(q.mean, q.min, segment_tension, k);
-        }
-    }
+    fill_quasi_static_rows(t, state);
     t.message = "quasi-static";
-    if (t.method == TensionMethod::sam && motion.wf_data) {
-        if (!characteristic || state.is_table()) {
-            t.not_applicable = "the simplified dynamic model needs the line's make-up; line " +
-                               std::to_string(t.line) + " has a direct characteristic table";
-        } else {
-            t.not_applicable = linedyn::sam_not_applicable(*characteristic);
-        }
-        if (!t.not_applicable) {
-            const auto& statistics = motion.options.statistics;
-            if (!sam_side(
-                    t, q.max, *characteristic, state, fairlead, options, statistics, positioning) ||
-                !sam_side(
-                    t, q.min, *characteristic, state, fairlead, options, statistics, positioning))
-                return t;
-            fill_dynamic_anchor_load(t.anchor, q.max.wf_base.solution, t.dynamic_max->value);
-            t.message = fmt::format("simplified dynamic model ({} extremes)",
-                                    to_string(options.wf_extremes));
-        }
-    } else if (t.method == TensionMethod::external && motion.wf_data) {
-        const auto table = options.external_tables.find(t.line);
-        if (table == options.external_tables.end()) {
-            t.not_applicable =
-                "no external transfer function is given for line " + std::to_string(t.line);
-        } else {
-            const auto& statistics = motion.options.statistics;
-            external_side(t, q.max, table->second, state, fairlead, statistics);
-            external_side(t, q.min, table->second, state, fairlead, statistics);
-            fill_dynamic_anchor_load(t.anchor, q.max.wf_base.solution, t.dynamic_max->value);
-            t.message = "external transfer function (" + table->second.file + ")";
-        }
-    }
+    const LineContext context{state, characteristic, fairlead, motion, positioning, options};
+    if (motion.wf_data && t.method == TensionMethod::sam && !sam_line(t, context)) return t;
+    if (motion.wf_data && t.method == TensionMethod::external) external_line(t, context);
+    const QuasiStaticTension& q = t.quasi_static;
     t.slack = t.min.total <= 0.0 || q.min.wf_extreme.solution.regime == line::LineRegime::slack;
     fill_safety_factors(t);
     return t;
