@@ -18,8 +18,9 @@ LoadedCase load_case(const std::filesystem::path& path) {
         c.vessel = read_vessel_file(*c.file.vessel, vessel_file_options(c.file), &c.warnings);
     c.sea_state = read_case_environment(c.file);
     for (const auto& [line, transfer] : c.file.transfer_files) {
+        const int number = line; // clang does not capture a structured binding in a lambda yet
         const bool known =
-            std::ranges::any_of(c.mooring.lines, [&](const auto& l) { return l.number == line; });
+            std::ranges::any_of(c.mooring.lines, [&](const auto& l) { return l.number == number; });
         if (!known)
             throw InputError(transfer.at,
                              fmt::format("[tension.external] names line {}, which the mooring "
