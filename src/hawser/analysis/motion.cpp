@@ -11,17 +11,17 @@ motion(const Case& c, const mooring::SeaStateLoads& loads, const MotionRequest& 
     if (!c.vessel())
         throw InputError(SourceLocation(c.file().path.string()),
                          "the motion needs a vessel (its RAOs and mass)");
-    const mooring::PositioningSystem system = system_for(c, request.system);
+    const SystemRef system(c, request.system);
     MotionAnalysis r;
-    r.dof = system.dof;
-    r.equilibrium = mooring::find_equilibrium(system, loads);
+    r.dof = system->dof;
+    r.equilibrium = mooring::find_equilibrium(*system, loads);
     if (!r.equilibrium.ok()) {
         take_equilibrium_failure(r, r.equilibrium);
         return r;
     }
     const response::MotionOptions options = request.options.value_or(c.file().motion_options);
-    r.motion =
-        response::motion_analysis(system, loads, *c.vessel(), r.equilibrium.solution.pose, options);
+    r.motion = response::motion_analysis(
+        *system, loads, *c.vessel(), r.equilibrium.solution.pose, options);
     r.warnings = r.motion.warnings;
     r.lf_failed = options.lf && (!r.motion.lf || !r.motion.lf->ok());
     if (r.lf_failed) {

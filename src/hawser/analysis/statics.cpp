@@ -10,27 +10,6 @@ namespace {
 
 constexpr Eigen::Index heading = component::yaw;
 
-/// The case's system itself when the variant is as loaded, else a variant made once here.
-class SystemRef {
-public:
-    SystemRef(const Case& c, const SystemVariant& v) {
-        if (v.is_as_loaded()) {
-            system_ = &c.positioning();
-        } else {
-            variant_ = system_for(c, v);
-            system_ = &*variant_;
-        }
-    }
-    SystemRef(const SystemRef&) = delete;
-    SystemRef& operator=(const SystemRef&) = delete;
-    [[nodiscard]] const mooring::PositioningSystem& operator*() const noexcept { return *system_; }
-    [[nodiscard]] const mooring::PositioningSystem* operator->() const noexcept { return system_; }
-
-private:
-    std::optional<mooring::PositioningSystem> variant_;
-    const mooring::PositioningSystem* system_ = nullptr;
-};
-
 /// The vessel of `c`, or InputError located at the case file naming what needs it.
 const vessel::Vessel& require_vessel(const Case& c, const char* what) {
     if (!c.vessel())
@@ -40,6 +19,15 @@ const vessel::Vessel& require_vessel(const Case& c, const char* what) {
 }
 
 } // namespace
+
+SystemRef::SystemRef(const Case& c, const SystemVariant& v) {
+    if (v.is_as_loaded()) {
+        system_ = &c.positioning();
+    } else {
+        variant_ = system_for(c, v);
+        system_ = &*variant_;
+    }
+}
 
 mooring::PositioningSystem system_for(const Case& c, const SystemVariant& v) {
     mooring::PositioningSystem s = mooring::with_lines_intact(c.positioning(), v.broken, false);

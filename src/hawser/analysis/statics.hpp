@@ -20,6 +20,21 @@ namespace hawser::analysis {
 /// The positioning system of `c` in the variant `v` (the case's own when v is as loaded).
 [[nodiscard]] mooring::PositioningSystem system_for(const Case& c, const SystemVariant& v);
 
+/// The positioning system of `c` in the variant `v` without a copy when it is the case's own: the
+/// case's system itself when the variant is as loaded, else a variant made once here.
+class SystemRef {
+public:
+    SystemRef(const Case& c, const SystemVariant& v);
+    SystemRef(const SystemRef&) = delete;
+    SystemRef& operator=(const SystemRef&) = delete;
+    [[nodiscard]] const mooring::PositioningSystem& operator*() const noexcept { return *system_; }
+    [[nodiscard]] const mooring::PositioningSystem* operator->() const noexcept { return system_; }
+
+private:
+    std::optional<mooring::PositioningSystem> variant_;
+    const mooring::PositioningSystem* system_ = nullptr;
+};
+
 // Equilibrium (manual 3.7.5) ----------------------------------------------------------------
 
 struct EquilibriumRequest {

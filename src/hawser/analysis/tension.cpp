@@ -21,8 +21,8 @@ tension(const Case& c, const mooring::SeaStateLoads& loads, const TensionRequest
     r.motion = std::move(m.motion);
     if (!m.ok()) return r;
 
-    const mooring::PositioningSystem system = system_for(c, request.system);
-    r.tension = tension::line_tensions(system,
+    const SystemRef system(c, request.system);
+    r.tension = tension::line_tensions(*system,
                                        c.mooring().characteristics,
                                        r.motion,
                                        request.tension.value_or(c.file().tension_options));

@@ -21,18 +21,14 @@ Mat3 cross_matrix(const Vec3& v) {
     return m;
 }
 
-std::optional<double> ratio(double strength, double tension) {
-    if (!(strength > 0.0) || !(tension > 0.0)) return std::nullopt;
-    return strength / tension;
-}
-
 void fill_safety_factors(LineForce& lf, const LineState& state) {
-    lf.safety_factor = ratio(lf.breaking_strength, lf.solution.fairlead_tension);
+    lf.safety_factor = safety_factor(lf.breaking_strength, lf.solution.fairlead_tension);
     const auto& maxima = lf.solution.segment_max_tensions;
     const std::size_t n = std::min(maxima.size(), state.model.segments.size());
     lf.segment_safety_factors.resize(n);
     for (std::size_t k = 0; k < n; ++k)
-        lf.segment_safety_factors[k] = ratio(state.model.segments[k].breaking_strength, maxima[k]);
+        lf.segment_safety_factors[k] =
+            safety_factor(state.model.segments[k].breaking_strength, maxima[k]);
 }
 
 // G = d(force on the vessel, global)/d(fairlead position, global) of a line pulling with
@@ -132,6 +128,11 @@ line::LineSolution solve_line_at(const LineState& state,
         if (!(start->x() > 0.0)) start = Vec2(last.fairlead_horizontal, last.fairlead_vertical);
     }
     return line::solve_line_ends(state.model, ends, options.catenary, start);
+}
+
+std::optional<double> safety_factor(double breaking_strength, double tension) {
+    if (!(breaking_strength > 0.0) || !(tension > 0.0)) return std::nullopt;
+    return breaking_strength / tension;
 }
 
 Vec6 initial_pose(const MooringSystem& system) {

@@ -62,6 +62,9 @@ struct PositioningOptions {
                                                double fairlead_depth,
                                                const PositioningOptions& options = {});
 
+/// Breaking strength / tension; none when either is unknown or not positive [-].
+[[nodiscard]] std::optional<double> safety_factor(double breaking_strength, double tension);
+
 /// One line at one pose.
 struct LineForce {
     int number = 0;               ///< ILINE

@@ -45,28 +45,23 @@ TensionRow quasi_static_row(const TensionSample& mean,
     return row;
 }
 
-std::optional<double> ratio(double strength, double tension) {
-    if (!(strength > 0.0) || !(tension > 0.0)) return std::nullopt;
-    return strength / tension;
-}
-
 /// Safety factors and the least segment from the rows.
 void fill_safety_factors(LineTension& t) {
-    t.safety_factor = ratio(t.breaking_strength, t.max.total);
+    t.safety_factor = mooring::safety_factor(t.breaking_strength, t.max.total);
     if (t.segments.empty()) {
         t.least_segment_safety_factor = t.safety_factor;
         t.least_segment = 1;
-        t.min_safety_factor = ratio(t.breaking_strength, t.min.static_tension);
+        t.min_safety_factor = mooring::safety_factor(t.breaking_strength, t.min.static_tension);
         t.min_safety_segment = 1;
     }
     for (SegmentTension& s : t.segments) {
-        s.safety_factor = ratio(s.breaking_strength, s.max.total);
+        s.safety_factor = mooring::safety_factor(s.breaking_strength, s.max.total);
         if (s.safety_factor &&
             (!t.least_segment_safety_factor || *s.safety_factor < *t.least_segment_safety_factor)) {
             t.least_segment_safety_factor = s.safety_factor;
             t.least_segment = s.segment;
         }
-        const auto min_factor = ratio(s.breaking_strength, s.min.static_tension);
+        const auto min_factor = mooring::safety_factor(s.breaking_strength, s.min.static_tension);
         if (min_factor && (!t.min_safety_factor || *min_factor < *t.min_safety_factor)) {
             t.min_safety_factor = min_factor;
             t.min_safety_segment = s.segment;

@@ -14,7 +14,7 @@ namespace {
 TransientTensionValue value(double tension, double strength) {
     TransientTensionValue v;
     v.tension = tension;
-    if (strength > 0.0 && tension > 0.0) v.safety_factor = strength / tension;
+    v.safety_factor = mooring::safety_factor(strength, tension);
     return v;
 }
 
