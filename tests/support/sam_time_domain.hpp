@@ -33,33 +33,49 @@ struct SamSimulation {
     bool linearised = false;
 };
 
+/// The fairlead motion's harmonic components: amplitude and phase as a phasor a_i e^(j theta_i),
+/// and the frequency w_i [rad/s], drawn as SamSimulation says.
+struct MotionComponents {
+    std::vector<std::complex<double>> phasor;
+    std::vector<double> omega;
+};
+
+template <typename Density>
+MotionComponents motion_components(Density&& density, const SamSimulation& sim) {
+    std::mt19937_64 rng(sim.seed);
+    std::uniform_real_distribution<double> uniform(0.0, 1.0);
+    const auto n = static_cast<std::size_t>(sim.components);
+    const double dw = (sim.omega_high - sim.omega_low) / static_cast<double>(n);
+    MotionComponents c;
+    c.phasor.resize(n);
+    c.omega.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        c.omega[i] = sim.omega_low + (static_cast<double>(i) + uniform(rng)) * dw;
+        c.phasor[i] = std::polar(std::sqrt(2.0 * density(c.omega[i]) * dw),
+                                 2.0 * std::numbers::pi * uniform(rng));
+    }
+    return c;
+}
+
 /// The tension record T_D(t) at the steps after the ramp [N].
 template <typename Density>
 std::vector<double> simulate_sam_tension(const linedyn::SamCoefficients& c,
                                          Density&& density,
                                          const SamSimulation& sim) {
-    std::mt19937_64 rng(sim.seed);
-    std::uniform_real_distribution<double> uniform(0.0, 1.0);
-    const auto n_components = static_cast<std::size_t>(sim.components);
-    const double dw = (sim.omega_high - sim.omega_low) / static_cast<double>(n_components);
+    auto components = motion_components(density, sim);
     const double half = sim.step / 2.0;
     // Each component as a phasor turned by w h per half step: no cosine in the loop.
-    std::vector<std::complex<double>> phasor(n_components);
-    std::vector<std::complex<double>> turn(n_components);
-    for (std::size_t i = 0; i < n_components; ++i) {
-        const double w = sim.omega_low + (static_cast<double>(i) + uniform(rng)) * dw;
-        phasor[i] =
-            std::polar(std::sqrt(2.0 * density(w) * dw), 2.0 * std::numbers::pi * uniform(rng));
-        turn[i] = std::polar(1.0, w * half);
-    }
+    std::vector<std::complex<double>> turn;
+    for (const double w : components.omega)
+        turn.push_back(std::polar(1.0, w * half));
     const auto steps = static_cast<std::size_t>((sim.duration + sim.ramp) / sim.step);
     const auto dropped = static_cast<std::size_t>(sim.ramp / sim.step);
     std::vector<double> x(2 * steps + 1);
     for (double& value : x) {
         double sum = 0.0;
-        for (std::size_t i = 0; i < n_components; ++i) {
-            sum += phasor[i].real();
-            phasor[i] *= turn[i];
+        for (std::size_t i = 0; i < turn.size(); ++i) {
+            sum += components.phasor[i].real();
+            components.phasor[i] *= turn[i];
         }
         value = sum;
     }
@@ -82,6 +98,37 @@ std::vector<double> simulate_sam_tension(const linedyn::SamCoefficients& c,
         u += h / 6.0 * (v + 2.0 * (v + half * a1) + 2.0 * (v + half * a2) + (v + h * a3));
         v += h / 6.0 * (a1 + 2.0 * a2 + 2.0 * a3 + a4);
         if (k + 1 > dropped) tension.push_back(c.elastic_stiffness * (x2 - u));
+    }
+    return tension;
+}
+
+/// The SAM equation's limit kE -> infinity, a line that follows its fairlead (u = x_t): the
+/// tension (2.84) T_D = m* x'' + c_Q x'|x'| + kG x of the motion itself, sampled every step
+/// (no ramp: nothing starts from rest) [N]. The premise of the drag-based peak distribution
+/// (2.88): a Gaussian u' and v = m* u'' + kG u.
+template <typename Density>
+std::vector<double> simulate_following_line_tension(const linedyn::SamCoefficients& c,
+                                                    Density&& density,
+                                                    const SamSimulation& sim) {
+    auto components = motion_components(density, sim);
+    std::vector<std::complex<double>> turn;
+    for (const double w : components.omega)
+        turn.push_back(std::polar(1.0, w * sim.step));
+    const auto steps = static_cast<std::size_t>(sim.duration / sim.step);
+    std::vector<double> tension(steps);
+    for (double& value : tension) {
+        // x = Re(p), x' = Re(j w p), x'' = Re(-w^2 p) for each component's phasor p.
+        double x = 0.0, velocity = 0.0, acceleration = 0.0;
+        for (std::size_t i = 0; i < turn.size(); ++i) {
+            const double w = components.omega[i];
+            const auto& p = components.phasor[i];
+            x += p.real();
+            velocity -= w * p.imag();
+            acceleration -= w * w * p.real();
+            components.phasor[i] *= turn[i];
+        }
+        value = c.mass * acceleration + c.drag * velocity * std::abs(velocity) +
+                c.geometric_stiffness * x;
     }
     return tension;
 }
