@@ -11,9 +11,12 @@ option(HAWSER_BUILD_BENCH "Build the benchmarks" ${PROJECT_IS_TOP_LEVEL})
 option(HAWSER_BUILD_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 option(HAWSER_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(HAWSER_PCH "Precompile the third-party headers most sources include" ON)
+option(HAWSER_UNITY_BUILD "Compile the library and the command line in batches of sources" ON)
+set(HAWSER_UNITY_BATCH_SIZE 8 CACHE STRING "Sources per batch of the unity build")
 
 include(cmake/warnings.cmake)
 include(cmake/pch.cmake)
+include(cmake/unity.cmake)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(fmt REQUIRED)
@@ -21,6 +24,7 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(Boost 1.74 REQUIRED)
 find_package(tomlplusplus 3 REQUIRED)
+find_package(TBB REQUIRED)
 
 if(HAWSER_BUILD_FUZZ)
     # Coverage instrumentation for the whole library; the fuzz targets link the fuzzer driver.
@@ -53,8 +57,9 @@ target_compile_features(hawser_core PUBLIC cxx_std_20)
 target_link_libraries(hawser_core
                       PUBLIC Eigen3::Eigen fmt::fmt Boost::headers nlohmann_json::nlohmann_json
                              tomlplusplus::tomlplusplus
-                      PRIVATE hawser_warnings)
+                      PRIVATE TBB::tbb hawser_warnings)
 hawser_precompile_headers(hawser_core PRIVATE ${hawser_pch_library})
+hawser_unity_build(hawser_core)
 
 if(NOT HAWSER_BUILD_FUZZ)
     # The command line's code as a library, so that the unit tests reach its option parsers.
@@ -68,6 +73,7 @@ if(NOT HAWSER_BUILD_FUZZ)
     # code it makes, not its parsing, and a header of the command line's own would be one more
     # serial step before its sources (docs/performance.md, "Build time").
     hawser_precompile_headers(hawser_cli REUSE_FROM hawser_core)
+    hawser_unity_build(hawser_cli)
 endif()
 
 if(HAWSER_BUILD_TESTS)

@@ -11,6 +11,7 @@ packages=(
     nlohmann-json3-dev # JSON output
     libtomlplusplus-dev # TOML case files
     libboost-dev       # Boost.Math (root bracketing, special functions)
+    libtbb-dev         # oneTBB: the lines of a system, the sea states of a study in parallel
     libgtest-dev libgmock-dev
     libbenchmark-dev
     clang libclang-rt-14-dev # libFuzzer targets

@@ -3,10 +3,12 @@
 #include <cmath>
 #include <numbers>
 
+#include "hawser/core/constants.hpp"
+
 namespace hawser {
 
 namespace {
-constexpr double full_circle = 2.0 * std::numbers::pi;
+using constants::full_circle;
 } // namespace
 
 double wrapped_angle(double angle) {

@@ -13,6 +13,7 @@
 #include <boost/math/tools/minima.hpp>
 #include <fmt/format.h>
 
+#include "hawser/core/constants.hpp"
 #include "hawser/core/error.hpp"
 
 namespace hawser::env {
@@ -20,7 +21,7 @@ namespace hawser::env {
 namespace {
 
 constexpr double pi = std::numbers::pi;
-constexpr double two_pi = 2.0 * std::numbers::pi;
+using constants::two_pi;
 constexpr double infinity = std::numeric_limits<double>::infinity();
 
 /// PM (2.1): S = (5/16) Hs^2/wp (wp/w)^5 exp(-(5/4)(wp/w)^4).

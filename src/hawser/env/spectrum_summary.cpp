@@ -3,6 +3,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "hawser/core/constants.hpp"
+
 namespace hawser::env {
 
 namespace {
@@ -34,10 +36,9 @@ std::optional<WaveSystemSummary> summarise(const WaveSpectrum& spectrum,
     if (!(s.m0 > 0.0)) return std::nullopt;
     for (const double e : energies)
         s.weights.push_back(e / s.m0);
-    constexpr double two_pi = 2.0 * std::numbers::pi;
     s.Hm0 = height_per_sqrt_m0 * std::sqrt(s.m0);
-    s.Tz = two_pi * std::sqrt(s.m0 / s.m2);
-    s.Tm01 = two_pi * s.m0 / s.m1;
+    s.Tz = constants::two_pi * std::sqrt(s.m0 / s.m2);
+    s.Tm01 = constants::two_pi * s.m0 / s.m1;
     s.peak = spectral_peak(spectral_parts(spectrum, options));
     return s;
 }

@@ -9,13 +9,14 @@
 #include <boost/math/special_functions/beta.hpp>
 #include <fmt/format.h>
 
+#include "hawser/core/constants.hpp"
 #include "hawser/core/error.hpp"
 
 namespace hawser::env {
 
 namespace {
 
-constexpr double two_pi = 2.0 * std::numbers::pi;
+using constants::two_pi;
 
 constexpr double power_law_exponent = 0.125; ///< (2.14)
 constexpr double reference_height = 10.0;    ///< z of U10 and zr of ISO [m]
@@ -57,26 +58,23 @@ constexpr double profile_speed_factor = 0.15;    ///< [s/m]
 } // namespace iso
 
 /// `field` names the parameter or member: "Wind::speed", "iso_speed(height)".
-[[noreturn]] void invalid(std::string_view field, const std::string& message) {
-    throw invalid_value(field, message);
-}
-
 void require_speed(double speed, std::string_view field) {
     if (!std::isfinite(speed) || speed < 0.0) {
-        invalid(field,
-                fmt::format("wind: mean speed must be finite and >= 0, found {} m/s", speed));
+        throw invalid_value(
+            field, fmt::format("wind: mean speed must be finite and >= 0, found {} m/s", speed));
     }
 }
 
 void require_height(double height, std::string_view field) {
     if (!std::isfinite(height) || height <= 0.0) {
-        invalid(field, fmt::format("wind: height must be positive, found {} m", height));
+        throw invalid_value(field,
+                            fmt::format("wind: height must be positive, found {} m", height));
     }
 }
 
 void require_positive(double value, std::string_view name, std::string_view field) {
     if (!std::isfinite(value) || value <= 0.0) {
-        invalid(field, fmt::format("wind: {} must be positive, found {}", name, value));
+        throw invalid_value(field, fmt::format("wind: {} must be positive, found {}", name, value));
     }
 }
 
@@ -154,13 +152,14 @@ double iso_speed_at_10m(double speed, double height, const RootOptions& options)
     if (height < reference_height) {
         upper = iso_largest_speed_at_10m(height);
         if (iso_speed(upper, height) < speed) {
-            invalid("iso_speed_at_10m(speed)",
-                    fmt::format("wind: {} m/s at {} m is more than the ISO 19901-1 profile gives "
-                                "at that height ({} m/s, for {} m/s at 10 m)",
-                                speed,
-                                height,
-                                iso_speed(upper, height),
-                                upper));
+            throw invalid_value(
+                "iso_speed_at_10m(speed)",
+                fmt::format("wind: {} m/s at {} m is more than the ISO 19901-1 profile gives "
+                            "at that height ({} m/s, for {} m/s at 10 m)",
+                            speed,
+                            height,
+                            iso_speed(upper, height),
+                            upper));
         }
     }
     auto with_slope = [&](double U) -> ValueAndDerivative {
@@ -179,7 +178,7 @@ double speed_at_10m(const Wind& wind) {
         try {
             return iso_speed_at_10m(wind.speed, wind.reference_height);
         } catch (const InputError& e) {
-            invalid("Wind::speed", e.what()); // a speed above the profile's top
+            throw invalid_value("Wind::speed", e.what()); // a speed above the profile's top
         }
     }
     return power_law_speed(wind.speed, wind.reference_height, reference_height);
@@ -284,7 +283,8 @@ double gust_variance(const Wind& wind) {
 void validate(const Wind& wind) {
     require_speed(wind.speed, "Wind::speed");
     require_height(wind.reference_height, "Wind::reference_height");
-    if (!std::isfinite(wind.direction)) invalid("Wind::direction", "wind: direction is not finite");
+    if (!std::isfinite(wind.direction))
+        throw invalid_value("Wind::direction", "wind: direction is not finite");
     std::visit(
         [](const auto& s) {
             using T = std::decay_t<decltype(s)>;

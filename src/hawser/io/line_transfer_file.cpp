@@ -6,13 +6,14 @@
 #include <fmt/format.h>
 
 #include "hawser/core/units.hpp"
+#include "hawser/io/text.hpp"
 
 namespace hawser::io {
 
 namespace {
 
 /// What the first line must start with (formats.md 4.2, order 1), compared without case.
-constexpr std::string_view identifier = "RAO - LINE";
+constexpr std::string_view file_identifier = "RAO - LINE";
 /// What the writer puts on the first line (the manual's example).
 constexpr std::string_view written_identifier = "RAO - LINE DYNAMICS";
 /// SI value of one rad/s, the file's unit of frequency.
@@ -63,10 +64,6 @@ constexpr AxisFormat omega_format{"NF",
                                   false,
                                   "Frequencies (rad/s)"};
 
-bool is_digit(char c) {
-    return c >= '0' && c <= '9';
-}
-
 char to_upper(char c) {
     return (c >= 'a' && c <= 'z') ? static_cast<char>(c - 'a' + 'A') : c;
 }
@@ -99,7 +96,7 @@ bool starts_like_number(std::string_view line) {
 
 /// The line up to the end of its first item: a count line yields its first number and the rest
 /// is annotation, which must not be parsed (it may hold '/', '*' or anything).
-std::string_view first_item(std::string_view line) {
+std::string_view first_word(std::string_view line) {
     std::size_t begin = 0;
     while (begin < line.size() && is_blank(line[begin]))
         ++begin;
@@ -151,16 +148,16 @@ private:
             throw InputError({in_.file_name(), 1, 0, "identifier"},
                              fmt::format("the file has no data: its first line must start with "
                                          "'{}'",
-                                         identifier));
+                                         file_identifier));
         }
         in_.skip();
-        if (!normalised(line->text).starts_with(identifier)) {
+        if (!normalised(line->text).starts_with(file_identifier)) {
             const std::string_view text = trim(line->text);
             const auto column = static_cast<std::size_t>(text.data() - line->text.data()) + 1;
             throw InputError({in_.file_name(), line->number, column, "identifier"},
                              fmt::format("a line transfer function file must start with '{}' "
                                          "(case-insensitive), found \"{}\"",
-                                         identifier,
+                                         file_identifier,
                                          text));
         }
     }
@@ -178,7 +175,7 @@ private:
                              fmt::format("{}, the number of {},", format.count, format.list));
         }
         in_.skip();
-        Record record = tokenize_record(first_item(line->text), in_.file_name(), line->number);
+        Record record = tokenize_record(first_word(line->text), in_.file_name(), line->number);
         record.label = fmt::format("line transfer file, number of {}", format.list);
         const int count = read_int(record, 0, format.count);
         if (count < 1 || static_cast<std::size_t>(count) > format.max_levels) {

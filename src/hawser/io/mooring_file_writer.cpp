@@ -19,7 +19,7 @@ namespace fields = mooring_fields;
 /// Text written for a description the reader could not give back (empty or a comment).
 constexpr std::string_view empty_description = "(no description)";
 
-std::string join_names(Names names) {
+std::string quoted_names(Names names) {
     std::string text = "'";
     for (const auto name : names) {
         text += ' ';
@@ -59,7 +59,7 @@ private:
     }
     /// The comment naming the fields of the records that follow it.
     void comment(Names names) {
-        emit(join_names(names));
+        emit(quoted_names(names));
         names_ = names;
     }
     void identifier(std::string_view name) {

@@ -15,6 +15,7 @@
 
 #include <fmt/format.h>
 
+#include "hawser/core/constants.hpp"
 #include "hawser/io/detail/mossi_conventions.hpp"
 #include "hawser/io/text.hpp"
 #include "hawser/vessel/wave_number.hpp"
@@ -35,7 +36,7 @@ constexpr std::size_t identifier_digits = 5;
 /// Characters of an unexpected item quoted in a message.
 constexpr std::size_t quoted_length = 20;
 /// Degrees in a full circle: a direction set must span less.
-constexpr double full_circle_deg = 360.0;
+using constants::full_circle_deg;
 
 bool equal_ignoring_case(std::string_view a, std::string_view b) {
     if (a.size() != b.size()) return false;

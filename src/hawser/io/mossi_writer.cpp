@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include "hawser/core/constants.hpp"
 #include "hawser/io/detail/mossi_conventions.hpp"
 #include "hawser/io/mossi.hpp"
 #include "hawser/vessel/interpolation.hpp"
@@ -23,7 +24,7 @@ using md::Convention;
 using vessel::Symmetry;
 
 /// Degrees in a full circle.
-constexpr double full_circle_deg = 360.0;
+using constants::full_circle_deg;
 /// Characters of a text line before its text: the identifier and one blank.
 constexpr std::size_t text_prefix = 6;
 /// The blanks of the free format (is_blank), trimmed from the ends of a text.

@@ -30,7 +30,7 @@ namespace limits = sesam_limits;
 using vessel::Symmetry;
 
 constexpr double pi = std::numbers::pi;
-constexpr double two_pi = 2.0 * pi;
+using constants::two_pi;
 constexpr double half_pi = 0.5 * pi;
 constexpr std::size_t last_field_column =
     limits::name_width + limits::field_width * limits::fields_per_line;
@@ -132,14 +132,6 @@ std::vector<Line> split_lines(std::string_view text) {
 /// of its TEXT record as NUL bytes).
 bool is_name_blank(char c) {
     return c == '\0' || is_blank(c);
-}
-
-bool is_letter(char c) {
-    return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z');
-}
-
-bool is_digit(char c) {
-    return c >= '0' && c <= '9';
 }
 
 char upper(char c) {

@@ -11,6 +11,11 @@ namespace hawser::io {
 /// True for the blanks of the free format: space, tab and the other ASCII white space (FF-2).
 [[nodiscard]] bool is_blank(char c);
 
+/// True for the ASCII digits 0-9.
+[[nodiscard]] bool is_digit(char c);
+/// True for the ASCII letters A-Z and a-z.
+[[nodiscard]] bool is_letter(char c);
+
 /// `text` without the blanks (is_blank) at either end.
 [[nodiscard]] std::string_view trim(std::string_view text);
 

@@ -9,6 +9,8 @@
 
 #include <fmt/format.h>
 
+#include "hawser/io/text.hpp"
+
 namespace hawser::io {
 
 namespace {
@@ -16,14 +18,6 @@ namespace {
 /// Characters that end an item besides blanks (FF-2, FF-4, FF-8).
 bool ends_item(char c) {
     return is_blank(c) || c == ',' || c == '/' || c == '\'';
-}
-
-bool is_digit(char c) {
-    return c >= '0' && c <= '9';
-}
-
-bool is_letter(char c) {
-    return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z');
 }
 
 char to_upper(char c) {

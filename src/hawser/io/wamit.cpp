@@ -48,7 +48,7 @@ constexpr double infinite_frequency_period = 0.0; ///< PER of the infinite-frequ
 constexpr double period_match_rtol = 1e-6;
 /// Two headings closer than this are the same [deg] (WAMIT writes 7 significant digits).
 constexpr double heading_tolerance_deg = 1e-6;
-constexpr double full_circle_deg = 360.0;
+using constants::full_circle_deg;
 constexpr double half_circle_deg = 180.0;
 constexpr double quarter_circle_deg = 90.0;
 /// With no symmetry, a gap between two headings wider than this gives a warning [deg].
@@ -266,7 +266,7 @@ double period_field(const TextFile& file, const Row& row) {
     return per;
 }
 
-double normalise_heading(double beta_deg) {
+double normalise_heading_deg(double beta_deg) {
     double b = std::fmod(beta_deg, full_circle_deg);
     if (b < 0.0) b += full_circle_deg;
     if (b >= full_circle_deg - heading_tolerance_deg || std::abs(b) < heading_tolerance_deg) {
@@ -365,7 +365,7 @@ read_directional(const TextFile& file, bool bidirectional, const ModeSet& expect
             table.other_bodies = true;
             continue;
         }
-        const double key = normalise_heading(beta);
+        const double key = normalise_heading_deg(beta);
         const auto [raw, first_time] = raw_of.try_emplace(key, beta);
         if (!first_time && std::abs(raw->second - beta) > heading_tolerance_deg) {
             const std::pair alias(beta, raw->second);

@@ -3,10 +3,12 @@
 #include <cmath>
 #include <numbers>
 
+#include "hawser/core/constants.hpp"
+
 namespace hawser::loads {
 
 namespace {
-constexpr double two_pi = 2.0 * std::numbers::pi;
+using constants::two_pi;
 } // namespace
 
 DirectionBracket bracket_on_circle(std::span<const double> directions, double beta) {

@@ -15,7 +15,7 @@ using Eigen::Index;
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
 
-constexpr Index heave = 2;
+using component::heave;
 constexpr Index first_rotation = 3;
 constexpr double infinite = std::numeric_limits<double>::infinity();
 

@@ -6,14 +6,15 @@
 
 #include <fmt/format.h>
 
+#include "hawser/core/constants.hpp"
 #include "hawser/core/error.hpp"
 
 namespace hawser::mooring {
 
 namespace {
 
-constexpr Eigen::Index heading = 5;
-constexpr double full_circle = 2.0 * std::numbers::pi;
+using component::yaw;
+using constants::full_circle;
 
 /// Where the fairlead of `state` is with the vessel at `pose`; in 3-DOF it keeps the depth at
 /// which the line was placed (as mooring_force does).
@@ -199,7 +200,7 @@ MoveResult move_by_winches(const std::vector<LineState>& lines,
     Vec6 to = from;
     to(0) += by(0);
     to(1) += by(1);
-    to(heading) += by(2);
+    to(yaw) += by(2);
     if (options.dof.six()) {
         r.pose_after = to;
         r.lines = lines;
@@ -262,14 +263,14 @@ MoveResult reset_vessel_position(const std::vector<LineState>& lines,
         const double tension =
             state.intact ? before.solution.fairlead_tension : state.solution.fairlead_tension;
         const double distance = r.moves[i].distance_before;
-        const double angle = before.azimuth - from(heading); // relative to the vessel
+        const double angle = before.azimuth - from(yaw); // relative to the vessel
         LineState s = state;
         s.fairlead = fairlead_at(state, to, options.dof);
         const Vec2 f = s.fairlead.head<2>();
         switch (state.initialisation) {
         case LineInitialisation::fairlead_tension:
         case LineInitialisation::horizontal_distance: {
-            s.azimuth = to(heading) + angle;
+            s.azimuth = to(yaw) + angle;
             double L = distance;
             if (state.initialisation == LineInitialisation::fairlead_tension) {
                 s.solution = solve_with_tension(s, tension, options.catenary);
@@ -343,7 +344,7 @@ MooringSystem mooring_system_at(const MooringSystem& system,
     vessel.x1 = pose(0);
     vessel.x2 = pose(1);
     vessel.x3 = pose(2);
-    vessel.heading = bearing(pose(heading));
+    vessel.heading = bearing(pose(yaw));
     out.vessel = vessel;
     for (const LineState& state : lines) {
         const auto it = std::find_if(out.lines.begin(), out.lines.end(), [&](const LineData& d) {
@@ -361,7 +362,7 @@ MooringSystem mooring_system_at(const MooringSystem& system,
             d.initialisation = LineInitialisation::anchor_position;
         d.intact = state.intact;
         d.winch_run = state.winch_run;
-        d.angle = bearing(state.azimuth - pose(heading));
+        d.angle = bearing(state.azimuth - pose(yaw));
         d.tension = state.solution.fairlead_tension;
         d.horizontal_distance = horizontal_distance(state, state.fairlead);
         d.anchor = state.anchor;

@@ -5,15 +5,16 @@
 
 #include <fmt/format.h>
 
+#include "hawser/core/constants.hpp"
 #include "hawser/mooring/moves.hpp"
 
 namespace hawser::mooring {
 
 namespace {
 
-constexpr Eigen::Index heave = 2;
+using component::heave;
 constexpr Eigen::Index vertical_components = 3; ///< heave, roll, pitch
-constexpr double full_circle = 2.0 * std::numbers::pi;
+using constants::full_circle;
 
 /// The thrusters' and the ATA's force on the vessel of `system` at `pose` and `velocity`.
 ThrustForces thrust_at(const PositioningSystem& system, const Vec6& pose, const Vec6& velocity) {

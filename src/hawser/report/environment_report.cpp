@@ -15,17 +15,11 @@ namespace {
 template <class... F> struct Overloaded : F... { using F::operator()...; };
 template <class... F> Overloaded(F...) -> Overloaded<F...>;
 
-constexpr int value_width = 8;
-constexpr int value_decimals = 2;
 constexpr int density_width = 14;
 constexpr int density_decimals = 6;
 
 std::string value_with_unit(double value, std::string_view unit) {
     return fmt::format("{} {}", fixed(value, value_width, value_decimals), unit);
-}
-
-std::string degrees(double radians) {
-    return value_with_unit(units::to_degrees(radians), "deg");
 }
 
 std::string label_of(std::string_view label, std::string_view suffix) {

@@ -18,17 +18,12 @@ namespace hawser::report {
 
 namespace {
 
-constexpr int value_width = 8;
-constexpr int value_decimals = 2;
 constexpr int force_width = 13;
 constexpr int force_decimals = 1;
 constexpr int name_width = 20;
 
 std::string metres(double v) {
     return fmt::format("{} m", fixed(v, value_width, value_decimals));
-}
-std::string degrees(double radians) {
-    return fmt::format("{} deg", fixed(units::to_degrees(radians), value_width, value_decimals));
 }
 std::optional<double> least_segment_factor(const mooring::LineForce& line) {
     std::optional<double> least;

@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "hawser/core/constants.hpp"
 #include "hawser/core/units.hpp"
 #include "hawser/report/environment_report.hpp"
 #include "hawser/report/force_columns.hpp"
@@ -16,15 +17,13 @@ namespace hawser::report {
 
 namespace {
 
-constexpr int name_width = 20;
+constexpr int force_name_width = 20;
 constexpr int column_width = 13;
 constexpr int decimals = 1;
-constexpr int value_width = 8;
-constexpr int value_decimals = 2;
-constexpr double full_circle = 2.0 * std::numbers::pi;
+using constants::full_circle;
 
 std::string row(std::string_view name, const Vec6& force, DofModel dof) {
-    std::string text = fmt::format(" {:<{}}", name, name_width);
+    std::string text = fmt::format(" {:<{}}", name, force_name_width);
     for_force_columns(dof, [&](const ForceColumn& c) {
         text += fixed(c.in_kilo(force[c.component]), column_width, decimals);
     });
@@ -71,15 +70,16 @@ ExternalForces external_forces(const loads::EnvironmentForces& forces,
 
 std::string external_forces_table(const ExternalForces& forces, std::string_view title) {
     std::string text = title_block(title);
-    text += fmt::format(" {:<{}}", "", name_width);
+    text += fmt::format(" {:<{}}", "", force_name_width);
     for_force_columns(forces.dof, [&](const ForceColumn& c) {
         text += fmt::format("{:>{}}", c.heading, column_width);
     });
     text += '\n';
     for (const auto& r : forces.rows)
-        text += r.present
-                    ? row(r.name, r.force, forces.dof)
-                    : fmt::format(" {:<{}}{:>{}}\n", r.name, name_width, "none", column_width);
+        text +=
+            r.present
+                ? row(r.name, r.force, forces.dof)
+                : fmt::format(" {:<{}}{:>{}}\n", r.name, force_name_width, "none", column_width);
     const Vec6 total = forces.total();
     text += row("Total", total, forces.dof);
     text += labelled_line(

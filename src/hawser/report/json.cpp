@@ -3,12 +3,13 @@
 #include <cmath>
 #include <numbers>
 
+#include "hawser/core/constants.hpp"
 #include "hawser/report/force_columns.hpp"
 
 namespace hawser::report {
 
 namespace {
-constexpr double full_circle = 2.0 * std::numbers::pi;
+using constants::full_circle;
 } // namespace
 
 std::string dump(const nlohmann::json& j) {

@@ -35,7 +35,7 @@ constexpr std::array<Component, 6> components = {{{"Surge", "surge", false},
 
 constexpr int mode_width = 13;
 constexpr int column_width = 12;
-constexpr int value_decimals = 3;
+constexpr int motion_decimals = 3;
 constexpr int period_decimals = 2;
 constexpr int width_decimals = 3;
 constexpr int matrix_width = 14;
@@ -53,10 +53,10 @@ double shown(double value, bool angle) {
     return angle ? units::to_degrees(value) : value;
 }
 
-std::string cell(double value, int decimals = value_decimals) {
+std::string cell(double value, int decimals = motion_decimals) {
     return fixed(value, column_width, decimals);
 }
-std::string cell(const std::optional<double>& value, int decimals = value_decimals) {
+std::string cell(const std::optional<double>& value, int decimals = motion_decimals) {
     return value ? cell(*value, decimals) : fmt::format("{:>{}}", "-", column_width);
 }
 std::string blank_cell() {

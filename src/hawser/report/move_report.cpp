@@ -13,13 +13,12 @@ namespace hawser::report {
 
 namespace {
 
-constexpr int value_width = 9;
-constexpr int value_decimals = 2;
+constexpr int pose_width = 9;
 
 std::string pose_pair(double before, double after, std::string_view unit) {
     return fmt::format("{} -> {} {}",
-                       fixed(before, value_width, value_decimals),
-                       fixed(after, value_width, value_decimals),
+                       fixed(before, pose_width, value_decimals),
+                       fixed(after, pose_width, value_decimals),
                        unit);
 }
 

@@ -5,15 +5,14 @@
 
 #include <fmt/format.h>
 
+#include "hawser/core/constants.hpp"
 #include "hawser/core/units.hpp"
 
 namespace hawser::report {
 
 namespace {
 constexpr std::size_t dots_end_column = colon_column - 2; // the dots stop one blank before ':'
-constexpr int value_width = 8;                            // F8.2
-constexpr int value_decimals = 2;
-constexpr double full_circle_deg = 360.0;
+using constants::full_circle_deg;
 } // namespace
 
 std::string title_block(std::string_view title) {
@@ -55,6 +54,10 @@ std::string labelled_value(std::string_view label, double value, std::string_vie
         text += unit;
     }
     return labelled_line(label, text);
+}
+
+std::string degrees(double radians) {
+    return fmt::format("{} deg", fixed(units::to_degrees(radians), value_width, value_decimals));
 }
 
 double bearing_deg(double radians) {

@@ -13,6 +13,10 @@ namespace hawser::report {
 /// 1-based column of the colon of a labelled line (dialogue.md §8).
 inline constexpr std::size_t colon_column = 48;
 
+/// The value field of a labelled line: F8.2.
+inline constexpr int value_width = 8;
+inline constexpr int value_decimals = 2;
+
 /// " * <title> *" and a dashed line under it from column 2 to the closing asterisk.
 [[nodiscard]] std::string title_block(std::string_view title);
 
@@ -29,6 +33,9 @@ inline constexpr std::size_t colon_column = 48;
 /// labelled_line(label, "<F8.2 value> <unit>"), or without the unit when `unit` is empty.
 [[nodiscard]] std::string
 labelled_value(std::string_view label, double value, std::string_view unit);
+
+/// An angle `radians` in degrees as "<F8.2> deg".
+[[nodiscard]] std::string degrees(double radians);
 
 /// A direction `radians` as a bearing in degrees, in [0, 360).
 [[nodiscard]] double bearing_deg(double radians);

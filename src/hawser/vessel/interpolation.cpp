@@ -8,13 +8,14 @@
 
 #include <fmt/format.h>
 
+#include "hawser/core/constants.hpp"
 #include "hawser/core/error.hpp"
 
 namespace hawser::vessel {
 
 namespace {
 
-constexpr double two_pi = 2.0 * std::numbers::pi;
+using constants::two_pi;
 
 double normalised(double radians) {
     double r = std::fmod(radians, two_pi);

@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "hawser/core/constants.hpp"
 #include "hawser/core/units.hpp"
 
 namespace hawser::io::mossi_detail {
@@ -18,10 +19,10 @@ constexpr int max_digits = 17;
 /// Neighbouring doubles tried on each side of an estimate when inverting a conversion.
 constexpr int neighbour_steps = 4;
 /// Degrees in a full circle and half a circle.
-constexpr double full_circle_deg = 360.0;
+using constants::full_circle_deg;
 constexpr double half_circle_deg = 180.0;
 constexpr double quarter_circle_deg = 90.0;
-constexpr double two_pi = 2.0 * std::numbers::pi;
+using constants::two_pi;
 
 /// `x` rounded to `digits` significant decimal digits.
 double round_to_digits(double x, int digits) {
