@@ -1,11 +1,13 @@
 // Timings of the line tensions of the example case on top of its motion analysis
 // (docs/performance.md): examples/semi-400m in its 100-year storm, 3-DOF, every one of the 12
 // lines quasi-statically (15 line solves each), and with the simplified dynamic model where it
-// applies (7 lines, SAM at both sides' WF base; the others quasi-static).
+// applies (7 lines, SAM at both sides' WF base; the others quasi-static). The argument is the
+// number of threads the lines are spread over (oneTBB).
 
 #include <filesystem>
 
 #include <benchmark/benchmark.h>
+#include <tbb/global_control.h>
 
 #include "hawser/io/case_loader.hpp"
 #include "hawser/mooring/static_equilibrium.hpp"
@@ -41,6 +43,8 @@ void tensions(benchmark::State& state, tension::TensionMethod method) {
     const Example& e = example();
     tension::TensionOptions options = e.parts.file.tension_options;
     options.method = method;
+    const tbb::global_control threads(tbb::global_control::max_allowed_parallelism,
+                                      static_cast<std::size_t>(state.range(0)));
     for (auto _ : state) {
         const auto r =
             tension::line_tensions(e.system, e.parts.mooring.characteristics, e.motion, options);
@@ -54,7 +58,7 @@ void BM_TensionsQuasiStatic12Lines(benchmark::State& state) {
 void BM_TensionsSam12Lines(benchmark::State& state) {
     tensions(state, tension::TensionMethod::sam);
 }
-BENCHMARK(BM_TensionsQuasiStatic12Lines)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_TensionsSam12Lines)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_TensionsQuasiStatic12Lines)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_TensionsSam12Lines)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);
 
 } // namespace

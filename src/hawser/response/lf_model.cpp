@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "hawser/core/error.hpp"
+#include "hawser/core/vec.hpp"
 
 namespace hawser::response {
 
@@ -390,8 +391,8 @@ SignalStatistics lf_statistics(const LfResponse& response,
                                const Eigen::VectorXd& c,
                                const StatisticalParameters& parameters) {
     const LfSpectrumResponse& r = checked(response, spectrum, c, "lf_statistics");
-    const double m0 = c.dot(r.covariance_x * c);
-    const double m2 = c.dot(r.covariance_v * c);
+    const double m0 = quadratic_form(r.covariance_x, c);
+    const double m2 = quadratic_form(r.covariance_v, c);
     std::optional<double> m4;
     if (r.spectra.size() == response.omega.size() && response.omega.size() >= 2) {
         m4 = trapezoid_moments(response.omega, lf_combination_spectrum(response, spectrum, c))

@@ -46,7 +46,7 @@ std::vector<double> projected_force(const LfAnalysis& lf, const VectorXd& c) {
     std::vector<double> s;
     s.reserve(lf.wave_force.size());
     for (const auto& S : lf.wave_force)
-        s.push_back(std::max(0.0, w.dot(S * w)));
+        s.push_back(std::max(0.0, quadratic_form(S, w)));
     return s;
 }
 
@@ -85,13 +85,13 @@ private:
         LfResponseStatistics s;
         // The wave-induced spectrum once, for m4 and the bandwidth B_x.
         const std::vector<double> wave = lf_combination_spectrum(response, 0, c);
-        s.wave = signal_statistics(c.dot(response.responses[0].covariance_x * c),
-                                   c.dot(response.responses[0].covariance_v * c),
+        s.wave = signal_statistics(quadratic_form(response.responses[0].covariance_x, c),
+                                   quadratic_form(response.responses[0].covariance_v, c),
                                    trapezoid_moments(response.omega, wave).order(4),
                                    p);
         s.wind = response::lf_statistics(response, 1, c, p);
-        const double variance = c.dot(lf_->covariance_x * c);
-        const double velocity_variance = c.dot(lf_->covariance_v * c);
+        const double variance = quadratic_form(lf_->covariance_x, c);
+        const double velocity_variance = quadratic_form(lf_->covariance_v, c);
         s.sigma = std::sqrt(std::max(variance, 0.0));
         s.significant = 2.0 * s.sigma;
         if (variance > 0.0 && velocity_variance > 0.0)

@@ -4,6 +4,9 @@
 #include <cmath>
 
 #include <fmt/format.h>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/partitioner.h>
 
 #include "hawser/mooring/positioning.hpp"
 #include "hawser/tension/fairlead_motion.hpp"
@@ -298,6 +301,30 @@ find_characteristic(std::span<const line::LineCharacteristic> characteristics, i
     return nullptr;
 }
 
+/// The tensions of one intact line about the mean position `force`, or why there are none.
+LineTension one_line_tension(const mooring::LineState& state,
+                             const mooring::LineForce& force,
+                             std::span<const line::LineCharacteristic> characteristics,
+                             const response::MotionResult& motion,
+                             const mooring::PositioningOptions& positioning,
+                             const TensionOptions& options) {
+    if (force.solution.ok())
+        return line_tension(state,
+                            find_characteristic(characteristics, state.characteristic),
+                            force,
+                            motion,
+                            positioning,
+                            options);
+    LineTension t;
+    t.line = state.number;
+    t.method = options.method_of(state.number);
+    t.status = force.solution.status;
+    t.message = fmt::format("line {}: the line does not solve at the mean position: {}",
+                            state.number,
+                            force.solution.message);
+    return t;
+}
+
 } // namespace
 
 TensionMethod TensionOptions::method_of(int number) const {
@@ -337,28 +364,28 @@ TensionResult line_tensions(const mooring::PositioningSystem& system,
     result.lf_extremes = motion.options.lf_extremes;
     const mooring::MooringForce mean =
         mooring::mooring_force(system.lines, motion.mean_pose, system.positioning);
-    for (std::size_t i = 0; i < system.lines.size(); ++i) {
-        const mooring::LineState& state = system.lines[i];
-        if (!state.intact) continue;
-        const TensionMethod method = options.method_of(state.number);
-        const mooring::LineForce& force = mean.lines[i];
-        if (!force.solution.ok()) {
-            LineTension& t = result.lines.emplace_back();
-            t.line = state.number;
-            t.method = method;
-            t.status = force.solution.status;
-            t.message = fmt::format("line {}: the line does not solve at the mean position: {}",
-                                    state.number,
-                                    force.solution.message);
-            ++result.failed_lines;
-            continue;
-        }
-        LineTension t = line_tension(state,
-                                     find_characteristic(characteristics, state.characteristic),
-                                     force,
-                                     motion,
-                                     system.positioning,
-                                     options);
+    std::vector<std::size_t> intact;
+    for (std::size_t i = 0; i < system.lines.size(); ++i)
+        if (system.lines[i].intact) intact.push_back(i);
+    // The lines are independent (each reads the shared motion and writes its own result); the
+    // results are kept in the system's order.
+    std::vector<LineTension> lines(intact.size());
+    // One task per line, stolen one at a time: SAM lines cost twice the quasi-static ones.
+    tbb::parallel_for(
+        tbb::blocked_range<std::size_t>(0, intact.size(), 1),
+        [&](const tbb::blocked_range<std::size_t>& range) {
+            for (std::size_t k = range.begin(); k != range.end(); ++k) {
+                const std::size_t i = intact[k];
+                lines[k] = one_line_tension(system.lines[i],
+                                            mean.lines[i],
+                                            characteristics,
+                                            motion,
+                                            system.positioning,
+                                            options);
+            }
+        },
+        tbb::simple_partitioner());
+    for (LineTension& t : lines) {
         if (!t.ok()) ++result.failed_lines;
         result.lines.push_back(std::move(t));
     }
