@@ -69,6 +69,18 @@ double Elasticity::strain(double tension) const {
     return p.slope * tension + p.offset;
 }
 
+double Elasticity::tension(double strain) const {
+    // The last piece whose start is at or below the strain (strain increases with tension).
+    std::size_t j = 0;
+    while (j + 1 < pieces_.size()) {
+        const auto& next = pieces_[j + 1];
+        if (strain < next.slope * next.tension_start + next.offset) break;
+        ++j;
+    }
+    const auto& p = pieces_[j];
+    return (strain - p.offset) / p.slope;
+}
+
 double Elasticity::tangent_stiffness(double tension) const {
     return 1.0 / pieces_[piece_index(tension)].slope;
 }

@@ -43,6 +43,9 @@ public:
 
     [[nodiscard]] double strain(double tension) const;            ///< [-]
     [[nodiscard]] double tangent_stiffness(double tension) const; ///< dT/dstrain [N]
+    /// The tension at a strain, the inverse of strain(): below zero strain the first piece is
+    /// extended (a compressed bar, which the finite-element model needs while it iterates) [N].
+    [[nodiscard]] double tension(double strain) const;
     /// Integral of strain over tension from 0 to `tension` [N].
     [[nodiscard]] double strain_integral(double tension) const;
     [[nodiscard]] std::size_t piece_index(double tension) const;

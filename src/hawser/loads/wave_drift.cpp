@@ -739,7 +739,7 @@ struct MidpointCoefficients {
 
     void evaluate(const vessel::DriftCoefficients& table,
                   double beta,
-                  const std::optional<Vec3>& u_rel) {
+                  const Vec3* u_rel) {
         const vessel::Bracket1D d = vessel::direction_bracket(table.directions, beta);
         row.resize(table.frequencies.size());
         for (std::size_t f = 0; f < row.size(); ++f) {
@@ -786,9 +786,10 @@ SlowDriftSpectra slow_drift_spectra(std::span<const env::DirectionalComponent> c
     const double heading = pose(yaw);
     const Vec2 u_c = to_vessel_axes(current, heading);
     const bool use_damping = options.interaction.drift_damping && drift.has_damping();
-    // Vessel velocity zero (2.3.6.2).
-    const std::optional<Vec3> u_rel =
-        use_damping ? std::optional<Vec3>(Vec3(u_c.x(), u_c.y(), 0.0)) : std::nullopt;
+    // Vessel velocity zero (2.3.6.2); none without drift damping. A pointer, not an optional:
+    // GCC 12 takes an optional Eigen vector's payload for uninitialised (its bug 80635).
+    const Vec3 relative_current(u_c.x(), u_c.y(), 0.0);
+    const Vec3* u_rel = use_damping ? &relative_current : nullptr;
 
     const std::vector<double> m0k = component_m0(components, shapes);
     double m0 = 0.0;

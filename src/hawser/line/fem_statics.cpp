@@ -1,0 +1,429 @@
+#include "hawser/line/fem_statics.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+
+#include <fmt/format.h>
+
+#include "hawser/core/error.hpp"
+
+namespace hawser::line {
+
+namespace {
+
+using Mat3 = Eigen::Matrix3d;
+
+/// One bar element: its nodes are element and element + 1.
+struct Bar {
+    double length = 0.0; ///< unstretched [m]
+    double w = 0.0;      ///< weight in water per unstretched metre [N/m]
+    std::size_t segment = 0;
+};
+
+/// The discretised line: bars anchor first, and the point load at each node.
+struct Mesh {
+    std::vector<Bar> bars;
+    std::vector<const Buoy*> node_loads; ///< a buoy or clump at the node, or none
+    std::vector<double> arc_length;      ///< unstretched, of each node [m]
+    double load_scale = 1.0;             ///< the line's weight or largest point load [N]
+};
+
+Mesh make_mesh(const LineModel& model) {
+    Mesh mesh;
+    mesh.arc_length.push_back(0.0);
+    mesh.node_loads.push_back(nullptr);
+    double weight = 0.0;
+    double largest_point = 0.0;
+    for (std::size_t k = 0; k < model.segments.size(); ++k) {
+        const CatenarySegment& s = model.segments[k];
+        const int n = std::max(1, s.elements);
+        const double element = s.length / n;
+        // The segment's buoy or clump hangs at its lower end: the node already in the mesh.
+        if (s.load) {
+            mesh.node_loads.back() = &*s.load;
+            for (const auto& p : s.load->force)
+                largest_point = std::max(largest_point, std::abs(p.force));
+        }
+        for (int e = 0; e < n; ++e) {
+            mesh.bars.push_back({element, s.w, k});
+            mesh.arc_length.push_back(mesh.arc_length.back() + element);
+            mesh.node_loads.push_back(nullptr);
+        }
+        weight += std::abs(s.w) * s.length;
+    }
+    mesh.load_scale = std::max({weight, largest_point, 1.0});
+    return mesh;
+}
+
+/// The seabed's height above the anchor at horizontal distance x (it slopes down towards the
+/// anchor for a positive slope) [m].
+double seabed_height(const LineModel& model, double x) {
+    return x * std::tan(model.seabed_slope);
+}
+
+/// Out-of-balance forces and their tangent, block tridiagonal over the free nodes 1..n-1:
+/// lower[i] couples node i to i - 1, upper[i] to i + 1.
+struct System {
+    std::vector<Vec3> residual;
+    std::vector<Mat3> lower, diagonal, upper;
+    std::vector<double> tensions;
+    int on_seabed = 0;
+
+    explicit System(std::size_t nodes)
+        : residual(nodes, Vec3::Zero()), lower(nodes, Mat3::Zero()), diagonal(nodes, Mat3::Zero()),
+          upper(nodes, Mat3::Zero()), tensions(nodes - 1, 0.0) {}
+};
+
+/// The problem at one load level of the current.
+class FemProblem {
+public:
+    FemProblem(const FemLineInput& input, const Mesh& mesh, const FemOptions& options)
+        : input_(input), mesh_(mesh), options_(options) {
+        const double w_min = min_weight();
+        seabed_stiffness_ = w_min / options.seabed_penetration;
+    }
+
+    double current_factor = 1.0;
+
+    /// Residual (and, when `tangent`, its Jacobian) at node positions r.
+    System evaluate(const std::vector<Vec3>& r, bool tangent) const {
+        const std::size_t n = r.size();
+        System sys(n);
+        for (std::size_t e = 0; e + 1 < n; ++e)
+            add_bar(sys, r, e, tangent);
+        for (std::size_t i = 1; i + 1 < n; ++i)
+            add_node_loads(sys, r, i, tangent);
+        return sys;
+    }
+
+    /// The out-of-balance norm over the free nodes [N].
+    static double imbalance(const System& sys) {
+        double worst = 0.0;
+        for (std::size_t i = 1; i + 1 < sys.residual.size(); ++i)
+            worst = std::max(worst, sys.residual[i].cwiseAbs().maxCoeff());
+        return worst;
+    }
+
+    /// The force of the line on the support at end node i (0 or n - 1): the bar's pull and the
+    /// node's share of the bar's weight and drag.
+    Vec3 end_force(const std::vector<Vec3>& r, std::size_t i) const {
+        System sys(r.size());
+        const std::size_t e = i == 0 ? 0 : r.size() - 2;
+        add_bar(sys, r, e, false);
+        return sys.residual[i];
+    }
+
+private:
+    double min_weight() const {
+        double w = 0.0;
+        for (const Bar& b : mesh_.bars)
+            if (b.w > 0.0) w = w == 0.0 ? b.w : std::min(w, b.w);
+        return w > 0.0 ? w : mesh_.load_scale / input_.model->total_length();
+    }
+
+    /// Axial force, weight and drag of bar e on its two nodes.
+    void add_bar(System& sys, const std::vector<Vec3>& r, std::size_t e, bool tangent) const {
+        const Bar& bar = mesh_.bars[e];
+        const CatenarySegment& segment = input_.model->segments[bar.segment];
+        const Vec3 d = r[e + 1] - r[e];
+        const double l = d.norm();
+        const Vec3 t = d / l;
+        const double strain = l / bar.length - 1.0;
+        const double T = segment.elasticity.tension(strain);
+        sys.tensions[e] = T;
+        sys.residual[e] += T * t;
+        sys.residual[e + 1] -= T * t;
+        const Vec3 weight(0.0, 0.0, -0.5 * bar.w * bar.length);
+        sys.residual[e] += weight;
+        sys.residual[e + 1] += weight;
+        const bool drag = has_drag(bar);
+        if (drag) {
+            const Vec3 f = 0.5 * drag_force(bar, r[e], r[e + 1]);
+            sys.residual[e] += f;
+            sys.residual[e + 1] += f;
+        }
+        if (!tangent) return;
+        const double axial = segment.elasticity.tangent_stiffness(T) / bar.length; // dT/dl
+        const Mat3 tt = t * t.transpose();
+        const Mat3 K = axial * tt + (T / l) * (Mat3::Identity() - tt);
+        // d(T t)/d r[e+1] = K, d(T t)/d r[e] = -K.
+        sys.diagonal[e] -= K;
+        sys.upper[e] += K;
+        sys.diagonal[e + 1] -= K;
+        sys.lower[e + 1] += K;
+        if (drag) add_drag_tangent(sys, r, e);
+    }
+
+    bool has_drag(const Bar& bar) const {
+        if (!input_.current || current_factor == 0.0 || input_.drag.empty()) return false;
+        const FemSegmentDrag& d = input_.drag[bar.segment];
+        return d.diameter > 0.0 && (d.drag_normal > 0.0 || d.drag_longitudinal > 0.0);
+    }
+
+    /// The current's drag on the whole bar between a and b, at its mid-depth [N]: normal and
+    /// longitudinal parts 1/2 rho DIA C |U| U over the stretched length.
+    Vec3 drag_force(const Bar& bar, const Vec3& a, const Vec3& b) const {
+        const FemSegmentDrag& d = input_.drag[bar.segment];
+        const Vec3 mid = 0.5 * (a + b);
+        const double depth = input_.ends.anchor_depth - mid.z();
+        const Vec3 U = current_factor * input_.current(depth);
+        const Vec3 chord = b - a;
+        const double l = chord.norm();
+        const Vec3 t = chord / l;
+        const Vec3 Ut = U.dot(t) * t;
+        const Vec3 Un = U - Ut;
+        const double q = 0.5 * options_.water_density * d.diameter * l;
+        return q * (d.drag_normal * Un.norm() * Un + d.drag_longitudinal * Ut.norm() * Ut);
+    }
+
+    /// The drag's tangent by central differences on the bar's six coordinates.
+    void add_drag_tangent(System& sys, const std::vector<Vec3>& r, std::size_t e) const {
+        const Bar& bar = mesh_.bars[e];
+        const double h = options_.drag_difference_step * std::max(1.0, bar.length);
+        for (int end = 0; end < 2; ++end) {
+            for (int c = 0; c < 3; ++c) {
+                Vec3 a = r[e], b = r[e + 1];
+                Vec3& moved = end == 0 ? a : b;
+                moved[c] += h;
+                const Vec3 plus = drag_force(bar, a, b);
+                moved[c] -= 2.0 * h;
+                const Vec3 minus = drag_force(bar, a, b);
+                const Vec3 column = 0.25 * (plus - minus) / h; // half the bar's drag per node
+                // Both nodes carry half the drag; column is d(half drag)/d(coordinate c).
+                if (end == 0) {
+                    sys.diagonal[e].col(c) += column;
+                    sys.lower[e + 1].col(c) += column;
+                } else {
+                    sys.upper[e].col(c) += column;
+                    sys.diagonal[e + 1].col(c) += column;
+                }
+            }
+        }
+    }
+
+    /// The buoy or clump at node i and the seabed's support.
+    void
+    add_node_loads(System& sys, const std::vector<Vec3>& r, std::size_t i, bool tangent) const {
+        if (const Buoy* buoy = mesh_.node_loads[i]) {
+            const double depth = input_.ends.anchor_depth - r[i].z();
+            sys.residual[i].z() -= buoy->force_at(depth); // positive down
+            // d(-F(depth))/dz = F'(depth) since depth falls as z rises.
+            if (tangent) sys.diagonal[i](2, 2) += buoy->force_slope_at(depth);
+        }
+        if (!input_.model->seabed_contact) return;
+        const double below = seabed_height(*input_.model, r[i].x()) - r[i].z();
+        if (below <= 0.0) return;
+        ++sys.on_seabed;
+        const double k =
+            seabed_stiffness_ * 0.5 * (mesh_.bars[i - 1].length + mesh_.bars[i].length);
+        sys.residual[i].z() += k * below;
+        if (tangent) {
+            sys.diagonal[i](2, 2) -= k;
+            sys.diagonal[i](2, 0) += k * std::tan(input_.model->seabed_slope);
+        }
+    }
+
+    const FemLineInput& input_;
+    const Mesh& mesh_;
+    const FemOptions& options_;
+    double seabed_stiffness_ = 0.0;
+};
+
+/// Solves the block-tridiagonal system J dx = -R over the free nodes (block Thomas algorithm;
+/// the tangent of a line in tension is close to symmetric negative definite). False when a
+/// pivot block is singular.
+bool solve_step(const System& sys, std::vector<Vec3>& step) {
+    const std::size_t n = sys.residual.size();
+    step.assign(n, Vec3::Zero());
+    if (n < 3) return true;
+    std::vector<Mat3> c(n, Mat3::Zero());
+    std::vector<Vec3> d(n, Vec3::Zero());
+    for (std::size_t i = 1; i + 1 < n; ++i) {
+        Mat3 pivot = sys.diagonal[i];
+        Vec3 rhs = -sys.residual[i];
+        if (i > 1) {
+            pivot -= sys.lower[i] * c[i - 1];
+            rhs -= sys.lower[i] * d[i - 1];
+        }
+        const Eigen::FullPivLU<Mat3> lu(pivot);
+        if (!lu.isInvertible()) return false;
+        c[i] = i + 2 < n ? Mat3(lu.solve(sys.upper[i])) : Mat3::Zero();
+        d[i] = lu.solve(rhs);
+    }
+    for (std::size_t i = n - 2; i >= 1; --i) {
+        step[i] = d[i] - (i + 2 < n ? Vec3(c[i] * step[i + 1]) : Vec3::Zero());
+        if (i == 1) break;
+    }
+    return true;
+}
+
+/// Newton with a backtracking line search on the largest imbalance. True when converged:
+/// the imbalance is below `tolerance` [N] or force_tolerance times the largest tension.
+bool newton(const FemProblem& problem,
+            std::vector<Vec3>& r,
+            double tolerance,
+            const FemOptions& options,
+            int& iterations,
+            double& residual) {
+    std::vector<Vec3> step;
+    System sys = problem.evaluate(r, true);
+    residual = FemProblem::imbalance(sys);
+    // Relative to the largest tension too: node positions carry round-off of some 1e-16 of the
+    // line's length, which the axial stiffness turns into forces of that order of the tension.
+    const auto tolerance_at = [&](const System& s) {
+        double largest = 0.0;
+        for (const double t : s.tensions)
+            largest = std::max(largest, std::abs(t));
+        return std::max(tolerance, options.force_tolerance * largest);
+    };
+    for (int it = 0; it < options.max_iterations; ++it) {
+        if (residual <= tolerance_at(sys)) return true;
+        if (!solve_step(sys, step)) return false;
+        double alpha = 1.0;
+        std::vector<Vec3> trial = r;
+        bool improved = false;
+        for (int h = 0; h <= options.max_line_search_halvings; ++h, alpha *= 0.5) {
+            for (std::size_t i = 1; i + 1 < r.size(); ++i)
+                trial[i] = r[i] + alpha * step[i];
+            const double trial_residual = FemProblem::imbalance(problem.evaluate(trial, false));
+            if (std::isfinite(trial_residual) && trial_residual < residual) {
+                improved = true;
+                break;
+            }
+        }
+        ++iterations;
+        if (!improved) return false;
+        r = trial;
+        sys = problem.evaluate(r, true);
+        residual = FemProblem::imbalance(sys);
+    }
+    return residual <= tolerance_at(sys);
+}
+
+/// The catenary's shape in the vertical plane at the mesh's nodes (linear between the points of
+/// its profile), turned towards a transverse fairlead offset; a straight chord when the
+/// catenary does not solve.
+std::vector<Vec3>
+starting_shape(const FemLineInput& input, const Mesh& mesh, const FemOptions& options) {
+    const double y_end = input.transverse_offset;
+    const double reach = std::hypot(input.ends.horizontal_distance, y_end);
+    LineEnds plane = input.ends;
+    plane.horizontal_distance = reach;
+    const LineSolution cat = solve_line_ends(*input.model, plane, options.catenary);
+    const Vec3 fairlead(input.ends.horizontal_distance, y_end, input.ends.vertical_span());
+    std::vector<Vec3> r(mesh.arc_length.size());
+    const double total = mesh.arc_length.back();
+    if (!cat.ok()) {
+        for (std::size_t i = 0; i < r.size(); ++i)
+            r[i] = (mesh.arc_length[i] / total) * fairlead;
+        return r;
+    }
+    const auto profile = line_profile(*input.model, plane, cat);
+    const double cos_a = reach > 0.0 ? input.ends.horizontal_distance / reach : 1.0;
+    const double sin_a = reach > 0.0 ? y_end / reach : 0.0;
+    std::size_t j = 0;
+    for (std::size_t i = 0; i < r.size(); ++i) {
+        const double s = mesh.arc_length[i];
+        while (j + 2 < profile.size() && profile[j + 1].arc_length < s)
+            ++j;
+        const ProfilePoint& p0 = profile[j];
+        const ProfilePoint& p1 = profile[std::min(j + 1, profile.size() - 1)];
+        const double span = p1.arc_length - p0.arc_length;
+        const double u = span > 0.0 ? std::clamp((s - p0.arc_length) / span, 0.0, 1.0) : 0.0;
+        const double x = p0.x + u * (p1.x - p0.x);
+        const double depth = p0.depth + u * (p1.depth - p0.depth);
+        r[i] = Vec3(x * cos_a, x * sin_a, input.ends.anchor_depth - depth);
+    }
+    r.front() = Vec3::Zero();
+    r.back() = fairlead;
+    return r;
+}
+
+void check_input(const FemLineInput& input) {
+    if (!input.model || input.model->segments.empty())
+        throw invalid_value("solve_fem_line(model)", "a line needs at least one segment");
+    if (!input.drag.empty() && input.drag.size() != input.model->segments.size())
+        throw invalid_value("solve_fem_line(drag)",
+                            fmt::format("drag data for {} segments, the line has {}",
+                                        input.drag.size(),
+                                        input.model->segments.size()));
+    for (const auto& s : input.model->segments)
+        if (!(s.length > 0.0))
+            throw invalid_value(
+                "solve_fem_line(model)",
+                fmt::format("a segment length must be positive, found {} m", s.length));
+}
+
+} // namespace
+
+FemStaticSolution solve_fem_line(const FemLineInput& input, const FemOptions& options) {
+    check_input(input);
+    const Mesh mesh = make_mesh(*input.model);
+    FemProblem problem(input, mesh, options);
+    std::vector<Vec3> r = starting_shape(input, mesh, options);
+    FemStaticSolution out;
+    const double tolerance = options.force_tolerance * mesh.load_scale;
+
+    // Still water first, then the current in levels: a level that fails is split in two.
+    double reached = 0.0;
+    double target = input.current ? 1.0 : 0.0;
+    problem.current_factor = 0.0;
+    bool ok = newton(problem, r, tolerance, options, out.iterations, out.residual);
+    out.load_levels = 1;
+    while (ok && reached < target) {
+        double next = target;
+        while (true) {
+            problem.current_factor = next;
+            std::vector<Vec3> trial = r;
+            if (newton(problem, trial, tolerance, options, out.iterations, out.residual)) {
+                r = std::move(trial);
+                reached = next;
+                break;
+            }
+            if (++out.load_levels > options.max_load_levels) {
+                ok = false;
+                break;
+            }
+            next = 0.5 * (reached + next);
+        }
+        ++out.load_levels;
+    }
+    if (!ok) {
+        out.status = SolveStatus::max_iterations;
+        out.message = fmt::format("finite-element line statics: Newton did not balance the "
+                                  "nodes at {:.3g} of the current (largest out-of-balance force "
+                                  "{:.3g} N, tolerance {:.3g} N) after {} iterations",
+                                  problem.current_factor,
+                                  out.residual,
+                                  tolerance,
+                                  out.iterations);
+        return out;
+    }
+    const System sys = problem.evaluate(r, false);
+    out.element_tensions = sys.tensions;
+    out.nodes_on_seabed = sys.on_seabed;
+    for (std::size_t i = 0; i < r.size(); ++i) {
+        const std::size_t bar = std::min(i, mesh.bars.size() - 1);
+        out.nodes.push_back(
+            {mesh.arc_length[i], r[i], static_cast<int>(mesh.bars[bar].segment) + 1});
+    }
+    // The force of the line on its supports is minus the supports' reaction.
+    out.fairlead_force = problem.end_force(r, r.size() - 1);
+    out.anchor_force = problem.end_force(r, 0);
+    out.fairlead_tension = out.fairlead_force.norm();
+    out.anchor_tension = out.element_tensions.front();
+    if (*std::min_element(out.element_tensions.begin(), out.element_tensions.end()) < 0.0)
+        out.warnings.emplace_back("an element of the line is in compression: the line is slack "
+                                  "there and the bar model does not describe it");
+    out.status = SolveStatus::converged;
+    out.message = fmt::format("finite-element line statics: {} elements, {} Newton iterations, "
+                              "{} load levels, largest out-of-balance force {:.3g} N",
+                              mesh.bars.size(),
+                              out.iterations,
+                              out.load_levels,
+                              out.residual);
+    return out;
+}
+
+} // namespace hawser::line
