@@ -105,6 +105,15 @@ public:
         return worst;
     }
 
+    /// The line search's measure: the sum of the squared node imbalances [N^2]. Smooth, unlike
+    /// the largest, so that a step that balances most nodes better is taken.
+    static double merit(const System& sys) {
+        double sum = 0.0;
+        for (std::size_t i = 1; i + 1 < sys.residual.size(); ++i)
+            sum += sys.residual[i].squaredNorm();
+        return sum;
+    }
+
     /// The force of the line on the support at end node i (0 or n - 1): the bar's pull and the
     /// node's share of the bar's weight and drag.
     Vec3 end_force(const std::vector<Vec3>& r, std::size_t i) const {
@@ -258,7 +267,7 @@ bool solve_step(const System& sys, std::vector<Vec3>& step) {
     return true;
 }
 
-/// Newton with a backtracking line search on the largest imbalance. True when converged:
+/// Newton with a backtracking line search on the squared imbalances. True when converged:
 /// the imbalance is below `tolerance` [N] or force_tolerance times the largest tension.
 bool newton(const FemProblem& problem,
             std::vector<Vec3>& r,
@@ -269,6 +278,7 @@ bool newton(const FemProblem& problem,
     std::vector<Vec3> step;
     System sys = problem.evaluate(r, true);
     residual = FemProblem::imbalance(sys);
+    double merit = FemProblem::merit(sys);
     // Relative to the largest tension too: node positions carry round-off of some 1e-16 of the
     // line's length, which the axial stiffness turns into forces of that order of the tension.
     const auto tolerance_at = [&](const System& s) {
@@ -286,8 +296,8 @@ bool newton(const FemProblem& problem,
         for (int h = 0; h <= options.max_line_search_halvings; ++h, alpha *= 0.5) {
             for (std::size_t i = 1; i + 1 < r.size(); ++i)
                 trial[i] = r[i] + alpha * step[i];
-            const double trial_residual = FemProblem::imbalance(problem.evaluate(trial, false));
-            if (std::isfinite(trial_residual) && trial_residual < residual) {
+            const double trial_merit = FemProblem::merit(problem.evaluate(trial, false));
+            if (std::isfinite(trial_merit) && trial_merit < merit) {
                 improved = true;
                 break;
             }
@@ -297,6 +307,7 @@ bool newton(const FemProblem& problem,
         r = trial;
         sys = problem.evaluate(r, true);
         residual = FemProblem::imbalance(sys);
+        merit = FemProblem::merit(sys);
     }
     return residual <= tolerance_at(sys);
 }
