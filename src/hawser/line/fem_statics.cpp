@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -11,8 +12,6 @@
 namespace hawser::line {
 
 namespace {
-
-using Mat3 = Eigen::Matrix3d;
 
 /// One bar element: its nodes are element and element + 1.
 struct Bar {
@@ -239,32 +238,56 @@ private:
     double seabed_stiffness_ = 0.0;
 };
 
-/// Solves the block-tridiagonal system J dx = -R over the free nodes (block Thomas algorithm;
-/// the tangent of a line in tension is close to symmetric negative definite). False when a
-/// pivot block is singular.
-bool solve_step(const System& sys, std::vector<Vec3>& step) {
+/// Solves the block-tridiagonal system J x = rhs over the free nodes 1..n-2 (block Thomas
+/// algorithm; the tangent of a line in tension is close to symmetric negative definite). The
+/// end nodes' entries of x are zero. False when a pivot block is singular.
+bool solve_tridiagonal(const System& sys, const std::vector<Vec3>& rhs, std::vector<Vec3>& x) {
     const std::size_t n = sys.residual.size();
-    step.assign(n, Vec3::Zero());
+    x.assign(n, Vec3::Zero());
     if (n < 3) return true;
     std::vector<Mat3> c(n, Mat3::Zero());
     std::vector<Vec3> d(n, Vec3::Zero());
     for (std::size_t i = 1; i + 1 < n; ++i) {
         Mat3 pivot = sys.diagonal[i];
-        Vec3 rhs = -sys.residual[i];
+        Vec3 b = rhs[i];
         if (i > 1) {
             pivot -= sys.lower[i] * c[i - 1];
-            rhs -= sys.lower[i] * d[i - 1];
+            b -= sys.lower[i] * d[i - 1];
         }
         const Eigen::FullPivLU<Mat3> lu(pivot);
         if (!lu.isInvertible()) return false;
         c[i] = i + 2 < n ? Mat3(lu.solve(sys.upper[i])) : Mat3::Zero();
-        d[i] = lu.solve(rhs);
+        d[i] = lu.solve(b);
     }
     for (std::size_t i = n - 2; i >= 1; --i) {
-        step[i] = d[i] - (i + 2 < n ? Vec3(c[i] * step[i + 1]) : Vec3::Zero());
+        x[i] = d[i] - (i + 2 < n ? Vec3(c[i] * x[i + 1]) : Vec3::Zero());
         if (i == 1) break;
     }
     return true;
+}
+
+/// The Newton step J dx = -R.
+bool solve_step(const System& sys, std::vector<Vec3>& step) {
+    std::vector<Vec3> rhs(sys.residual.size());
+    for (std::size_t i = 0; i < rhs.size(); ++i)
+        rhs[i] = -sys.residual[i];
+    return solve_tridiagonal(sys, rhs, step);
+}
+
+/// The line's stiffness at the fairlead, -dF/dr_f with the free nodes kept in balance:
+/// J_ii dr_i = -J_if dr_f, where only the node below the fairlead couples to it.
+std::optional<Mat3> fairlead_stiffness(const System& sys) {
+    const std::size_t n = sys.residual.size();
+    Mat3 dF = sys.diagonal[n - 1];
+    if (n >= 3) {
+        std::vector<Vec3> rhs(n, Vec3::Zero()), x;
+        for (int c = 0; c < 3; ++c) {
+            rhs[n - 2] = -sys.upper[n - 2].col(c);
+            if (!solve_tridiagonal(sys, rhs, x)) return std::nullopt;
+            dF.col(c) += sys.lower[n - 1] * x[n - 2];
+        }
+    }
+    return Mat3(-dF);
 }
 
 /// Newton with a backtracking line search on the squared imbalances. True when converged:
@@ -411,7 +434,8 @@ FemStaticSolution solve_fem_line(const FemLineInput& input, const FemOptions& op
                                   out.iterations);
         return out;
     }
-    const System sys = problem.evaluate(r, false);
+    const System sys = problem.evaluate(r, true);
+    if (const auto k = fairlead_stiffness(sys)) out.fairlead_stiffness = *k;
     out.element_tensions = sys.tensions;
     out.nodes_on_seabed = sys.on_seabed;
     for (std::size_t i = 0; i < r.size(); ++i) {

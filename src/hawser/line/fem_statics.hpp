@@ -88,6 +88,9 @@ struct FemStaticSolution {
     /// Force of the line on the vessel at the fairlead, and on the anchor [N].
     Vec3 fairlead_force = Vec3::Zero();
     Vec3 anchor_force = Vec3::Zero();
+    /// -d(fairlead_force)/d(fairlead position), the free nodes kept in balance: the line's
+    /// stiffness at the fairlead in the line's axes [N/m].
+    Mat3 fairlead_stiffness = Mat3::Zero();
     double fairlead_tension = 0.0; ///< |fairlead_force| [N]
     double anchor_tension = 0.0;   ///< the tension of the first element [N]
     int nodes_on_seabed = 0;       ///< free nodes the seabed supports

@@ -150,6 +150,37 @@ TEST(FemStatics, ACrossCurrentOnATautLineLoadsEachEndWithHalfItsDrag) {
     EXPECT_TRUE(is_close(bow, q * 200.0 * 200.0 / (8.0 * 1.0e6), 2e-2, 0.0)) << bow;
 }
 
+TEST(FemStatics, TheFairleadStiffnessIsTheCatenarysInItsPlaneAndThePendulumsAcross) {
+    const LineModel model = example_model(2.0);
+    for (const double tension : {0.8e6, 2.5e6}) {
+        SCOPED_TRACE(tension);
+        const LineEnds ends = test::ends_at_tension(model, tension);
+        const LineSolution cat = solve_line_ends(model, ends);
+        ASSERT_TRUE(cat.ok()) << cat.message;
+        FemLineInput input;
+        input.model = &model;
+        input.ends = ends;
+        const FemStaticSolution fem = solve_fem_line(input);
+        ASSERT_TRUE(fem.ok()) << fem.message;
+        const Mat3& K = fem.fairlead_stiffness;
+        // In the plane, [[dH/dx, dH/dz], [dV/dx, dV/dz]] of the exact line: the chain lifted
+        // off the seabed makes the stiffness, and the bars lift it in steps of an element (2 m
+        // of 1800): 0.2 % at 0.8 MN; 0.5 % of the largest term allowed.
+        const double scale = cat.stiffness.cwiseAbs().maxCoeff();
+        EXPECT_NEAR(K(0, 0), cat.stiffness(0, 0), 5e-3 * scale);
+        EXPECT_NEAR(K(0, 2), cat.stiffness(0, 1), 5e-3 * scale);
+        EXPECT_NEAR(K(2, 0), cat.stiffness(1, 0), 5e-3 * scale);
+        EXPECT_NEAR(K(2, 2), cat.stiffness(1, 1), 5e-3 * scale);
+        // Across, the line swings about the vertical through the anchor: H / x, exactly for
+        // the plane shape (the bars' H to 0.1 %).
+        EXPECT_TRUE(
+            is_close(K(1, 1), cat.fairlead_horizontal / ends.horizontal_distance, 2e-3, 0.0))
+            << K(1, 1);
+        EXPECT_NEAR(K(0, 1), 0.0, 1e-6 * scale);
+        EXPECT_NEAR(K(1, 0), 0.0, 1e-6 * scale);
+    }
+}
+
 TEST(FemStatics, TheTensionAtAStrainInvertsTheStrainLaw) {
     // A three-piece curve (stress on a 0.01 m^2 area): its breaks at 200 and 500 kN.
     const Elasticity curve =
