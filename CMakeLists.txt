@@ -57,7 +57,10 @@ target_compile_features(hawser_core PUBLIC cxx_std_20)
 target_link_libraries(hawser_core
                       PUBLIC Eigen3::Eigen fmt::fmt Boost::headers nlohmann_json::nlohmann_json
                              tomlplusplus::tomlplusplus
-                      PRIVATE TBB::tbb hawser_warnings)
+                             # Public: its debug definitions must reach the sources that reuse
+                             # the library's precompiled header.
+                             TBB::tbb
+                      PRIVATE hawser_warnings)
 hawser_precompile_headers(hawser_core PRIVATE ${hawser_pch_library})
 hawser_unity_build(hawser_core)
 
