@@ -1,6 +1,8 @@
 #include "hawser/analysis/case.hpp"
 
 #include <optional>
+#include <string>
+#include <utility>
 
 #include "hawser/io/mooring_file.hpp"
 
@@ -52,6 +54,22 @@ Case Case::from_parts(io::LoadedCase parts) {
         state->positioning.reset();
         state->positioning_failure = e;
     }
+    return Case(std::move(state));
+}
+
+Case Case::from_text(std::string_view text, const std::filesystem::path& path) {
+    return from_parts(io::load_case_parts(io::read_case_text(text, path)));
+}
+
+Case Case::with_environment(std::string_view line) const {
+    auto state = std::make_shared<State>(*state_);
+    io::CaseFile& file = state->parts.file;
+    file.environment = std::string(line);
+    // Messages name the line itself: read_case_environment counts columns after this one.
+    file.environment_at = SourceLocation("environment", 1, 0, "environment");
+    state->parts.sea_state = io::read_case_environment(file);
+    if (state->positioning)
+        state->loads = mooring::SeaStateLoads(*state->positioning, state->parts.sea_state);
     return Case(std::move(state));
 }
 

@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <memory>
+#include <string_view>
 #include <vector>
 
 #include "hawser/core/dof.hpp"
@@ -30,6 +31,14 @@ public:
     /// InputError when the positioning system cannot be built (a line that does not solve at its
     /// initial position, a load model that lacks data an option needs).
     [[nodiscard]] static Case from_parts(io::LoadedCase parts);
+    /// A case from the text of a case file; `path` names it in messages and anchors its relative
+    /// paths (no file need exist there). Throws as load.
+    [[nodiscard]] static Case from_text(std::string_view text, const std::filesystem::path& path);
+
+    /// This case in another sea state: the environment line `line` (the case file's
+    /// `environment` syntax) applied to a calm sea, the rest shared. InputError located in
+    /// "environment" (line 1, the column in `line`) for a line that does not read.
+    [[nodiscard]] Case with_environment(std::string_view line) const;
 
     /// The case file as written (for a mooring file alone: its path, mooring, DOF 3, defaults).
     [[nodiscard]] const io::CaseFile& file() const noexcept;

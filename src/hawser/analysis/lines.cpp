@@ -98,4 +98,23 @@ CharacteristicAnalysis characteristics(const Case& c, int number) {
     return r;
 }
 
+LineAnswer solve_line(const SingleLineRequest& request) {
+    const line::LineModel& model = request.model;
+    if (model.segments.empty())
+        throw invalid_value("SingleLineRequest::model", "a line needs at least one segment");
+    LineAnswer a;
+    a.solution = request.tension ? line::solve_line_tension(model,
+                                                            *request.tension,
+                                                            request.ends.fairlead_depth,
+                                                            request.ends.anchor_depth,
+                                                            request.options)
+                                 : line::solve_line_ends(model, request.ends, request.options);
+    a.ends = request.ends;
+    a.ends.horizontal_distance = a.solution.horizontal_distance;
+    a.status = a.solution.status;
+    a.message = a.solution.message;
+    if (a.ok() && request.profile) a.profile = line::line_profile(model, a.ends, a.solution);
+    return a;
+}
+
 } // namespace hawser::analysis

@@ -55,4 +55,19 @@ struct CharacteristicAnalysis : AnalysisStatus {
 /// solver's message when a row cannot be solved.
 [[nodiscard]] CharacteristicAnalysis characteristics(const Case& c, int number);
 
+/// One line given by its make-up and ends, outside any case (a library caller's line).
+struct SingleLineRequest {
+    line::LineModel model; ///< segments anchor first, seabed
+    /// Where the ends are; with `tension` only the depths count.
+    line::LineEnds ends;
+    std::optional<double> tension; ///< solve at this fairlead tension instead [N]
+    bool profile = false;          ///< also the line's profile
+    line::CatenaryOptions options;
+};
+
+/// The line of `request` by the CAT method (manual 3.6.2): tensions, geometry, the 2x2 stiffness
+/// and, when asked, the profile. InputError at "SingleLineRequest::model" for a line without
+/// segments; status and message of the line solver when it does not converge.
+[[nodiscard]] LineAnswer solve_line(const SingleLineRequest& request);
+
 } // namespace hawser::analysis

@@ -3,6 +3,7 @@
 // and total statistics, of a point and of the fairleads.
 
 #include <optional>
+#include <vector>
 
 #include "hawser/analysis/case.hpp"
 #include "hawser/analysis/status.hpp"
@@ -30,5 +31,20 @@ struct MotionAnalysis : AnalysisStatus {
 [[nodiscard]] MotionAnalysis
 motion(const Case& c, const mooring::SeaStateLoads& loads, const MotionRequest& request = {});
 [[nodiscard]] MotionAnalysis motion(const Case& c, const MotionRequest& request = {});
+
+/// The spectra behind a motion's statistics, for plots: the WF spectrum of each motion component
+/// at the origin on the WF grid, and the LF spectra of the LF model's DOFs (wave drift and wind
+/// gusts apart) on the LF grid. A part the motion lacks is empty.
+struct MotionSpectra {
+    std::vector<double> wf_omega; ///< [rad/s]
+    /// [component][omega], surge ... yaw [m^2 s/rad, rad^2 s/rad].
+    std::vector<std::vector<double>> wf;
+    std::vector<double> lf_omega;             ///< [rad/s]
+    std::vector<int> lf_dofs;                 ///< the LF model's components (3-DOF: 0, 1, 5)
+    std::vector<std::vector<double>> lf_wave; ///< [dof][omega], driven by wave drift
+    std::vector<std::vector<double>> lf_wind; ///< [dof][omega], driven by wind gusts
+};
+
+[[nodiscard]] MotionSpectra motion_spectra(const response::MotionResult& motion);
 
 } // namespace hawser::analysis

@@ -1,6 +1,7 @@
 #include "hawser/io/case_loader.hpp"
 
 #include <algorithm>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -11,8 +12,12 @@
 namespace hawser::io {
 
 LoadedCase load_case(const std::filesystem::path& path) {
+    return load_case_parts(read_case_file(path));
+}
+
+LoadedCase load_case_parts(CaseFile file) {
     LoadedCase c;
-    c.file = read_case_file(path);
+    c.file = std::move(file);
     c.mooring = read_mooring_file(c.file.mooring, &c.warnings);
     if (c.file.vessel)
         c.vessel = read_vessel_file(*c.file.vessel, vessel_file_options(c.file), &c.warnings);

@@ -25,5 +25,7 @@ struct LoadedCase {
 
 /// Reads the case file and everything it names. Throws the first InputError met.
 [[nodiscard]] LoadedCase load_case(const std::filesystem::path& path);
+/// The same for a case file already read (from text by read_case_text).
+[[nodiscard]] LoadedCase load_case_parts(CaseFile file);
 
 } // namespace hawser::io
