@@ -17,6 +17,7 @@ set(HAWSER_UNITY_BATCH_SIZE 8 CACHE STRING "Sources per batch of the unity build
 include(cmake/warnings.cmake)
 include(cmake/pch.cmake)
 include(cmake/unity.cmake)
+include(cmake/python.cmake)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(fmt REQUIRED)
@@ -41,7 +42,7 @@ endif()
 # One library for every layer; the `layering` test keeps the layers apart.
 file(GLOB_RECURSE hawser_core_sources CONFIGURE_DEPENDS
      ${PROJECT_SOURCE_DIR}/src/hawser/*.cpp)
-list(FILTER hawser_core_sources EXCLUDE REGEX "/src/hawser/cli/")
+list(FILTER hawser_core_sources EXCLUDE REGEX "/src/hawser/(cli|python)/")
 if(HAWSER_BUILD_FUZZ)
     # The fuzz targets exercise the readers: build, instrumented, only the layers readers use
     # (the domain types of mooring/ and linedyn/, not their analyses), which keeps `make test`
@@ -74,6 +75,10 @@ if(NOT HAWSER_BUILD_FUZZ)
     # serial step before its sources (docs/performance.md, "Build time").
     hawser_precompile_headers(hawser_cli REUSE_FROM hawser_core)
     hawser_unity_build(hawser_cli)
+endif()
+
+if(HAWSER_PYTHON)
+    add_subdirectory(src/hawser/python)
 endif()
 
 if(HAWSER_BUILD_TESTS)
