@@ -136,3 +136,23 @@ add_test(NAME cli_exit_codes
                  ${PROJECT_SOURCE_DIR}/examples/semi-400m ${PROJECT_SOURCE_DIR}/tests/data/cases
                  ${CMAKE_CURRENT_BINARY_DIR}/exit-codes-out)
 set_tests_properties(cli_exit_codes PROPERTIES LABELS regression TIMEOUT 120)
+
+# The Python module (tests/python, pytest): every function against the command line's JSON, the
+# errors, the threads. One ctest test per file, so that they run side by side.
+if(HAWSER_PYTHON)
+    execute_process(COMMAND ${Python3_EXECUTABLE} -c "import pytest, numpy"
+                    RESULT_VARIABLE hawser_pytest_missing OUTPUT_QUIET ERROR_QUIET)
+    if(hawser_pytest_missing)
+        message(WARNING "${Python3_EXECUTABLE} lacks pytest or numpy: the Python module's tests "
+                        "will fail (Debian: python3-pytest, python3-numpy)")
+    endif()
+    file(GLOB hawser_python_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+    foreach(test_file ${hawser_python_tests})
+        get_filename_component(test_name ${test_file} NAME_WE)
+        add_test(NAME python_${test_name}
+                 COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${test_file})
+        set_tests_properties(python_${test_name} PROPERTIES
+            LABELS regression
+            ENVIRONMENT "PYTHONPATH=$<TARGET_FILE_DIR:hawser_python>;HAWSER_EXECUTABLE=$<TARGET_FILE:hawser>")
+    endforeach()
+endif()
