@@ -25,9 +25,11 @@ configure: deps
 build: configure
 	@cmake --build --preset release -j $(JOBS)
 
-# Only what `make run` runs: the hawser executable (scripts/run-example.sh needs nothing else).
+# Only what `make run` runs: the hawser executable, and the Python module when the build has it
+# (scripts/run-example.sh then also runs the Python example).
+PYTHON_MODULE = $(if $(shell grep -s '^HAWSER_PYTHON:BOOL=ON' $(BUILD)/CMakeCache.txt),hawser_python)
 cli: configure
-	@cmake --build --preset release -j $(JOBS) --target hawser
+	@cmake --build --preset release -j $(JOBS) --target hawser $(PYTHON_MODULE)
 
 run: cli
 	@scripts/run-example.sh $(HAWSER) $(EXAMPLE) out

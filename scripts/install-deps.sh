@@ -16,6 +16,8 @@ packages=(
     libbenchmark-dev
     clang libclang-rt-14-dev # libFuzzer targets
     clang-format       # the format test (Debian 12: version 14, the pinned one)
+    python3-dev pybind11-dev python3-numpy python3-pytest # the Python module and its tests
+    python3-matplotlib python3-venv                       # its example; pip install into a venv
 )
 
 missing=()

@@ -74,6 +74,14 @@ for n in $lines; do
         rm -f "$out/profile-line$n.csv" # lines with a direct characteristic have no profile
 done
 
+# The Python example, when the module was built beside the executable: a restoring curve and
+# the motion spectra as PNGs, with the interpreter the module was built for.
+module_dir="$(dirname "$hawser")/python"
+if [ -f "$module_dir/interpreter" ] && compgen -G "$module_dir/hawser*.so" > /dev/null; then
+    PYTHONPATH="$module_dir${PYTHONPATH:+:$PYTHONPATH}" "$(cat "$module_dir/interpreter")" \
+        "$(dirname "$0")/../examples/python/restoring_and_motion.py" "$out"
+fi
+
 # Check what was written: JSON parses, every line converged, tensions are positive.
 python3 - "$out" <<'PY'
 import glob, json, math, re, sys
