@@ -105,3 +105,15 @@ def test_friction_and_a_clump_weight_change_the_line():
     assert clumped.converged, clumped.message
     assert len(clumped.joint_tensions) == 1 and len(clumped.segment_max_tensions) == 2
     assert clumped.fairlead_tension != plain.fairlead_tension
+
+
+def test_a_line_built_once_solves_as_solve_line():
+    line = hawser.Line([hawser.Segment(OC3_LENGTH, OC3_WEIGHT, OC3_EA)],
+                       fairlead_depth=OC3_FAIRLEAD_DEPTH, anchor_depth=OC3_ANCHOR_DEPTH)
+    # The same solver on the same make-up and ends: the same numbers, bit for bit.
+    assert line.solve(OC3_DISTANCE).to_dict() == oc3_line().to_dict()
+    with_profile = line.solve_at(horizontal_distance=OC3_DISTANCE, profile=True)
+    assert with_profile.profile["tension"][-1] == pytest.approx(with_profile.fairlead_tension,
+                                                                rel=1e-12)
+    with pytest.raises(hawser.InputError):
+        line.solve_at(horizontal_distance=OC3_DISTANCE, fairlead_tension=1e6)

@@ -98,10 +98,9 @@ CharacteristicAnalysis characteristics(const Case& c, int number) {
     return r;
 }
 
-LineAnswer solve_line(const SingleLineRequest& request) {
-    const line::LineModel& model = request.model;
+LineAnswer solve_line(const line::LineModel& model, const SingleLineRequest& request) {
     if (model.segments.empty())
-        throw invalid_value("SingleLineRequest::model", "a line needs at least one segment");
+        throw invalid_value("solve_line(model)", "a line needs at least one segment");
     LineAnswer a;
     a.solution = request.tension ? line::solve_line_tension(model,
                                                             *request.tension,

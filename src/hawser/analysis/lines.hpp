@@ -55,9 +55,8 @@ struct CharacteristicAnalysis : AnalysisStatus {
 /// solver's message when a row cannot be solved.
 [[nodiscard]] CharacteristicAnalysis characteristics(const Case& c, int number);
 
-/// One line given by its make-up and ends, outside any case (a library caller's line).
+/// Where one line outside any case is solved (a library caller's line).
 struct SingleLineRequest {
-    line::LineModel model; ///< segments anchor first, seabed
     /// Where the ends are; with `tension` only the depths count.
     line::LineEnds ends;
     std::optional<double> tension; ///< solve at this fairlead tension instead [N]
@@ -65,9 +64,10 @@ struct SingleLineRequest {
     line::CatenaryOptions options;
 };
 
-/// The line of `request` by the CAT method (manual 3.6.2): tensions, geometry, the 2x2 stiffness
-/// and, when asked, the profile. InputError at "SingleLineRequest::model" for a line without
-/// segments; status and message of the line solver when it does not converge.
-[[nodiscard]] LineAnswer solve_line(const SingleLineRequest& request);
+/// The line `model` (segments anchor first, seabed) where `request` says, by the CAT method
+/// (manual 3.6.2): tensions, geometry, the 2x2 stiffness and, when asked, the profile.
+/// InputError at "solve_line(model)" for a line without segments; status and message of the
+/// line solver when it does not converge.
+[[nodiscard]] LineAnswer solve_line(const line::LineModel& model, const SingleLineRequest& request);
 
 } // namespace hawser::analysis

@@ -179,6 +179,51 @@ void bind_line_result(py::module_& m) {
             "one line of the command line's `line --json` (SI)");
 }
 
+/// A line's make-up and the depths of its ends, built once: what a loop over positions of one
+/// line solves again and again.
+struct PyLineModel {
+    line::LineModel model;
+    double fairlead_depth = 0.0; ///< [m]
+    double anchor_depth = 0.0;   ///< [m]
+};
+
+PyLineModel make_line(const std::vector<line::CatenarySegment>& segments,
+                      double fairlead_depth,
+                      double anchor_depth,
+                      double seabed_slope,
+                      double friction,
+                      bool seabed_contact) {
+    PyLineModel l;
+    l.model.segments = segments;
+    l.model.seabed_slope = seabed_slope;
+    l.model.friction = friction;
+    l.model.seabed_contact = seabed_contact;
+    l.fairlead_depth = fairlead_depth;
+    l.anchor_depth = anchor_depth;
+    return l;
+}
+
+PyLine solve_at(const PyLineModel& l,
+                std::optional<double> horizontal_distance,
+                std::optional<double> fairlead_tension,
+                bool profile) {
+    if (horizontal_distance.has_value() == fairlead_tension.has_value())
+        throw invalid_value("solve_line",
+                            "give either horizontal_distance or fairlead_tension, not both");
+    analysis::SingleLineRequest request;
+    request.ends = {horizontal_distance.value_or(0.0), l.fairlead_depth, l.anchor_depth};
+    request.tension = fairlead_tension;
+    request.profile = profile;
+    return {analysis::solve_line(l.model, request)};
+}
+
+/// The fast path of a loop: one distance, positional.
+PyLine solve_distance(const PyLineModel& l, double horizontal_distance) {
+    analysis::SingleLineRequest request;
+    request.ends = {horizontal_distance, l.fairlead_depth, l.anchor_depth};
+    return {analysis::solve_line(l.model, request)};
+}
+
 PyLine solve_single_line(const std::vector<line::CatenarySegment>& segments,
                          double fairlead_depth,
                          double anchor_depth,
@@ -188,18 +233,42 @@ PyLine solve_single_line(const std::vector<line::CatenarySegment>& segments,
                          double friction,
                          bool seabed_contact,
                          bool profile) {
-    if (horizontal_distance.has_value() == fairlead_tension.has_value())
-        throw invalid_value("solve_line",
-                            "give either horizontal_distance or fairlead_tension, not both");
-    analysis::SingleLineRequest request;
-    request.model.segments = segments;
-    request.model.seabed_slope = seabed_slope;
-    request.model.friction = friction;
-    request.model.seabed_contact = seabed_contact;
-    request.ends = {horizontal_distance.value_or(0.0), fairlead_depth, anchor_depth};
-    request.tension = fairlead_tension;
-    request.profile = profile;
-    return {analysis::solve_line(request)};
+    return solve_at(
+        make_line(segments, fairlead_depth, anchor_depth, seabed_slope, friction, seabed_contact),
+        horizontal_distance,
+        fairlead_tension,
+        profile);
+}
+
+void bind_line_model(py::module_& m) {
+    py::class_<PyLineModel>(m,
+                            "Line",
+                            "A line's make-up and the depths of its ends, built once, to be "
+                            "solved at many positions (solve_line builds one per call).")
+        .def(py::init(&make_line),
+             py::arg("segments"),
+             py::kw_only(),
+             py::arg("fairlead_depth"),
+             py::arg("anchor_depth"),
+             py::arg("seabed_slope") = 0.0,
+             py::arg("friction") = 0.0,
+             py::arg("seabed_contact") = true,
+             "segments anchor first; fairlead_depth and anchor_depth global, positive down [m]; "
+             "seabed_slope [rad] (positive: down towards the anchor); friction [-]")
+        .def("solve",
+             &solve_distance,
+             py::arg("horizontal_distance"),
+             py::call_guard<py::gil_scoped_release>(),
+             "The line at the horizontal distance between its ends [m]: a LineResult.")
+        .def("solve_at",
+             &solve_at,
+             py::kw_only(),
+             py::arg("horizontal_distance") = py::none(),
+             py::arg("fairlead_tension") = py::none(),
+             py::arg("profile") = false,
+             py::call_guard<py::gil_scoped_release>(),
+             "As solve_line: at the horizontal_distance [m] or the fairlead_tension [N], with "
+             "the profile when asked.");
 }
 
 } // namespace
@@ -222,6 +291,7 @@ void bind_lines(py::module_& m) {
         .def_readonly("weight", &line::CatenarySegment::w, "[N/m]")
         .def_readonly("breaking_strength", &line::CatenarySegment::breaking_strength, "[N]");
     bind_line_result(m);
+    bind_line_model(m);
     m.def("solve_line",
           &solve_single_line,
           py::arg("segments"),
