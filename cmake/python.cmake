@@ -21,7 +21,9 @@ if(Python3_FOUND)
     find_package(pybind11 2.6 CONFIG QUIET)
 endif()
 set(hawser_python_default OFF)
-if(Python3_FOUND AND pybind11_FOUND AND NOT HAWSER_BUILD_FUZZ)
+# Not in the fuzz and sanitizer builds: their instrumented library would need the sanitizers'
+# runtime preloaded into the interpreter.
+if(Python3_FOUND AND pybind11_FOUND AND NOT HAWSER_BUILD_FUZZ AND NOT HAWSER_SANITIZE)
     set(hawser_python_default ON)
 endif()
 option(HAWSER_PYTHON "Build the Python module (needs Python 3 development files and pybind11)"
