@@ -30,7 +30,7 @@ def degrees(value):
     return value * (math.pi / 180.0)
 
 
-@pytest.fixture(scope="session")
+@pytest.fixture(scope="module")
 def cli():
     """Runs the hawser executable (HAWSER_EXECUTABLE, set by ctest) and parses its JSON."""
     executable = os.environ.get("HAWSER_EXECUTABLE")
@@ -45,7 +45,7 @@ def cli():
     return run
 
 
-@pytest.fixture(scope="session")
+@pytest.fixture(scope="module")
 def case():
     return hawser.Case.load(CASE)
 
