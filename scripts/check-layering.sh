@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Fails when a layer includes a header of a layer below it (architecture.md, "Layers").
 # Ranks (a folder may include folders of its own rank or lower):
-#   0 core | 1 env vessel line | 2 loads linedyn | 3 mooring response tension | 4 io
+#   0 core | 1 env vessel line | 2 loads linedyn | 3 mooring response tension assess | 4 io
 #   5 analysis | 6 report | 7 mais cli
 # Also: no printing before report/, and no physics in the front ends: cli/ (and mais/) reach the
 # computations through analysis/ only, never line/, env/, vessel/, loads/, mooring/ or response/.
@@ -11,7 +11,7 @@ status=0
 rank() {
     case "$1" in
     core) echo 0 ;; env | vessel | line) echo 1 ;; loads | linedyn) echo 2 ;;
-    mooring | response | tension) echo 3 ;; io) echo 4 ;; analysis) echo 5 ;; report) echo 6 ;;
+    mooring | response | tension | assess) echo 3 ;; io) echo 4 ;; analysis) echo 5 ;; report) echo 6 ;;
     mais | cli) echo 7 ;; *) echo 99 ;;
     esac
 }
