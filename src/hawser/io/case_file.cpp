@@ -19,7 +19,7 @@ namespace {
 
 constexpr int three_dof = 3;
 constexpr int six_dof = 6;
-constexpr std::array<std::string_view, 10> top_level_keys = {"mooring",
+constexpr std::array<std::string_view, 11> top_level_keys = {"mooring",
                                                              "vessel",
                                                              "dof",
                                                              "environment",
@@ -28,7 +28,8 @@ constexpr std::array<std::string_view, 10> top_level_keys = {"mooring",
                                                              "loads",
                                                              "statistics",
                                                              "motion",
-                                                             "tension"};
+                                                             "tension",
+                                                             "assessment"};
 constexpr std::array<std::string_view, 2> constant_keys = {"gravity", "water_density"};
 constexpr std::array<std::string_view, 3> fixed_force_keys = {"force_kN", "moment_kNm", "point_m"};
 constexpr std::array<std::string_view, 4> load_keys = {
@@ -370,6 +371,155 @@ void read_fixed_force(const toml::table& table,
     options.fixed = fixed;
 }
 
+constexpr std::array<std::string_view, 10> assessment_keys = {"code",
+                                                              "consequence_class",
+                                                              "dnv_capacity_factor",
+                                                              "dnv_class_1",
+                                                              "dnv_class_2",
+                                                              "api_dynamic",
+                                                              "api_quasi_static",
+                                                              "uplift_allowed_lines",
+                                                              "slack_allowed",
+                                                              "allowed_offset_m"};
+constexpr std::array<std::string_view, 2> dnv_set_keys = {"uls", "als"};
+constexpr std::array<std::string_view, 3> condition_keys = {"intact", "damaged", "transient"};
+// A safety factor below 1 would ask less than the characteristic tension, which no code does; one
+// above 10 is a typing error.
+constexpr double least_safety_factor = 1.0;
+constexpr double largest_safety_factor = 10.0;
+
+/// A safety factor of the [assessment] table: a number in [1, 10].
+double
+safety_factor(const toml::node& node, std::string_view key, const std::filesystem::path& file) {
+    const auto value = node.value<double>();
+    if (!value || !std::isfinite(*value) || *value < least_safety_factor ||
+        *value > largest_safety_factor)
+        throw InputError(
+            location(file, node.source()),
+            fmt::format("[assessment] key '{}' expects a safety factor in [{:g}, {:g}]",
+                        key,
+                        least_safety_factor,
+                        largest_safety_factor));
+    return *value;
+}
+
+/// `uls = [gamma_mean, gamma_dyn]` or `als = [...]` of a DNV factor set.
+assess::PartialFactors
+partial_factors(const toml::node& node, std::string_view key, const std::filesystem::path& file) {
+    const auto* array = node.as_array();
+    constexpr std::size_t factors = 2;
+    if (!array || array->size() != factors)
+        throw InputError(location(file, node.source()),
+                         fmt::format("[assessment] key '{}' expects [gamma_mean, gamma_dyn]", key));
+    return {safety_factor((*array)[0], key, file), safety_factor((*array)[1], key, file)};
+}
+
+void read_dnv_set(const toml::table& table,
+                  std::string_view key,
+                  assess::DnvFactorSet& set,
+                  const std::filesystem::path& file) {
+    const auto* node = table.get(key);
+    if (!node) return;
+    const auto& sub = sub_table(*node, key, file);
+    refuse_unknown_keys(sub, dnv_set_keys, fmt::format("[assessment.{}]", key), file);
+    if (const auto* uls = sub.get("uls")) set.uls = partial_factors(*uls, "uls", file);
+    if (const auto* als = sub.get("als")) set.als = partial_factors(*als, "als", file);
+}
+
+void read_api_set(const toml::table& table,
+                  std::string_view key,
+                  assess::ApiFactorSet& set,
+                  const std::filesystem::path& file) {
+    const auto* node = table.get(key);
+    if (!node) return;
+    const auto& sub = sub_table(*node, key, file);
+    refuse_unknown_keys(sub, condition_keys, fmt::format("[assessment.{}]", key), file);
+    if (const auto* n = sub.get("intact")) set.intact = safety_factor(*n, "intact", file);
+    if (const auto* n = sub.get("damaged")) set.damaged = safety_factor(*n, "damaged", file);
+    if (const auto* n = sub.get("transient")) set.transient = safety_factor(*n, "transient", file);
+}
+
+void read_allowed_offsets(const toml::table& table,
+                          assess::AssessmentOptions& options,
+                          const std::filesystem::path& file) {
+    const auto* node = table.get("allowed_offset_m");
+    if (!node) return;
+    const auto& sub = sub_table(*node, "allowed_offset_m", file);
+    refuse_unknown_keys(sub, condition_keys, "[assessment.allowed_offset_m]", file);
+    const auto offset = [&](std::string_view key) -> std::optional<double> {
+        if (!sub.contains(key)) return std::nullopt;
+        return units::metre * positive_number(sub, key, 0.0, file);
+    };
+    options.allowed_offset_intact = offset("intact");
+    options.allowed_offset_damaged = offset("damaged");
+    options.allowed_offset_transient = offset("transient");
+}
+
+void read_uplift_lines(const toml::table& table,
+                       assess::AssessmentOptions& options,
+                       const std::filesystem::path& file) {
+    const auto* node = table.get("uplift_allowed_lines");
+    if (!node) return;
+    const auto* array = node->as_array();
+    if (!array)
+        throw InputError(location(file, node->source()),
+                         "key 'uplift_allowed_lines' expects a list of line numbers");
+    for (const auto& item : *array) {
+        const auto line = item.value<std::int64_t>();
+        if (!item.is_integer() || !line || *line < 1)
+            throw InputError(location(file, item.source()),
+                             "key 'uplift_allowed_lines' expects line numbers (1, 2, ...)");
+        options.uplift_allowed[static_cast<int>(*line)] = true;
+    }
+}
+
+/// [assessment]: the code and consequence class, factor sets replacing the codes' own, and the
+/// uplift, slack and offset checks.
+void read_assessment(const toml::table& table,
+                     assess::AssessmentOptions& options,
+                     const std::filesystem::path& file) {
+    refuse_unknown_keys(table, assessment_keys, "[assessment]", file);
+    if (const auto* node = table.get("code")) {
+        const auto text = node->value<std::string>();
+        const auto code = text ? assess::design_code(*text) : std::nullopt;
+        if (!code)
+            throw InputError(location(file, node->source()),
+                             "key 'code' expects one of \"dnv-os-e301\", \"api-rp-2sk\"");
+        options.code = *code;
+    }
+    options.consequence_class = integer_in_range(table,
+                                                 "consequence_class",
+                                                 options.consequence_class,
+                                                 assess::least_consequence_class,
+                                                 assess::largest_consequence_class,
+                                                 "of DNV-OS-E301's consequence classes",
+                                                 file);
+    options.dnv_capacity_factor = number_in_range(table,
+                                                  "dnv_capacity_factor",
+                                                  options.dnv_capacity_factor,
+                                                  0.0,
+                                                  1.0,
+                                                  false,
+                                                  "a share of the breaking strength",
+                                                  file);
+    if (!(options.dnv_capacity_factor > 0.0))
+        throw InputError(location(file, table.get("dnv_capacity_factor")->source()),
+                         "key 'dnv_capacity_factor' expects a share of the breaking strength > 0");
+    read_dnv_set(table, "dnv_class_1", options.dnv_class_1, file);
+    read_dnv_set(table, "dnv_class_2", options.dnv_class_2, file);
+    read_api_set(table, "api_dynamic", options.api_dynamic, file);
+    read_api_set(table, "api_quasi_static", options.api_quasi_static, file);
+    read_uplift_lines(table, options, file);
+    if (const auto* node = table.get("slack_allowed")) {
+        const auto value = node->value<bool>();
+        if (!node->is_boolean() || !value)
+            throw InputError(location(file, node->source()),
+                             "key 'slack_allowed' expects true or false");
+        options.slack_allowed = *value;
+    }
+    read_allowed_offsets(table, options, file);
+}
+
 std::filesystem::path relative_to(const std::filesystem::path& case_file, const std::string& p) {
     const std::filesystem::path given(p);
     return given.is_absolute() ? given : case_file.parent_path() / given;
@@ -416,6 +566,8 @@ CaseFile read_case_text(std::string_view text, const std::filesystem::path& path
         read_motion(sub_table(*node, "motion", path), c.motion_options, path);
     if (const auto* node = root.get("tension"))
         read_tension(sub_table(*node, "tension", path), c, path);
+    if (const auto* node = root.get("assessment"))
+        read_assessment(sub_table(*node, "assessment", path), c.assessment, path);
     c.force_options.dof = DofModel::with_six_dof(c.dof == six_dof);
     c.force_options.gravity = c.constants.gravity;
     c.tension_options.sam.gravity = c.constants.gravity;

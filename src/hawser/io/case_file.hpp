@@ -35,6 +35,13 @@
 //     method = "quasi-static"     # WF tension: "quasi-static", "sam" or "external"
 //     lines = { "3" = "sam" }     # optional: some lines' own method
 //     external = { "5" = "chain.tf" }  # line transfer function files (Appendix C) by line
+//     [assessment]                # optional: hawser assess (docs/user/assess.md)
+//     code = "dnv-os-e301"        # or "api-rp-2sk"
+//     consequence_class = 1       # 1 or 2 (DNV-OS-E301)
+//     dnv_class_1 = { uls = [1.10, 1.50], als = [1.00, 1.10] }  # [gamma_mean, gamma_dyn]
+//     api_quasi_static = { intact = 2.00, damaged = 1.43, transient = 1.18 }
+//     uplift_allowed_lines = [3]  # anchors that may be pulled upwards
+//     allowed_offset_m = { intact = 30.0, damaged = 45.0 }
 //
 // docs/user/case-file.md describes every key.
 #include <filesystem>
@@ -44,6 +51,7 @@
 #include <string_view>
 #include <vector>
 
+#include "hawser/assess/criteria.hpp"
 #include "hawser/core/constants.hpp"
 #include "hawser/core/error.hpp"
 #include "hawser/env/sea_state.hpp"
@@ -85,6 +93,9 @@ struct CaseFile {
         SourceLocation at;
     };
     std::map<int, TransferFile> transfer_files;
+    /// The design assessment: [assessment] (the code, the consequence class, factor sets that
+    /// replace the codes' own, the uplift, slack and offset checks).
+    assess::AssessmentOptions assessment;
     SourceLocation mooring_at, vessel_at, environment_at; ///< where each key stood
 };
 
