@@ -60,6 +60,14 @@ target_link_libraries(hawser_core
                       PRIVATE TBB::tbb hawser_warnings)
 hawser_precompile_headers(hawser_core PRIVATE ${hawser_pch_library})
 hawser_unity_build(hawser_core)
+# The design assessment's sources compile on their own: added to the batches they would regroup
+# every source after them, and a regrouping brings file-local names of other sources together.
+set_source_files_properties(${PROJECT_SOURCE_DIR}/src/hawser/assess/criteria.cpp
+                            ${PROJECT_SOURCE_DIR}/src/hawser/assess/headings.cpp
+                            ${PROJECT_SOURCE_DIR}/src/hawser/analysis/assess.cpp
+                            ${PROJECT_SOURCE_DIR}/src/hawser/report/assess_report.cpp
+                            ${PROJECT_SOURCE_DIR}/src/hawser/cli/cmd_assess.cpp
+                            PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 
 if(NOT HAWSER_BUILD_FUZZ)
     # The command line's code as a library, so that the unit tests reach its option parsers.

@@ -18,14 +18,14 @@ namespace hawser::report {
 namespace {
 
 constexpr int force_name_width = 20;
-constexpr int column_width = 13;
-constexpr int decimals = 1;
+constexpr int forces_column_width = 13;
+constexpr int forces_decimals = 1;
 using constants::full_circle;
 
 std::string row(std::string_view name, const Vec6& force, DofModel dof) {
     std::string text = fmt::format(" {:<{}}", name, force_name_width);
     for_force_columns(dof, [&](const ForceColumn& c) {
-        text += fixed(c.in_kilo(force[c.component]), column_width, decimals);
+        text += fixed(c.in_kilo(force[c.component]), forces_column_width, forces_decimals);
     });
     return text + '\n';
 }
@@ -72,14 +72,14 @@ std::string external_forces_table(const ExternalForces& forces, std::string_view
     std::string text = title_block(title);
     text += fmt::format(" {:<{}}", "", force_name_width);
     for_force_columns(forces.dof, [&](const ForceColumn& c) {
-        text += fmt::format("{:>{}}", c.heading, column_width);
+        text += fmt::format("{:>{}}", c.heading, forces_column_width);
     });
     text += '\n';
     for (const auto& r : forces.rows)
         text +=
             r.present
                 ? row(r.name, r.force, forces.dof)
-                : fmt::format(" {:<{}}{:>{}}\n", r.name, force_name_width, "none", column_width);
+                : fmt::format(" {:<{}}{:>{}}\n", r.name, force_name_width, "none", forces_column_width);
     const Vec6 total = forces.total();
     text += row("Total", total, forces.dof);
     text += labelled_line(
