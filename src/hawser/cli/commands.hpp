@@ -38,6 +38,10 @@ Runner add_motion_command(CLI::App& app);
 /// `hawser tension case.toml [--method quasi-static|sam|external] [--line N] [--json | --csv]
 /// [--ata-off] [--broken N,...]` (exit 1 when the equilibrium, the LF motion or a line fails)
 Runner add_tension_command(CLI::App& app);
+/// `hawser assess case.toml [--code dnv-os-e301|api-rp-2sk] [--consequence-class 1|2]
+/// [--headings GRID_DEG] [--method M] [--threads N] [--json | --csv | --summary]` (exit 1 when a
+/// condition has no answer)
+Runner add_assess_command(CLI::App& app);
 /// `hawser convert VESSEL OUT.mos [--merge EXTRA]... [--replace]`
 Runner add_convert_command(CLI::App& app);
 /// `hawser move case.toml (--to X1,X2,HEADING | --by DX1,DX2,DPSI) [--winches | --locked |

@@ -36,6 +36,7 @@ int main(int argc, char** argv) {
     const auto run_convert = hawser::cli::add_convert_command(app);
     const auto run_move = hawser::cli::add_move_command(app);
     const auto run_tension = hawser::cli::add_tension_command(app);
+    const auto run_assess = hawser::cli::add_assess_command(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -57,6 +58,7 @@ int main(int argc, char** argv) {
         if (app.got_subcommand("convert")) return run_convert();
         if (app.got_subcommand("move")) return run_move();
         if (app.got_subcommand("tension")) return run_tension();
+        if (app.got_subcommand("assess")) return run_assess();
         return exit_ok;
     } catch (const hawser::InputError& e) {
         fmt::print(stderr, "{}\n", e.describe());
