@@ -136,3 +136,9 @@ add_test(NAME cli_exit_codes
                  ${PROJECT_SOURCE_DIR}/examples/semi-400m ${PROJECT_SOURCE_DIR}/tests/data/cases
                  ${CMAKE_CURRENT_BINARY_DIR}/exit-codes-out)
 set_tests_properties(cli_exit_codes PROPERTIES LABELS regression TIMEOUT 120)
+
+# `hawser assess`: its exit codes and outputs.
+add_test(NAME cli_assess_command
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/cli/assess_command.sh $<TARGET_FILE:hawser>
+                 ${PROJECT_SOURCE_DIR}/examples/semi-400m ${CMAKE_CURRENT_BINARY_DIR}/assess-out)
+set_tests_properties(cli_assess_command PROPERTIES LABELS regression TIMEOUT 300)
