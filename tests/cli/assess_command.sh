@@ -4,7 +4,7 @@
 # Usage: assess_command.sh HAWSER EXAMPLE_DIR WORK_DIR
 set -u
 hawser=$1
-example=$2
+example=$(cd "$2" && pwd)
 work=$3
 mkdir -p "$work"
 failures=0
