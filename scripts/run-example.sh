@@ -58,6 +58,10 @@ if [ -f "$example/case.toml" ]; then
     "$hawser" tension "$example/case.toml" --method sam --json > "$out/tension-sam.json" 2> /dev/null
     "$hawser" tension "$example/case-6dof.toml" > "$out/tension-6dof.txt" 2> /dev/null
     "$hawser" tension "$example/case-6dof.toml" --json > "$out/tension-6dof.json" 2> /dev/null
+    # The design assessment (docs/user/assess.md): the intact, every one-line-damaged and every
+    # transient condition at 12 headings against DNV-OS-E301; its summary ends the run.
+    "$hawser" assess "$example/case.toml" --headings 0:330:30 > "$out/assess.txt"
+    "$hawser" assess "$example/case.toml" --json > "$out/assess.json"
 fi
 
 # Every line at its initialised position: the manual's line data blocks, and JSON in SI.
@@ -149,3 +153,9 @@ print(f"hawser: {len(lines)} lines solved; sea Hm0 {waves['Hm0']:.2f} m, Tz {wav
 tables = re.split(r"(?m)^(?= \* )", open(f"{out}/tension.txt").read())
 print("".join(t for t in tables if " Line Seg. " not in t and "OPTIONS" not in t).rstrip())
 PY
+
+# Last of all, the design assessment's governing conditions and verdict.
+if [ -f "$out/assess.txt" ]; then
+    echo
+    sed -n '/GOVERNING CONDITIONS/,$p' "$out/assess.txt"
+fi
