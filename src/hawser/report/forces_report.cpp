@@ -76,10 +76,10 @@ std::string external_forces_table(const ExternalForces& forces, std::string_view
     });
     text += '\n';
     for (const auto& r : forces.rows)
-        text +=
-            r.present
-                ? row(r.name, r.force, forces.dof)
-                : fmt::format(" {:<{}}{:>{}}\n", r.name, force_name_width, "none", forces_column_width);
+        text += r.present
+                    ? row(r.name, r.force, forces.dof)
+                    : fmt::format(
+                          " {:<{}}{:>{}}\n", r.name, force_name_width, "none", forces_column_width);
     const Vec6 total = forces.total();
     text += row("Total", total, forces.dof);
     text += labelled_line(
