@@ -186,7 +186,7 @@ std::string assess_summary(const AssessAnalysis& r) {
         text += labelled_line(fmt::format("Utilisation ({})", assess_code_text(r)),
                               fixed(r.governing->utilisation, 0, 3));
     }
-    text += labelled_line("Conditions failing a check",
+    text += labelled_line("Conditions failing or without answer",
                           fmt::format("{} of {}", failed, r.conditions.size()));
     text += labelled_line("Assessment", r.pass ? "PASS" : "FAIL");
     return text;
