@@ -65,6 +65,7 @@ hawser_unity_build(hawser_core)
 set_source_files_properties(${PROJECT_SOURCE_DIR}/src/hawser/assess/criteria.cpp
                             ${PROJECT_SOURCE_DIR}/src/hawser/assess/headings.cpp
                             ${PROJECT_SOURCE_DIR}/src/hawser/analysis/assess.cpp
+                            ${PROJECT_SOURCE_DIR}/src/hawser/analysis/worst_environment.cpp
                             ${PROJECT_SOURCE_DIR}/src/hawser/report/assess_report.cpp
                             ${PROJECT_SOURCE_DIR}/src/hawser/cli/cmd_assess.cpp
                             PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)

@@ -63,6 +63,11 @@ printf '\n[fixed_force]\nforce_kN = [1e8, 0, 0]\n' >> "$work/no-equilibrium.toml
 expect 1 "no answer for" no-equilibrium -- \
     "$hawser" assess "$work/no-equilibrium.toml" --summary --no-transient --no-damaged
 
+expect 0 "Largest environmental force" worst-environment -- \
+    "$hawser" worst-environment "$case_file" --headings 0:330:30
+expect 2 "no intact line 99" worst-environment-line -- \
+    "$hawser" worst-environment "$case_file" --line 99
+
 if [ "$failures" -ne 0 ]; then
     echo "$failures failure(s)"
     exit 1

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "hawser/analysis/assess.hpp"
+#include "hawser/analysis/worst_environment.hpp"
 #include "hawser/cli/case_system.hpp"
 #include "hawser/cli/commands.hpp"
 #include "hawser/core/units.hpp"
@@ -122,6 +123,50 @@ Runner add_assess_command(CLI::App& app) {
     json->excludes(summary);
     csv->excludes(summary);
     return [args] { return run_assess(*args); };
+}
+
+namespace {
+
+struct WorstEnvironmentArgs {
+    std::string case_file;
+    std::optional<std::string> headings;
+    std::optional<int> line;
+    bool json = false;
+};
+
+int run_worst_environment(const WorstEnvironmentArgs& args) {
+    const auto c = load_case(args.case_file);
+    analysis::WorstEnvironmentRequest request;
+    if (args.headings)
+        for (const double deg :
+             io::parse_signed_grid("--headings", *args.headings, assess_heading_limit))
+            request.headings.push_back(units::from_degrees(deg));
+    request.line = args.line;
+    const auto r = analysis::worst_environment(c, request);
+    if (args.json)
+        std::cout << report::dump(report::worst_environment_json(r));
+    else
+        std::cout << report::worst_environment_report(r);
+    if (!r.ok()) std::cerr << "error: " << r.message << "\n";
+    return r.ok() ? 0 : 1;
+}
+
+} // namespace
+
+Runner add_worst_environment_command(CLI::App& app) {
+    auto args = std::make_shared<WorstEnvironmentArgs>();
+    auto* cmd = app.add_subcommand("worst-environment",
+                                   "the heading of the largest environmental force, offset or "
+                                   "line tension (the sea state turned as a whole)");
+    cmd->add_option("case", args->case_file, "case file (case.toml)")
+        ->required()
+        ->check(CLI::ExistingFile);
+    cmd->add_option("--headings",
+                    args->headings,
+                    "wave directions in degrees, FIRST:LAST:STEP or a list (default: 0:345:15)");
+    cmd->add_option("--line", args->line, "also this line's largest tension");
+    cmd->add_flag("--json", args->json, "one JSON object, SI units (N, m, rad)");
+    return [args] { return run_worst_environment(*args); };
 }
 
 } // namespace hawser::cli

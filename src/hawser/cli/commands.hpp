@@ -42,6 +42,9 @@ Runner add_tension_command(CLI::App& app);
 /// [--headings GRID_DEG] [--method M] [--threads N] [--json | --csv | --summary]` (exit 1 when a
 /// condition has no answer)
 Runner add_assess_command(CLI::App& app);
+/// `hawser worst-environment case.toml [--headings GRID_DEG] [--line N] [--json]` (exit 1 when a
+/// heading has no answer)
+Runner add_worst_environment_command(CLI::App& app);
 /// `hawser convert VESSEL OUT.mos [--merge EXTRA]... [--replace]`
 Runner add_convert_command(CLI::App& app);
 /// `hawser move case.toml (--to X1,X2,HEADING | --by DX1,DX2,DPSI) [--winches | --locked |

@@ -279,4 +279,70 @@ std::string assess_csv(const AssessAnalysis& r) {
     return text;
 }
 
+std::string worst_environment_report(const analysis::WorstEnvironmentAnalysis& r) {
+    std::string text = title_block("MAXIMUM FORCE (worst combination of environment)");
+    text += "  Heading     Force  Direction   Offset";
+    text += r.line ? fmt::format("  Line {:>3} tension\n", *r.line) : std::string("\n");
+    text += "      deg        kN        deg        m";
+    text += r.line ? std::string("                kN\n") : std::string("\n");
+    for (const auto& h : r.headings) {
+        if (!h.ok()) {
+            text += fmt::format(" {:>8.1f}  no answer: {}\n", bearing_deg(h.heading), h.message);
+            continue;
+        }
+        text += fmt::format(" {:>8.1f} {:>9.1f} {:>10.1f} {}",
+                            bearing_deg(h.heading),
+                            assess_kN(h.force),
+                            bearing_deg(h.force_direction),
+                            assess_optional_fixed(h.offset, 8, 2));
+        text += r.line
+                    ? fmt::format(" {:>17}\n",
+                                  h.line_tension ? fmt::format("{:.1f}", assess_kN(*h.line_tension))
+                                                 : std::string("-"))
+                    : std::string("\n");
+    }
+    text += "\n";
+    const auto worst = [&](std::string_view what, const std::optional<std::size_t>& i, auto value) {
+        if (!i) return;
+        text += labelled_line(fmt::format("Largest {}", what),
+                              fmt::format("{} at heading {:.1f} deg",
+                                          value(r.headings[*i]),
+                                          bearing_deg(r.headings[*i].heading)));
+    };
+    worst("environmental force", r.worst_force, [](const auto& h) {
+        return fmt::format("{:.1f} kN", assess_kN(h.force));
+    });
+    worst(
+        "offset", r.worst_offset, [](const auto& h) { return fmt::format("{:.2f} m", *h.offset); });
+    if (r.line)
+        worst(fmt::format("tension of line {}", *r.line), r.worst_line_tension, [](const auto& h) {
+            return fmt::format("{:.1f} kN", assess_kN(*h.line_tension));
+        });
+    return text;
+}
+
+nlohmann::json worst_environment_json(const analysis::WorstEnvironmentAnalysis& r) {
+    nlohmann::json headings = nlohmann::json::array();
+    for (const auto& h : r.headings)
+        headings.push_back(
+            {{"heading", bearing(h.heading)},
+             {"force", h.ok() ? nlohmann::json(h.force) : nlohmann::json()},
+             {"force_direction", h.ok() ? nlohmann::json(h.force_direction) : nlohmann::json()},
+             {"offset", optional_json(h.offset)},
+             {"line_tension", optional_json(h.line_tension)},
+             {"status", std::string(to_string(h.status))},
+             {"message", h.message}});
+    const auto index = [](const std::optional<std::size_t>& i) {
+        return i ? nlohmann::json(*i) : nlohmann::json();
+    };
+    return {{"line", r.line ? nlohmann::json(*r.line) : nlohmann::json()},
+            {"headings", headings},
+            {"worst",
+             {{"force", index(r.worst_force)},
+              {"offset", index(r.worst_offset)},
+              {"line_tension", index(r.worst_line_tension)}}},
+            {"status", std::string(to_string(r.status))},
+            {"message", r.message}};
+}
+
 } // namespace hawser::report

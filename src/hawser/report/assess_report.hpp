@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "hawser/analysis/assess.hpp"
+#include "hawser/analysis/worst_environment.hpp"
 
 namespace hawser::report {
 
@@ -24,5 +25,12 @@ namespace hawser::report {
 [[nodiscard]] nlohmann::json assess_json(const analysis::AssessAnalysis& result);
 /// One row per (heading, condition, line); tensions in kN, headings and offsets in deg and m.
 [[nodiscard]] std::string assess_csv(const analysis::AssessAnalysis& result);
+
+/// The worst-environment sweep: one row per heading (force in kN, offset in m, the line's
+/// tension in kN) and the heading of the largest of each.
+[[nodiscard]] std::string worst_environment_report(const analysis::WorstEnvironmentAnalysis& r);
+/// {"line", "headings": [{"heading", "force", "force_direction", "offset", "line_tension",
+///  "status", "message"}], "worst": {"force", "offset", "line_tension"}, "status", "message"}; SI.
+[[nodiscard]] nlohmann::json worst_environment_json(const analysis::WorstEnvironmentAnalysis& r);
 
 } // namespace hawser::report
