@@ -156,3 +156,9 @@ if(HAWSER_PYTHON)
             ENVIRONMENT "PYTHONPATH=$<TARGET_FILE_DIR:hawser_python>;HAWSER_EXECUTABLE=$<TARGET_FILE:hawser>")
     endforeach()
 endif()
+
+# `hawser assess`: its exit codes and outputs.
+add_test(NAME cli_assess_command
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/cli/assess_command.sh $<TARGET_FILE:hawser>
+                 ${PROJECT_SOURCE_DIR}/examples/semi-400m ${CMAKE_CURRENT_BINARY_DIR}/assess-out)
+set_tests_properties(cli_assess_command PROPERTIES LABELS regression TIMEOUT 300)

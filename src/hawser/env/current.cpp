@@ -13,7 +13,7 @@ namespace hawser::env {
 namespace {
 
 /// `field` names the struct member ("Current::speed", "Current::profile[2].speed").
-[[noreturn]] void invalid(const std::string& field, const std::string& message) {
+[[noreturn]] void invalid_current(const std::string& field, const std::string& message) {
     throw invalid_value(field, message);
 }
 
@@ -23,12 +23,13 @@ void require_speed(double speed,
                    const std::string& speed_field,
                    const std::string& direction_field) {
     if (!std::isfinite(speed) || speed < 0.0 || !std::isfinite(direction)) {
-        invalid(std::isfinite(speed) && speed >= 0.0 ? direction_field : speed_field,
-                fmt::format("current: {} needs a finite speed >= 0 and a finite direction, found "
-                            "{} m/s towards {} rad",
-                            what,
-                            speed,
-                            direction));
+        invalid_current(
+            std::isfinite(speed) && speed >= 0.0 ? direction_field : speed_field,
+            fmt::format("current: {} needs a finite speed >= 0 and a finite direction, found "
+                        "{} m/s towards {} rad",
+                        what,
+                        speed,
+                        direction));
     }
 }
 
@@ -76,14 +77,16 @@ void validate(const Current& current) {
         const std::string member = fmt::format("Current::profile[{}]", i);
         require_speed(level.speed, level.direction, what, member + ".speed", member + ".direction");
         if (!std::isfinite(level.depth))
-            invalid(member + ".depth", fmt::format("current: {} depth is not finite", what));
+            invalid_current(member + ".depth",
+                            fmt::format("current: {} depth is not finite", what));
         if (i > 0 && !(level.depth > current.profile[i - 1].depth)) {
-            invalid(member + ".depth",
-                    fmt::format("current: profile depths must be strictly increasing; level {} "
-                                "at {} m follows {} m",
-                                i + 1,
-                                level.depth,
-                                current.profile[i - 1].depth));
+            invalid_current(
+                member + ".depth",
+                fmt::format("current: profile depths must be strictly increasing; level {} "
+                            "at {} m follows {} m",
+                            i + 1,
+                            level.depth,
+                            current.profile[i - 1].depth));
         }
     }
 }

@@ -101,7 +101,7 @@ constexpr double enhancement_unity_exponent = 38.5;
 constexpr double peak_search_ratio = 1.5;
 
 /// `field` names the member ("Jonswap::Hs", "OchiHubble::second.Tp", "Spreading::exponent").
-[[noreturn]] void invalid(std::string_view field, const std::string& message) {
+[[noreturn]] void invalid_spectrum(std::string_view field, const std::string& message) {
     throw invalid_value(field, message);
 }
 
@@ -115,31 +115,34 @@ public:
 
     void finite(double value, std::string_view name, std::string_view field) const {
         if (!std::isfinite(value))
-            invalid(member(field),
-                    fmt::format("{}: {} is not finite ({})", spectrum_, name, value));
+            invalid_spectrum(member(field),
+                             fmt::format("{}: {} is not finite ({})", spectrum_, name, value));
     }
     void height(double Hs, std::string_view field) const {
         finite(Hs, field, field);
         if (Hs < 0.0)
-            invalid(member(field),
-                    fmt::format("{}: {} must not be negative, found {} m", spectrum_, field, Hs));
+            invalid_spectrum(
+                member(field),
+                fmt::format("{}: {} must not be negative, found {} m", spectrum_, field, Hs));
     }
     void period(double T, double Hs, std::string_view field) const {
         finite(T, field, field);
         if (Hs > 0.0 && T <= 0.0) {
-            invalid(member(field),
-                    fmt::format("{}: {} must be positive when Hs > 0, found {} s (Hs {} m)",
-                                spectrum_,
-                                field,
-                                T,
-                                Hs));
+            invalid_spectrum(
+                member(field),
+                fmt::format("{}: {} must be positive when Hs > 0, found {} s (Hs {} m)",
+                            spectrum_,
+                            field,
+                            T,
+                            Hs));
         }
     }
     void positive(double value, std::string_view name, std::string_view field) const {
         finite(value, name, field);
         if (value <= 0.0)
-            invalid(member(field),
-                    fmt::format("{}: {} must be positive, found {}", spectrum_, name, value));
+            invalid_spectrum(
+                member(field),
+                fmt::format("{}: {} must be positive, found {}", spectrum_, name, value));
     }
 
 private:
@@ -165,7 +168,8 @@ void validate_spectrum(const Jonswap& s) {
     check.positive(s.beta, "beta", "beta");
     check.finite(s.gamma, "gamma", "gamma");
     if (s.gamma < 1.0)
-        invalid("Jonswap::gamma", fmt::format("JONSWAP: gamma must be >= 1, found {}", s.gamma));
+        invalid_spectrum("Jonswap::gamma",
+                         fmt::format("JONSWAP: gamma must be >= 1, found {}", s.gamma));
     check.positive(s.sigma_a, "sigma A", "sigma_a");
     check.positive(s.sigma_b, "sigma B", "sigma_b");
     check.finite(s.direction, "direction", "direction");
@@ -200,51 +204,56 @@ void validate_spectrum(const Swell& s) {
     check.finite(s.period_spread, "Delta T", "period_spread");
     check.finite(s.direction, "direction", "direction");
     if (s.Hs > 0.0 && !(s.period_spread > 0.0 && s.period_spread < s.Tp)) {
-        invalid("Swell::period_spread",
-                fmt::format("swell: Delta T must be > 0 and < Tp = {} s, found {} s",
-                            s.Tp,
-                            s.period_spread));
+        invalid_spectrum("Swell::period_spread",
+                         fmt::format("swell: Delta T must be > 0 and < Tp = {} s, found {} s",
+                                     s.Tp,
+                                     s.period_spread));
     }
 }
 
 void validate_spectrum(const NumericalSpectrum& s) {
     const Checks check("numerical spectrum", "NumericalSpectrum::");
     if (s.omega.size() < 2)
-        invalid("NumericalSpectrum::omega", "numerical spectrum: needs at least 2 frequencies");
+        invalid_spectrum("NumericalSpectrum::omega",
+                         "numerical spectrum: needs at least 2 frequencies");
     if (s.directions.empty())
-        invalid("NumericalSpectrum::directions", "numerical spectrum: needs at least 1 direction");
+        invalid_spectrum("NumericalSpectrum::directions",
+                         "numerical spectrum: needs at least 1 direction");
     if (s.density.size() != s.directions.size()) {
-        invalid("NumericalSpectrum::density",
-                fmt::format("numerical spectrum: {} density columns for {} directions",
-                            s.density.size(),
-                            s.directions.size()));
+        invalid_spectrum("NumericalSpectrum::density",
+                         fmt::format("numerical spectrum: {} density columns for {} directions",
+                                     s.density.size(),
+                                     s.directions.size()));
     }
     for (std::size_t i = 0; i < s.omega.size(); ++i) {
         check.finite(s.omega[i], "frequency", "omega");
         if (s.omega[i] < 0.0 || (i > 0 && !(s.omega[i] > s.omega[i - 1]))) {
-            invalid("NumericalSpectrum::omega",
-                    fmt::format("numerical spectrum: frequencies must be >= 0 and strictly "
-                                "increasing; frequency {} is {} rad/s",
-                                i + 1,
-                                s.omega[i]));
+            invalid_spectrum(
+                "NumericalSpectrum::omega",
+                fmt::format("numerical spectrum: frequencies must be >= 0 and strictly "
+                            "increasing; frequency {} is {} rad/s",
+                            i + 1,
+                            s.omega[i]));
         }
     }
     for (std::size_t k = 0; k < s.density.size(); ++k) {
         check.finite(s.directions[k], "direction", "directions");
         if (s.density[k].size() != s.omega.size()) {
-            invalid("NumericalSpectrum::density",
-                    fmt::format("numerical spectrum: column {} has {} values for {} frequencies",
-                                k + 1,
-                                s.density[k].size(),
-                                s.omega.size()));
+            invalid_spectrum(
+                "NumericalSpectrum::density",
+                fmt::format("numerical spectrum: column {} has {} values for {} frequencies",
+                            k + 1,
+                            s.density[k].size(),
+                            s.omega.size()));
         }
         for (const double value : s.density[k]) {
             if (!std::isfinite(value) || value < 0.0) {
-                invalid("NumericalSpectrum::density",
-                        fmt::format("numerical spectrum: densities must be finite and >= 0, "
-                                    "found {} in column {}",
-                                    value,
-                                    k + 1));
+                invalid_spectrum(
+                    "NumericalSpectrum::density",
+                    fmt::format("numerical spectrum: densities must be finite and >= 0, "
+                                "found {} in column {}",
+                                value,
+                                k + 1));
             }
         }
     }
@@ -643,19 +652,21 @@ double significant_height(const WaveSpectrum& spectrum) {
 double mean_zero_crossing_period(const WaveSpectrum& spectrum) {
     const double m0 = spectral_moment(spectrum, 0);
     if (!(m0 > 0.0))
-        invalid("mean_zero_crossing_period(spectrum)",
-                "zero-crossing period of a spectrum without energy");
+        invalid_spectrum("mean_zero_crossing_period(spectrum)",
+                         "zero-crossing period of a spectrum without energy");
     return two_pi * std::sqrt(m0 / spectral_moment(spectrum, 2));
 }
 
 double mean_period(const WaveSpectrum& spectrum) {
     const double m0 = spectral_moment(spectrum, 0);
-    if (!(m0 > 0.0)) invalid("mean_period(spectrum)", "mean period of a spectrum without energy");
+    if (!(m0 > 0.0))
+        invalid_spectrum("mean_period(spectrum)", "mean period of a spectrum without energy");
     return two_pi * m0 / spectral_moment(spectrum, 1);
 }
 
 SpectralPeak spectral_peak(const std::vector<SpectralPart>& parts) {
-    if (parts.empty()) invalid("spectral_peak(spectrum)", "peak of a spectrum without energy");
+    if (parts.empty())
+        invalid_spectrum("spectral_peak(spectrum)", "peak of a spectrum without energy");
     std::vector<double> modes, nodes;
     for (const auto& part : parts)
         add_modes(part, modes, nodes);
@@ -684,8 +695,8 @@ SpectralPeak spectral_peak(const WaveSpectrum& spectrum) {
 
 double spreading_constant(double exponent) {
     if (!(exponent >= 0.0))
-        invalid("spreading_constant(exponent)",
-                fmt::format("spreading exponent must be >= 0, found {}", exponent));
+        invalid_spectrum("spreading_constant(exponent)",
+                         fmt::format("spreading exponent must be >= 0, found {}", exponent));
     return std::exp(std::lgamma(0.5 * exponent + 1.0) - std::lgamma(0.5 * exponent + 0.5)) /
            std::sqrt(pi);
 }
@@ -762,11 +773,12 @@ void validate(const WaveSpectrum& spectrum) {
 
 void validate(const Spreading& spreading) {
     if (!std::isfinite(spreading.exponent) || spreading.exponent < 0.0) {
-        invalid("Spreading::exponent",
-                fmt::format("spreading exponent must be >= 0, found {}", spreading.exponent));
+        invalid_spectrum(
+            "Spreading::exponent",
+            fmt::format("spreading exponent must be >= 0, found {}", spreading.exponent));
     }
     if (spreading.directions < 1) {
-        invalid(
+        invalid_spectrum(
             "Spreading::directions",
             fmt::format("spreading needs at least 1 direction, found {}", spreading.directions));
     }

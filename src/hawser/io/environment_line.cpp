@@ -17,14 +17,14 @@ namespace {
 
 using namespace environment_limits;
 
-enum class Group { waves, wind, swell, current };
+enum class EnvironmentGroup { waves, wind, swell, current };
 
 /// How the groups are written (the two-letter forms of the manual's examples).
 constexpr std::array<std::string_view, 4> group_codes = {"WA", "WI", "SW", "CU"};
 /// Keywords and codes are at least this long to count as a keyword (LE-2).
 constexpr std::size_t min_keyword_letters = 2;
 
-std::string_view code_of(Group group) {
+std::string_view code_of(EnvironmentGroup group) {
     return group_codes[static_cast<std::size_t>(group)];
 }
 
@@ -45,13 +45,13 @@ bool is_prefix_ignoring_case(std::string_view prefix, std::string_view word) {
            equals_ignoring_case(prefix, word.substr(0, prefix.size()));
 }
 
-std::optional<Group> keyword_of(const Token& token) {
+std::optional<EnvironmentGroup> keyword_of(const Token& token) {
     if (token.null || token.text.size() < min_keyword_letters) return std::nullopt;
-    std::optional<Group> found;
+    std::optional<EnvironmentGroup> found;
     for (std::size_t i = 0; i < environment_keywords.size(); ++i) {
         if (!is_prefix_ignoring_case(token.text, environment_keywords[i])) continue;
         if (found) return std::nullopt; // not unique
-        found = static_cast<Group>(i);
+        found = static_cast<EnvironmentGroup>(i);
     }
     return found;
 }
@@ -518,16 +518,16 @@ env::SeaState read_groups(Items& items,
         }
         bool* seen = nullptr;
         switch (*group) {
-        case Group::waves:
+        case EnvironmentGroup::waves:
             seen = &found.waves;
             break;
-        case Group::wind:
+        case EnvironmentGroup::wind:
             seen = &found.wind;
             break;
-        case Group::swell:
+        case EnvironmentGroup::swell:
             seen = &found.swell;
             break;
-        case Group::current:
+        case EnvironmentGroup::current:
             seen = &found.current;
             break;
         }
@@ -539,16 +539,16 @@ env::SeaState read_groups(Items& items,
         *seen = true;
         items.consume();
         switch (*group) {
-        case Group::waves:
+        case EnvironmentGroup::waves:
             sea.waves = read_waves(items, current, options);
             break;
-        case Group::wind:
+        case EnvironmentGroup::wind:
             sea.wind = read_wind(items, current, options);
             break;
-        case Group::swell:
+        case EnvironmentGroup::swell:
             sea.swell = read_swell(items, current, options);
             break;
-        case Group::current:
+        case EnvironmentGroup::current:
             sea.current = read_current(items, current, options);
             break;
         }

@@ -658,7 +658,7 @@ Symmetry infer_symmetry(std::span<const double> headings) {
     return Symmetry::none;
 }
 
-std::string_view symmetry_name(Symmetry symmetry) {
+std::string_view sesam_symmetry_name(Symmetry symmetry) {
     switch (symmetry) {
     case Symmetry::none:
         return "none";
@@ -749,7 +749,7 @@ Grid build_grid(std::span<const SifRecord* const> results,
             throw InputError(first.at,
                              fmt::format("symmetry {} needs WADAM headings covering {} with both "
                                          "ends; the {} records have {} deg",
-                                         symmetry_name(*forced),
+                                         sesam_symmetry_name(*forced),
                                          *forced == Symmetry::quadrant ? "[0, 90] or [90, 180] deg"
                                                                        : "[0, 180] deg",
                                          first.name,
@@ -1155,7 +1155,7 @@ private:
                                              "{} frequencies, symmetry {}",
                                              grid.directions.size(),
                                              grid.frequencies.size(),
-                                             symmetry_name(grid.symmetry)));
+                                             sesam_symmetry_name(grid.symmetry)));
         v.motion = std::move(m);
     }
 
@@ -1218,7 +1218,7 @@ private:
                                        use_six ? "six components" : "surge, sway, yaw",
                                        grid.directions.size(),
                                        grid.frequencies.size(),
-                                       symmetry_name(grid.symmetry));
+                                       sesam_symmetry_name(grid.symmetry));
         if (!use_six && !six.empty()) note += "; W2MDRIFT also on the file, not used";
         if (use_six && !horizontal.empty()) note += "; W2HDRIFT also on the file, not used";
         v.descriptions.push_back(std::move(note));

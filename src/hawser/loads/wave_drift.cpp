@@ -737,9 +737,7 @@ struct MidpointCoefficients {
             frequency.push_back(vessel::frequency_bracket(table.frequencies, sum.point(j)));
     }
 
-    void evaluate(const vessel::DriftCoefficients& table,
-                  double beta,
-                  const Vec3* u_rel) {
+    void evaluate(const vessel::DriftCoefficients& table, double beta, const Vec3* u_rel) {
         const vessel::Bracket1D d = vessel::direction_bracket(table.directions, beta);
         row.resize(table.frequencies.size());
         for (std::size_t f = 0; f < row.size(); ++f) {
