@@ -29,16 +29,21 @@ LineModel example_model(double element) {
     return make_line_model(c, {});
 }
 
+/// The line in still water with both ends given.
+FemStaticSolution still_water(const LineModel& model, const LineEnds& ends) {
+    FemLineInput input;
+    input.model = &model;
+    input.ends = ends;
+    return solve_fem_line(input);
+}
+
 /// FEM and CAT agree: fairlead tension, H and V to 0.1 % of the tension (the bars' lumped
 /// weight moves the touchdown by at most half an element, 1 m of chain: 1.4 kN of ~1 MN), and
 /// every node within 0.1 m of the catenary's point at the same unstretched arc length.
 void expect_agreement(const LineModel& model, const LineEnds& ends) {
     const LineSolution cat = solve_line_ends(model, ends);
     ASSERT_TRUE(cat.ok()) << cat.message;
-    FemLineInput input;
-    input.model = &model;
-    input.ends = ends;
-    const FemStaticSolution fem = solve_fem_line(input);
+    const FemStaticSolution fem = still_water(model, ends);
     ASSERT_TRUE(fem.ok()) << fem.message;
     // Where the seabed carries the line, Newton moved the catenary's shape it starts from: the
     // seabed's support needs the nodes 1 mm into it. (A suspended catenary sampled at the nodes
@@ -157,10 +162,7 @@ TEST(FemStatics, TheFairleadStiffnessIsTheCatenarysInItsPlaneAndThePendulumsAcro
         const LineEnds ends = test::ends_at_tension(model, tension);
         const LineSolution cat = solve_line_ends(model, ends);
         ASSERT_TRUE(cat.ok()) << cat.message;
-        FemLineInput input;
-        input.model = &model;
-        input.ends = ends;
-        const FemStaticSolution fem = solve_fem_line(input);
+        const FemStaticSolution fem = still_water(model, ends);
         ASSERT_TRUE(fem.ok()) << fem.message;
         const Mat3& K = fem.fairlead_stiffness;
         // In the plane, [[dH/dx, dH/dz], [dV/dx, dV/dz]] of the exact line: the chain lifted
