@@ -1,14 +1,15 @@
 # What bench/lts.sh and bench/lts-mpi.sh share (sourced, not run): in the current folder, the
 # example's case with half the lines by SAM and half quasi-static (so both tension methods are
-# timed) as case.toml, a storm season of N records at the design storm's direction as season.env
-# (Hs 2-10 m, Tp from the wave steepness, wind and current with the waves; awk: deterministic, no
-# numpy needed), and $picks, items of every pick group.
+# timed; SAM on six lines without buoys or clumps, where it applies) as case.toml, a storm season
+# of N records at the design storm's direction as season.env (Hs 2-10 m, Tp from the wave
+# steepness, wind and current with the waves; awk: deterministic, no numpy needed), and $picks,
+# items of every pick group.
 # Usage: . bench/lts-season.sh EXAMPLE_DIR N
 lts_season_example=$1
 lts_season_records=$2
 sed -e "s|\"mooring.mim\"|\"$lts_season_example/mooring.mim\"|" \
     -e "s|\"vessel.mos\"|\"$lts_season_example/vessel.mos\"|" "$lts_season_example/case.toml" > case.toml
-printf '\n[tension]\nmethod = "quasi-static"\nlines = { "1" = "sam", "2" = "sam", "3" = "sam", "4" = "sam", "5" = "sam", "6" = "sam" }\n' >> case.toml
+printf '\n[tension]\nmethod = "quasi-static"\nlines = { "1" = "sam", "2" = "sam", "3" = "sam", "5" = "sam", "8" = "sam", "10" = "sam" }\n' >> case.toml
 awk -v n="$lts_season_records" 'BEGIN {
     for (k = 1; k <= n; k++) {
         hs = 2 + 8 * ((k * 7919) % 1000) / 999

@@ -7,6 +7,7 @@
 #include <deque>
 #include <exception>
 #include <mutex>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -34,9 +35,10 @@ constexpr int mpi_tag_work = 2;
 constexpr int mpi_tag_result = 3;
 constexpr int mpi_root = 0;
 // Sea states a rank keeps in flight per thread, and asks for more when half are left: the next
-// chunk arrives while the rest computes, so no thread waits for rank 0's answer (a sea state that
-// stops early takes a millisecond); few enough that the last chunks spread over every rank.
-constexpr int mpi_in_flight_per_thread = 4;
+// chunk arrives while the rest computes, so no thread waits for rank 0's answer (rank 0's main
+// thread answers between two of its own sea states, a few milliseconds each, tens at worst);
+// few enough that the last chunks spread over every rank.
+constexpr int mpi_in_flight_per_thread = 8;
 // The main thread's nap when a poll found nothing to do: short against a sea state (milliseconds)
 // so a rank never waits long for work, long enough that polling takes no core.
 constexpr auto mpi_poll_nap = std::chrono::milliseconds(1);
@@ -143,21 +145,28 @@ StoredSeaState unpack_sea_state(const std::vector<unsigned char>& bytes) {
     return s;
 }
 
-// This rank's sea states on `threads` worker threads of their own (the main thread, which calls
-// MPI, takes no part): submit from the main thread, collect the finished ones with `next`.
+// This rank's sea states on `threads` threads: the main thread, which also calls MPI, analyses
+// one sea state at a time between its polls (`run_one`), and `threads` - 1 workers of a TBB
+// arena take the others. A main thread that only polled would be one more thread than cores on
+// a node of single-thread ranks, taking a share of every core from the analyses.
 class SeaStateEngine {
 public:
     SeaStateEngine(int threads,
                    const analysis::Case& c,
                    const std::vector<analysis::PickItem>& picks,
                    const analysis::LtsRequest& request)
-        // One more thread than the workers: TBB counts the main thread in the limit.
         : parallelism_(tbb::global_control::max_allowed_parallelism,
-                       static_cast<std::size_t>(threads) + 1),
-          arena_(threads, 0), case_(c), picks_(picks), request_(request) {}
+                       static_cast<std::size_t>(std::max(threads, 1))),
+          case_(c), picks_(picks), request_(request) {
+        if (threads > 1) arena_.emplace(threads - 1, 0);
+    }
     ~SeaStateEngine() {
-        // The tasks refer to this object: wait for the last one (after an error).
-        while (alive_.load() > 0)
+        // The workers' tasks refer to this object: leave them nothing to start, then wait for
+        // the last one (after an error).
+        const analysis::LtsRecord* record = nullptr;
+        while (waiting_.try_pop(record)) {
+        }
+        while (tasks_.load() > 0)
             std::this_thread::sleep_for(mpi_poll_nap);
     }
     SeaStateEngine(const SeaStateEngine&) = delete;
@@ -166,20 +175,17 @@ public:
     SeaStateEngine& operator=(SeaStateEngine&&) = delete;
 
     void submit(const analysis::LtsRecord& record) {
-        ++alive_;
-        arena_.enqueue([this, &record] {
-            try {
-                StoredSeaState s{analysis::analyse_sea_state(case_, record, picks_, request_),
-                                 record.identification,
-                                 record.probability};
-                finished_.push(std::move(s));
-            } catch (...) {
-                const std::lock_guard lock(error_mutex_);
-                if (!error_) error_ = std::current_exception();
-            }
-            --alive_;
+        waiting_.push(&record);
+        if (!arena_) return;
+        ++tasks_;
+        // Each task analyses one waiting sea state, if the main thread has not taken it.
+        arena_->enqueue([this] {
+            run_waiting();
+            --tasks_;
         });
     }
+    /// Analyses one waiting sea state on the calling (main) thread; false when none waits.
+    bool run_one() { return run_waiting(); }
     /// A finished sea state, if any; rethrows a sea state's exception.
     bool next(StoredSeaState& s) {
         {
@@ -190,13 +196,29 @@ public:
     }
 
 private:
+    bool run_waiting() {
+        const analysis::LtsRecord* record = nullptr;
+        if (!waiting_.try_pop(record)) return false;
+        try {
+            StoredSeaState s{analysis::analyse_sea_state(case_, *record, picks_, request_),
+                             record->identification,
+                             record->probability};
+            finished_.push(std::move(s));
+        } catch (...) {
+            const std::lock_guard lock(error_mutex_);
+            if (!error_) error_ = std::current_exception();
+        }
+        return true;
+    }
+
     tbb::global_control parallelism_;
-    tbb::task_arena arena_;
+    std::optional<tbb::task_arena> arena_;
     const analysis::Case& case_;
     const std::vector<analysis::PickItem>& picks_;
     const analysis::LtsRequest& request_;
+    tbb::concurrent_queue<const analysis::LtsRecord*> waiting_;
     tbb::concurrent_queue<StoredSeaState> finished_;
-    std::atomic<int> alive_{0};
+    std::atomic<int> tasks_{0};
     std::mutex error_mutex_;
     std::exception_ptr error_;
 };
@@ -280,6 +302,7 @@ void serve_worker(int threads,
                 busy = true;
             }
         }
+        if (engine.run_one()) busy = true;
         if (!busy) std::this_thread::sleep_for(mpi_poll_nap);
     }
 }
@@ -471,6 +494,7 @@ RunSummary run_mpi(const MpiSession& session,
                 }
             }
             if (committed == to_compute && told_no_more == session.size() - 1) break;
+            if (engine.run_one()) busy = true;
             if (!busy) std::this_thread::sleep_for(mpi_poll_nap);
         }
     }
