@@ -67,6 +67,10 @@ expect 0 "Largest environmental force" worst-environment -- \
     "$hawser" worst-environment "$case_file" --headings 0:330:30
 expect 2 "no intact line 99" worst-environment-line -- \
     "$hawser" worst-environment "$case_file" --line 99
+expect 0 "wind +45.0 deg" worst-environment-misaligned -- \
+    "$hawser" worst-environment "$case_file" --headings 180 --wind-offsets 45 --current-offsets 0
+expect 2 "--wind-offsets" worst-environment-bad-offsets -- \
+    "$hawser" worst-environment "$case_file" --wind-offsets 10:x:5
 
 if [ "$failures" -ne 0 ]; then
     echo "$failures failure(s)"

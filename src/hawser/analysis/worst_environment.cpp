@@ -1,6 +1,8 @@
 #include "hawser/analysis/worst_environment.hpp"
 
 #include <cmath>
+#include <optional>
+#include <vector>
 
 #include <fmt/format.h>
 #include <oneapi/tbb/parallel_for.h>
@@ -32,12 +34,52 @@ void require_intact_line(const Case& c, int line) {
     throw invalid_value("line", fmt::format("no intact line {} in the case", line));
 }
 
+// One environment of the sweep: a heading and, when searched, the wind's and current's offsets.
+struct SweepPoint {
+    double heading = 0.0;
+    std::optional<double> wind_offset;
+    std::optional<double> current_offset;
+};
+
+// Every heading with every wind offset with every current offset (none searched: the case's).
+std::vector<SweepPoint> worst_sweep_points(const WorstEnvironmentRequest& request) {
+    const auto headings = worst_sweep_headings(request);
+    if (headings.size() > assess::max_headings)
+        throw invalid_value("headings",
+                            fmt::format("{} headings; at most {} (max_headings)",
+                                        headings.size(),
+                                        assess::max_headings));
+    const auto offsets = [](const std::vector<double>& given) {
+        std::vector<std::optional<double>> o(given.begin(), given.end());
+        if (o.empty()) o.emplace_back();
+        return o;
+    };
+    const auto wind = offsets(request.wind_offsets);
+    const auto current = offsets(request.current_offsets);
+    const std::size_t count = headings.size() * wind.size() * current.size();
+    if (count > worst_environment_max_combinations)
+        throw invalid_value(request.current_offsets.empty() ? "wind_offsets" : "current_offsets",
+                            fmt::format("{} environments (headings x wind offsets x current "
+                                        "offsets); at most {} (worst_environment_max_combinations)",
+                                        count,
+                                        worst_environment_max_combinations));
+    std::vector<SweepPoint> points;
+    points.reserve(count);
+    for (const double heading : headings)
+        for (const auto& w : wind)
+            for (const auto& k : current)
+                points.push_back({heading, w, k});
+    return points;
+}
+
 HeadingEnvironment worst_at_heading(const Case& c,
                                     const mooring::SeaStateLoads& loads,
-                                    double heading,
+                                    const SweepPoint& point,
                                     std::optional<int> line) {
     HeadingEnvironment h;
-    h.heading = heading;
+    h.heading = point.heading;
+    h.wind_offset = point.wind_offset;
+    h.current_offset = point.current_offset;
     const auto e = equilibrium(c, loads);
     h.status = e.status;
     h.message = e.message;
@@ -81,19 +123,16 @@ WorstEnvironmentAnalysis worst_environment(const Case& c, const WorstEnvironment
     WorstEnvironmentAnalysis r;
     r.line = request.line;
     if (request.line) require_intact_line(c, *request.line);
-    const auto headings = worst_sweep_headings(request);
-    if (headings.size() > assess::max_headings)
-        throw invalid_value("headings",
-                            fmt::format("{} headings; at most {} (max_headings)",
-                                        headings.size(),
-                                        assess::max_headings));
-    r.headings.resize(headings.size());
+    const auto points = worst_sweep_points(request);
+    r.headings.resize(points.size());
     const int threads = request.threads > 0 ? request.threads : tbb::task_arena::automatic;
     tbb::task_arena arena(threads);
     arena.execute([&] {
-        tbb::parallel_for(std::size_t{0}, headings.size(), [&](std::size_t i) {
-            const auto loads = c.loads_for(assess::at_heading(c.sea_state(), headings[i]));
-            r.headings[i] = worst_at_heading(c, loads, headings[i], request.line);
+        tbb::parallel_for(std::size_t{0}, points.size(), [&](std::size_t i) {
+            const auto& p = points[i];
+            const auto loads = c.loads_for(assess::misaligned(
+                assess::at_heading(c.sea_state(), p.heading), p.wind_offset, p.current_offset));
+            r.headings[i] = worst_at_heading(c, loads, p, request.line);
         });
     });
     r.worst_force = worst_index(r.headings, [](const HeadingEnvironment& h) {
@@ -107,11 +146,11 @@ WorstEnvironmentAnalysis worst_environment(const Case& c, const WorstEnvironment
         failed += h.ok() ? 0 : 1;
     if (failed > 0) {
         r.status = SolveStatus::numerical_failure;
-        r.message = fmt::format("no answer at {} of {} headings: see each heading's message",
+        r.message = fmt::format("no answer in {} of {} environments: see each one's message",
                                 failed,
                                 r.headings.size());
     } else {
-        r.message = fmt::format("worst environment over {} headings", r.headings.size());
+        r.message = fmt::format("worst environment over {} environments", r.headings.size());
     }
     return r;
 }

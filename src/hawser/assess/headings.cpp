@@ -78,4 +78,21 @@ env::SeaState at_heading(const env::SeaState& sea_state, double heading) {
     return rotated(sea_state, heading - *reference);
 }
 
+env::SeaState misaligned(env::SeaState sea_state,
+                         std::optional<double> wind_offset,
+                         std::optional<double> current_offset) {
+    const auto reference = reference_direction(sea_state);
+    if (!reference) return sea_state;
+    if (wind_offset && sea_state.wind)
+        sea_state.wind->direction = wrapped_direction(*reference + *wind_offset);
+    if (current_offset) {
+        auto& current = sea_state.current;
+        const double rotation = *reference + *current_offset - current.direction;
+        current.direction = wrapped_direction(current.direction + rotation);
+        for (auto& level : current.profile)
+            level.direction = wrapped_direction(level.direction + rotation);
+    }
+    return sea_state;
+}
+
 } // namespace hawser::assess

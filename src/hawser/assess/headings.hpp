@@ -23,6 +23,14 @@ namespace hawser::assess {
 /// sea.
 [[nodiscard]] env::SeaState at_heading(const env::SeaState& sea_state, double heading);
 
+/// `sea_state` with the wind's direction `wind_offset` from its reference direction and the
+/// current's (its profile turned with it, so the profile keeps its veer) `current_offset` from it,
+/// clockwise [rad]; an offset that is absent, or a part the sea state has not, stays as given.
+/// Unchanged for a calm sea.
+[[nodiscard]] env::SeaState misaligned(env::SeaState sea_state,
+                                       std::optional<double> wind_offset,
+                                       std::optional<double> current_offset);
+
 /// The largest number of headings of one assessment: one per degree.
 inline constexpr std::size_t max_headings = 360;
 

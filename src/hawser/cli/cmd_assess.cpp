@@ -130,6 +130,8 @@ namespace {
 struct WorstEnvironmentArgs {
     std::string case_file;
     std::optional<std::string> headings;
+    std::optional<std::string> wind_offsets;
+    std::optional<std::string> current_offsets;
     std::optional<int> line;
     bool json = false;
 };
@@ -141,6 +143,15 @@ int run_worst_environment(const WorstEnvironmentArgs& args) {
         for (const double deg :
              io::parse_signed_grid("--headings", *args.headings, assess_heading_limit))
             request.headings.push_back(units::from_degrees(deg));
+    constexpr io::GridLimit offset_limit{assess::max_headings, "assess::max_headings"};
+    if (args.wind_offsets)
+        for (const double deg :
+             io::parse_signed_grid("--wind-offsets", *args.wind_offsets, offset_limit))
+            request.wind_offsets.push_back(units::from_degrees(deg));
+    if (args.current_offsets)
+        for (const double deg :
+             io::parse_signed_grid("--current-offsets", *args.current_offsets, offset_limit))
+            request.current_offsets.push_back(units::from_degrees(deg));
     request.line = args.line;
     const auto r = analysis::worst_environment(c, request);
     if (args.json)
@@ -156,14 +167,22 @@ int run_worst_environment(const WorstEnvironmentArgs& args) {
 Runner add_worst_environment_command(CLI::App& app) {
     auto args = std::make_shared<WorstEnvironmentArgs>();
     auto* cmd = app.add_subcommand("worst-environment",
-                                   "the heading of the largest environmental force, offset or "
-                                   "line tension (the sea state turned as a whole)");
+                                   "the heading (and wind and current misalignment) of the "
+                                   "largest environmental force, offset or line tension");
     cmd->add_option("case", args->case_file, "case file (case.toml)")
         ->required()
         ->check(CLI::ExistingFile);
     cmd->add_option("--headings",
                     args->headings,
                     "wave directions in degrees, FIRST:LAST:STEP or a list (default: 0:345:15)");
+    cmd->add_option("--wind-offsets",
+                    args->wind_offsets,
+                    "also search the wind's direction from the waves', degrees clockwise, "
+                    "FIRST:LAST:STEP or a list (default: the case's)");
+    cmd->add_option("--current-offsets",
+                    args->current_offsets,
+                    "also search the current's direction from the waves' (its profile turned "
+                    "with it), as --wind-offsets");
     cmd->add_option("--line", args->line, "also this line's largest tension");
     cmd->add_flag("--json", args->json, "one JSON object, SI units (N, m, rad)");
     return [args] { return run_worst_environment(*args); };

@@ -54,5 +54,6 @@ void bind_lines(py::module_& m);
 void bind_statics(py::module_& m);
 void bind_dynamics(py::module_& m);
 void bind_lts(py::module_& m);
+void bind_assess(py::module_& m);
 
 } // namespace hawser::python

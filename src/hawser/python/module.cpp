@@ -66,4 +66,5 @@ PYBIND11_MODULE(hawser, m) {
     hawser::python::bind_statics(m);
     hawser::python::bind_dynamics(m);
     hawser::python::bind_lts(m);
+    hawser::python::bind_assess(m);
 }

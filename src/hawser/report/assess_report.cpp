@@ -1,5 +1,7 @@
 #include "hawser/report/assess_report.hpp"
 
+#include <cmath>
+
 #include <fmt/format.h>
 
 #include "hawser/core/units.hpp"
@@ -279,19 +281,68 @@ std::string assess_csv(const AssessAnalysis& r) {
     return text;
 }
 
+namespace {
+
+// The misalignment columns of the worst-environment table: wind and current offsets from the
+// waves, when the sweep searched them.
+struct WorstOffsetColumns {
+    bool wind = false;
+    bool current = false;
+};
+
+WorstOffsetColumns worst_offset_columns(const analysis::WorstEnvironmentAnalysis& r) {
+    WorstOffsetColumns columns;
+    for (const auto& h : r.headings) {
+        columns.wind = columns.wind || h.wind_offset.has_value();
+        columns.current = columns.current || h.current_offset.has_value();
+    }
+    return columns;
+}
+
+// A signed offset in degrees, -180..180.
+double worst_offset_deg(double offset) {
+    const double d = std::remainder(units::to_degrees(offset), 360.0);
+    return d == 0.0 ? 0.0 : d;
+}
+
+std::string worst_environment_where(const WorstOffsetColumns& columns,
+                                    const analysis::HeadingEnvironment& h) {
+    std::string where = fmt::format("heading {:.1f} deg", bearing_deg(h.heading));
+    if (columns.wind && h.wind_offset)
+        where += fmt::format(", wind {:+.1f} deg", worst_offset_deg(*h.wind_offset));
+    if (columns.current && h.current_offset)
+        where += fmt::format(", current {:+.1f} deg", worst_offset_deg(*h.current_offset));
+    return where;
+}
+
+} // namespace
+
 std::string worst_environment_report(const analysis::WorstEnvironmentAnalysis& r) {
+    const auto columns = worst_offset_columns(r);
     std::string text = title_block("MAXIMUM FORCE (worst combination of environment)");
-    text += "  Heading     Force  Direction   Offset";
+    text += "  Heading";
+    if (columns.wind) text += "     Wind";
+    if (columns.current) text += "  Current";
+    text += "     Force  Direction   Offset";
     text += r.line ? fmt::format("  Line {:>3} tension\n", *r.line) : std::string("\n");
-    text += "      deg        kN        deg        m";
+    text += "      deg";
+    if (columns.wind) text += "  rel deg";
+    if (columns.current) text += "  rel deg";
+    text += "        kN        deg        m";
     text += r.line ? std::string("                kN\n") : std::string("\n");
     for (const auto& h : r.headings) {
+        text += fmt::format(" {:>8.1f}", bearing_deg(h.heading));
+        if (columns.wind)
+            text += h.wind_offset ? fmt::format(" {:>8.1f}", worst_offset_deg(*h.wind_offset))
+                                  : fmt::format(" {:>8}", "-");
+        if (columns.current)
+            text += h.current_offset ? fmt::format(" {:>8.1f}", worst_offset_deg(*h.current_offset))
+                                     : fmt::format(" {:>8}", "-");
         if (!h.ok()) {
-            text += fmt::format(" {:>8.1f}  no answer: {}\n", bearing_deg(h.heading), h.message);
+            text += fmt::format("  no answer: {}\n", h.message);
             continue;
         }
-        text += fmt::format(" {:>8.1f} {:>9.1f} {:>10.1f} {}",
-                            bearing_deg(h.heading),
+        text += fmt::format(" {:>9.1f} {:>10.1f} {}",
                             assess_kN(h.force),
                             bearing_deg(h.force_direction),
                             assess_optional_fixed(h.offset, 8, 2));
@@ -305,9 +356,9 @@ std::string worst_environment_report(const analysis::WorstEnvironmentAnalysis& r
     const auto worst = [&](std::string_view what, const std::optional<std::size_t>& i, auto value) {
         if (!i) return;
         text += labelled_line(fmt::format("Largest {}", what),
-                              fmt::format("{} at heading {:.1f} deg",
+                              fmt::format("{} at {}",
                                           value(r.headings[*i]),
-                                          bearing_deg(r.headings[*i].heading)));
+                                          worst_environment_where(columns, r.headings[*i])));
     };
     worst("environmental force", r.worst_force, [](const auto& h) {
         return fmt::format("{:.1f} kN", assess_kN(h.force));
@@ -326,6 +377,8 @@ nlohmann::json worst_environment_json(const analysis::WorstEnvironmentAnalysis& 
     for (const auto& h : r.headings)
         headings.push_back(
             {{"heading", bearing(h.heading)},
+             {"wind_offset", optional_json(h.wind_offset)},
+             {"current_offset", optional_json(h.current_offset)},
              {"force", h.ok() ? nlohmann::json(h.force) : nlohmann::json()},
              {"force_direction", h.ok() ? nlohmann::json(h.force_direction) : nlohmann::json()},
              {"offset", optional_json(h.offset)},
