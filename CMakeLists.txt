@@ -58,6 +58,7 @@ file(GLOB_RECURSE hawser_core_sources CONFIGURE_DEPENDS
      ${PROJECT_SOURCE_DIR}/src/hawser/*.cpp)
 list(FILTER hawser_core_sources EXCLUDE REGEX "/src/hawser/(cli|python|mais)/")
 list(FILTER hawser_core_sources EXCLUDE REGEX "/src/hawser/lts/mpi_runner\\.cpp$")
+list(FILTER hawser_core_sources EXCLUDE REGEX "/src/hawser/report/plot_render\\.cpp$")
 if(HAWSER_BUILD_FUZZ)
     # The fuzz targets exercise the readers: build, instrumented, only the layers readers use
     # (the domain types of mooring/ and linedyn/, not their analyses), which keeps `make test`
@@ -82,6 +83,23 @@ target_link_libraries(hawser_core
                       PRIVATE hawser_warnings SQLite::SQLite3)
 hawser_precompile_headers(hawser_core PRIVATE ${hawser_pch_library})
 hawser_unity_build(hawser_core)
+
+# The renderer of the plots (report/plot_render.hpp) as a library of its own, so that only its
+# users (the command line, the menu program, the tests) link PLplot and its cairo drivers; the
+# figures' data (report/plot_figure.hpp) are in the core library. Without PLplot the renderer
+# says so (NotApplicable) and `hawser plot --data` still writes the figures' data.
+find_package(PkgConfig QUIET)
+if(PKG_CONFIG_FOUND)
+    pkg_check_modules(PLPLOT QUIET IMPORTED_TARGET plplot)
+endif()
+add_library(hawser_plot STATIC ${PROJECT_SOURCE_DIR}/src/hawser/report/plot_render.cpp)
+target_link_libraries(hawser_plot PUBLIC hawser_core PRIVATE hawser_warnings)
+if(PLPLOT_FOUND)
+    target_link_libraries(hawser_plot PRIVATE PkgConfig::PLPLOT)
+    target_compile_definitions(hawser_plot PRIVATE HAWSER_HAVE_PLPLOT=1)
+else()
+    message(STATUS "PLplot not found (libplplot-dev, plplot-driver-cairo): hawser draws no plots")
+endif()
 
 # The MAIS input system (the interactive menu program's input: prompts, macro files, batch) as a
 # library of its own, so that only its users link libedit, the line editor of a terminal session
@@ -112,7 +130,8 @@ if(NOT HAWSER_BUILD_FUZZ)
     file(GLOB hawser_cli_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/hawser/cli/*.cpp)
     list(FILTER hawser_cli_sources EXCLUDE REGEX "/src/hawser/cli/main\\.cpp$")
     add_library(hawser_cli STATIC ${hawser_cli_sources})
-    target_link_libraries(hawser_cli PUBLIC hawser_core CLI11::CLI11 PRIVATE hawser_warnings)
+    target_link_libraries(hawser_cli PUBLIC hawser_core hawser_plot CLI11::CLI11
+                               PRIVATE hawser_warnings)
     if(HAWSER_MPI)
         # The MPI runner of `hawser lts`, a library of its own so that MPI's headers and flags
         # reach no other source; `hawser lts` initialises MPI only under an MPI launcher.

@@ -21,6 +21,7 @@ packages=(
     clang-format       # the format test (Debian 12: version 14, the pinned one)
     python3-dev pybind11-dev python3-numpy python3-pytest # the Python module and its tests
     python3-matplotlib python3-venv                       # its example; pip install into a venv
+    libplplot-dev plplot-driver-cairo # plots (hawser plot): PLplot and its SVG/PNG/PDF drivers
     tmux               # the menu program tried in a real terminal (tests/mais/menu_tmux.sh)
 )
 

@@ -40,6 +40,12 @@ if [ -f "$example/case.toml" ]; then
         --json > "$out/move-winches.json"
     "$hawser" restoring "$example/case.toml" --yaw=-10:10:2 > "$out/restoring-yaw.txt"
     "$hawser" restoring "$example/case.toml" --yaw=-10:10:2 --csv > "$out/restoring-yaw.csv"
+    # Plots (docs/user/plot.md): the mooring system in plan and vertical projection, the line
+    # profiles and the restoring curve towards the weather, each as SVG and PNG.
+    "$hawser" plot "$example/case.toml" layout -o "$out/plot-layout" > /dev/null
+    "$hawser" plot "$example/case.toml" profiles -o "$out/plot-profiles" > /dev/null
+    "$hawser" plot "$example/case.toml" restoring --direction 180 --offsets 0:40:5 \
+        -o "$out/plot-restoring" --data "$out/plot-restoring.json" > /dev/null
     # The vessel's WF and LF motion statistics about the storm equilibrium, with the LF model
     # matrices, the eigensystem and the iterations of the linearisation.
     "$hawser" motion "$example/case.toml" --matrices > "$out/motion.txt"
@@ -133,6 +139,10 @@ assert move["equilibrium"]["converged"], move["equilibrium"]["message"]
 hauled = max(abs(l["winch_change"]) for l in move["lines"])
 print(f"hawser: winch move 10 m north: winch runs up to {hauled:.2f} m, tensions change by at most "
       f"{max(abs(l['tension_after'] - l['tension_before']) for l in move['lines']) / 1e3:.1f} kN")
+for name in ("layout", "profiles", "restoring"):
+    assert open(f"{out}/plot-{name}.svg").read(200).lstrip().startswith("<?xml"), name
+    assert open(f"{out}/plot-{name}.png", "rb").read(8) == b"\x89PNG\r\n\x1a\n", name
+assert json.load(open(f"{out}/plot-restoring.json"))["panels"][0]["series"], "no restoring series"
 yaw = open(f"{out}/restoring-yaw.csv").read().splitlines()
 assert yaw[0].startswith("rotation_deg,") and len(yaw) == 12, yaw[0]
 motion = json.load(open(f"{out}/motion.json"))

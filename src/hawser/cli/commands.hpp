@@ -56,4 +56,9 @@ Runner add_convert_command(CLI::App& app);
 /// [--json] [--ata-off]`
 Runner add_move_command(CLI::App& app);
 
+/// `hawser plot case.toml WHAT [-o FILE] [--data FILE.json]` with WHAT layout, plan, elevation,
+/// profiles, characteristic --line N, restoring [--direction D --offsets GRID | --yaw GRID],
+/// transient --break N,... or spectrum (exit 1 when the analysis behind the plot failed)
+Runner add_plot_command(CLI::App& app);
+
 } // namespace hawser::cli
