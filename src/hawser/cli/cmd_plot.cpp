@@ -100,6 +100,12 @@ mooring::TimeIntegrationOptions plot_integration(const PlotArgs& args) {
     return o;
 }
 
+/// InputError at `option` unless the case's mooring system has line `number`.
+void require_line(const analysis::Case& c, const char* option, int number) {
+    if (!c.mooring().find_line(number))
+        throw invalid_value(option, fmt::format("the mooring system has no line {}", number));
+}
+
 /// The figure `args.what` asks for, and whether its analysis answered in full.
 struct Built {
     report::PlotFigure figure;
@@ -125,15 +131,14 @@ Built build_figure(const PlotArgs& args, const CLI::App& cmd) {
         refuse_unused(args, cmd, {"--line"});
         const auto c = load_case(args.case_file);
         const analysis::SystemRef system(c, variant);
-        if (args.line && !c.mooring().find_line(*args.line))
-            throw invalid_value("--line",
-                                fmt::format("the mooring system has no line {}", *args.line));
+        if (args.line) require_line(c, "--line", *args.line);
         b.figure = report::profiles_figure(*system, args.line.value_or(0));
     } else if (args.what == "characteristic") {
         refuse_unused(args, cmd, {"--line"});
         if (!args.line)
             throw invalid_value("--line", "'hawser plot characteristic' needs --line N");
         const auto c = load_case(args.case_file);
+        require_line(c, "--line", *args.line);
         const auto r = analysis::characteristics(c, *args.line);
         if (!r.ok()) fmt::print(stderr, "{}\n", r.message);
         b.ok = r.ok();
@@ -170,6 +175,8 @@ Built build_figure(const PlotArgs& args, const CLI::App& cmd) {
         if (args.point) request.transient.point = parse_point("--point", *args.point);
         request.tension_with_motion = false;
         const auto c = load_case(args.case_file);
+        for (const int n : args.broken)
+            require_line(c, "--break", n);
         request.system = variant;
         const auto r = analysis::transient(c, request);
         if (!r.intact.ok()) {

@@ -108,9 +108,18 @@ TEST(PlotFigure, VerticalProjectionIsAlongThePlane) {
     EXPECT_NEAR(s->y.front(), -*line.anchor_depth, position_tolerance);
     EXPECT_NEAR(s->x.back(), line.fairlead.y(), position_tolerance);
     EXPECT_NEAR(s->y.back(), -line.fairlead.z(), position_tolerance);
-    const auto* seabed = find_series(f.panels[0], "seabed");
-    ASSERT_NE(seabed, nullptr);
-    EXPECT_NEAR(seabed->y.front(), -*line.anchor_depth, 0.1); // same_seabed_depth groups depths
+    // A seabed at every anchor's depth (the example's anchors lie at two depths); depths within
+    // 5 cm share one line (same_seabed_depth).
+    for (const auto& l : system.lines) {
+        if (l.is_table()) continue;
+        EXPECT_TRUE(std::any_of(f.panels[0].series.begin(),
+                                f.panels[0].series.end(),
+                                [&](const auto& series) {
+                                    return series.name.starts_with("seabed") &&
+                                           std::abs(series.y.front() + *l.anchor_depth) <= 0.05;
+                                }))
+            << "no seabed under line " << l.number;
+    }
 }
 
 TEST(PlotFigure, ProfilesEndAtTheLineEnds) {
