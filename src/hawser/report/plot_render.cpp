@@ -66,7 +66,7 @@ constexpr double margin_left = 115.0;
 constexpr double margin_bottom = 70.0;
 constexpr double margin_top = 48.0;
 constexpr double margin_right = 24.0;
-constexpr double legend_band = 300.0; ///< room right of a panel with a legend [px]
+constexpr double legend_band = 340.0; ///< room right of a panel with a legend [px]
 /// Digits of a tick label before PLplot writes a common exponent.
 constexpr int axis_digits = 7;
 /// Data padding on each side of a panel, as a fraction of the data's range [-].
@@ -78,7 +78,7 @@ constexpr double text_scale = 0.72;
 constexpr double title_scale = 1.0;
 constexpr double legend_text_scale = 0.7;
 /// Legend entries longer than this are cut, with an ellipsis [characters].
-constexpr std::size_t legend_length = 26;
+constexpr std::size_t legend_length = 24;
 constexpr double marker_scale = 0.45;
 
 /// PLplot's colour map 0: 0 the white background, 1 black, 2-11 the series colours, 12 grey,
