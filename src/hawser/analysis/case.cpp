@@ -73,6 +73,15 @@ Case Case::with_environment(std::string_view line) const {
     return Case(std::move(state));
 }
 
+Case Case::with_sea_state(env::SeaState sea_state) const {
+    env::validate(sea_state);
+    auto state = std::make_shared<State>(*state_);
+    state->parts.sea_state = std::move(sea_state);
+    if (state->positioning)
+        state->loads = mooring::SeaStateLoads(*state->positioning, state->parts.sea_state);
+    return Case(std::move(state));
+}
+
 const io::CaseFile& Case::file() const noexcept {
     return state_->parts.file;
 }

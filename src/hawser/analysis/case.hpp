@@ -39,6 +39,10 @@ public:
     /// `environment` syntax) applied to a calm sea, the rest shared. InputError located in
     /// "environment" (line 1, the column in `line`) for a line that does not read.
     [[nodiscard]] Case with_environment(std::string_view line) const;
+    /// This case in the sea state `sea_state` (an LTS environment record, read by io/), the rest
+    /// shared; file().environment is left as written. InputError (env::validate) for a sea state
+    /// outside the models' domain.
+    [[nodiscard]] Case with_sea_state(env::SeaState sea_state) const;
 
     /// The case file as written (for a mooring file alone: its path, mooring, DOF 3, defaults).
     [[nodiscard]] const io::CaseFile& file() const noexcept;

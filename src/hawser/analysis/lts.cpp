@@ -22,19 +22,6 @@
 
 namespace hawser::analysis {
 
-/// The analyses of one sea state; each pointer is set when some pick needs that analysis and it
-/// ran (its result may still have failed: the picks read what it reached, NaN for the rest).
-struct SeaStateAnalyses {
-    const LtsRecord* record = nullptr;
-    DofModel dof;
-    const mooring::MooringForce* initial = nullptr; ///< the lines at the mooring file's position
-    const mooring::Equilibrium* equilibrium = nullptr;
-    const response::MotionResult* motion = nullptr;
-    const tension::TensionResult* tension = nullptr;
-    const mooring::TransientResult* transient = nullptr;
-    std::optional<Vec3> reference_point; ///< vessel axes [m]
-};
-
 namespace {
 
 constexpr double missing = std::numeric_limits<double>::quiet_NaN();
@@ -57,7 +44,7 @@ PickItem item(std::string name,
               PickNeed need,
               PickUnit unit,
               std::function<double(const SeaStateAnalyses&)> value) {
-    return {std::move(name), need, unit.file, unit.si, std::move(value)};
+    return {std::move(name), need, unit.file, unit.si, std::move(value), PickList::record};
 }
 
 // The record's sea state in the terms of the old-form record (formats.md 8.1).
@@ -623,14 +610,62 @@ bool needs(std::span<const PickItem> picks, PickNeed what) {
 std::vector<PickItem> pick_catalogue(const Case& c, const PickCatalogueOptions& options) {
     std::vector<PickItem> items;
     const std::vector<int> lines = line_numbers(c);
+    // The pick list of the items added since `from`.
+    std::size_t from = 0;
+    const auto shown_in = [&](PickList list) {
+        for (; from < items.size(); ++from)
+            items[from].list = list;
+    };
     add_record_items(items, options);
+    shown_in(PickList::record);
     add_initialisation_items(items, lines);
+    shown_in(PickList::initialisation);
     add_equilibrium_items(items, c.dof(), options.reference_point || default_reference_point(c));
+    // The force list runs from its first item to the end of the equilibrium items.
+    for (bool forces = false; from < items.size(); ++from) {
+        forces = forces || items[from].name.starts_with("Total environmental force");
+        items[from].list = forces ? PickList::equilibrium_forces : PickList::equilibrium_position;
+    }
     add_tension_items(items, lines);
+    for (; from < items.size(); ++from) {
+        const std::string& name = items[from].name;
+        items[from].list = name.starts_with("Min total tension") ||
+                                   name.starts_with("Smallest min total tension") ||
+                                   name.starts_with("Line with smallest min total tension")
+                               ? PickList::minimum_tension
+                               : PickList::maximum_tension;
+    }
     add_transient_items(items);
+    shown_in(PickList::transient);
     add_motion_items(items, c.dof());
+    for (; from < items.size(); ++from)
+        items[from].list = items[from].name.starts_with("Spec. force") ? PickList::specific_force
+                                                                       : PickList::vessel_motion;
     add_static_force_items(items, c.dof());
+    for (; from < items.size(); ++from)
+        items[from].list = items[from].name.starts_with("Thruster") ? PickList::thruster_force
+                                                                    : PickList::mooring_force;
     return items;
+}
+
+std::vector<PickItem> pick_list(std::span<const PickItem> catalogue, PickList list) {
+    std::vector<PickItem> items;
+    for (const auto& item : catalogue)
+        if (item.list == list) items.push_back(item);
+    return items;
+}
+
+std::vector<double> evaluate_picks(std::span<const PickItem> picks, const SeaStateAnalyses& a) {
+    std::vector<double> values;
+    values.reserve(picks.size());
+    for (const auto& p : picks)
+        values.push_back(p.value(a));
+    return values;
+}
+
+mooring::MooringForce initial_mooring_force(const Case& c, const SystemVariant& system) {
+    const SystemRef variant(c, system);
+    return mooring::mooring_force(variant->lines, variant->initial_pose, variant->positioning);
 }
 
 std::vector<PickItem> select_picks(std::span<const PickItem> catalogue,
@@ -885,9 +920,7 @@ LtsOutcome analyse_sea_state(const Case& c,
     const PickNeed need = request.long_term || request.fatigue ? PickNeed::tension : needed(picks);
     try {
         if (needs(picks, PickNeed::lines)) {
-            const SystemRef system(c, request.system);
-            initial =
-                mooring::mooring_force(system->lines, system->initial_pose, system->positioning);
+            initial = initial_mooring_force(c, request.system);
             a.initial = &*initial;
         }
         if (need >= PickNeed::equilibrium || needs(picks, PickNeed::transient)) {
@@ -958,9 +991,7 @@ LtsOutcome analyse_sea_state(const Case& c,
         out.message = e.what();
     }
 
-    out.values.reserve(picks.size());
-    for (const auto& p : picks)
-        out.values.push_back(p.value(a));
+    out.values = evaluate_picks(picks, a);
     if (request.long_term || request.fatigue) add_statistics(out, c, a.tension, request);
     return out;
 }

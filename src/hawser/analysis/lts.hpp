@@ -15,7 +15,10 @@
 #include <vector>
 
 #include "hawser/analysis/case.hpp"
+#include "hawser/analysis/motion.hpp"
+#include "hawser/analysis/statics.hpp"
 #include "hawser/analysis/status.hpp"
+#include "hawser/analysis/tension.hpp"
 #include "hawser/env/sea_state.hpp"
 #include "hawser/fatigue/line_fatigue.hpp"
 #include "hawser/io/scatter_file.hpp"
@@ -56,8 +59,36 @@ enum class PickNeed : std::uint8_t {
     transient,   ///< the transient after lines break from the equilibrium
 };
 
-/// What a pick evaluates: the analyses of one sea state, each present when some pick needs it.
-struct SeaStateAnalyses;
+/// What a pick evaluates: the analyses of one sea state, each pointer set when some pick needs
+/// that analysis and it ran (its result may still have failed: the picks read what it reached,
+/// NaN for the rest). `hawser lts` fills it in analyse_sea_state; the menu program (mais/) from
+/// the analyses the user runs, one at a time.
+struct SeaStateAnalyses {
+    const LtsRecord* record = nullptr; ///< the environment record (the record items)
+    DofModel dof;
+    const mooring::MooringForce* initial = nullptr; ///< the lines at the mooring file's position
+    const mooring::Equilibrium* equilibrium = nullptr;
+    const response::MotionResult* motion = nullptr;
+    const tension::TensionResult* tension = nullptr;
+    const mooring::TransientResult* transient = nullptr;
+    std::optional<Vec3> reference_point; ///< vessel axes [m]
+};
+
+/// The pick list of the menu program that shows an item (dialogue.md 9.1-9.7): the result it is
+/// one of.
+enum class PickList : std::uint8_t {
+    record,               ///< 9.1 READ ENVIRONMENT FILE
+    initialisation,       ///< 9.2 the mooring initialisation
+    equilibrium_position, ///< 9.3 EQUILIBRIUM POSITION, the position list
+    equilibrium_forces,   ///< 9.3 EQUILIBRIUM POSITION, the force list
+    maximum_tension,      ///< 9.4 MAXIMUM LINE TENSIONS
+    minimum_tension,      ///< 9.4 MINIMUM LINE TENSIONS
+    transient,            ///< 9.5 TRANSIENT MOTION
+    vessel_motion,        ///< 9.6 VESSEL MOTION
+    specific_force,       ///< 9.6 SPECIFIC FORCE
+    mooring_force,        ///< 9.7 STATIC FORCE FROM MOORING SYSTEM (at the equilibrium)
+    thruster_force,       ///< 9.7 the thruster forces (at the equilibrium)
+};
 
 /// One item of the pick catalogue (dialogue.md 9): the name written to the identification file,
 /// the analysis it needs, the unit of its name (the response file's: kN, deg, ...; converted by
@@ -69,6 +100,7 @@ struct PickItem {
     std::string file_unit; ///< "kN", "kNm", "deg", "m", "s", "m/s", "m/s2", "" (a number)
     std::string si_unit;   ///< "N", "N m", "rad", "m", "s", "m/s", "m/s2", "" (a number)
     std::function<double(const SeaStateAnalyses&)> value; ///< SI
+    PickList list = PickList::record; ///< the menu program's pick list that shows it
 };
 
 /// What the catalogue depends on besides the case.
@@ -90,6 +122,19 @@ struct PickCatalogueOptions {
 /// the answer) for an answer that names nothing or more than one item, listing the candidates.
 [[nodiscard]] std::vector<PickItem> select_picks(std::span<const PickItem> catalogue,
                                                  std::span<const std::string> answers);
+
+/// The items of `catalogue` that the menu program's pick list `list` shows, in catalogue order.
+[[nodiscard]] std::vector<PickItem> pick_list(std::span<const PickItem> catalogue, PickList list);
+
+/// The values of `picks` from the analyses `a`, in pick order, in SI (NaN for a value `a` does
+/// not have). What analyse_sea_state does with its own analyses.
+[[nodiscard]] std::vector<double> evaluate_picks(std::span<const PickItem> picks,
+                                                 const SeaStateAnalyses& a);
+
+/// The forces of the lines at the mooring file's position in the system variant (the mooring
+/// initialisation of the pick items of 9.2). Throws as Case::positioning.
+[[nodiscard]] mooring::MooringForce initial_mooring_force(const Case& c,
+                                                          const SystemVariant& system = {});
 
 /// The default picks of `hawser lts`: T1..T5, the equilibrium X, Y and heading, and the
 /// maximum total tension of every line.

@@ -14,6 +14,8 @@
 #include "hawser/analysis/tension.hpp"
 #include "hawser/core/error.hpp"
 #include "hawser/core/units.hpp"
+#include "hawser/io/environment_line.hpp"
+#include "hawser/io/response_file.hpp"
 #include "hawser/mais/prompts.hpp"
 #include "hawser/report/environment_report.hpp"
 #include "hawser/report/equilibrium_report.hpp"
@@ -245,6 +247,13 @@ std::string menu_toml_string(const std::string& text) {
     return out + "\"";
 }
 
+/// A TOML float of `value`: the shortest text that reads back to it, with a decimal point.
+std::string menu_toml_number(double value) {
+    std::string text = fmt::format("{}", value);
+    if (text.find_first_of(".eEn") == std::string::npos) text += ".0";
+    return text;
+}
+
 } // namespace
 
 MenuProgram::MenuProgram(InputSystem& input, std::filesystem::path directory)
@@ -365,8 +374,17 @@ MenuProgram::MainMenu MenuProgram::vessel_response_menu(bool& terminate) {
     const Menu menu = vessel_response_main_menu();
     for (;;) {
         switch (ask_menu(input_, menu)) {
+        case 1:
+            vessel_motion_item();
+            break;
+        case 2:
+            specific_force_item();
+            break;
         case 3:
             external_forces_item();
+            break;
+        case 4:
+            maximum_force_item();
             break;
         case 5:
             return MainMenu::system;
@@ -389,6 +407,9 @@ MenuProgram::MainMenu MenuProgram::single_line_menu(bool& terminate) {
     const Menu menu = single_line_main_menu();
     for (;;) {
         switch (ask_menu(input_, menu)) {
+        case 1:
+            characteristics_item();
+            break;
         case 2:
             line_data_item();
             break;
@@ -413,11 +434,20 @@ MenuProgram::MainMenu MenuProgram::mooring_menu(bool& terminate) {
     const Menu menu = mooring_main_menu();
     for (;;) {
         switch (ask_menu(input_, menu)) {
+        case 1:
+            restoring_item();
+            break;
+        case 2:
+            mooring_force_item();
+            break;
         case 3:
             external_forces_item();
             break;
         case 5:
             equilibrium_item();
+            break;
+        case 10:
+            transient_item();
             break;
         case 6:
             tension_item(true);
@@ -466,7 +496,16 @@ bool MenuProgram::initialise_mooring() {
     const std::string table =
         " * INITIAL LINE DATA *\n\n" + report::lines_report(solved) + failures;
     result_to_file(table);
-    if (state_.lts) (void)ask_pick_list(input_, {});
+    // The lines at the mooring file's position, for the picks (NaN when they do not solve).
+    std::unique_ptr<mooring::MooringForce> initial;
+    pick(analysis::PickList::initialisation, [&initial, c](analysis::SeaStateAnalyses& a) {
+        try {
+            initial = std::make_unique<mooring::MooringForce>(analysis::initial_mooring_force(*c));
+            a.initial = initial.get();
+        } catch (const std::exception&) {
+            a.initial = nullptr;
+        }
+    });
     if (r.failures > 0) {
         input_.application_error("*** Line initialisation not found ***");
         return false;
@@ -485,6 +524,12 @@ void MenuProgram::read_menu() {
             break;
         case 7:
             read_mooring();
+            break;
+        case 12:
+            read_environment_file();
+            break;
+        case 13:
+            write_response_file();
             break;
         default:
             not_available();
@@ -554,10 +599,37 @@ bool MenuProgram::rebuild_case() {
     if (state_.strip_model && state_.vessel_length > 0.0)
         text += fmt::format("[loads]\nwave_drift_damping = \"aranha\"\nship_length = {}\n",
                             state_.vessel_length);
+    // MODIFY SYSTEM's statistical parameters and fixed force (dialogue.md 5.4, 5.5): the case
+    // file's [statistics] and [fixed_force], so that a modified system is a new case.
+    if (state_.statistics_set)
+        text += fmt::format("[statistics]\nduration_h = {}\nextreme = \"{}\"\nquantile = {}\n"
+                            "lf_extremes = \"{}\"\nwf_tension_extremes = \"{}\"\n",
+                            menu_toml_number(state_.duration_h),
+                            state_.extreme,
+                            menu_toml_number(state_.quantile),
+                            state_.lf_extremes,
+                            state_.wf_tension_extremes);
+    const auto nonzero = [](const std::array<double, 3>& v) {
+        return std::any_of(v.begin(), v.end(), [](double x) { return x != 0.0; });
+    };
+    if (nonzero(state_.fixed_force) || nonzero(state_.fixed_moment))
+        text += fmt::format("[fixed_force]\nforce_kN = [{}, {}, {}]\nmoment_kNm = [{}, {}, {}]\n"
+                            "point_m = [{}, {}, {}]\n",
+                            menu_toml_number(state_.fixed_force[0]),
+                            menu_toml_number(state_.fixed_force[1]),
+                            menu_toml_number(state_.fixed_force[2]),
+                            menu_toml_number(state_.fixed_moment[0]),
+                            menu_toml_number(state_.fixed_moment[1]),
+                            menu_toml_number(state_.fixed_moment[2]),
+                            menu_toml_number(state_.fixed_point[0]),
+                            menu_toml_number(state_.fixed_point[1]),
+                            menu_toml_number(state_.fixed_point[2]));
     try {
         // Without a vessel the mooring file alone makes the case (Case::load), for the statics
         // of the lines.
-        auto made = state_.vessel_file.empty()
+        const bool options_set =
+            state_.statistics_set || nonzero(state_.fixed_force) || nonzero(state_.fixed_moment);
+        auto made = state_.vessel_file.empty() && !options_set
                         ? analysis::Case::load(resolve(state_.mooring_file))
                         : analysis::Case::from_text(text, resolve("session.toml"));
         base_case_ = std::make_unique<analysis::Case>(std::move(made));
@@ -574,7 +646,15 @@ bool MenuProgram::rebuild_case() {
 const analysis::Case* MenuProgram::current_case() {
     if (!base_case_) return nullptr;
     if (!current_case_) {
-        if (state_.environment.empty()) {
+        if (record_environment_ && record_) {
+            try {
+                current_case_ = std::make_unique<analysis::Case>(
+                    base_case_->with_sea_state(record_->sea_state));
+            } catch (const InputError& e) {
+                input_.application_error(e.describe());
+                return nullptr;
+            }
+        } else if (state_.environment.empty()) {
             current_case_ = std::make_unique<analysis::Case>(*base_case_);
         } else {
             try {
@@ -595,6 +675,18 @@ void MenuProgram::modify_system_menu() {
         switch (ask_menu(input_, menu)) {
         case 0:
             return;
+        case 2:
+            line_data_menu();
+            break;
+        case 7:
+            ata_item();
+            break;
+        case 9:
+            statistics_menu();
+            break;
+        case 12:
+            fixed_force_item();
+            break;
         case 13:
             modify_environment_menu();
             break;
@@ -631,6 +723,7 @@ void MenuProgram::modify_environment_menu() {
             state_.dialogue.swell_group.clear();
             state_.dialogue.wind_group.clear();
             state_.dialogue.current_group.clear();
+            record_environment_ = false;
             current_case_.reset();
             break;
         }
@@ -692,7 +785,7 @@ void MenuProgram::wave_dialogue() {
     d.spectrum = code;
     if (code == "NONE") {
         d.wave_group = "WA NONE";
-        compose_environment();
+        environment_group_changed(d.wave_group);
         return;
     }
     d.hs = ask_real(input_, "Sign. height (m)", d.hs, 0.0, menu_max_hs);
@@ -719,7 +812,7 @@ void MenuProgram::wave_dialogue() {
         input_, "Spreading exponent (0 = long-crested)", d.spreading, 0, menu_max_spreading);
     group += fmt::format(" {} {}", menu_number(d.wave_direction), d.spreading);
     d.wave_group = group;
-    compose_environment();
+    environment_group_changed(group);
 }
 
 void MenuProgram::swell_dialogue() {
@@ -738,7 +831,7 @@ void MenuProgram::swell_dialogue() {
                                 menu_number(d.swell_tp),
                                 menu_number(d.swell_spread),
                                 menu_number(d.swell_direction));
-    compose_environment();
+    environment_group_changed(d.swell_group);
 }
 
 void MenuProgram::wind_dialogue() {
@@ -774,7 +867,7 @@ void MenuProgram::wind_dialogue() {
         group += " " + menu_number(d.api_c);
     }
     d.wind_group = group;
-    compose_environment();
+    environment_group_changed(group);
 }
 
 void MenuProgram::current_dialogue() {
@@ -812,7 +905,7 @@ void MenuProgram::current_dialogue() {
             " {} {} {}", menu_number(level[0]), menu_number(level[1]), menu_number(level[2]));
     }
     d.current_group = group;
-    compose_environment();
+    environment_group_changed(group);
 }
 
 void MenuProgram::compose_environment() {
@@ -862,7 +955,9 @@ void MenuProgram::equilibrium_item() {
     }
     analysis::EquilibriumAnalysis r;
     try {
-        r = analysis::equilibrium(*c);
+        analysis::EquilibriumRequest request;
+        request.system = system_variant();
+        r = analysis::equilibrium(*c, request);
     } catch (const InputError& e) {
         input_.application_error(e.describe());
         return;
@@ -876,11 +971,12 @@ void MenuProgram::equilibrium_item() {
     }
     state_.at_equilibrium = ask_yes_no(input_, "Move vessel to equilibrium position?", true);
     if (ask_yes_no(input_, "Results to file ?", false)) to_report(position);
-    if (state_.lts) (void)ask_pick_list(input_, {});
+    const auto at_equilibrium = [&e](analysis::SeaStateAnalyses& a) { a.equilibrium = &e; };
+    pick(analysis::PickList::equilibrium_position, at_equilibrium);
     result_to_file(report::external_forces_table(
         report::external_forces(e.forces.environment, e.solution.pose, r.dof),
         "ENVIRONMENTAL FORCES AT EQUILIBRIUM"));
-    if (state_.lts) (void)ask_pick_list(input_, {});
+    pick(analysis::PickList::equilibrium_forces, at_equilibrium);
     const std::string thrusters = report::thruster_forces_table(e.forces.thrust);
     const Menu check = equilibrium_check_menu(!thrusters.empty());
     for (;;) {
@@ -955,6 +1051,7 @@ void MenuProgram::tension_item(bool maximum) {
         method == 1 ? tension::TensionMethod::quasi_static : tension::TensionMethod::sam;
     options.line_methods.clear();
     request.tension = options;
+    request.system = system_variant();
     analysis::TensionAnalysis r;
     try {
         r = analysis::tension(*c, request);
@@ -985,7 +1082,12 @@ void MenuProgram::tension_item(bool maximum) {
     } else {
         result_to_file(report::min_line_tension_table(r.tension));
     }
-    if (state_.lts) (void)ask_pick_list(input_, {});
+    pick(maximum ? analysis::PickList::maximum_tension : analysis::PickList::minimum_tension,
+         [&r](analysis::SeaStateAnalyses& a) {
+             a.equilibrium = &r.equilibrium;
+             a.motion = &r.motion;
+             a.tension = &r.tension;
+         });
 }
 
 void MenuProgram::line_data_item() {
@@ -1033,6 +1135,195 @@ void MenuProgram::line_data_item() {
     result_to_file(report::lines_report(solved));
     if (ask_yes_no(input_, "Print line profile ?", false)) not_available();
     if (ask_yes_no(input_, "Draw line profile ?", false)) not_available();
+}
+
+// Long-term simulation (dialogue.md 6) -------------------------------------------------------
+
+namespace {
+
+/// The question asked when an old-form environment file is opened, its codes in the order of
+/// the question and the default (JO).
+constexpr std::string_view lts_old_form_question =
+    "Wave spectrum for environment file (PM-2, JO, DPS or OH)";
+constexpr std::size_t lts_old_form_default = 1;
+
+/// Where the menus' environment groups are located in messages.
+SourceLocation menu_environment_location() {
+    return SourceLocation("environment", 1, 0, "environment");
+}
+
+} // namespace
+
+env::SeaState MenuProgram::current_sea_state() {
+    if (record_environment_ && record_) return record_->sea_state;
+    if (base_case_) {
+        if (const analysis::Case* c = current_case()) return c->sea_state();
+    }
+    return io::read_environment_groups(state_.environment, {}, menu_environment_location());
+}
+
+void MenuProgram::environment_group_changed(const std::string& group) {
+    if (!record_environment_ || !record_) {
+        compose_environment();
+        return;
+    }
+    // The group changes the record's sea state; the next record is applied to the result.
+    try {
+        record_->sea_state =
+            io::read_environment_groups(group, record_->sea_state, menu_environment_location());
+    } catch (const InputError& e) {
+        input_.application_error(e.describe());
+    }
+    current_case_.reset();
+}
+
+void MenuProgram::read_environment_file() {
+    OldNewPrompt block;
+    block.heading = "Name of environment file";
+    block.old_value = state_.environment_file;
+    const std::string name = ask_old_new(input_, block);
+    state_.environment_file = name;
+    if (!environment_file_ || name != environment_file_open_) {
+        environment_file_.reset();
+        environment_file_open_.clear();
+        const auto path = resolve(name);
+        if (!std::filesystem::is_regular_file(path)) {
+            input_.application_error("*** File not found: " + name + " ***");
+            return;
+        }
+        try {
+            auto file = io::EnvironmentFile::open(path);
+            if (file.form() != io::EnvironmentFileForm::keyword) {
+                std::vector<std::string> codes{"PM-2", "JO", "DPS", "OH"};
+                const std::size_t chosen = ask_choice(
+                    input_, {std::string(lts_old_form_question), codes, lts_old_form_default});
+                io::EnvironmentFileOptions options;
+                options.old_form_spectrum = *io::old_form_spectrum_from_code(codes[chosen]);
+                file = io::EnvironmentFile::open(path, options);
+            }
+            environment_file_ = std::make_unique<io::EnvironmentFile>(std::move(file));
+        } catch (const InputError& e) {
+            input_.application_error(e.describe());
+            return;
+        }
+        environment_file_open_ = name;
+    }
+    std::optional<io::LtsEnvironmentRecord> next;
+    try {
+        next = environment_file_->next(current_sea_state());
+    } catch (const InputError& e) {
+        input_.application_error(e.describe());
+        return;
+    }
+    if (!next) {
+        input_.application_error("*** End of environment file " + name + " ***");
+        return;
+    }
+    auto record = std::make_unique<analysis::LtsRecord>();
+    record->number = next->number;
+    std::copy(next->record.identification.begin(),
+              next->record.identification.end(),
+              record->identification.begin());
+    record->sea_state = std::move(next->record.sea_state);
+    record_swell_ = record_swell_ || next->record.given.swell;
+    record_ = std::move(record);
+    record_environment_ = true;
+    current_case_.reset();
+    state_.environment_record = record_->number;
+    const auto& t = record_->identification;
+    input_.print_line(fmt::format("ENVIRONMENT RECORD {} FROM {}: T = {:g} {:g} {:g} {:g} {:g}",
+                                  record_->number,
+                                  name,
+                                  t[0],
+                                  t[1],
+                                  t[2],
+                                  t[3],
+                                  t[4]));
+    input_.print(report::environment_block(record_->sea_state));
+    pick(analysis::PickList::record);
+}
+
+void MenuProgram::write_response_file() {
+    TextPrompt file;
+    file.lead = "Response file";
+    file.default_value = state_.response_file;
+    state_.response_file = ask_text(input_, file);
+    NumberPrompt per_record;
+    per_record.lead = "Values per record (5,10 or 100)";
+    per_record.default_value = state_.values_per_record;
+    per_record.integer = true;
+    for (const int n : io::response_file::allowed_values_per_record)
+        per_record.allowed.push_back(n);
+    state_.values_per_record = static_cast<int>(ask_number(input_, per_record));
+    OldNewPrompt identification;
+    identification.heading = "File for identification of stored data";
+    identification.old_value = state_.identification_file;
+    state_.identification_file = ask_old_new(input_, identification);
+    if (picked_.empty()) {
+        input_.print_line("*** No values picked since the last response: nothing written ***");
+        return;
+    }
+    if (last_set_size_ != 0 && picked_.size() != last_set_size_)
+        input_.print_line(fmt::format(
+            "*** Warning: {} values in this set, {} in the one before: the response file "
+            "becomes irregular ***",
+            picked_.size(),
+            last_set_size_));
+    std::vector<double> values;
+    std::vector<std::string> names;
+    for (const auto& p : picked_) {
+        values.push_back(io::response_file_unit(p.value, p.item.file_unit));
+        names.push_back(p.item.name);
+    }
+    // RS-4: the first write to a name creates the file, later writes to it append.
+    const bool append = response_open_ == state_.response_file;
+    std::ofstream response(resolve(state_.response_file), append ? std::ios::app : std::ios::trunc);
+    std::ofstream id(resolve(state_.identification_file), std::ios::trunc);
+    if (!response || !id) {
+        input_.application_error("*** Response file cannot be written: " +
+                                 (!response ? state_.response_file : state_.identification_file) +
+                                 " ***");
+        return;
+    }
+    io::write_response_set(response, values, state_.values_per_record);
+    io::write_identification_file(id, names);
+    response.flush();
+    id.flush();
+    if (!response || !id) {
+        input_.application_error("*** Response file cannot be written: " + state_.response_file +
+                                 " ***");
+        return;
+    }
+    response_open_ = state_.response_file;
+    last_set_size_ = picked_.size();
+    picked_.clear();
+    state_.buffered_values = 0;
+    ++state_.response_sets;
+}
+
+void MenuProgram::pick(analysis::PickList list,
+                       const std::function<void(analysis::SeaStateAnalyses&)>& fill) {
+    if (!state_.lts) return;
+    std::vector<analysis::PickItem> items;
+    if (base_case_ && (list != analysis::PickList::record || record_))
+        items = analysis::pick_list(
+            analysis::pick_catalogue(*base_case_,
+                                     {.reference_point = false, .swell = record_swell_}),
+            list);
+    std::vector<std::string> names;
+    names.reserve(items.size());
+    for (const auto& item : items)
+        names.push_back(item.name);
+    const std::vector<std::size_t> chosen = ask_pick_list(input_, names);
+    if (chosen.empty()) return;
+    analysis::SeaStateAnalyses a;
+    a.record = record_.get();
+    a.dof = base_case_->dof();
+    a.reference_point = analysis::default_reference_point(*base_case_);
+    if (fill) fill(a);
+    for (const std::size_t i : chosen)
+        picked_.push_back({items[i], items[i].value(a)});
+    state_.buffered_values = picked_.size();
 }
 
 void MenuProgram::result_to_file(const std::string& table, std::string_view question) {

@@ -9,12 +9,15 @@
 #include <array>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "hawser/analysis/case.hpp"
+#include "hawser/analysis/lts.hpp"
+#include "hawser/io/lts_environment_file.hpp"
 #include "hawser/mais/input_system.hpp"
 
 namespace hawser::mais {
@@ -59,6 +62,25 @@ struct SessionState {
     std::string environment;      ///< the environment line (case file syntax; "" = calm)
     EnvironmentDialogue dialogue; ///< the dialogues' values and groups (decisions D-133)
     bool at_equilibrium = false;  ///< the vessel was moved to its equilibrium position
+    // Long-term simulation (dialogue.md 6).
+    std::string environment_file = "ENV.DAT"; ///< READ ENVIRONMENT FILE's default
+    int environment_record = 0;               ///< the record read last (0 = none)
+    std::string response_file = "RES.DAT";    ///< WRITE RESPONSE FILE's defaults
+    int values_per_record = 10;
+    std::string identification_file = "ID_RES.DAT";
+    std::size_t buffered_values = 0; ///< values picked since the last WRITE RESPONSE FILE
+    int response_sets = 0;           ///< sets written to the response files in this session
+    // MODIFY SYSTEM (dialogue.md 5.4, 5.5): what the next case is built with.
+    std::vector<int> removed_lines;   ///< LINE DATA, Delete: out of every analysis (D-156)
+    bool ata = true;                  ///< ATA SYSTEM ON/OFF
+    bool statistics_set = false;      ///< SET STATISTICAL PARAMETERS was used
+    double duration_h = 3.0;          ///< duration of short term statistics [h]
+    std::string extreme = "expected"; ///< "expected", "most_probable" or "quantile"
+    double quantile = 0.9;
+    std::string lf_extremes = "non_gaussian";         ///< or "rayleigh"
+    std::string wf_tension_extremes = "non_rayleigh"; ///< or "rayleigh"
+    /// FIXED FORCE: global force [kN], vessel-axes moment [kNm], point of attack [m].
+    std::array<double, 3> fixed_force{}, fixed_moment{}, fixed_point{};
 };
 
 /// The menu program of one session. `directory` is where relative file names are found and the
@@ -89,6 +111,18 @@ private:
     [[nodiscard]] bool initialise_mooring();
 
     void read_menu();
+    /// SYSTEM READ 12 and 13 (dialogue.md 6.1, 6.2).
+    void read_environment_file();
+    void write_response_file();
+    /// The sea state of the session's environment now (what the next record is applied to).
+    [[nodiscard]] env::SeaState current_sea_state();
+    /// A dialogue's group applied to the environment (to the record's sea state when the
+    /// environment comes from an environment file, else composed with the other groups).
+    void environment_group_changed(const std::string& group);
+    /// In LTS mode: shows the pick list `list` and saves the values of the items picked from the
+    /// analyses that `fill` sets (called only when something is picked).
+    void pick(analysis::PickList list,
+              const std::function<void(analysis::SeaStateAnalyses&)>& fill = {});
     void read_mooring();
     void read_vessel(bool all_data);
     void modify_system_menu();
@@ -100,6 +134,25 @@ private:
     /// The environment line of the dialogues' groups; the case follows it.
     void compose_environment();
     void print_menu();
+
+    // The items of menu_analyses.cpp: each an analysis/ entry point and its report/ tables.
+    void vessel_motion_item();
+    void specific_force_item();
+    void maximum_force_item();
+    void restoring_item();
+    void mooring_force_item();
+    void transient_item();
+    void characteristics_item();
+    void statistics_menu();
+    void fixed_force_item();
+    void ata_item();
+    void line_data_menu();
+    /// The response point prompts of VESSEL MOTION (O, P, D or F) into `options`.
+    void ask_response_point(response::MotionOptions& options);
+    /// The positioning system the analyses run on: the removed lines broken, the ATA.
+    [[nodiscard]] analysis::SystemVariant system_variant() const;
+    /// The case for an analysis that needs the vessel; null (message shown) without it.
+    [[nodiscard]] const analysis::Case* case_with_vessel();
 
     void equilibrium_item();
     void external_forces_item();
@@ -122,6 +175,20 @@ private:
     std::ofstream report_;
     std::unique_ptr<analysis::Case> base_case_;    ///< from the files, calm
     std::unique_ptr<analysis::Case> current_case_; ///< in the session's environment
+    // Long-term simulation.
+    std::unique_ptr<io::EnvironmentFile> environment_file_; ///< open, at its next record
+    std::string environment_file_open_;                     ///< its name as given
+    std::unique_ptr<analysis::LtsRecord> record_;           ///< the record read last
+    bool record_swell_ = false;       ///< some record gave a swell (the swell pick items)
+    bool record_environment_ = false; ///< the environment is record_'s sea state
+    /// One value picked since the last WRITE RESPONSE FILE: its item and its value (SI).
+    struct PickedValue {
+        analysis::PickItem item;
+        double value = 0.0;
+    };
+    std::vector<PickedValue> picked_;
+    std::string response_open_;     ///< the response file written to last ("" = none)
+    std::size_t last_set_size_ = 0; ///< values of the set written last
 };
 
 /// Runs one session of the menu program on `input`; returns the exit status.

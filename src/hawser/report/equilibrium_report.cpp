@@ -103,6 +103,16 @@ std::string line_tensions_table(const mooring::MooringForce& mooring, std::strin
     return text;
 }
 
+std::string mooring_force_table(const mooring::MooringForce& mooring, DofModel dof) {
+    std::string text = title_block("STATIC FORCE FROM MOORING SYSTEM");
+    text += fmt::format(" {:<{}}", "", name_width);
+    for_force_columns(
+        dof, [&](const ForceColumn& c) { text += fmt::format("{:>{}}", c.heading, force_width); });
+    text += '\n';
+    text += force_row("Mooring lines", mooring.force, dof);
+    return text + '\n' + line_tensions_table(mooring, "LINE TENSIONS");
+}
+
 std::string force_balance_table(const mooring::StaticForces& f, DofModel dof) {
     std::string text = title_block("FORCE BALANCE");
     text += fmt::format(" {:<{}}", "", name_width);

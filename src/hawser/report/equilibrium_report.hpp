@@ -48,6 +48,11 @@ equilibrium_json(const mooring::Equilibrium& equilibrium,
 line_tensions_table(const mooring::MooringForce& mooring,
                     std::string_view title = "LINE TENSIONS AT EQUILIBRIUM");
 
+/// " * STATIC FORCE FROM MOORING SYSTEM *" (dialogue.md 5.9 item 2): the lines' force on the
+/// vessel at `mooring`'s pose, vessel axes (surge, sway, yaw; all six in 6-DOF) in kN and kNm,
+/// then line_tensions_table of the lines there (title "LINE TENSIONS").
+[[nodiscard]] std::string mooring_force_table(const mooring::MooringForce& mooring, DofModel dof);
+
 /// " * FORCE BALANCE *": mooring, thrusters, environment, hydrostatics (6-DOF) and the residual.
 [[nodiscard]] std::string force_balance_table(const mooring::StaticForces& forces, DofModel dof);
 

@@ -74,10 +74,16 @@ TEST(MenuProgram, EveryItemWithoutDataAnswersAndTheMenuComesBack) {
     for (int item = 1; item <= 11; ++item)
         input += std::to_string(item) + "\n" + ((item == 6 || item == 7) ? "missing.file\n" : "");
     input += "0\n";
-    // MODIFY SYSTEM: every item but the environment, Return.
+    // MODIFY SYSTEM: every item but the environment, Return. LINE DATA and SET STATISTICAL
+    // PARAMETERS are menus (Return), ATA SYSTEM ON/OFF a question, FIXED FORCE six numbers
+    // (Enter keeps each).
     input += "3\n";
-    for (int item = 1; item <= 12; ++item)
+    for (int item = 1; item <= 12; ++item) {
         input += std::to_string(item) + "\n";
+        if (item == 2 || item == 9) input += "0\n";
+        if (item == 7) input += "/\n";
+        if (item == 12) input += "/\n/\n/\n/\n/\n/\n";
+    }
     input += "0\n";
     // PRINT/DRAW/STORE: every item, Return.
     input += "4\n";

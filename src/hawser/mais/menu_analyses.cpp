@@ -1,0 +1,601 @@
+// The menu program's items beyond the first set (dialogue.md 5.4, 5.5, 5.7, 5.8, 5.9): each asks
+// its prompts, runs one analysis/ entry point on the session's case and shows the report/ table
+// of the matching `hawser` command, then asks `Result to file ? (N)` and, in LTS mode, the pick
+// list of its result. No physics here.
+
+#include <algorithm>
+#include <cmath>
+#include <exception>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "hawser/analysis/lines.hpp"
+#include "hawser/analysis/motion.hpp"
+#include "hawser/analysis/statics.hpp"
+#include "hawser/analysis/worst_environment.hpp"
+#include "hawser/core/error.hpp"
+#include "hawser/core/units.hpp"
+#include "hawser/mais/menu_program.hpp"
+#include "hawser/mais/prompts.hpp"
+#include "hawser/report/assess_report.hpp"
+#include "hawser/report/equilibrium_report.hpp"
+#include "hawser/report/line_report.hpp"
+#include "hawser/report/motion_report.hpp"
+#include "hawser/report/positioning_report.hpp"
+#include "hawser/report/transient_report.hpp"
+
+namespace hawser::mais {
+
+namespace {
+
+constexpr double items_max_coordinate = 1.0e4;  ///< m: the largest vessel coordinate asked
+constexpr double items_max_direction = 360.0;   ///< deg
+constexpr double items_max_offset = 1.0e4;      ///< m: the longest restoring offset
+constexpr double items_default_offset = 50.0;   ///< m (dialogue.md 5.9 item 1)
+constexpr double items_max_rotation = 180.0;    ///< deg: the largest restoring rotation
+constexpr double items_default_rotation = 10.0; ///< deg
+constexpr int items_default_steps = 10;
+constexpr int items_max_steps = 1000;
+constexpr double items_default_time_step = 2.0;     ///< s (dialogue.md 5.9 item 10)
+constexpr double items_default_duration = 200.0;    ///< s
+constexpr double items_max_time = 1.0e6;            ///< s
+constexpr double items_default_heading_step = 15.0; ///< deg (dialogue.md 5.7 item 4)
+constexpr double items_least_duration_h = 0.01;     ///< h (dialogue.md 5.5)
+constexpr double items_largest_duration_h = 100.0;
+constexpr double items_least_quantile = 0.001;
+constexpr double items_largest_quantile = 0.999;
+constexpr double items_max_force = 1.0e6; ///< kN or kNm: the largest fixed force asked
+constexpr int items_menu_terminate = 99;
+
+Menu items_menu(std::string title,
+                std::string label,
+                MenuStyle style,
+                std::vector<MenuItem> items,
+                bool one_shot = false) {
+    Menu menu;
+    menu.title = std::move(title);
+    menu.label = std::move(label);
+    menu.style = style;
+    menu.items = std::move(items);
+    menu.one_shot = one_shot;
+    return menu;
+}
+
+/// VESSEL MOTION (dialogue.md 5.7): one-shot, no default.
+Menu vessel_motion_menu() {
+    return items_menu("CALCULATION OF VESSEL MOTION",
+                      "VESSEL MOTION - STATISTICS",
+                      MenuStyle::main,
+                      {{1, "WF MOTION"},
+                       {2, "LF MOTION"},
+                       {3, "WF + LF MOTION"},
+                       {4, "CALCULATION OPTION, LF motions"}},
+                      true);
+}
+
+/// SET STATISTICAL PARAMETERS (dialogue.md 5.5).
+Menu statistics_main_menu() {
+    return items_menu("SET STATISTICAL PARAMETERS",
+                      "SET STATISTICAL PARAMETERS",
+                      MenuStyle::plain,
+                      {{0, "Return"},
+                       {1, "DURATION;  Short term statistics"},
+                       {2, "LF MOTION; Rayleigh/Non-Rayleigh extremes"},
+                       {3, "WF TENSION; Rayleigh/Non-Rayleigh extremes"},
+                       {4, "EXPECTED MAXIMA should be calculated"},
+                       {5, "MOST PROBABLE MAXIMA should be calculated"},
+                       {6, "QUANTILE used to calculate maxima"},
+                       {7, "Value of QUANTILE"}});
+}
+
+/// LINE DATA of MODIFY SYSTEM (dialogue.md 5.4 item 2).
+Menu line_data_main_menu() {
+    return items_menu("LINE DATA",
+                      "SYSTEM.MODIFY.LINE DATA",
+                      MenuStyle::main,
+                      {{0, "Return"},
+                       {1, "MODIFY OR ADD LINE"},
+                       {2, "Delete data for line(s)"},
+                       {3, "LIST LINE DATA"}});
+}
+
+/// The TRANSIENT menu (dialogue.md 5.9 item 10).
+Menu transient_main_menu() {
+    return items_menu("TRANSIENT",
+                      "TRANSIENT",
+                      MenuStyle::plain,
+                      {{0, "Return"},
+                       {1, "DATA MODIFICATION"},
+                       {2, "TRANSIENT MOTION OF SELECTED POINT"},
+                       {3, "TENSION DURING TRANSIENT"}});
+}
+
+/// The offsets 0, max/n, ..., max of a restoring curve.
+std::vector<double> items_steps(double largest, int steps) {
+    std::vector<double> values;
+    for (int i = 0; i <= steps; ++i)
+        values.push_back(largest * i / steps);
+    return values;
+}
+
+bool items_print_or_draw(InputSystem& input) {
+    return ask_choice(input, {"Print or draw (P or D)", {"P", "D"}, 0}) == 0;
+}
+
+} // namespace
+
+analysis::SystemVariant MenuProgram::system_variant() const {
+    analysis::SystemVariant v;
+    v.broken = state_.removed_lines;
+    v.ata = state_.ata;
+    return v;
+}
+
+const analysis::Case* MenuProgram::case_with_vessel() {
+    const analysis::Case* c = current_case();
+    if (c == nullptr) {
+        if (!base_case_) input_.application_error(program_messages::no_mooring);
+        return nullptr;
+    }
+    if (c->vessel() == nullptr) {
+        input_.application_error(program_messages::no_vessel);
+        return nullptr;
+    }
+    return c;
+}
+
+void MenuProgram::ask_response_point(response::MotionOptions& options) {
+    const std::size_t kind = ask_choice(
+        input_,
+        {"Response point: origin, point, point and direction or fairleads (O, P, D or F)",
+         {"O", "P", "D", "F"},
+         0});
+    options.point.reset();
+    options.direction.reset();
+    options.fairleads = kind == 3;
+    if (kind == 1 || kind == 2) {
+        Vec3 point = Vec3::Zero();
+        point[0] = ask_real(
+            input_, "Point in vessel x (m)", 0.0, -items_max_coordinate, items_max_coordinate);
+        point[1] = ask_real(
+            input_, "Point in vessel y (m)", 0.0, -items_max_coordinate, items_max_coordinate);
+        point[2] = ask_real(
+            input_, "Point in vessel z (m)", 0.0, -items_max_coordinate, items_max_coordinate);
+        options.point = point;
+    }
+    if (kind == 2)
+        options.direction = units::from_degrees(ask_real(
+            input_, "Direction in vessel (deg)", 0.0, -items_max_direction, items_max_direction));
+}
+
+void MenuProgram::vessel_motion_item() {
+    const analysis::Case* c = case_with_vessel();
+    if (c == nullptr) return;
+    constexpr int wf_item = 1, lf_item = 2, both_item = 3, option_item = 4;
+    const int item = ask_menu(input_, vessel_motion_menu());
+    if (item == option_item) {
+        const std::size_t choice =
+            ask_choice(input_,
+                       {"LF motion extremes, Rayleigh or Non-Rayleigh (R or N)",
+                        {"R", "N"},
+                        state_.lf_extremes == "rayleigh" ? 0U : 1U});
+        state_.lf_extremes = choice == 0 ? "rayleigh" : "non_gaussian";
+        state_.statistics_set = true;
+        rebuild_case();
+        return;
+    }
+    if (item != wf_item && item != lf_item && item != both_item) return;
+    auto options = c->file().motion_options;
+    options.wf = item != lf_item;
+    options.lf = item != wf_item;
+    int derivative = 0;
+    if (options.wf)
+        derivative = static_cast<int>(ask_choice(
+            input_, {"Offset, velocity or acceleration (O, V or A)", {"O", "V", "A"}, 0}));
+    // One response point for WF + LF: one analysis (decisions D-157).
+    ask_response_point(options);
+    analysis::MotionAnalysis r;
+    try {
+        r = analysis::motion(*c, {system_variant(), options});
+    } catch (const InputError& e) {
+        input_.application_error(e.describe());
+        return;
+    }
+    if (!r.equilibrium.ok()) {
+        input_.application_error(program_messages::equilibrium_not_found);
+        return;
+    }
+    const auto point_tables = [&r]() {
+        std::string text = report::point_motion_table(r.motion);
+        const std::string fairleads = report::fairlead_motion_table(r.motion);
+        if (!fairleads.empty()) text += (text.empty() ? "" : "\n") + fairleads;
+        return text;
+    };
+    if (options.wf) {
+        std::string table = report::wf_motion_table(r.motion);
+        if (derivative > 0) table += "\n" + report::wf_derivative_table(r.motion, derivative);
+        if (item == wf_item) {
+            const std::string point = point_tables();
+            if (!point.empty()) table += "\n" + point;
+        }
+        result_to_file(table);
+    }
+    if (options.lf) {
+        std::string table = report::lf_motion_table(r.motion);
+        if (item == lf_item) {
+            const std::string point = point_tables();
+            if (!point.empty()) table += "\n" + point;
+        }
+        result_to_file(table);
+        const std::string failed = report::lf_not_converged(r.motion);
+        if (!failed.empty()) input_.print(failed);
+        if (ask_yes_no(input_, "Print LF model matrices ?", false)) {
+            if (r.motion.lf)
+                result_to_file(report::lf_matrices_block(*r.motion.lf));
+            else
+                input_.print_line("*** No LF model ***");
+        }
+        if (ask_yes_no(input_, "Print eigensystem ?", false)) {
+            if (r.motion.lf)
+                result_to_file(report::eigensystem_block(r.motion.lf->response.eigensystem, true));
+            else
+                input_.print_line("*** No LF model ***");
+        }
+    }
+    if (item == both_item) {
+        std::string table = report::total_motion_table(r.motion);
+        const std::string point = point_tables();
+        if (!point.empty()) table += "\n" + point;
+        result_to_file(table);
+    }
+    pick(analysis::PickList::vessel_motion, [&r](analysis::SeaStateAnalyses& a) {
+        a.equilibrium = &r.equilibrium;
+        a.motion = &r.motion;
+    });
+}
+
+void MenuProgram::specific_force_item() {
+    const analysis::Case* c = case_with_vessel();
+    if (c == nullptr) return;
+    auto options = c->file().motion_options;
+    Vec3 point = Vec3::Zero();
+    point[0] =
+        ask_real(input_, "Point in vessel x (m)", 0.0, -items_max_coordinate, items_max_coordinate);
+    point[1] =
+        ask_real(input_, "Point in vessel y (m)", 0.0, -items_max_coordinate, items_max_coordinate);
+    point[2] =
+        ask_real(input_, "Point in vessel z (m)", 0.0, -items_max_coordinate, items_max_coordinate);
+    options.point = point;
+    options.direction.reset();
+    analysis::MotionAnalysis r;
+    try {
+        r = analysis::motion(*c, {system_variant(), options});
+    } catch (const InputError& e) {
+        input_.application_error(e.describe());
+        return;
+    }
+    if (!r.equilibrium.ok()) {
+        input_.application_error(program_messages::equilibrium_not_found);
+        return;
+    }
+    const std::string failed = report::lf_not_converged(r.motion);
+    if (!failed.empty()) input_.print(failed);
+    result_to_file(report::specific_force_table(r.motion));
+    pick(analysis::PickList::specific_force, [&r](analysis::SeaStateAnalyses& a) {
+        a.equilibrium = &r.equilibrium;
+        a.motion = &r.motion;
+    });
+}
+
+void MenuProgram::maximum_force_item() {
+    const analysis::Case* c = case_with_vessel();
+    if (c == nullptr) return;
+    const double step =
+        ask_real(input_, "Direction step (deg)", items_default_heading_step, 1.0, 180.0);
+    analysis::WorstEnvironmentRequest request;
+    for (double h = 0.0; h < items_max_direction - 1e-9; h += step)
+        request.headings.push_back(units::from_degrees(h));
+    analysis::WorstEnvironmentAnalysis r;
+    try {
+        r = analysis::worst_environment(*c, request);
+    } catch (const InputError& e) {
+        input_.application_error(e.describe());
+        return;
+    }
+    result_to_file(report::worst_environment_report(r));
+    if (!r.ok()) input_.application_error("*** " + r.message + " ***");
+}
+
+void MenuProgram::restoring_item() {
+    const analysis::Case* c = current_case();
+    if (c == nullptr) {
+        if (!base_case_) input_.application_error(program_messages::no_mooring);
+        return;
+    }
+    const bool force =
+        ask_choice(input_, {"Restoring force or moment (F or M)", {"F", "M"}, 0}) == 0;
+    analysis::RestoringRequest request;
+    request.system = system_variant();
+    if (force) {
+        request.direction = units::from_degrees(ask_real(
+            input_, "Direction of offset (deg)", 0.0, -items_max_direction, items_max_direction));
+        const double largest =
+            ask_real(input_, "Maximum offset (m)", items_default_offset, 0.0, items_max_offset);
+        const int steps =
+            ask_integer(input_, "Number of steps", items_default_steps, 1, items_max_steps);
+        request.offsets = items_steps(largest, steps);
+    } else {
+        request.yaw = true;
+        const double largest = ask_real(
+            input_, "Maximum rotation (deg)", items_default_rotation, 0.0, items_max_rotation);
+        const int steps =
+            ask_integer(input_, "Number of steps", items_default_steps, 1, items_max_steps);
+        for (const double deg : items_steps(largest, steps))
+            request.offsets.push_back(units::from_degrees(deg));
+    }
+    if (!items_print_or_draw(input_)) {
+        not_available();
+        return;
+    }
+    analysis::RestoringAnalysis r;
+    try {
+        r = analysis::restoring(*c, request);
+    } catch (const std::exception& e) {
+        input_.application_error(std::string("*** ") + e.what() + " ***");
+        return;
+    }
+    const std::string failures =
+        force ? report::restoring_failures(r.points) : report::yaw_restoring_failures(r.points);
+    result_to_file((force ? report::restoring_report(r.direction, r.points)
+                          : report::yaw_restoring_report(r.points)) +
+                   failures);
+}
+
+void MenuProgram::mooring_force_item() {
+    const analysis::Case* c = current_case();
+    if (c == nullptr) {
+        if (!base_case_) input_.application_error(program_messages::no_mooring);
+        return;
+    }
+    std::unique_ptr<mooring::MooringForce> force;
+    try {
+        force = std::make_unique<mooring::MooringForce>(
+            analysis::initial_mooring_force(*c, system_variant()));
+    } catch (const std::exception& e) {
+        input_.application_error(std::string("*** ") + e.what() + " ***");
+        return;
+    }
+    result_to_file(report::mooring_force_table(*force, c->dof()));
+}
+
+void MenuProgram::transient_item() {
+    const analysis::Case* c = case_with_vessel();
+    if (c == nullptr) return;
+    analysis::TransientRequest request;
+    request.system = system_variant();
+    auto& o = request.transient;
+    o.integration.time_step =
+        ask_real(input_, "Time step (s)", items_default_time_step, 1e-3, items_max_time);
+    o.integration.duration =
+        ask_real(input_, "Simulation time (s)", items_default_duration, 1e-3, items_max_time);
+    // The lines that break (decisions D-158): the lines of the case, 0 = end of the list.
+    int largest = 0;
+    for (const auto& l : c->mooring().lines)
+        largest = std::max(largest, l.number);
+    for (;;) {
+        const int n = ask_integer(input_, "Line that breaks at t = 0 (0 = end)", 0, 0, largest);
+        if (n == 0) break;
+        o.broken_lines.push_back(n);
+    }
+    if (o.broken_lines.empty()) {
+        input_.application_error("*** No line breaks: no transient ***");
+        return;
+    }
+    analysis::TransientAnalysis r;
+    try {
+        r = analysis::transient(*c, request);
+    } catch (const InputError& e) {
+        input_.application_error(e.describe());
+        return;
+    }
+    if (!r.intact.ok()) {
+        input_.application_error(program_messages::equilibrium_not_found);
+        return;
+    }
+    std::string table = report::transient_report(r.transient, o);
+    if (r.tension_maximum) table += "\n" + report::transient_tension_block(*r.tension_maximum);
+    result_to_file(table);
+    if (!r.ok()) input_.print_line("*** " + r.message + " ***");
+    pick(analysis::PickList::transient, [&r](analysis::SeaStateAnalyses& a) {
+        a.equilibrium = &r.intact;
+        a.transient = &r.transient;
+    });
+    const Menu menu = transient_main_menu();
+    while (ask_menu(input_, menu) != 0)
+        not_available();
+    // The vessel is not moved (decisions D-134, D-158): the answer is recorded.
+    (void)ask_yes_no(input_, "Shall vessel remain in last position of transient ?", false);
+}
+
+void MenuProgram::characteristics_item() {
+    const analysis::Case* c = current_case();
+    if (c == nullptr) {
+        if (!base_case_) input_.application_error(program_messages::no_mooring);
+        return;
+    }
+    int largest = 1;
+    for (const auto& l : c->mooring().lines)
+        largest = std::max(largest, l.characteristic);
+    const int number = ask_integer(input_, "Line characteristic number", 1, 1, largest);
+    const bool print = items_print_or_draw(input_);
+    // The characteristic of the first line that uses it (decisions D-159).
+    const auto& lines = c->mooring().lines;
+    const auto line = std::find_if(
+        lines.begin(), lines.end(), [number](const auto& l) { return l.characteristic == number; });
+    if (line == lines.end()) {
+        input_.application_error(fmt::format("*** No line uses characteristic {} ***", number));
+        return;
+    }
+    if (!print) {
+        not_available();
+        return;
+    }
+    analysis::CharacteristicAnalysis r;
+    try {
+        r = analysis::characteristics(*c, line->number);
+    } catch (const std::exception& e) {
+        input_.application_error(std::string("*** ") + e.what() + " ***");
+        return;
+    }
+    if (!r.ok()) {
+        input_.application_error("*** " + r.message + " ***");
+        return;
+    }
+    result_to_file(r.is_given() ? report::characteristic_table(r.characteristic, r.given)
+                                : report::characteristic_table(r.characteristic, r.table));
+}
+
+void MenuProgram::statistics_menu() {
+    const Menu menu = statistics_main_menu();
+    for (;;) {
+        const int item = ask_menu(input_, menu);
+        switch (item) {
+        case 0:
+            return;
+        case 1:
+            state_.duration_h = ask_real(input_,
+                                         "Duration of short term statistics (hours)",
+                                         state_.duration_h,
+                                         items_least_duration_h,
+                                         items_largest_duration_h);
+            break;
+        case 2:
+            state_.lf_extremes =
+                ask_choice(input_,
+                           {"LF motion extremes, Rayleigh or Non-Rayleigh (R or N)",
+                            {"R", "N"},
+                            state_.lf_extremes == "rayleigh" ? 0U : 1U}) == 0
+                    ? "rayleigh"
+                    : "non_gaussian";
+            break;
+        case 3:
+            state_.wf_tension_extremes =
+                ask_choice(input_,
+                           {"WF tension extremes, Rayleigh or Non-Rayleigh (R or N)",
+                            {"R", "N"},
+                            state_.wf_tension_extremes == "rayleigh" ? 0U : 1U}) == 0
+                    ? "rayleigh"
+                    : "non_rayleigh";
+            break;
+        case 4:
+            state_.extreme = "expected";
+            input_.print_line("Expected maxima will be calculated");
+            break;
+        case 5:
+            state_.extreme = "most_probable";
+            input_.print_line("Most probable maxima will be calculated");
+            break;
+        case 6:
+            state_.extreme = "quantile";
+            input_.print_line(
+                fmt::format("Quantile maxima will be calculated (q = {:.2f})", state_.quantile));
+            break;
+        case 7:
+            state_.quantile = ask_real(input_,
+                                       "Value of quantile (0 < q < 1)",
+                                       state_.quantile,
+                                       items_least_quantile,
+                                       items_largest_quantile);
+            break;
+        default:
+            break;
+        }
+        state_.statistics_set = true;
+        rebuild_case();
+    }
+}
+
+void MenuProgram::fixed_force_item() {
+    const bool six = state_.dof == 6;
+    auto& f = state_.fixed_force;
+    auto& m = state_.fixed_moment;
+    auto& p = state_.fixed_point;
+    f[0] = ask_real(input_, "Fixed force, global X1 (kN)", f[0], -items_max_force, items_max_force);
+    f[1] = ask_real(input_, "Fixed force, global X2 (kN)", f[1], -items_max_force, items_max_force);
+    if (six) {
+        f[2] = ask_real(
+            input_, "Fixed force, global X3 (kN)", f[2], -items_max_force, items_max_force);
+        m[0] = ask_real(
+            input_, "Fixed moment, local X1 (kNm)", m[0], -items_max_force, items_max_force);
+        m[1] = ask_real(
+            input_, "Fixed moment, local X2 (kNm)", m[1], -items_max_force, items_max_force);
+    }
+    m[2] =
+        ask_real(input_, "Fixed moment, local X3 (kNm)", m[2], -items_max_force, items_max_force);
+    p[0] = ask_real(
+        input_, "Point of attack x (m)", p[0], -items_max_coordinate, items_max_coordinate);
+    p[1] = ask_real(
+        input_, "Point of attack y (m)", p[1], -items_max_coordinate, items_max_coordinate);
+    p[2] = ask_real(
+        input_, "Point of attack z (m)", p[2], -items_max_coordinate, items_max_coordinate);
+    rebuild_case();
+}
+
+void MenuProgram::ata_item() {
+    state_.ata = ask_yes_no(input_, "ATA system on ?", state_.ata);
+}
+
+void MenuProgram::line_data_menu() {
+    const Menu menu = line_data_main_menu();
+    for (;;) {
+        switch (ask_menu(input_, menu)) {
+        case 0:
+            return;
+        case 2: {
+            if (!base_case_) {
+                input_.application_error(program_messages::no_mooring);
+                break;
+            }
+            int largest = 0;
+            for (const auto& l : base_case_->mooring().lines)
+                largest = std::max(largest, l.number);
+            for (;;) {
+                const int n = ask_integer(input_, "Line number to delete (0 = end)", 0, 0, largest);
+                if (n == 0) break;
+                const auto& lines = base_case_->mooring().lines;
+                if (std::none_of(
+                        lines.begin(), lines.end(), [n](const auto& l) { return l.number == n; })) {
+                    input_.application_error(fmt::format("*** No line {} ***", n));
+                    continue;
+                }
+                auto& removed = state_.removed_lines;
+                if (std::find(removed.begin(), removed.end(), n) == removed.end())
+                    removed.push_back(n);
+                input_.print_line(fmt::format("Line {} deleted", n));
+            }
+            break;
+        }
+        case 3: {
+            const analysis::Case* c = current_case();
+            if (c == nullptr) {
+                if (!base_case_) input_.application_error(program_messages::no_mooring);
+                break;
+            }
+            try {
+                result_to_file(report::line_tensions_table(
+                    analysis::initial_mooring_force(*c, system_variant()), "LINE DATA"));
+            } catch (const std::exception& e) {
+                input_.application_error(std::string("*** ") + e.what() + " ***");
+            }
+            break;
+        }
+        default:
+            not_available();
+            break;
+        }
+    }
+}
+
+} // namespace hawser::mais
