@@ -194,6 +194,10 @@ add_test(NAME mais_lts_session
          COMMAND ${PROJECT_SOURCE_DIR}/tests/mais/lts_session.sh $<TARGET_FILE:hawser>
                  ${PROJECT_SOURCE_DIR}/examples/semi-400m ${CMAKE_CURRENT_BINARY_DIR}/mais-lts-out)
 set_tests_properties(mais_lts_session PROPERTIES LABELS regression TIMEOUT 300)
+add_test(NAME mais_menu_items
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/mais/menu_items.sh $<TARGET_FILE:hawser>
+                 ${PROJECT_SOURCE_DIR}/examples/semi-400m ${CMAKE_CURRENT_BINARY_DIR}/mais-items-out)
+set_tests_properties(mais_menu_items PROPERTIES LABELS regression TIMEOUT 300)
 add_test(NAME mais_menu_tmux
          COMMAND ${PROJECT_SOURCE_DIR}/tests/mais/menu_tmux.sh $<TARGET_FILE:hawser>
                  ${PROJECT_SOURCE_DIR}/examples/semi-400m ${CMAKE_CURRENT_BINARY_DIR}/mais-tmux-out)

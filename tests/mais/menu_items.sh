@@ -1,0 +1,89 @@
+#!/usr/bin/env bash
+# The menu items that call the analyses of `hawser motion`, `worst-environment`, `restoring`,
+# `transient`, `characteristics` and `line` (semi400_items.mac, in batch on the shipped example):
+# each table in the report file is the command line's table, line for line; then the MODIFY
+# SYSTEM items: a duration of one hour (the WF motion of a case with [statistics] duration_h = 1),
+# line 1 deleted and a fixed force of 500 kN (the equilibrium of `hawser equilibrium --broken 1`
+# on a case with that [fixed_force]).
+set -u
+hawser=$1
+example=$2
+work=$3
+here=$(cd "$(dirname "$0")" && pwd)
+fail() { echo "FAIL: $1"; exit 1; }
+rm -rf "$work" && mkdir -p "$work" || fail "no work directory"
+cp "$example/mooring.mim" "$example/vessel.mos" "$example/case.toml" "$here/semi400_items.mac" \
+    "$work/" || fail "cp"
+cd "$work" || fail "cd"
+echo "@DO semi400_items" | "$hawser" /BATCH=ON > screen.txt 2>&1
+status=$?
+[ "$status" -eq 0 ] || { tail -30 screen.txt; fail "the session ended with status $status"; }
+[ -f ITEMS.REP ] || fail "no report file"
+# The block of title "* $1 *" in file $2: from the title to the next title, blank lines at its
+# end dropped.
+block() {
+    awk -v title="* $1 *" '
+        index($0, title) == 2 { on = 1; print; next }
+        on && /^ \* .* \*$/ { exit }
+        on { print }' "$2" | sed -e :a -e '/^[[:space:]]*$/{$d;N;ba' -e '}'
+}
+same() { # title, CLI output file
+    local expected
+    expected=$(block "$1" "$2")
+    [ -n "$expected" ] || fail "no \"$1\" in $2"
+    [ "$(block "$1" ITEMS.REP)" = "$expected" ] || {
+        diff <(block "$1" ITEMS.REP) <(echo "$expected"); fail "\"$1\" differs from the CLI's"; }
+}
+"$hawser" motion case.toml > cli_motion.txt 2>/dev/null || fail "hawser motion"
+same "WF MOTION" cli_motion.txt
+same "LF MOTION" cli_motion.txt
+same "WF + LF MOTION" cli_motion.txt
+"$hawser" motion case.toml --point 0,0,-20 > cli_point.txt 2>/dev/null || fail "hawser motion --point"
+same "SPECIFIC FORCE (m/s2), VARYING PART" cli_point.txt
+"$hawser" worst-environment case.toml > cli_worst.txt 2>/dev/null || fail "hawser worst-environment"
+same "MAXIMUM FORCE (worst combination of environment)" cli_worst.txt
+"$hawser" restoring case.toml --direction 0 --offsets 0:50:5 > cli_restoring.txt 2>/dev/null ||
+    fail "hawser restoring"
+same "RESTORING FORCE, OFFSET TOWARDS 0.0 DEG" cli_restoring.txt
+"$hawser" restoring case.toml --yaw 0:10:1 > cli_yaw.txt 2>/dev/null || fail "hawser restoring --yaw"
+same "RESTORING MOMENT, HEADING ROTATION" cli_yaw.txt
+"$hawser" transient case.toml --break 1 --dt 2 --duration 200 > cli_transient.txt 2>/dev/null ||
+    fail "hawser transient"
+same "TRANSIENT MOTION" cli_transient.txt
+"$hawser" characteristics mooring.mim --line 1 > cli_characteristic.txt 2>/dev/null ||
+    fail "hawser characteristics"
+same "LINE CHARACTERISTIC NO.  1" cli_characteristic.txt
+# STATIC FORCE FROM MOORING SYSTEM: each line's fairlead tension at the file's position is the
+# one `hawser line` prints (there with 2 decimals, here with 1: 0.05 kN is the rounding).
+"$hawser" line mooring.mim > cli_line.txt 2>/dev/null || fail "hawser line"
+awk '/Line number/ { n = $NF } /^ Line tension/ { print n, $(NF - 1) }' cli_line.txt > cli_tensions.txt
+block "LINE TENSIONS" ITEMS.REP | awk '$1 ~ /^[0-9]+$/ { print $1, $2 }' > menu_tensions.txt
+[ "$(wc -l < cli_tensions.txt)" -ge 12 ] || fail "no line tensions from hawser line"
+awk 'NR == FNR { t[$1] = $2; next }
+     { if (!($1 in t) || (t[$1] - $2 > 0.051 || $2 - t[$1] > 0.051)) bad = bad " " $1; seen++ }
+     END { if (bad != "" || seen < 12) { print "lines" bad; exit 1 } }' \
+    cli_tensions.txt menu_tensions.txt || fail "mooring force table: tensions differ from hawser line"
+# SET STATISTICAL PARAMETERS, duration 1 hour: the second WF table of the report file is the
+# WF motion of the case with that duration.
+{ cat case.toml; printf '\n[statistics]\nduration_h = 1.0\n'; } > case_1h.toml
+"$hawser" motion case_1h.toml --wf > cli_1h.txt 2>/dev/null || fail "hawser motion (1 h)"
+second_wf() {
+    awk 'index($0, "* WF MOTION *") == 2 { n++ } n == 2 && /^ *$/ { exit } n == 2' ITEMS.REP
+}
+[ "$(second_wf)" = "$(block "WF MOTION" cli_1h.txt)" ] || {
+    diff <(second_wf) <(block "WF MOTION" cli_1h.txt); fail "WF motion over 1 hour differs"; }
+[ "$(second_wf)" != "$(block "WF MOTION" cli_motion.txt)" ] ||
+    fail "the duration of 1 hour did not change the WF maxima"
+# Line 1 deleted and a fixed force of 500 kN north: the equilibrium of the CLI's.
+{ sed '/^\[constants\]/,$d' case.toml; printf '[fixed_force]\nforce_kN = [500.0, 0.0, 0.0]\n';
+  sed -n '/^\[constants\]/,$p' case.toml; } > case_fixed.toml
+"$hawser" equilibrium case_fixed.toml --broken 1 > cli_fixed.txt 2>/dev/null || fail "hawser equilibrium"
+position() { sed -n '/\* EQUILIBRIUM POSITION \*/,/^ *$/p' "$1" | grep -E 'X1|X2|[Hh]eading|[Oo]ffset'; }
+[ -n "$(position cli_fixed.txt)" ] || fail "no position in the CLI's equilibrium"
+[ "$(position screen.txt)" = "$(position cli_fixed.txt)" ] || {
+    diff <(position screen.txt) <(position cli_fixed.txt); fail "modified system: position differs"; }
+"$hawser" equilibrium case.toml > cli_intact.txt 2>/dev/null || fail "hawser equilibrium (intact)"
+[ "$(position screen.txt)" != "$(position cli_intact.txt)" ] ||
+    fail "the deleted line and the fixed force did not change the equilibrium"
+echo "menu items: motion, specific force, maximum force, restoring, mooring force, transient,"
+echo "characteristics and the modified system as the command line's"
