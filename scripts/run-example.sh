@@ -81,6 +81,29 @@ if [ -f "$example/case.toml" ]; then
     done
 fi
 
+# The menu program in batch (docs/user/mais.md): study.mac answers every prompt; its report
+# file STUDY.REP and the long-term simulation's RES.DAT and ID_RES.DAT are written under
+# OUT/mais. The three hindcast sea states of its LTS cycle give the RES.DAT of `hawser lts` on
+# the same records with the same picks, byte for byte.
+if [ -f "$example/study.mac" ]; then
+    mais="$out/mais"
+    rm -rf "$mais" && mkdir -p "$mais"
+    for f in study.mac study-cycle.mac mooring.mim vessel.mos hindcast.env case.toml; do
+        cp "$example/$f" "$mais/"
+    done
+    hawser_path=$(cd "$(dirname "$hawser")" && pwd)/$(basename "$hawser")
+    (cd "$mais" && echo "@DO study" | "$hawser_path" /BATCH=ON > screen.txt 2>&1) || {
+        tail -20 "$mais/screen.txt"; echo "run-example: the menu session failed"; exit 1; }
+    awk '!/^'"'"'/ && n < 3 { print; n++ }' "$mais/hindcast.env" > "$mais/three.env"
+    (cd "$mais" && "$hawser_path" lts case.toml three.env -q -o cli-RES.DAT --id cli-ID_RES.DAT \
+        --pick "TIME1 on ENVFIL;TIME2 on ENVFIL;TIME3 on ENVFIL;TIME4 on ENVFIL;HS on ENVFIL" \
+        --pick "TP on ENVFIL;X_pos Equilibrium;Y_pos Equilibrium;YAW      Equilibrium" \
+        --pick "Total environmental force,;Largest max total tension, kN" \
+        --pick "Line with largest max total tension" > cli-lts.txt)
+    cmp -s "$mais/RES.DAT" "$mais/cli-RES.DAT" || {
+        echo "run-example: the menu program's RES.DAT differs from hawser lts's"; exit 1; }
+fi
+
 # Every line at its initialised position: the manual's line data blocks, and JSON in SI.
 "$hawser" line "$mooring" > "$out/lines.txt"
 "$hawser" line "$mooring" --json > "$out/lines.json"
@@ -187,6 +210,14 @@ for study in hindcast scatter; do
         grep -E '^ Governing' "$out/$study-lts.txt"
     fi
 done
+
+# The menu program's long-term cycle.
+if [ -f "$out/mais/RES.DAT" ]; then
+    echo
+    echo "hawser (menu program, study.mac): $(wc -l < "$out/mais/STUDY.REP") report lines in mais/STUDY.REP;"
+    echo "RES.DAT of 3 hindcast sea states as hawser lts writes it:"
+    cat "$out/mais/RES.DAT"
+fi
 
 # Last of all, the design assessment's governing conditions and verdict.
 if [ -f "$out/assess.txt" ]; then
