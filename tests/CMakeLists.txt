@@ -198,6 +198,10 @@ add_test(NAME mais_menu_items
          COMMAND ${PROJECT_SOURCE_DIR}/tests/mais/menu_items.sh $<TARGET_FILE:hawser>
                  ${PROJECT_SOURCE_DIR}/examples/semi-400m ${CMAKE_CURRENT_BINARY_DIR}/mais-items-out)
 set_tests_properties(mais_menu_items PROPERTIES LABELS regression TIMEOUT 300)
+add_test(NAME mais_mutated_macros
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/mais/mutated_macros.sh $<TARGET_FILE:hawser>
+                 ${PROJECT_SOURCE_DIR}/examples/semi-400m ${CMAKE_CURRENT_BINARY_DIR}/mais-mutated-out)
+set_tests_properties(mais_mutated_macros PROPERTIES LABELS regression TIMEOUT 900)
 add_test(NAME mais_menu_tmux
          COMMAND ${PROJECT_SOURCE_DIR}/tests/mais/menu_tmux.sh $<TARGET_FILE:hawser>
                  ${PROJECT_SOURCE_DIR}/examples/semi-400m ${CMAKE_CURRENT_BINARY_DIR}/mais-tmux-out)

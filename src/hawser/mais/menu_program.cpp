@@ -10,6 +10,7 @@
 
 #include "hawser/analysis/environment.hpp"
 #include "hawser/analysis/lines.hpp"
+#include "hawser/analysis/lts_input.hpp"
 #include "hawser/analysis/statics.hpp"
 #include "hawser/analysis/tension.hpp"
 #include "hawser/core/error.hpp"
@@ -1189,6 +1190,11 @@ void MenuProgram::read_environment_file() {
         const auto path = resolve(name);
         if (!std::filesystem::is_regular_file(path)) {
             input_.application_error("*** File not found: " + name + " ***");
+            return;
+        }
+        if (analysis::is_scatter_diagram(path)) {
+            input_.application_error("*** A scatter diagram is read by hawser lts: " + name +
+                                     " ***");
             return;
         }
         try {
