@@ -147,6 +147,81 @@ TEST(LtsSeaState, TheValuesAreThoseOfTheAnalysesTheyComeFrom) {
     EXPECT_EQ(picks[4].si_unit, "rad");
 }
 
+TEST(LtsPicks, EveryItemIsInOnePickListOfTheMenus) {
+    const auto catalogue = pick_catalogue(lts_semi(), {.reference_point = false, .swell = true});
+    std::size_t listed = 0;
+    for (PickList list : {PickList::record,
+                          PickList::initialisation,
+                          PickList::equilibrium_position,
+                          PickList::equilibrium_forces,
+                          PickList::maximum_tension,
+                          PickList::minimum_tension,
+                          PickList::transient,
+                          PickList::vessel_motion,
+                          PickList::specific_force,
+                          PickList::mooring_force,
+                          PickList::thruster_force}) {
+        const auto items = pick_list(catalogue, list);
+        EXPECT_FALSE(items.empty()) << static_cast<int>(list);
+        listed += items.size();
+    }
+    EXPECT_EQ(listed, catalogue.size());
+    // The lists the manual's CYCLE.MAC answers (dialogue.md 6.3, 9.3): the position list ends
+    // before the forces, which start with the total.
+    const auto record = names_of(pick_list(catalogue, PickList::record));
+    EXPECT_EQ(record.front(), "TIME1 on ENVFIL");
+    EXPECT_EQ(record.back(), "SWELL DIR on ENVFIL");
+    const auto position = names_of(pick_list(catalogue, PickList::equilibrium_position));
+    EXPECT_EQ(position.front(), "X_pos Equilibrium");
+    EXPECT_TRUE(has(position, "YAW      Equilibrium"));
+    EXPECT_FALSE(has(position, "Total yaw moment, kNm"));
+    const auto forces = names_of(pick_list(catalogue, PickList::equilibrium_forces));
+    EXPECT_EQ(forces.front(), "Total environmental force,     kN");
+    EXPECT_TRUE(has(forces, "Wave drift moment yaw, kNm"));
+    const auto minimum = names_of(pick_list(catalogue, PickList::minimum_tension));
+    EXPECT_TRUE(has(minimum, "Min total tension, kN, line 12"));
+    EXPECT_TRUE(has(minimum, "Line with smallest min total tension"));
+    EXPECT_FALSE(has(minimum, "Max total tension, kN, line 12"));
+    EXPECT_TRUE(has(names_of(pick_list(catalogue, PickList::specific_force)),
+                    "Spec. force heave Max, m/s2"));
+}
+
+TEST(LtsPicks, TheMenusEvaluationIsTheSeaStatesOne) {
+    // The menus evaluate picks from the analyses they ran (evaluate_picks on a SeaStateAnalyses
+    // they fill), in the case of the record's sea state (Case::with_sea_state): the values of
+    // analyse_sea_state, to the last bit (the same solvers on the same inputs).
+    const Case& c = lts_semi();
+    const auto catalogue = pick_catalogue(c);
+    const std::vector<std::string> answers = {"TIME1 on ENVFIL",
+                                              "X_pos Equilibrium",
+                                              "Total environmental force,",
+                                              "Pretension, kN, line 2"};
+    const auto picks = select_picks(catalogue, answers);
+    const LtsRecord record = record_of(c, 3);
+    const auto out = analyse_sea_state(c, record, picks);
+    ASSERT_TRUE(out.ok()) << out.message;
+    const Case in_record = c.with_sea_state(record.sea_state);
+    const auto e = equilibrium(in_record);
+    ASSERT_TRUE(e.ok()) << e.message;
+    const auto initial = initial_mooring_force(in_record);
+    SeaStateAnalyses a;
+    a.record = &record;
+    a.dof = c.dof();
+    a.equilibrium = &e.equilibrium;
+    a.initial = &initial;
+    const auto values = evaluate_picks(picks, a);
+    ASSERT_EQ(values.size(), out.values.size());
+    for (std::size_t i = 0; i < values.size(); ++i)
+        EXPECT_EQ(values[i], out.values[i]) << picks[i].name;
+    // Without the analyses an item needs, its value is NaN.
+    SeaStateAnalyses record_only;
+    record_only.record = &record;
+    const auto partial = evaluate_picks(picks, record_only);
+    EXPECT_EQ(partial[0], out.values[0]);
+    EXPECT_TRUE(std::isnan(partial[1]));
+    EXPECT_TRUE(std::isnan(partial[3]));
+}
+
 TEST(LtsSeaState, AFailedSeaStateKeepsItsRecordAndItsReason) {
     const Case& c = lts_semi();
     const auto picks = select_picks(pick_catalogue(c), default_pick_names(c));

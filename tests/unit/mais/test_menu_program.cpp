@@ -119,5 +119,41 @@ TEST(MenuProgram, EndOfInputAndBatchErrors) {
     EXPECT_NE(batch.screen.str().find("*** File not found: missing.mim ***"), std::string::npos);
 }
 
+TEST(MenuProgram, LtsItemsWithoutDataAnswerAndWriteNothing) {
+    // LTS mode: SYSTEM READ has items 12 and 13. A missing environment file is the message; a
+    // WRITE RESPONSE FILE with nothing picked writes no file (D-154); 7 values per record are
+    // refused and asked again.
+    std::string input = "y\n3\n/\nn\nLTS\nNo data\n1\n";
+    input += "12\nNOSUCH.DAT\n";
+    input += "13\n/\n7\n5\n/\n0\n99\n";
+    ProgramSession session(input);
+    EXPECT_EQ(session.run(), exit_status::normal);
+    EXPECT_TRUE(session.state.lts);
+    const std::string screen = session.screen.str();
+    EXPECT_NE(screen.find("READ ENVIRONMENT FILE"), std::string::npos);
+    EXPECT_NE(screen.find("*** File not found: NOSUCH.DAT ***"), std::string::npos);
+    EXPECT_NE(screen.find("nothing written"), std::string::npos);
+    EXPECT_EQ(session.state.values_per_record, 5);
+    EXPECT_EQ(session.state.response_sets, 0);
+    EXPECT_FALSE(std::filesystem::exists(session.directory / "RES.DAT"));
+    EXPECT_EQ(session.state.environment_file, "NOSUCH.DAT");
+}
+
+TEST(MenuProgram, AnEnvironmentFileWithoutAMooringGivesItsRecordsAndTheirEnd) {
+    // Without a mooring file a record still becomes the environment; past the last record the
+    // end-of-file message (interactive: the session goes on).
+    ProgramSession session("y\n3\n/\nn\nLTS\nOne record\n1\n12\nONE.DAT\n0\n12\n/\n0\n99\n");
+    {
+        std::ofstream file(session.directory / "ONE.DAT");
+        file << "1 1 0 0 0 WA JO 6 10 / / / / 200 0\n";
+    }
+    EXPECT_EQ(session.run(), exit_status::normal);
+    const std::string screen = session.screen.str();
+    EXPECT_NE(screen.find("ENVIRONMENT RECORD 1 FROM ONE.DAT: T = 1 1 0 0 0"), std::string::npos)
+        << screen;
+    EXPECT_NE(screen.find("*** End of environment file ONE.DAT ***"), std::string::npos);
+    EXPECT_EQ(session.state.environment_record, 1);
+}
+
 } // namespace
 } // namespace hawser::mais
