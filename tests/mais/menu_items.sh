@@ -85,5 +85,22 @@ position() { sed -n '/\* EQUILIBRIUM POSITION \*/,/^ *$/p' "$1" | grep -E 'X1|X2
 "$hawser" equilibrium case.toml > cli_intact.txt 2>/dev/null || fail "hawser equilibrium (intact)"
 [ "$(position screen.txt)" != "$(position cli_intact.txt)" ] ||
     fail "the deleted line and the fixed force did not change the equilibrium"
+# LINE CHARACTERISTICS DATA, segment 1 of characteristic 1 750 m long (700 m in the file): the
+# initial line data of line 1 (the report file's second initialisation) are those of
+# `hawser line` on the mooring file with that length.
+awk '!done && $0 == "1 0 35 0 700.0 1 8497.3" { print "1 0 35 0 750.0 1 8497.3"; done = 1; next }
+     { print }' mooring.mim > longer.mim
+cmp -s mooring.mim longer.mim && fail "no segment record to lengthen in mooring.mim"
+"$hawser" line longer.mim --line 1 > cli_longer.txt 2>/dev/null || fail "hawser line (longer)"
+line1() { # line 1's block of the last initialisation in the report file (lines in file order)
+    awk -v last="$(grep -c '\* INITIAL LINE DATA \*' ITEMS.REP)" '
+        index($0, "* INITIAL LINE DATA *") == 2 { n++; next }
+        n == last && index($0, "* COMPUTATION OF LINE DATA") == 2 { c++ }
+        n == last && c == 1 { print }' ITEMS.REP
+}
+[ "$(line1 | sed '/^ *$/d')" = "$(sed '/^ *$/d' cli_longer.txt)" ] || {
+    diff <(line1 | sed '/^ *$/d') <(sed '/^ *$/d' cli_longer.txt); fail "longer segment: line 1 differs"; }
+grep -q "Horizontal distance to anchor .*1733.43" cli_longer.txt &&
+    fail "the longer segment changed nothing"
 echo "menu items: motion, specific force, maximum force, restoring, mooring force, transient,"
 echo "characteristics and the modified system as the command line's"

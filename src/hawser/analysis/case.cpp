@@ -82,6 +82,12 @@ Case Case::with_sea_state(env::SeaState sea_state) const {
     return Case(std::move(state));
 }
 
+Case Case::with_mooring(mooring::MooringSystem mooring) const {
+    io::LoadedCase parts = state_->parts;
+    parts.mooring = std::move(mooring);
+    return from_parts(std::move(parts));
+}
+
 const io::CaseFile& Case::file() const noexcept {
     return state_->parts.file;
 }

@@ -43,6 +43,10 @@ public:
     /// shared; file().environment is left as written. InputError (env::validate) for a sea state
     /// outside the models' domain.
     [[nodiscard]] Case with_sea_state(env::SeaState sea_state) const;
+    /// This case with the mooring system `mooring` (a modified copy of mooring(): the menu
+    /// program's MODIFY SYSTEM), the positioning system built again from it (its lines
+    /// initialised); the rest shared. Throws as from_parts.
+    [[nodiscard]] Case with_mooring(mooring::MooringSystem mooring) const;
 
     /// The case file as written (for a mooring file alone: its path, mooring, DOF 3, defaults).
     [[nodiscard]] const io::CaseFile& file() const noexcept;

@@ -46,8 +46,9 @@ constexpr double items_least_duration_h = 0.01;     ///< h (dialogue.md 5.5)
 constexpr double items_largest_duration_h = 100.0;
 constexpr double items_least_quantile = 0.001;
 constexpr double items_largest_quantile = 0.999;
-constexpr double items_max_force = 1.0e6; ///< kN or kNm: the largest fixed force asked
-constexpr int items_menu_terminate = 99;
+constexpr double items_max_force = 1.0e6;          ///< kN or kNm: the largest fixed force asked
+constexpr double items_least_segment_length = 0.1; ///< m
+constexpr double items_max_segment_length = 1.0e5; ///< m
 
 Menu items_menu(std::string title,
                 std::string label,
@@ -541,6 +542,46 @@ void MenuProgram::fixed_force_item() {
     p[2] = ask_real(
         input_, "Point of attack z (m)", p[2], -items_max_coordinate, items_max_coordinate);
     rebuild_case();
+}
+
+void MenuProgram::line_characteristics_item() {
+    if (!base_case_) {
+        input_.application_error(program_messages::no_mooring);
+        return;
+    }
+    const auto& characteristics = base_case_->mooring().characteristics;
+    int largest = 1;
+    for (const auto& ch : characteristics)
+        largest = std::max(largest, ch.number);
+    const int number = ask_integer(input_, "Line characteristic number", 1, 1, largest);
+    const auto found = std::find_if(characteristics.begin(),
+                                    characteristics.end(),
+                                    [number](const auto& ch) { return ch.number == number; });
+    if (found == characteristics.end() || found->segments.empty()) {
+        input_.application_error(
+            fmt::format("*** No line characteristic {} with segments ***", number));
+        return;
+    }
+    // The segments' lengths (decisions D-156); the lines that use the characteristic are
+    // initialised again when the case is rebuilt.
+    const auto previous = state_.segment_lengths;
+    for (std::size_t i = 0; i < found->segments.size(); ++i) {
+        const int segment = static_cast<int>(i + 1);
+        const double length = ask_real(input_,
+                                       fmt::format("Length of segment {} (m)", segment),
+                                       found->segments[i].length,
+                                       items_least_segment_length,
+                                       items_max_segment_length);
+        if (length != found->segments[i].length)
+            state_.segment_lengths.emplace_back(number, segment, length);
+    }
+    if (state_.segment_lengths.size() == previous.size()) return;
+    if (!rebuild_case()) {
+        state_.segment_lengths = previous;
+        rebuild_case();
+        return;
+    }
+    input_.print_line(fmt::format("Lines with line characteristic {} initialised again", number));
 }
 
 void MenuProgram::ata_item() {

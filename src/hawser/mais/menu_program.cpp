@@ -633,6 +633,17 @@ bool MenuProgram::rebuild_case() {
         auto made = state_.vessel_file.empty() && !options_set
                         ? analysis::Case::load(resolve(state_.mooring_file))
                         : analysis::Case::from_text(text, resolve("session.toml"));
+        if (!state_.segment_lengths.empty()) {
+            // LINE CHARACTERISTICS DATA: the lengths given, on the files' data (D-156).
+            auto modified = made.mooring();
+            for (const auto& [number, segment, length] : state_.segment_lengths)
+                for (auto& characteristic : modified.characteristics)
+                    if (characteristic.number == number &&
+                        segment <= static_cast<int>(characteristic.segments.size()))
+                        characteristic.segments[static_cast<std::size_t>(segment - 1)].length =
+                            length;
+            made = made.with_mooring(std::move(modified));
+        }
         base_case_ = std::make_unique<analysis::Case>(std::move(made));
     } catch (const InputError& e) {
         input_.application_error(e.describe());
@@ -678,6 +689,9 @@ void MenuProgram::modify_system_menu() {
             return;
         case 2:
             line_data_menu();
+            break;
+        case 3:
+            line_characteristics_item();
             break;
         case 7:
             ata_item();

@@ -13,6 +13,7 @@
 #include <memory>
 #include <string>
 #include <string_view>
+#include <tuple>
 #include <vector>
 
 #include "hawser/analysis/case.hpp"
@@ -79,6 +80,9 @@ struct SessionState {
     double quantile = 0.9;
     std::string lf_extremes = "non_gaussian";         ///< or "rayleigh"
     std::string wf_tension_extremes = "non_rayleigh"; ///< or "rayleigh"
+    /// LINE CHARACTERISTICS DATA: segment lengths given, {characteristic, segment from the
+    /// anchor (1-based), unstretched length [m]}, applied to the files' data in this order.
+    std::vector<std::tuple<int, int, double>> segment_lengths;
     /// FIXED FORCE: global force [kN], vessel-axes moment [kNm], point of attack [m].
     std::array<double, 3> fixed_force{}, fixed_moment{}, fixed_point{};
 };
@@ -147,6 +151,7 @@ private:
     void fixed_force_item();
     void ata_item();
     void line_data_menu();
+    void line_characteristics_item();
     /// The response point prompts of VESSEL MOTION (O, P, D or F) into `options`.
     void ask_response_point(response::MotionOptions& options);
     /// The positioning system the analyses run on: the removed lines broken, the ATA.
