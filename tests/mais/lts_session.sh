@@ -48,6 +48,12 @@ CASE
     --pick "Total yaw moment, kNm" > cli.txt 2>&1 || { cat cli.txt; fail "hawser lts"; }
 cmp RES.DAT cli/RES.DAT || { diff RES.DAT cli/RES.DAT; fail "RES.DAT differs from hawser lts's"; }
 cmp ID_RES.DAT cli/ID_RES.DAT || fail "ID_RES.DAT differs from hawser lts's"
+# S-17: the default of `Values per record (5,10 or 100)` (10): 2 lines of 8 values.
+mkdir -p s17 && cp mooring.mim vessel.mos MAIN.MAC ENV.DAT s17/ || fail "cp s17"
+sed "s|^5                   ' Values per record|/                   ' Values per record|" CYCLE.MAC > s17/CYCLE.MAC
+grep -q "^/ .*Values per record" s17/CYCLE.MAC || fail "S-17: no values-per-record line to change"
+(cd s17 && printf '@DO MAIN\n99\n' | "$hawser" /BATCH=ON > screen.txt 2>&1) || fail "S-17 session"
+[ "$(awk '{ print NF }' s17/RES.DAT | tr '\n' ' ')" = "8 8 " ] || { cat s17/RES.DAT; fail "S-17: not 2 lines of 8"; }
 # Past the last record: the application error of LE-8, in batch status 1.
 printf '@DO MAIN\n@DO CYCLE\n' | "$hawser" /BATCH=ON > past.txt 2>&1
 status=$?

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The menu items that call the analyses of `hawser motion`, `worst-environment`, `restoring`,
-# `transient`, `characteristics` and `line` (semi400_items.mac, in batch on the shipped example):
+# `move`, `transient`, `characteristics` and `line` (semi400_items.mac, in batch on the shipped example):
 # each table in the report file is the command line's table, line for line; then the MODIFY
 # SYSTEM items: a duration of one hour (the WF motion of a case with [statistics] duration_h = 1),
 # line 1 deleted and a fixed force of 500 kN (the equilibrium of `hawser equilibrium --broken 1`
@@ -47,6 +47,9 @@ same "MAXIMUM FORCE (worst combination of environment)" cli_worst.txt
 same "RESTORING FORCE, OFFSET TOWARDS 0.0 DEG" cli_restoring.txt
 "$hawser" restoring case.toml --yaw 0:10:1 > cli_yaw.txt 2>/dev/null || fail "hawser restoring --yaw"
 same "RESTORING MOMENT, HEADING ROTATION" cli_yaw.txt
+"$hawser" move case.toml --to 17.5,-8,20 > cli_move.txt 2>/dev/null || fail "hawser move"
+same "VESSEL MOVED" cli_move.txt
+same "LINE TENSIONS AFTER MOVE" cli_move.txt
 "$hawser" transient case.toml --break 1 --dt 2 --duration 200 > cli_transient.txt 2>/dev/null ||
     fail "hawser transient"
 same "TRANSIENT MOTION" cli_transient.txt
@@ -102,5 +105,5 @@ line1() { # line 1's block of the last initialisation in the report file (lines 
     diff <(line1 | sed '/^ *$/d') <(sed '/^ *$/d' cli_longer.txt); fail "longer segment: line 1 differs"; }
 grep -q "Horizontal distance to anchor .*1733.43" cli_longer.txt &&
     fail "the longer segment changed nothing"
-echo "menu items: motion, specific force, maximum force, restoring, mooring force, transient,"
+echo "menu items: motion, specific force, maximum force, restoring, mooring force, move, transient,"
 echo "characteristics and the modified system as the command line's"

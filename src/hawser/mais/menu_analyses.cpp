@@ -16,6 +16,7 @@
 #include "hawser/analysis/statics.hpp"
 #include "hawser/analysis/worst_environment.hpp"
 #include "hawser/core/error.hpp"
+#include "hawser/core/solve_status.hpp"
 #include "hawser/core/units.hpp"
 #include "hawser/mais/menu_program.hpp"
 #include "hawser/mais/prompts.hpp"
@@ -23,6 +24,7 @@
 #include "hawser/report/equilibrium_report.hpp"
 #include "hawser/report/line_report.hpp"
 #include "hawser/report/motion_report.hpp"
+#include "hawser/report/move_report.hpp"
 #include "hawser/report/positioning_report.hpp"
 #include "hawser/report/transient_report.hpp"
 
@@ -352,6 +354,55 @@ void MenuProgram::restoring_item() {
     result_to_file((force ? report::restoring_report(r.direction, r.points)
                           : report::yaw_restoring_report(r.points)) +
                    failures);
+}
+
+void MenuProgram::move_item() {
+    const analysis::Case* c = current_case();
+    if (c == nullptr) {
+        if (!base_case_) input_.application_error(program_messages::no_mooring);
+        return;
+    }
+    Vec6 pose = Vec6::Zero();
+    try {
+        pose = analysis::initial_mooring_force(*c, system_variant()).pose;
+    } catch (const std::exception& e) {
+        input_.application_error(std::string("*** ") + e.what() + " ***");
+        return;
+    }
+    // A winch move is 3-DOF only (dialogue.md 5.9 item 4): the question is asked in 3-DOF.
+    const bool winches =
+        c->dof().six()
+            ? false
+            : ask_choice(input_,
+                         {"Move by winches or with winches locked (W or L)", {"W", "L"}, 1}) == 0;
+    analysis::MoveRequest request;
+    request.system = system_variant();
+    request.planar_target = true;
+    request.how = winches ? analysis::MoveHow::winches_running : analysis::MoveHow::winches_locked;
+    request.target = pose;
+    request.target[0] = ask_real(
+        input_, "New position X1, north (m)", pose[0], -items_max_coordinate, items_max_coordinate);
+    request.target[1] = ask_real(
+        input_, "New position X2, east (m)", pose[1], -items_max_coordinate, items_max_coordinate);
+    request.target[5] = units::from_degrees(ask_real(input_,
+                                                     "New heading (deg)",
+                                                     units::to_degrees(pose[5]),
+                                                     -items_max_direction,
+                                                     items_max_direction));
+    analysis::MoveAnalysis r;
+    try {
+        r = analysis::move(*c, request);
+    } catch (const std::exception& e) {
+        input_.application_error(std::string("*** ") + e.what() + " ***");
+        return;
+    }
+    if (r.move.status == SolveStatus::invalid_input) {
+        input_.application_error("*** " + r.move.message + " ***");
+        return;
+    }
+    result_to_file(report::move_report(r.move, r.dof, r.equilibrium));
+    // The session's vessel stays at the mooring file's position (decisions D-134).
+    if (!r.move.ok()) input_.application_error("*** " + r.move.message + " ***");
 }
 
 void MenuProgram::mooring_force_item() {

@@ -444,6 +444,9 @@ MenuProgram::MainMenu MenuProgram::mooring_menu(bool& terminate) {
         case 3:
             external_forces_item();
             break;
+        case 4:
+            move_item();
+            break;
         case 5:
             equilibrium_item();
             break;

@@ -144,6 +144,7 @@ private:
     void specific_force_item();
     void maximum_force_item();
     void restoring_item();
+    void move_item();
     void mooring_force_item();
     void transient_item();
     void characteristics_item();
