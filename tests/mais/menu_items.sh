@@ -95,15 +95,23 @@ awk '!done && $0 == "1 0 35 0 700.0 1 8497.3" { print "1 0 35 0 750.0 1 8497.3";
      { print }' mooring.mim > longer.mim
 cmp -s mooring.mim longer.mim && fail "no segment record to lengthen in mooring.mim"
 "$hawser" line longer.mim --line 1 > cli_longer.txt 2>/dev/null || fail "hawser line (longer)"
-line1() { # line 1's block of the last initialisation in the report file (lines in file order)
-    awk -v last="$(grep -c '\* INITIAL LINE DATA \*' ITEMS.REP)" '
-        index($0, "* INITIAL LINE DATA *") == 2 { n++; next }
-        n == last && index($0, "* COMPUTATION OF LINE DATA") == 2 { c++ }
-        n == last && c == 1 { print }' ITEMS.REP
+initial() { # initialisation $1 written to the report file: every line's data block
+    awk -v wanted="$1" 'index($0, "* INITIAL LINE DATA *") == 2 { n++; next } n == wanted' ITEMS.REP |
+        sed '/^ *$/d'
 }
-[ "$(line1 | sed '/^ *$/d')" = "$(sed '/^ *$/d' cli_longer.txt)" ] || {
-    diff <(line1 | sed '/^ *$/d') <(sed '/^ *$/d' cli_longer.txt); fail "longer segment: line 1 differs"; }
+"$hawser" line longer.mim > cli_longer_all.txt 2>/dev/null || fail "hawser line (longer, all)"
+[ "$(initial 1)" = "$(sed '/^ *$/d' cli_longer_all.txt)" ] || {
+    diff <(initial 1) <(sed '/^ *$/d' cli_longer_all.txt); fail "longer segment: the lines differ"; }
 grep -q "Horizontal distance to anchor .*1733.43" cli_longer.txt &&
     fail "the longer segment changed nothing"
+# RESET VESSEL POSITION to X1 = 20 m (12.5 m in the file): the next initialisation is that of
+# `hawser line` on the file with that position (and the longer segment).
+awk '!done && $0 == "12.5 -8.0 0.0 20.0" { print "20.0 -8.0 0.0 20.0"; done = 1; next } { print }' \
+    longer.mim > moved.mim
+cmp -s longer.mim moved.mim && fail "no vessel position record in mooring.mim"
+"$hawser" line moved.mim > cli_moved.txt 2>/dev/null || fail "hawser line (moved)"
+[ "$(initial 2)" = "$(sed '/^ *$/d' cli_moved.txt)" ] || {
+    diff <(initial 2) <(sed '/^ *$/d' cli_moved.txt); fail "moved vessel: the lines differ"; }
+cmp -s cli_moved.txt cli_longer_all.txt && fail "the new vessel position changed nothing"
 echo "menu items: motion, specific force, maximum force, restoring, mooring force, move, transient,"
 echo "characteristics and the modified system as the command line's"

@@ -4,6 +4,7 @@
 // list of its result. No physics here.
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <exception>
 #include <string>
@@ -633,6 +634,39 @@ void MenuProgram::line_characteristics_item() {
         return;
     }
     input_.print_line(fmt::format("Lines with line characteristic {} initialised again", number));
+}
+
+void MenuProgram::reset_position_item() {
+    if (!base_case_) {
+        input_.application_error(program_messages::no_mooring);
+        return;
+    }
+    const auto& vessel = base_case_->mooring().vessel;
+    std::array<double, 3> position{};
+    if (vessel) position = {vessel->x1, vessel->x2, units::to_degrees(vessel->heading)};
+    const auto previous = state_;
+    state_.vessel_position[0] = ask_real(input_,
+                                         "Vessel position X1, north (m)",
+                                         position[0],
+                                         -items_max_coordinate,
+                                         items_max_coordinate);
+    state_.vessel_position[1] = ask_real(input_,
+                                         "Vessel position X2, east (m)",
+                                         position[1],
+                                         -items_max_coordinate,
+                                         items_max_coordinate);
+    state_.vessel_position[2] = ask_real(
+        input_, "Vessel heading (deg)", position[2], -items_max_direction, items_max_direction);
+    if (state_.vessel_position == position) {
+        state_ = previous;
+        return;
+    }
+    state_.position_set = true;
+    // Every line initialised again at the new position by its INILIN (dialogue.md 5.4 item 11).
+    if (!rebuild_case()) {
+        state_ = previous;
+        rebuild_case();
+    }
 }
 
 void MenuProgram::ata_item() {

@@ -636,9 +636,15 @@ bool MenuProgram::rebuild_case() {
         auto made = state_.vessel_file.empty() && !options_set
                         ? analysis::Case::load(resolve(state_.mooring_file))
                         : analysis::Case::from_text(text, resolve("session.toml"));
-        if (!state_.segment_lengths.empty()) {
-            // LINE CHARACTERISTICS DATA: the lengths given, on the files' data (D-156).
+        if (!state_.segment_lengths.empty() || state_.position_set) {
+            // LINE CHARACTERISTICS DATA and RESET VESSEL POSITION on the files' data (D-156).
             auto modified = made.mooring();
+            if (state_.position_set) {
+                if (!modified.vessel) modified.vessel.emplace();
+                modified.vessel->x1 = state_.vessel_position[0];
+                modified.vessel->x2 = state_.vessel_position[1];
+                modified.vessel->heading = units::from_degrees(state_.vessel_position[2]);
+            }
             for (const auto& [number, segment, length] : state_.segment_lengths)
                 for (auto& characteristic : modified.characteristics)
                     if (characteristic.number == number &&
@@ -701,6 +707,9 @@ void MenuProgram::modify_system_menu() {
             break;
         case 9:
             statistics_menu();
+            break;
+        case 11:
+            reset_position_item();
             break;
         case 12:
             fixed_force_item();

@@ -83,6 +83,9 @@ struct SessionState {
     /// LINE CHARACTERISTICS DATA: segment lengths given, {characteristic, segment from the
     /// anchor (1-based), unstretched length [m]}, applied to the files' data in this order.
     std::vector<std::tuple<int, int, double>> segment_lengths;
+    /// RESET VESSEL POSITION: X1, X2 [m] and heading [deg] given (the files' position when not).
+    bool position_set = false;
+    std::array<double, 3> vessel_position{};
     /// FIXED FORCE: global force [kN], vessel-axes moment [kNm], point of attack [m].
     std::array<double, 3> fixed_force{}, fixed_moment{}, fixed_point{};
 };
@@ -153,6 +156,7 @@ private:
     void ata_item();
     void line_data_menu();
     void line_characteristics_item();
+    void reset_position_item();
     /// The response point prompts of VESSEL MOTION (O, P, D or F) into `options`.
     void ask_response_point(response::MotionOptions& options);
     /// The positioning system the analyses run on: the removed lines broken, the ATA.
