@@ -77,14 +77,26 @@ second_wf() {
     diff <(second_wf) <(block "WF MOTION" cli_1h.txt); fail "WF motion over 1 hour differs"; }
 [ "$(second_wf)" != "$(block "WF MOTION" cli_motion.txt)" ] ||
     fail "the duration of 1 hour did not change the WF maxima"
-# Line 1 deleted and a fixed force of 500 kN north: the equilibrium of the CLI's.
+# Line 1 deleted, a fixed force of 500 kN north and a reference point: the equilibrium of the
+# CLI's.
 { sed '/^\[constants\]/,$d' case.toml; printf '[fixed_force]\nforce_kN = [500.0, 0.0, 0.0]\n';
   sed -n '/^\[constants\]/,$p' case.toml; } > case_fixed.toml
-"$hawser" equilibrium case_fixed.toml --broken 1 > cli_fixed.txt 2>/dev/null || fail "hawser equilibrium"
+"$hawser" equilibrium case_fixed.toml --broken 1 --reference-point 10,20,0 > cli_fixed.txt 2>/dev/null ||
+    fail "hawser equilibrium"
 position() { sed -n '/\* EQUILIBRIUM POSITION \*/,/^ *$/p' "$1" | grep -E 'X1|X2|[Hh]eading|[Oo]ffset'; }
 [ -n "$(position cli_fixed.txt)" ] || fail "no position in the CLI's equilibrium"
 [ "$(position screen.txt)" = "$(position cli_fixed.txt)" ] || {
     diff <(position screen.txt) <(position cli_fixed.txt); fail "modified system: position differs"; }
+# DEFINE REFERENCE POINT (10, 20, 0): its block after the position, as the CLI's.
+refpoint() { # the block's lines: the title, its dashes, then the "... :" lines
+    awk 'index($0, "* REFERENCE POINT *") == 2 { on = 1; next }
+         on && /^ -+$/ { next }
+         on && /\.\.\. :/ { print; next }
+         on { exit }' "$1"
+}
+[ -n "$(refpoint cli_fixed.txt)" ] || fail "no reference point in the CLI's equilibrium"
+[ "$(refpoint screen.txt)" = "$(refpoint cli_fixed.txt)" ] || {
+    diff <(refpoint screen.txt) <(refpoint cli_fixed.txt); fail "reference point differs"; }
 "$hawser" equilibrium case.toml > cli_intact.txt 2>/dev/null || fail "hawser equilibrium (intact)"
 [ "$(position screen.txt)" != "$(position cli_intact.txt)" ] ||
     fail "the deleted line and the fixed force did not change the equilibrium"

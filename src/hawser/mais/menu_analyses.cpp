@@ -669,6 +669,16 @@ void MenuProgram::reset_position_item() {
     }
 }
 
+void MenuProgram::reference_point_item() {
+    auto& p = state_.reference_point;
+    p[0] = ask_real(
+        input_, "Reference point x (m)", p[0], -items_max_coordinate, items_max_coordinate);
+    p[1] = ask_real(
+        input_, "Reference point y (m)", p[1], -items_max_coordinate, items_max_coordinate);
+    p[2] = ask_real(
+        input_, "Reference point z (m)", p[2], -items_max_coordinate, items_max_coordinate);
+}
+
 void MenuProgram::ata_item() {
     state_.ata = ask_yes_no(input_, "ATA system on ?", state_.ata);
 }

@@ -708,6 +708,9 @@ void MenuProgram::modify_system_menu() {
         case 9:
             statistics_menu();
             break;
+        case 10:
+            reference_point_item();
+            break;
         case 11:
             reset_position_item();
             break;
@@ -984,13 +987,18 @@ void MenuProgram::equilibrium_item() {
     try {
         analysis::EquilibriumRequest request;
         request.system = system_variant();
+        const auto& p = state_.reference_point;
+        if (p[0] != 0.0 || p[1] != 0.0 || p[2] != 0.0)
+            request.reference_point = Vec3(p[0], p[1], p[2]);
         r = analysis::equilibrium(*c, request);
     } catch (const InputError& e) {
         input_.application_error(e.describe());
         return;
     }
     const auto& e = r.equilibrium;
-    const std::string position = report::equilibrium_position_block(e, r.dof);
+    std::string position = report::equilibrium_position_block(e, r.dof);
+    if (r.reference_point)
+        position += "\n" + report::reference_point_block(*r.reference_point, r.dof);
     input_.print(position);
     if (!r.ok()) {
         input_.application_error(program_messages::equilibrium_not_found);
@@ -1336,11 +1344,13 @@ void MenuProgram::write_response_file() {
 void MenuProgram::pick(analysis::PickList list,
                        const std::function<void(analysis::SeaStateAnalyses&)>& fill) {
     if (!state_.lts) return;
+    const auto& p = state_.reference_point;
+    const bool has_reference_point = p[0] != 0.0 || p[1] != 0.0 || p[2] != 0.0;
     std::vector<analysis::PickItem> items;
     if (base_case_ && (list != analysis::PickList::record || record_))
         items = analysis::pick_list(
-            analysis::pick_catalogue(*base_case_,
-                                     {.reference_point = false, .swell = record_swell_}),
+            analysis::pick_catalogue(
+                *base_case_, {.reference_point = has_reference_point, .swell = record_swell_}),
             list);
     std::vector<std::string> names;
     names.reserve(items.size());
@@ -1351,7 +1361,10 @@ void MenuProgram::pick(analysis::PickList list,
     analysis::SeaStateAnalyses a;
     a.record = record_.get();
     a.dof = base_case_->dof();
-    a.reference_point = analysis::default_reference_point(*base_case_);
+    if (has_reference_point)
+        a.reference_point = Vec3(p[0], p[1], p[2]);
+    else
+        a.reference_point = analysis::default_reference_point(*base_case_);
     if (fill) fill(a);
     for (const std::size_t i : chosen)
         picked_.push_back({items[i], items[i].value(a)});

@@ -83,6 +83,8 @@ struct SessionState {
     /// LINE CHARACTERISTICS DATA: segment lengths given, {characteristic, segment from the
     /// anchor (1-based), unstretched length [m]}, applied to the files' data in this order.
     std::vector<std::tuple<int, int, double>> segment_lengths;
+    /// DEFINE REFERENCE POINT: vessel axes [m]; all zero = none (the ATA's when it has one).
+    std::array<double, 3> reference_point{};
     /// RESET VESSEL POSITION: X1, X2 [m] and heading [deg] given (the files' position when not).
     bool position_set = false;
     std::array<double, 3> vessel_position{};
@@ -157,6 +159,7 @@ private:
     void line_data_menu();
     void line_characteristics_item();
     void reset_position_item();
+    void reference_point_item();
     /// The response point prompts of VESSEL MOTION (O, P, D or F) into `options`.
     void ask_response_point(response::MotionOptions& options);
     /// The positioning system the analyses run on: the removed lines broken, the ATA.
