@@ -27,6 +27,9 @@ find_package(Boost 1.74 REQUIRED)
 find_package(tomlplusplus 3 REQUIRED)
 find_package(TBB REQUIRED)
 find_package(SQLite3 REQUIRED) # the result store of a long-term simulation
+# COIN-OR Clp: the linear programmes of the tension optimisation (mooring/optimisation.cpp).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CLP REQUIRED IMPORTED_TARGET clp)
 # `hawser lts` over the ranks of an MPI job (clusters): on when MPI is found, so every build that
 # can have it does; only the MPI runner's source and the executables that link it see MPI.
 # (FindMPI's C component needs the C language, for its test program only.)
@@ -79,7 +82,10 @@ target_link_libraries(hawser_core
                              # Public: its debug definitions must reach the sources that reuse
                              # the library's precompiled header.
                              TBB::tbb
-                      PRIVATE hawser_warnings SQLite::SQLite3)
+                      PRIVATE hawser_warnings SQLite::SQLite3 PkgConfig::CLP)
+# Only the optimisation's source sees Clp's headers (and their macros): it is compiled alone.
+set_source_files_properties(${PROJECT_SOURCE_DIR}/src/hawser/mooring/optimisation.cpp
+                            PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 hawser_precompile_headers(hawser_core PRIVATE ${hawser_pch_library})
 hawser_unity_build(hawser_core)
 

@@ -13,6 +13,7 @@ packages=(
     libboost-dev       # Boost.Math (root bracketing, special functions)
     libtbb-dev         # oneTBB: the lines of a system, the sea states of a study in parallel
     libsqlite3-dev     # the result store of a long-term simulation (resumable after a stop)
+    coinor-libclp-dev  # COIN-OR Clp: the linear programmes of the tension optimisation
     libopenmpi-dev openmpi-bin # `hawser lts` over the ranks of an MPI job (clusters)
     libedit-dev        # line editing and history at the MAIS terminal (BSD licence)
     libgtest-dev libgmock-dev

@@ -38,6 +38,15 @@ if [ -f "$example/case.toml" ]; then
         > "$out/move-winches.txt"
     "$hawser" move "$example/case.toml" --from-equilibrium --by 10,0,0 --winches --equilibrium \
         --json > "$out/move-winches.json"
+    # The optimum line tensions at the storm equilibrium (manual 3.7.8): the largest horizontal
+    # tension as small as possible with an assumed dynamic offset of 10 m downwind (the weather
+    # comes from the south), the winch runs and the equilibrium of the winched system; and the
+    # least-squares spread of lines and manual thrusters about their present forces (3.7.9).
+    "$hawser" optimise "$example/case.toml" > "$out/optimise.txt"
+    "$hawser" optimise "$example/case.toml" --offset 10,0 > "$out/optimise-offset.txt"
+    "$hawser" optimise "$example/case.toml" --offset 10,0 --json > "$out/optimise-offset.json"
+    "$hawser" optimise "$example/case.toml" --method least-squares > "$out/optimise-ls.txt"
+    "$hawser" optimise "$example/case.toml" --method least-squares --json > "$out/optimise-ls.json"
     "$hawser" restoring "$example/case.toml" --yaw=-10:10:2 > "$out/restoring-yaw.txt"
     "$hawser" restoring "$example/case.toml" --yaw=-10:10:2 --csv > "$out/restoring-yaw.csv"
     # The vessel's WF and LF motion statistics about the storm equilibrium, with the LF model

@@ -55,5 +55,10 @@ Runner add_convert_command(CLI::App& app);
 /// --reset] [--from-equilibrium] [--broken N,...] [--equilibrium] [--write-mooring OUT.mim]
 /// [--json] [--ata-off]`
 Runner add_move_command(CLI::App& app);
+/// `hawser optimise case.toml [--method minimax|least-squares] [--offset DX,DY] [--fixed N,...]
+/// [--min-tension KN] [--max-tension KN] [--weight C] [--no-thrusters] [--at-file-position]
+/// [--json] [--ata-off] [--broken N,...]` (exit 1 when no set of tensions holds the vessel or an
+/// equilibrium fails, 2 for a problem the method cannot take)
+Runner add_optimise_command(CLI::App& app);
 
 } // namespace hawser::cli

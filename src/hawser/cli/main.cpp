@@ -83,6 +83,7 @@ int main(int argc, char** argv) {
     const auto run_motion = hawser::cli::add_motion_command(app);
     const auto run_convert = hawser::cli::add_convert_command(app);
     const auto run_move = hawser::cli::add_move_command(app);
+    const auto run_optimise = hawser::cli::add_optimise_command(app);
     const auto run_tension = hawser::cli::add_tension_command(app);
     const auto run_assess = hawser::cli::add_assess_command(app);
     const auto run_worst = hawser::cli::add_worst_environment_command(app);
@@ -107,6 +108,7 @@ int main(int argc, char** argv) {
         if (app.got_subcommand("motion")) return run_motion();
         if (app.got_subcommand("convert")) return run_convert();
         if (app.got_subcommand("move")) return run_move();
+        if (app.got_subcommand("optimise")) return run_optimise();
         if (app.got_subcommand("tension")) return run_tension();
         if (app.got_subcommand("assess")) return run_assess();
         if (app.got_subcommand("worst-environment")) return run_worst();

@@ -1,0 +1,309 @@
+#include "hawser/analysis/optimise.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "hawser/analysis/statics.hpp"
+#include "hawser/core/units.hpp"
+#include "hawser/mooring/moves.hpp"
+
+namespace hawser::analysis {
+
+namespace {
+
+/// The planar triple (surge, sway, yaw) of a 6-vector.
+Vec3 optimise_planar(const Vec6& v) {
+    return {v[component::surge], v[component::sway], v[component::yaw]};
+}
+
+/// The planar column of a unit force along `u` (vessel axes) at `p` (vessel axes).
+Vec3 optimise_column(const Vec2& u, const Vec2& p) {
+    return {u.x(), u.y(), p.x() * u.y() - p.y() * u.x()};
+}
+
+void optimise_fail(OptimiseAnalysis& r, SolveStatus status, const std::string& message) {
+    r.status = status;
+    r.message = message;
+}
+
+/// The least-squares elements: the free lines, then the manual thrusters (a fixed one along its
+/// direction, an azimuth one as two components); `thruster_of` maps elements to thrusters.
+std::vector<mooring::LeastSquaresElement>
+least_squares_elements(const std::vector<mooring::OptimisedLine>& lines,
+                       const mooring::PositioningSystem& system,
+                       const OptimiseRequest& request,
+                       std::vector<int>& thruster_of,
+                       std::vector<std::string>& warnings) {
+    std::vector<mooring::LeastSquaresElement> out;
+    for (std::size_t i = 0; i < lines.size(); ++i) {
+        const mooring::OptimisedLine& o = lines[i];
+        if (!o.free || !o.characteristic.ok()) continue;
+        mooring::LeastSquaresElement e;
+        e.number = o.number;
+        e.column = o.column;
+        e.initial = o.initial;
+        e.bias = o.initial;
+        const double strength = system.lines[i].breaking_strength;
+        e.reference = strength > 0.0 ? strength / request.solver.least_squares_strength_divisor
+                                     : o.upper / request.solver.least_squares_strength_divisor;
+        e.weight_factor = request.weight_factor;
+        e.lower = o.lower;
+        e.upper = o.upper;
+        out.push_back(e);
+        thruster_of.push_back(-1);
+    }
+    if (!request.include_thrusters || !system.thrusters) return out;
+    const mooring::ManualThrust manual = mooring::manual_thrust(*system.thrusters);
+    for (std::size_t k = 0; k < manual.thrusters.size(); ++k) {
+        const mooring::ThrusterOutput& t = manual.thrusters[k];
+        const auto& data =
+            *std::find_if(system.thrusters->thrusters.begin(),
+                          system.thrusters->thrusters.end(),
+                          [&](const mooring::Thruster& x) { return x.number == t.number; });
+        if (!(data.capacity > 0.0)) {
+            warnings.push_back(fmt::format("thruster {}: no capacity, left out", t.number));
+            continue;
+        }
+        const auto add = [&](const Vec2& u) {
+            mooring::LeastSquaresElement e;
+            e.number = t.number;
+            e.thruster = true;
+            e.column = optimise_column(u, t.position);
+            e.initial = t.force_vector.dot(u);
+            e.bias = 0.0; // thrusters have no bias (2.6.2.2)
+            e.reference = data.capacity;
+            e.weight_factor = request.weight_factor;
+            e.lower = -data.capacity;
+            e.upper = data.capacity;
+            out.push_back(e);
+            thruster_of.push_back(static_cast<int>(k));
+        };
+        if (data.kind == mooring::ThrusterKind::azimuth) {
+            add(Vec2::UnitX());
+            add(Vec2::UnitY());
+        } else {
+            add(Vec2(std::cos(data.direction), std::sin(data.direction)));
+        }
+    }
+    return out;
+}
+
+} // namespace
+
+std::string_view to_string(OptimiseMethod method) noexcept {
+    return method == OptimiseMethod::minimax ? "minimax" : "least-squares";
+}
+
+OptimiseAnalysis
+optimise(const Case& c, const mooring::SeaStateLoads& loads, const OptimiseRequest& request) {
+    const SystemRef system(c, request.system);
+    OptimiseAnalysis r;
+    r.dof = system->dof;
+    r.method = request.method;
+    r.offset = request.offset;
+    if (system->dof.six()) {
+        optimise_fail(r,
+                      SolveStatus::invalid_input,
+                      "the tension optimisation is a 3-DOF operation (winching as moving the "
+                      "anchor, manual 2.6.1.5): use the case with dof = 3");
+        return r;
+    }
+    if (!request.offset.allFinite()) {
+        optimise_fail(r, SolveStatus::invalid_input, "the dynamic offset is not finite");
+        return r;
+    }
+    if (request.method == OptimiseMethod::least_squares && request.offset != Vec2::Zero()) {
+        optimise_fail(r,
+                      SolveStatus::invalid_input,
+                      "a dynamic offset applies to the minimax method only (manual 2.6.2.1)");
+        return r;
+    }
+    if (!(request.weight_factor > 0.0) || !std::isfinite(request.weight_factor)) {
+        optimise_fail(r, SolveStatus::invalid_input, "the weight parameter c must be positive");
+        return r;
+    }
+    const auto& positioning = system->positioning;
+    Vec6 pose = system->initial_pose;
+    std::vector<mooring::LineState> placed = system->lines;
+    if (request.at_equilibrium) {
+        r.start = mooring::find_equilibrium(*system, loads);
+        if (!r.start->ok()) {
+            take_equilibrium_failure(r, *r.start);
+            return r;
+        }
+        pose = r.start->solution.pose;
+        placed = mooring::place_lines(system->lines, pose, positioning);
+    }
+    r.pose = pose;
+    mooring::PositioningSystem at_pose = *system;
+    at_pose.lines = placed;
+    const mooring::StaticForces forces = mooring::static_forces(at_pose, loads, pose);
+    r.warnings = forces.environment.warnings;
+    if (!forces.ok) {
+        optimise_fail(r, SolveStatus::numerical_failure, forces.message);
+        return r;
+    }
+    const std::vector<mooring::OptimisedLine> lines = mooring::optimisation_lines(
+        placed, pose, request.offset, request.limits, request.solver, positioning);
+    for (const auto& o : lines)
+        if (o.free && !o.characteristic.ok()) {
+            optimise_fail(r, SolveStatus::numerical_failure, o.characteristic.message);
+            return r;
+        }
+    if (std::none_of(lines.begin(), lines.end(), [](const auto& o) { return o.free; })) {
+        optimise_fail(r,
+                      SolveStatus::invalid_input,
+                      "no line may be winched: every line is broken, fixed (--fixed) or has "
+                      "IWIRUN = 0 in the mooring file");
+        return r;
+    }
+    // What the lines must give: minus every other planar force at the position.
+    r.required = optimise_planar(forces.mooring.force - forces.total);
+
+    std::vector<double> targets(lines.size(), 0.0);
+    for (std::size_t i = 0; i < lines.size(); ++i)
+        targets[i] = lines[i].initial;
+    mooring::PositioningSystem winched = at_pose;
+    std::vector<int> thruster_of;
+    std::vector<mooring::LeastSquaresElement> elements;
+    if (request.method == OptimiseMethod::minimax) {
+        const mooring::MinimaxProblem problem = mooring::minimax_problem(lines, r.required);
+        r.minimax = mooring::optimise_minimax(problem, request.solver);
+        for (const auto& w : r.minimax->warnings)
+            r.warnings.push_back(w);
+        if (!r.minimax->ok()) {
+            optimise_fail(r, r.minimax->status, r.minimax->message);
+            return r;
+        }
+        std::size_t k = 0;
+        for (std::size_t i = 0; i < lines.size(); ++i)
+            if (lines[i].intact) targets[i] = r.minimax->optimum[k++];
+        r.largest_before = r.minimax->largest_before;
+        r.largest_after = r.minimax->largest_after;
+    } else {
+        elements = least_squares_elements(lines, at_pose, request, thruster_of, r.warnings);
+        r.least_squares = mooring::optimise_least_squares(elements, request.solver);
+        for (const auto& w : r.least_squares->warnings)
+            r.warnings.push_back(w);
+        if (!r.least_squares->ok()) {
+            optimise_fail(r, r.least_squares->status, r.least_squares->message);
+            return r;
+        }
+        std::size_t k = 0;
+        for (std::size_t i = 0; i < lines.size(); ++i)
+            if (lines[i].free && lines[i].characteristic.ok())
+                targets[i] = r.least_squares->optimum[k++];
+        // The thrusters: the new force vectors, written back into the system's manual thrusters.
+        if (at_pose.thrusters) {
+            const mooring::ManualThrust manual = mooring::manual_thrust(*at_pose.thrusters);
+            std::vector<Vec2> vectors;
+            for (const auto& t : manual.thrusters)
+                vectors.push_back(t.force_vector);
+            std::vector<Vec2> optimum(vectors.size(), Vec2::Zero());
+            std::vector<bool> seen(vectors.size(), false);
+            for (std::size_t j = 0; j < elements.size(); ++j) {
+                if (thruster_of[j] < 0) continue;
+                const auto t = static_cast<std::size_t>(thruster_of[j]);
+                const Vec2 u(elements[j].column.x(), elements[j].column.y());
+                optimum[t] += r.least_squares->optimum[j] * u;
+                seen[t] = true;
+            }
+            for (std::size_t t = 0; t < vectors.size(); ++t) {
+                if (!seen[t]) continue;
+                const mooring::ThrusterOutput& out = manual.thrusters[t];
+                auto& data = *std::find_if(
+                    winched.thrusters->thrusters.begin(),
+                    winched.thrusters->thrusters.end(),
+                    [&](const mooring::Thruster& x) { return x.number == out.number; });
+                OptimisedThrusterRow row;
+                row.number = out.number;
+                row.azimuth = data.kind == mooring::ThrusterKind::azimuth;
+                row.initial = vectors[t];
+                row.optimum = optimum[t];
+                row.capacity = data.capacity;
+                if (row.azimuth) {
+                    data.force = optimum[t].norm();
+                    if (data.force > 0.0)
+                        data.direction = std::atan2(optimum[t].y(), optimum[t].x());
+                } else {
+                    data.force =
+                        optimum[t].dot(Vec2(std::cos(data.direction), std::sin(data.direction)));
+                }
+                r.thrusters.push_back(row);
+            }
+        }
+    }
+
+    r.winches = mooring::realise_tensions(placed, lines, targets, request.solver, positioning);
+    if (!r.winches->ok()) {
+        optimise_fail(r, r.winches->status, r.winches->message);
+        return r;
+    }
+    winched.lines = r.winches->lines;
+    // The winched system as the next analysis sees it: its lines as placed at the position.
+    r.equilibrium = mooring::find_equilibrium(winched, loads, pose);
+    if (!r.equilibrium->ok()) {
+        take_equilibrium_failure(r, *r.equilibrium);
+        r.message = "after winching: " + r.message;
+    }
+    const Vec6& final_pose = r.equilibrium->solution.pose;
+    r.equilibrium_shift = (final_pose.head<2>() - pose.head<2>()).norm();
+
+    const mooring::MooringForce& final_force = r.equilibrium->forces.mooring;
+    std::size_t w = 0;
+    std::size_t k = 0;
+    for (std::size_t i = 0; i < lines.size(); ++i) {
+        const mooring::OptimisedLine& o = lines[i];
+        OptimisedLineRow row;
+        row.number = o.number;
+        row.intact = o.intact;
+        row.free = o.free;
+        row.initial_tension = o.initial_tension;
+        row.initial = o.initial;
+        row.optimum = targets[i];
+        row.lower = o.lower;
+        row.upper = o.upper;
+        row.winch_run = winched.lines[i].winch_run;
+        row.offset_initial = row.initial;
+        row.offset_optimum = row.optimum;
+        row.achieved = row.initial;
+        if (o.intact && r.minimax) {
+            row.offset_initial = r.minimax->offset_initial[k];
+            row.offset_optimum = r.minimax->offset_optimum[k];
+            ++k;
+        }
+        if (o.free && w < r.winches->changes.size() && r.winches->changes[w].number == o.number) {
+            row.winch_change = r.winches->changes[w].change;
+            row.achieved = r.winches->changes[w].achieved;
+            ++w;
+        }
+        if (i < final_force.lines.size() && final_force.lines[i].intact) {
+            row.final_horizontal = final_force.lines[i].solution.fairlead_horizontal;
+            row.final_tension = final_force.lines[i].solution.fairlead_tension;
+        }
+        if (!r.minimax && o.intact) {
+            r.largest_before = std::max(r.largest_before, row.initial);
+            r.largest_after = std::max(r.largest_after, row.optimum);
+        }
+        if (o.intact) r.largest_final = std::max(r.largest_final, row.final_horizontal);
+        r.lines.push_back(row);
+    }
+    if (r.ok())
+        r.message = fmt::format(
+            "{}: largest horizontal tension {:.1f} kN -> {:.1f} kN (at the new equilibrium "
+            "{:.1f} kN, {:.3f} m from the optimised position)",
+            to_string(request.method),
+            r.largest_before / units::kN,
+            r.largest_after / units::kN,
+            r.largest_final / units::kN,
+            r.equilibrium_shift);
+    return r;
+}
+
+OptimiseAnalysis optimise(const Case& c, const OptimiseRequest& request) {
+    return optimise(c, c.loads(), request);
+}
+
+} // namespace hawser::analysis

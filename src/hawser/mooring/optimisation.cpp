@@ -1,0 +1,799 @@
+#include "hawser/mooring/optimisation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <ClpSimplex.hpp>
+#include <fmt/format.h>
+
+#include "hawser/core/error.hpp"
+#include "hawser/core/units.hpp"
+
+namespace hawser::mooring {
+
+namespace {
+
+constexpr double opt_infinity = std::numeric_limits<double>::infinity();
+constexpr Eigen::Index opt_moment_row = 2;
+/// Clp's own "infinite" bound (COIN_DBL_MAX).
+constexpr double opt_clp_infinity = std::numeric_limits<double>::max();
+/// The least length scale of the moment row: fairleads at the vessel origin give no moment
+/// arm, and the row is then scaled as if by one metre [m].
+constexpr double opt_min_length_scale = 1.0;
+/// Simplex iterations Clp may take on one LP (these LPs have a few dozen rows).
+constexpr int opt_max_simplex_iterations = 10000;
+
+/// A column-ordered LP for Clp: min obj x, row_lo <= M x <= row_up, col_lo <= x <= col_up.
+struct OptClpLp {
+    int rows = 0;
+    std::vector<std::vector<std::pair<int, double>>> columns; ///< (row, value) per column
+    std::vector<double> col_lo, col_up, obj, row_lo, row_up;
+};
+
+struct OptClpAnswer {
+    int status = 4; ///< Clp: 0 optimal, 1 primal infeasible, 2 dual infeasible, 3 stopped, 4 errors
+    std::vector<double> x, row_price, reduced_cost;
+    int iterations = 0;
+    double objective = 0.0;
+};
+
+OptClpAnswer opt_run_clp(const OptClpLp& lp, double tolerance) {
+    std::vector<CoinBigIndex> start{0};
+    std::vector<int> index;
+    std::vector<double> value;
+    for (const auto& column : lp.columns) {
+        for (const auto& [row, v] : column) {
+            index.push_back(row);
+            value.push_back(v);
+        }
+        start.push_back(static_cast<CoinBigIndex>(index.size()));
+    }
+    const int cols = static_cast<int>(lp.columns.size());
+    ClpSimplex model;
+    model.setLogLevel(0);
+    model.setPrimalTolerance(tolerance);
+    model.setDualTolerance(tolerance);
+    model.setMaximumIterations(opt_max_simplex_iterations);
+    model.loadProblem(cols,
+                      lp.rows,
+                      start.data(),
+                      index.data(),
+                      value.data(),
+                      lp.col_lo.data(),
+                      lp.col_up.data(),
+                      lp.obj.data(),
+                      lp.row_lo.data(),
+                      lp.row_up.data());
+    model.dual();
+    OptClpAnswer a;
+    a.status = model.status();
+    a.iterations = model.numberIterations();
+    a.objective = model.objectiveValue();
+    const double* x = model.getColSolution();
+    const double* y = model.getRowPrice();
+    const double* d = model.getReducedCost();
+    a.x.assign(x, x + cols);
+    a.row_price.assign(y, y + lp.rows);
+    a.reduced_cost.assign(d, d + cols);
+    return a;
+}
+
+double opt_clp_bound(double v) {
+    return std::isfinite(v) ? v : (v > 0 ? opt_clp_infinity : -opt_clp_infinity);
+}
+
+std::string opt_force_text(const Vec3& f) {
+    return fmt::format("surge {:.1f} kN, sway {:.1f} kN, yaw {:.1f} kN m",
+                       f[0] / units::kN,
+                       f[1] / units::kN,
+                       f[2] / units::kN);
+}
+
+/// The largest share s of `required` the lines can give within their bounds (max s with
+/// A H = s required); infinity when unbounded, -1 when not even s = 0 is feasible.
+double opt_capacity_share(const MinimaxLp& lp, double tolerance) {
+    const auto n = static_cast<int>(lp.columns.cols());
+    const double S = lp.force_scale;
+    const Vec3 R(1.0, 1.0, 1.0 / lp.length_scale);
+    OptClpLp c;
+    c.rows = 3;
+    for (int j = 0; j < n; ++j) {
+        std::vector<std::pair<int, double>> col;
+        for (int r = 0; r < 3; ++r)
+            col.emplace_back(r, lp.columns(r, j) * R[r]);
+        c.columns.push_back(col);
+        c.col_lo.push_back(opt_clp_bound(lp.lower[j] / S));
+        c.col_up.push_back(opt_clp_bound(lp.upper[j] / S));
+        c.obj.push_back(0.0);
+    }
+    std::vector<std::pair<int, double>> share;
+    for (int r = 0; r < 3; ++r)
+        share.emplace_back(r, -lp.required[r] * R[r] / S);
+    c.columns.push_back(share);
+    c.col_lo.push_back(0.0);
+    c.col_up.push_back(opt_clp_infinity);
+    c.obj.push_back(-1.0);
+    c.row_lo.assign(3, 0.0);
+    c.row_up.assign(3, 0.0);
+    const OptClpAnswer a = opt_run_clp(c, tolerance);
+    if (a.status == 1) return -1.0;
+    if (a.status == 2) return opt_infinity;
+    return a.x.back();
+}
+
+std::string opt_infeasible_message(const MinimaxLp& lp, double tolerance) {
+    const double share = opt_capacity_share(lp, tolerance);
+    std::string text = fmt::format("no set of line tensions within the lines' limits holds the "
+                                   "vessel: the lines must give {} (vessel axes)",
+                                   opt_force_text(lp.required));
+    if (share < 0.0)
+        text += "; not even a zero force is within reach of the free lines with the fixed "
+                "lines' tensions (free more lines, or lower the lower limit)";
+    else if (std::isfinite(share))
+        text += fmt::format("; the lines can give at most {:.1f} % of it (raise the upper "
+                            "limit, free fixed lines, or reduce the environment)",
+                            100.0 * share);
+    return text;
+}
+
+} // namespace
+
+MinimaxLpResult solve_minimax_lp(const MinimaxLp& lp, const OptimisationOptions& options) {
+    MinimaxLpResult r;
+    const Eigen::Index n = lp.columns.cols();
+    if (n == 0 || lp.constant.size() != n || lp.slope.size() != n || lp.lower.size() != n ||
+        lp.upper.size() != n) {
+        r.message = fmt::format("the LP needs one constant, slope and bound pair per line "
+                                "({} lines)",
+                                n);
+        return r;
+    }
+    if (!lp.columns.allFinite() || !lp.required.allFinite() || !lp.constant.allFinite() ||
+        !lp.slope.allFinite() || !(lp.force_scale > 0.0) || !std::isfinite(lp.force_scale) ||
+        !(lp.length_scale > 0.0) || !std::isfinite(lp.length_scale)) {
+        r.message = "the LP's data are not finite (or a scale is not positive)";
+        return r;
+    }
+    for (Eigen::Index j = 0; j < n; ++j) {
+        if (std::isnan(lp.lower[j]) || std::isnan(lp.upper[j]) || lp.lower[j] > lp.upper[j]) {
+            r.status = SolveStatus::invalid_input;
+            r.message = fmt::format("line index {}: lower limit {:.1f} kN above upper limit "
+                                    "{:.1f} kN",
+                                    j,
+                                    lp.lower[j] / units::kN,
+                                    lp.upper[j] / units::kN);
+            return r;
+        }
+    }
+    const double S = lp.force_scale;
+    const Vec3 R(1.0, 1.0, 1.0 / lp.length_scale);
+    // Columns 0..n-1: h = H / S; column n: t / S. Rows 0..2: R A h = R F / S; rows 3..3+n-1:
+    // slope_j h_j - t <= -constant_j / S.
+    OptClpLp c;
+    c.rows = static_cast<int>(3 + n);
+    for (Eigen::Index j = 0; j < n; ++j) {
+        std::vector<std::pair<int, double>> col;
+        for (int row = 0; row < 3; ++row)
+            if (lp.columns(row, j) != 0.0) col.emplace_back(row, lp.columns(row, j) * R[row]);
+        col.emplace_back(static_cast<int>(3 + j), lp.slope[j]);
+        c.columns.push_back(col);
+        c.col_lo.push_back(opt_clp_bound(lp.lower[j] / S));
+        c.col_up.push_back(opt_clp_bound(lp.upper[j] / S));
+        c.obj.push_back(0.0);
+    }
+    std::vector<std::pair<int, double>> t_col;
+    for (Eigen::Index j = 0; j < n; ++j)
+        t_col.emplace_back(static_cast<int>(3 + j), -1.0);
+    c.columns.push_back(t_col);
+    c.col_lo.push_back(-opt_clp_infinity);
+    c.col_up.push_back(opt_clp_infinity);
+    c.obj.push_back(1.0);
+    for (int row = 0; row < 3; ++row) {
+        c.row_lo.push_back(lp.required[row] * R[row] / S);
+        c.row_up.push_back(lp.required[row] * R[row] / S);
+    }
+    for (Eigen::Index j = 0; j < n; ++j) {
+        c.row_lo.push_back(-opt_clp_infinity);
+        c.row_up.push_back(-lp.constant[j] / S);
+    }
+    const OptClpAnswer a = opt_run_clp(c, options.lp_tolerance);
+    r.iterations = a.iterations;
+    if (a.status == 1) {
+        r.status = SolveStatus::numerical_failure;
+        r.infeasible = true;
+        r.message = opt_infeasible_message(lp, options.lp_tolerance);
+        return r;
+    }
+    if (a.status != 0) {
+        r.status = SolveStatus::numerical_failure;
+        r.message = fmt::format("the LP solver (Clp) stopped with status {} ({}) after {} "
+                                "iterations",
+                                a.status,
+                                a.status == 2   ? "unbounded"
+                                : a.status == 3 ? "iteration limit"
+                                                : "numerical difficulties",
+                                a.iterations);
+        return r;
+    }
+    r.tension.resize(n);
+    r.max_multipliers.resize(n);
+    r.bound_multipliers.resize(n);
+    for (Eigen::Index j = 0; j < n; ++j) {
+        r.tension[j] = a.x[static_cast<std::size_t>(j)] * S;
+        // Clp's reduced cost d = c - M^T y: mu = -y of the max rows, d of H per unit H.
+        r.max_multipliers[j] = -a.row_price[static_cast<std::size_t>(3 + j)];
+        r.bound_multipliers[j] = a.reduced_cost[static_cast<std::size_t>(j)];
+    }
+    r.largest = a.x[static_cast<std::size_t>(n)] * S;
+    for (int row = 0; row < 3; ++row)
+        r.equilibrium_multipliers[row] = R[row] * a.row_price[static_cast<std::size_t>(row)];
+    const Vec3 misfit = lp.columns * r.tension - lp.required;
+    r.residual = (misfit.cwiseProduct(R)).cwiseAbs().maxCoeff() / S;
+    r.status = SolveStatus::converged;
+    r.message = fmt::format(
+        "LP optimum {:.3f} kN in {} simplex iterations", r.largest / units::kN, r.iterations);
+    return r;
+}
+
+namespace {
+
+OffsetTension opt_offset(const MinimaxLine& line, double h) {
+    if (line.at_offset) return line.at_offset(h);
+    return {h, 1.0};
+}
+
+double opt_largest(const std::vector<MinimaxLine>& lines, const Eigen::VectorXd& h) {
+    double m = -opt_infinity;
+    for (std::size_t i = 0; i < lines.size(); ++i)
+        m = std::max(m, opt_offset(lines[i], h[static_cast<Eigen::Index>(i)]).value);
+    return m;
+}
+
+/// The scaled columns' rank (singular values above tolerance x the largest).
+int opt_rank(const Eigen::Matrix<double, 3, Eigen::Dynamic>& a, double tolerance) {
+    if (a.cols() == 0) return 0;
+    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(a);
+    const auto& s = svd.singularValues();
+    if (s.size() == 0 || !(s[0] > 0.0)) return 0;
+    int rank = 0;
+    for (Eigen::Index i = 0; i < s.size(); ++i)
+        if (s[i] > tolerance * s[0]) ++rank;
+    return rank;
+}
+
+} // namespace
+
+MinimaxResult optimise_minimax(const MinimaxProblem& problem, const OptimisationOptions& options) {
+    MinimaxResult r;
+    const auto n = static_cast<Eigen::Index>(problem.lines.size());
+    if (n == 0) {
+        r.message = "no line to optimise";
+        return r;
+    }
+    MinimaxLp lp;
+    lp.columns.resize(3, n);
+    lp.constant.resize(n);
+    lp.slope.resize(n);
+    lp.lower.resize(n);
+    lp.upper.resize(n);
+    lp.required = problem.required;
+    Eigen::VectorXd h(n);
+    double scale = problem.required.head<2>().cwiseAbs().maxCoeff();
+    double arm = opt_min_length_scale;
+    Eigen::Index free_count = 0;
+    for (Eigen::Index j = 0; j < n; ++j) {
+        const MinimaxLine& line = problem.lines[static_cast<std::size_t>(j)];
+        lp.columns.col(j) = line.column;
+        h[j] = line.initial;
+        if (line.free) {
+            lp.lower[j] = line.lower;
+            lp.upper[j] = line.upper;
+            ++free_count;
+        } else {
+            lp.lower[j] = lp.upper[j] = line.initial;
+        }
+        scale = std::max(scale, std::abs(line.initial));
+        if (std::isfinite(line.upper)) scale = std::max(scale, std::abs(line.upper));
+        arm = std::max(arm, std::abs(line.column[opt_moment_row]));
+    }
+    if (free_count == 0) {
+        r.message = "no line may be winched (every line is fixed, broken or without a winch)";
+        return r;
+    }
+    if (!(scale > 0.0) || !std::isfinite(scale)) {
+        r.message = "the tensions and the required force are all zero or not finite";
+        return r;
+    }
+    lp.force_scale = scale;
+    lp.length_scale = arm;
+    {
+        Eigen::Matrix<double, 3, Eigen::Dynamic> scaled(3, free_count);
+        Eigen::Index k = 0;
+        for (Eigen::Index j = 0; j < n; ++j)
+            if (problem.lines[static_cast<std::size_t>(j)].free) {
+                scaled.col(k) = lp.columns.col(j);
+                scaled(opt_moment_row, k) /= arm;
+                ++k;
+            }
+        r.rank = opt_rank(scaled, options.rank_tolerance);
+        if (r.rank < 3)
+            r.warnings.push_back(fmt::format(
+                "degenerate: the {} free line(s) span only {} of the 3 planar components "
+                "(surge, sway, yaw); the tensions along the missing one are not free",
+                free_count,
+                r.rank));
+    }
+    for (Eigen::Index j = 0; j < n; ++j) {
+        const double g = opt_offset(problem.lines[static_cast<std::size_t>(j)], h[j]).value;
+        r.initial.push_back(h[j]);
+        r.offset_initial.push_back(g);
+    }
+    r.largest_before = *std::max_element(r.offset_initial.begin(), r.offset_initial.end());
+
+    const auto linearise = [&](const Eigen::VectorXd& about) {
+        for (Eigen::Index j = 0; j < n; ++j) {
+            const OffsetTension g =
+                opt_offset(problem.lines[static_cast<std::size_t>(j)], about[j]);
+            lp.slope[j] = g.slope;
+            lp.constant[j] = g.value - g.slope * about[j];
+        }
+    };
+    const Eigen::VectorXd lower = lp.lower;
+    const Eigen::VectorXd upper = lp.upper;
+    // The first LP, about the initial tensions and without a trust region: its answer is the
+    // first point that satisfies the equilibrium (the constraints are exact in H).
+    linearise(h);
+    MinimaxLpResult step = solve_minimax_lp(lp, options);
+    r.iterations = 1;
+    if (!step.ok()) {
+        r.status = step.status;
+        r.message = step.message;
+        if (r.rank < 3) r.message += "; " + r.warnings.back();
+        r.last_lp = step;
+        return r;
+    }
+    h = step.tension;
+    double largest = opt_largest(problem.lines, h);
+    r.last_lp = step;
+    double radius = options.initial_trust_radius * scale;
+    bool converged = false;
+    std::string why;
+    while (r.iterations < options.max_iterations + 1) {
+        linearise(h);
+        for (Eigen::Index j = 0; j < n; ++j) {
+            lp.lower[j] = std::max(lower[j], h[j] - radius);
+            lp.upper[j] = std::min(upper[j], h[j] + radius);
+            // The iterate is feasible: keep it inside its own box against rounding.
+            lp.lower[j] = std::min(lp.lower[j], h[j]);
+            lp.upper[j] = std::max(lp.upper[j], h[j]);
+        }
+        step = solve_minimax_lp(lp, options);
+        ++r.iterations;
+        if (!step.ok()) {
+            r.status = step.status;
+            r.message = "SLP step: " + step.message;
+            r.last_lp = step;
+            break;
+        }
+        const double predicted = largest - step.largest;
+        if (predicted <= options.reduction_tolerance * std::abs(largest)) {
+            converged = true;
+            r.last_lp = step;
+            why = fmt::format("the LP predicts no further reduction ({:.3g} N)", predicted);
+            break;
+        }
+        const double next = opt_largest(problem.lines, step.tension);
+        const double ratio = (largest - next) / predicted;
+        const double moved = (step.tension - h).cwiseAbs().maxCoeff();
+        if (ratio >= options.accept_ratio) {
+            h = step.tension;
+            largest = next;
+            r.last_lp = step;
+            r.residual = moved / scale;
+            if (moved <= options.step_tolerance * std::abs(largest)) {
+                converged = true;
+                why = fmt::format("the last step changed no tension by more than {:.3g} %",
+                                  100.0 * options.step_tolerance);
+                break;
+            }
+        }
+        if (ratio < options.shrink_ratio)
+            radius *= options.shrink_factor;
+        else if (ratio > options.expand_ratio && moved >= (1.0 - options.step_tolerance) * radius)
+            radius *= options.expand_factor;
+        if (radius < options.min_trust_radius * scale) {
+            converged = true;
+            why = "the trust region shrank to nothing: no step improves";
+            break;
+        }
+    }
+    r.optimum.assign(h.data(), h.data() + n);
+    for (Eigen::Index j = 0; j < n; ++j)
+        r.offset_optimum.push_back(
+            opt_offset(problem.lines[static_cast<std::size_t>(j)], h[j]).value);
+    r.largest_after = *std::max_element(r.offset_optimum.begin(), r.offset_optimum.end());
+    if (converged) {
+        r.status = SolveStatus::converged;
+        r.message = fmt::format("largest horizontal tension {:.1f} kN -> {:.1f} kN in {} LP "
+                                "solves; {}",
+                                r.largest_before / units::kN,
+                                r.largest_after / units::kN,
+                                r.iterations,
+                                why);
+    } else if (r.ok() || r.status == SolveStatus::invalid_input) {
+        r.status = SolveStatus::max_iterations;
+        r.message = fmt::format("the sequential LP did not converge in {} iterations (last step "
+                                "{:.3g} of the force scale)",
+                                options.max_iterations,
+                                r.residual);
+    }
+    return r;
+}
+
+LeastSquaresResult optimise_least_squares(const std::vector<LeastSquaresElement>& elements,
+                                          const OptimisationOptions& options) {
+    LeastSquaresResult r;
+    const auto n = static_cast<Eigen::Index>(elements.size());
+    if (n == 0) {
+        r.message = "no line or thruster to optimise";
+        return r;
+    }
+    Eigen::Matrix<double, 3, Eigen::Dynamic> a(3, n);
+    Eigen::VectorXd h0(n), bias(n), winv(n), lo(n), up(n);
+    double scale = 0.0;
+    double arm = opt_min_length_scale;
+    for (Eigen::Index j = 0; j < n; ++j) {
+        const LeastSquaresElement& e = elements[static_cast<std::size_t>(j)];
+        if (!(e.reference > 0.0) || !(e.weight_factor > 0.0) || !std::isfinite(e.reference) ||
+            !std::isfinite(e.weight_factor) || !e.column.allFinite() || !std::isfinite(e.initial)) {
+            r.message = fmt::format("{} {}: the reference force and the weight parameter must be "
+                                    "positive and finite",
+                                    e.thruster ? "thruster" : "line",
+                                    e.number);
+            return r;
+        }
+        a.col(j) = e.column;
+        h0[j] = e.initial;
+        bias[j] = e.bias;
+        const double ch = e.weight_factor * e.reference;
+        winv[j] = ch * ch; // W^-1 = (c H_max)^2
+        lo[j] = e.lower;
+        up[j] = e.upper;
+        scale = std::max({scale, std::abs(e.initial), e.reference});
+        arm = std::max(arm, std::abs(e.column[opt_moment_row]));
+    }
+    const Vec3 target = a * h0;
+    r.resultant = target;
+    const auto objective = [&](const Eigen::VectorXd& h) {
+        return ((h - bias).array().square() / winv.array()).sum();
+    };
+    r.objective_before = objective(h0);
+    Eigen::Matrix<double, 3, Eigen::Dynamic> scaled = a;
+    scaled.row(opt_moment_row) /= arm;
+    r.rank = opt_rank(scaled, options.rank_tolerance);
+    if (r.rank < 3)
+        r.warnings.push_back(fmt::format("degenerate: the elements span only {} of the 3 planar "
+                                         "components; the least-norm answer is taken",
+                                         r.rank));
+    // Active set: held[j] = true keeps element j at its bound value.
+    std::vector<bool> held(static_cast<std::size_t>(n), false);
+    Eigen::VectorXd h = h0;
+    const int max_passes = static_cast<int>(2 * n + 1);
+    bool done = false;
+    for (int pass = 0; pass < max_passes && !done; ++pass) {
+        r.iterations = pass + 1;
+        Eigen::VectorXd wfree = winv;
+        Eigen::VectorXd fixed_value = Eigen::VectorXd::Zero(n);
+        for (Eigen::Index j = 0; j < n; ++j)
+            if (held[static_cast<std::size_t>(j)]) {
+                wfree[j] = 0.0;
+                fixed_value[j] = h[j];
+            }
+        // (T.6) on the free elements: H = H0 + W^-1 A^T (A W^-1 A^T)^+ (F - A H0), with the held
+        // elements' force moved to the right-hand side. Scaled moment row for conditioning.
+        Eigen::VectorXd start = bias;
+        for (Eigen::Index j = 0; j < n; ++j)
+            if (held[static_cast<std::size_t>(j)]) start[j] = fixed_value[j];
+        const Eigen::Matrix3d m = scaled * wfree.asDiagonal() * scaled.transpose();
+        Vec3 rhs = target - a * start;
+        rhs[opt_moment_row] /= arm;
+        const Vec3 lambda = m.completeOrthogonalDecomposition().solve(rhs);
+        const Eigen::VectorXd candidate =
+            start + wfree.asDiagonal() * (scaled.transpose() * lambda);
+        // The multiplier of a held element: the gradient of J2 against the force it would move.
+        bool changed = false;
+        for (Eigen::Index j = 0; j < n; ++j) {
+            const auto js = static_cast<std::size_t>(j);
+            if (held[js]) {
+                const double grad =
+                    2.0 * (h[j] - bias[j]) / winv[j] - 2.0 * scaled.col(j).dot(lambda);
+                // Held at the lower bound it should want to go lower (grad > 0), at the upper
+                // higher (grad < 0); else release it.
+                const bool at_lower = h[j] <= lo[j];
+                if ((at_lower && grad < 0.0) || (!at_lower && grad > 0.0)) {
+                    held[js] = false;
+                    changed = true;
+                }
+            }
+        }
+        if (changed) continue;
+        Eigen::Index worst = -1;
+        double worst_excess = 0.0;
+        for (Eigen::Index j = 0; j < n; ++j) {
+            if (held[static_cast<std::size_t>(j)]) continue;
+            const double excess = std::max(lo[j] - candidate[j], candidate[j] - up[j]);
+            if (excess > worst_excess) {
+                worst_excess = excess;
+                worst = j;
+            }
+        }
+        h = candidate;
+        if (worst < 0) {
+            done = true;
+            break;
+        }
+        h[worst] = std::clamp(candidate[worst], lo[worst], up[worst]);
+        held[static_cast<std::size_t>(worst)] = true;
+    }
+    r.optimum.assign(h.data(), h.data() + n);
+    for (Eigen::Index j = 0; j < n; ++j)
+        if (held[static_cast<std::size_t>(j)]) r.at_bound.push_back(static_cast<int>(j));
+    Vec3 misfit = a * h - target;
+    misfit[opt_moment_row] /= arm;
+    r.residual = misfit.cwiseAbs().maxCoeff() / std::max(scale, 1.0);
+    r.objective_after = objective(h);
+    if (!done) {
+        r.status = SolveStatus::max_iterations;
+        r.message = fmt::format("the active set did not settle in {} passes", r.iterations);
+    } else if (r.residual > std::sqrt(options.lp_tolerance)) {
+        r.status = SolveStatus::numerical_failure;
+        r.message = fmt::format("the present resultant ({}) cannot be kept with the elements "
+                                "within their limits (misfit {:.3g} of the force scale)",
+                                opt_force_text(target),
+                                r.residual);
+    } else {
+        r.status = SolveStatus::converged;
+        r.message = fmt::format("J2 {:.4g} -> {:.4g}, {} element(s) at a limit",
+                                r.objective_before,
+                                r.objective_after,
+                                r.at_bound.size());
+    }
+    return r;
+}
+
+HorizontalCharacteristic horizontal_characteristic(
+    const LineState& line, double low, double high, int points, const PositioningOptions& options) {
+    HorizontalCharacteristic c;
+    if (points < 3 || !(low > 0.0) || !(high > low) || !std::isfinite(high)) {
+        c.message = fmt::format("line {}: no characteristic between {:.1f} kN and {:.1f} kN",
+                                line.number,
+                                low / units::kN,
+                                high / units::kN);
+        return c;
+    }
+    std::vector<double> x, h;
+    std::string last_error;
+    for (int k = 0; k < points; ++k) {
+        const double t = low + (high - low) * k / (points - 1);
+        line::LineSolution s;
+        try {
+            s = solve_with_tension(line, t, options.catenary);
+        } catch (const InputError& e) {
+            last_error = e.what();
+            continue;
+        }
+        if (!s.ok()) {
+            last_error = s.message;
+            continue;
+        }
+        if (!x.empty() && (s.horizontal_distance <= x.back() || s.fairlead_horizontal <= h.back()))
+            continue;
+        x.push_back(s.horizontal_distance);
+        h.push_back(s.fairlead_horizontal);
+    }
+    if (x.size() < 3) {
+        c.status = SolveStatus::numerical_failure;
+        c.message = fmt::format("line {}: only {} of {} characteristic points between {:.1f} kN "
+                                "and {:.1f} kN solved{}",
+                                line.number,
+                                x.size(),
+                                points,
+                                low / units::kN,
+                                high / units::kN,
+                                last_error.empty() ? "" : ": " + last_error);
+        return c;
+    }
+    c.tension_of_distance.emplace(x, h, Extrapolation::linear);
+    c.distance_of_tension.emplace(h, x, Extrapolation::linear);
+    c.status = SolveStatus::converged;
+    c.message = fmt::format("{} points", x.size());
+    return c;
+}
+
+std::vector<OptimisedLine> optimisation_lines(const std::vector<LineState>& lines,
+                                              const Vec6& pose,
+                                              const Vec2& offset,
+                                              const TensionLimits& limits,
+                                              const OptimisationOptions& options,
+                                              const PositioningOptions& positioning) {
+    for (const int f : limits.fixed)
+        if (std::none_of(
+                lines.begin(), lines.end(), [f](const LineState& l) { return l.number == f; }))
+            throw InputError({"--fixed", 0, 0, "line"}, fmt::format("{} is not a line", f));
+    const MooringForce force = mooring_force(lines, pose, positioning);
+    const double heading = pose[component::yaw];
+    std::vector<OptimisedLine> out;
+    for (std::size_t i = 0; i < lines.size(); ++i) {
+        const LineState& state = lines[i];
+        const LineForce& lf = force.lines[i];
+        OptimisedLine o;
+        o.number = state.number;
+        o.intact = state.intact && lf.solution.ok();
+        if (!o.intact) {
+            out.push_back(o);
+            continue;
+        }
+        const bool fixed =
+            std::find(limits.fixed.begin(), limits.fixed.end(), state.number) != limits.fixed.end();
+        o.free = state.winch_operable && !fixed;
+        o.distance = lf.solution.horizontal_distance;
+        o.initial = lf.solution.fairlead_horizontal;
+        o.initial_tension = lf.solution.fairlead_tension;
+        const double local = lf.azimuth - heading;
+        const Vec2 e(std::cos(local), std::sin(local));
+        const Vec2 arm_global = lf.fairlead.head<2>() - pose.head<2>();
+        const double c = std::cos(heading), s = std::sin(heading);
+        const Vec2 arm(c * arm_global.x() + s * arm_global.y(),
+                       -s * arm_global.x() + c * arm_global.y());
+        o.column = Vec3(e.x(), e.y(), arm.x() * e.y() - arm.y() * e.x());
+        const Vec2 fair = lf.fairlead.head<2>();
+        o.offset_change = (state.anchor - (fair + offset)).norm() - (state.anchor - fair).norm();
+        if (!o.free) {
+            o.lower = o.upper = o.initial;
+            out.push_back(o);
+            continue;
+        }
+        const double t_low =
+            limits.min_tension.value_or(options.default_lower_fraction * o.initial_tension);
+        double t_high = 0.0;
+        if (limits.max_tension)
+            t_high = *limits.max_tension;
+        else if (state.breaking_strength > 0.0)
+            t_high = state.breaking_strength;
+        else
+            t_high = options.unknown_strength_factor * o.initial_tension;
+        o.characteristic = horizontal_characteristic(
+            state, t_low, t_high, options.characteristic_points, positioning);
+        if (o.characteristic.ok()) {
+            o.lower = o.characteristic.tension_of_distance->y().front();
+            o.upper = o.characteristic.tension_of_distance->y().back();
+        }
+        out.push_back(o);
+    }
+    return out;
+}
+
+MinimaxProblem minimax_problem(const std::vector<OptimisedLine>& lines, const Vec3& required) {
+    MinimaxProblem p;
+    p.required = required;
+    for (const OptimisedLine& o : lines) {
+        if (!o.intact) continue;
+        MinimaxLine m;
+        m.number = o.number;
+        m.free = o.free;
+        m.column = o.column;
+        m.initial = o.initial;
+        m.lower = o.lower;
+        m.upper = o.upper;
+        if (o.offset_change != 0.0 && o.characteristic.ok()) {
+            const MonotoneCubic* hx = &*o.characteristic.tension_of_distance;
+            const MonotoneCubic* xh = &*o.characteristic.distance_of_tension;
+            const double delta = o.offset_change;
+            m.at_offset = [hx, xh, delta](double h) {
+                const double x = xh->value(h);
+                return OffsetTension{hx->value(x + delta),
+                                     hx->derivative(x + delta) * xh->derivative(h)};
+            };
+        }
+        p.lines.push_back(std::move(m));
+    }
+    return p;
+}
+
+WinchResult realise_tensions(const std::vector<LineState>& lines,
+                             const std::vector<OptimisedLine>& opt,
+                             const std::vector<double>& targets,
+                             const OptimisationOptions& options,
+                             const PositioningOptions& positioning) {
+    WinchResult r;
+    r.lines = lines;
+    if (opt.size() != lines.size() || targets.size() != lines.size()) {
+        r.status = SolveStatus::invalid_input;
+        r.message = "one target tension per line is needed";
+        return r;
+    }
+    int changed = 0;
+    for (std::size_t i = 0; i < lines.size(); ++i) {
+        const OptimisedLine& o = opt[i];
+        if (!o.free || !o.characteristic.ok()) continue;
+        ++changed;
+        WinchChange w;
+        w.number = o.number;
+        w.target = targets[i];
+        const MonotoneCubic& hx = *o.characteristic.tension_of_distance;
+        w.characteristic_change =
+            o.characteristic.distance_of_tension->value(w.target) - o.distance;
+        double change = w.characteristic_change;
+        const LineState& base = lines[i];
+        LineState trial = base;
+        bool solved = false;
+        for (int k = 0; k < options.winch_iterations; ++k) {
+            trial = base;
+            if (!trial.is_table() && !trial.model.segments.empty()) {
+                auto& top = trial.model.segments.back();
+                if (!(top.length - change > 0.0)) {
+                    w.status = SolveStatus::invalid_input;
+                    w.message = fmt::format("line {}: the optimum tension needs {:.3f} m hauled "
+                                            "in; the top segment has {:.3f} m",
+                                            o.number,
+                                            change,
+                                            top.length);
+                    break;
+                }
+                top.length -= change;
+            }
+            trial.winch_run += change;
+            const line::LineSolution s =
+                solve_line_at(trial, o.distance, trial.fairlead.z(), positioning);
+            ++r.iterations;
+            if (!s.ok()) {
+                w.status = s.status;
+                w.message = fmt::format("line {}: no solution after a winch change of {:.3f} m: "
+                                        "{}",
+                                        o.number,
+                                        change,
+                                        s.message);
+                break;
+            }
+            trial.solution = s;
+            w.achieved = s.fairlead_horizontal;
+            w.tension = s.fairlead_tension;
+            w.change = change;
+            if (std::abs(w.achieved - w.target) <= options.winch_tolerance * w.target) {
+                solved = true;
+                break;
+            }
+            // Newton on the change: hauling in dl acts as moving the anchor dl away.
+            const double k_h = hx.derivative(o.distance + change);
+            const double slope = k_h > 0.0 ? k_h : s.stiffness(0, 0);
+            if (!(slope > 0.0)) break;
+            change += (w.target - w.achieved) / slope;
+        }
+        if (w.ok() && !solved) {
+            w.status = SolveStatus::max_iterations;
+            w.message = fmt::format("line {}: the winch change did not reach the target "
+                                    "{:.1f} kN ({:.1f} kN)",
+                                    o.number,
+                                    w.target / units::kN,
+                                    w.achieved / units::kN);
+        }
+        if (w.target > 0.0)
+            r.residual = std::max(r.residual, std::abs(w.achieved - w.target) / w.target);
+        if (w.ok()) {
+            r.lines[i] = trial;
+        } else if (r.ok()) {
+            r.status = w.status;
+            r.message = w.message;
+        } else {
+            r.message += "; " + w.message;
+        }
+        r.changes.push_back(w);
+    }
+    if (r.ok())
+        r.message = fmt::format(
+            "{} line(s) winched, largest tension misfit {:.3g} %", changed, 100.0 * r.residual);
+    return r;
+}
+
+} // namespace hawser::mooring

@@ -1,0 +1,293 @@
+// The tension optimisation (mooring/optimisation.hpp): the LP's optimum checked by its KKT
+// conditions with Clp's multipliers, the SLP against an exhaustive grid search, an infeasible and
+// a degenerate case, and the least squares (T.6) against a hand solution.
+
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "hawser/mooring/optimisation.hpp"
+
+namespace hawser::mooring {
+namespace {
+
+constexpr double kN = 1e3;
+
+/// A column [e1, e2, r1 e2 - r2 e1] of a line at direction `deg` (vessel axes) from fairlead r.
+Vec3 column_of(double deg, const Vec2& r = Vec2::Zero()) {
+    const double a = deg * M_PI / 180.0;
+    const Vec2 e(std::cos(a), std::sin(a));
+    return {e.x(), e.y(), r.x() * e.y() - r.y() * e.x()};
+}
+
+/// A four-line spread with moment arms, one SLP-like linearisation (slopes != 1), an
+/// environment force and bounds: a LP with an interior optimum.
+MinimaxLp four_line_lp() {
+    MinimaxLp lp;
+    const std::vector<Vec3> cols = {column_of(45, {40, 30}),
+                                    column_of(135, {-40, 30}),
+                                    column_of(225, {-40, -30}),
+                                    column_of(315, {40, -30})};
+    lp.columns.resize(3, 4);
+    for (int j = 0; j < 4; ++j)
+        lp.columns.col(j) = cols[static_cast<std::size_t>(j)];
+    lp.required = Vec3(-300 * kN, 150 * kN, 2000 * kN);
+    lp.constant = Eigen::Vector4d(20 * kN, -10 * kN, 0.0, 5 * kN);
+    lp.slope = Eigen::Vector4d(1.1, 0.9, 1.0, 1.05);
+    lp.lower = Eigen::Vector4d::Constant(200 * kN);
+    lp.upper = Eigen::Vector4d::Constant(3000 * kN);
+    lp.force_scale = 3000 * kN;
+    lp.length_scale = 50.0;
+    return lp;
+}
+
+TEST(MinimaxLp, OptimumSatisfiesKktConditionsWithClpMultipliers) {
+    const MinimaxLp lp = four_line_lp();
+    const MinimaxLpResult r = solve_minimax_lp(lp);
+    ASSERT_TRUE(r.ok()) << r.message;
+    const Eigen::Index n = lp.columns.cols();
+    // Clp works to lp_tolerance = 1e-9 on the scaled LP (forces / 3000 kN): 1e-6 relative to the
+    // force scale is a thousand times that and far below anything physical (3 N).
+    const double force_tol = 1e-6 * lp.force_scale;
+    const double mult_tol = 1e-6; // multipliers are O(1) (dimensionless shares of t)
+    // Primal feasibility: A H = F (moment row over the length scale), bounds, max rows.
+    const Vec3 misfit = lp.columns * r.tension - lp.required;
+    EXPECT_LE(std::abs(misfit[0]), force_tol);
+    EXPECT_LE(std::abs(misfit[1]), force_tol);
+    EXPECT_LE(std::abs(misfit[2]) / lp.length_scale, force_tol);
+    double sum_mu = 0.0;
+    for (Eigen::Index i = 0; i < n; ++i) {
+        EXPECT_GE(r.tension[i], lp.lower[i] - force_tol);
+        EXPECT_LE(r.tension[i], lp.upper[i] + force_tol);
+        const double slack = r.largest - (lp.constant[i] + lp.slope[i] * r.tension[i]);
+        EXPECT_GE(slack, -force_tol) << "max row " << i;
+        // Dual feasibility and complementary slackness of the max rows.
+        EXPECT_GE(r.max_multipliers[i], -mult_tol);
+        EXPECT_LE(std::abs(r.max_multipliers[i] * slack), mult_tol * lp.force_scale);
+        sum_mu += r.max_multipliers[i];
+    }
+    // Stationarity in t: the multipliers of the max rows sum to one.
+    EXPECT_NEAR(sum_mu, 1.0, mult_tol);
+    // Stationarity in H: mu_i s_i - (A^T lambda)_i - nu_i = 0 with the unscaled multipliers, and
+    // the sign of nu by where H_i stands (>= 0 at the lower bound, <= 0 at the upper, else 0).
+    const Eigen::VectorXd at = lp.columns.transpose() * r.equilibrium_multipliers;
+    for (Eigen::Index i = 0; i < n; ++i) {
+        const double nu = r.bound_multipliers[i];
+        EXPECT_NEAR(r.max_multipliers[i] * lp.slope[i] - at[i] - nu, 0.0, mult_tol) << i;
+        const bool at_lower = r.tension[i] <= lp.lower[i] + force_tol;
+        const bool at_upper = r.tension[i] >= lp.upper[i] - force_tol;
+        if (at_lower) EXPECT_GE(nu, -mult_tol);
+        if (at_upper) EXPECT_LE(nu, mult_tol);
+        if (!at_lower && !at_upper) EXPECT_NEAR(nu, 0.0, mult_tol);
+    }
+    // lambda is d t / d F: a finite difference of the optimum in the surge force agrees. The LP
+    // value is piecewise linear in F; a 1 kN step on 300 kN stays on the same basis here, so the
+    // slope is the multiplier to the solver's accuracy over the step (1e-6 x scale / 1 kN).
+    MinimaxLp moved = lp;
+    moved.required[0] += 1 * kN;
+    const MinimaxLpResult m = solve_minimax_lp(moved);
+    ASSERT_TRUE(m.ok());
+    EXPECT_NEAR((m.largest - r.largest) / kN, r.equilibrium_multipliers[0], 1e-5);
+}
+
+TEST(MinimaxLp, RejectsBoundsThatCross) {
+    MinimaxLp lp = four_line_lp();
+    lp.lower[2] = lp.upper[2] + 1.0;
+    const MinimaxLpResult r = solve_minimax_lp(lp);
+    EXPECT_EQ(r.status, SolveStatus::invalid_input);
+    EXPECT_NE(r.message.find("lower limit"), std::string::npos) << r.message;
+}
+
+/// A line whose horizontal characteristic is H(X) = k (X - X0)^2 (X > X0): X(H) = X0 + sqrt(H/k),
+/// so at an offset delta g(H) = k (sqrt(H/k) + delta)^2, non-linear in H.
+OffsetTension quadratic_line(double k, double delta, double h) {
+    const double root = std::sqrt(h / k) + delta;
+    return {k * root * root, root / std::sqrt(h * k) * k};
+}
+
+/// A turret-moored three-line system (fairleads at the origin: the yaw row is zero) with a
+/// dynamic offset that stretches line 1 and slackens the others.
+MinimaxProblem three_line_problem(double force_north) {
+    MinimaxProblem p;
+    const std::vector<double> dirs = {0.0, 120.0, 240.0};
+    const std::vector<double> k = {2.0 * kN, 1.5 * kN, 1.0 * kN}; // N/m^2
+    const std::vector<double> delta = {8.0, -4.0, -3.0};          // m
+    for (std::size_t i = 0; i < 3; ++i) {
+        MinimaxLine l;
+        l.number = static_cast<int>(i + 1);
+        l.column = column_of(dirs[i]);
+        l.initial = 800 * kN;
+        l.lower = 300 * kN;
+        l.upper = 4000 * kN;
+        const double ki = k[i], di = delta[i];
+        l.at_offset = [ki, di](double h) { return quadratic_line(ki, di, h); };
+        p.lines.push_back(l);
+    }
+    p.required = Vec3(force_north, 0.0, 0.0);
+    return p;
+}
+
+TEST(MinimaxSlp, MatchesExhaustiveGridSearchOnThreeLines) {
+    const MinimaxProblem p = three_line_problem(500 * kN);
+    const MinimaxResult r = optimise_minimax(p);
+    ASSERT_TRUE(r.ok()) << r.message;
+    EXPECT_EQ(r.rank, 2); // the turret: no moment arm
+    // Grid over H1 (the third force equation is 0 = 0); H2, H3 from surge and sway.
+    const double spacing = 0.5 * kN;
+    double best = std::numeric_limits<double>::infinity();
+    Eigen::Matrix2d b;
+    b << p.lines[1].column.x(), p.lines[2].column.x(), p.lines[1].column.y(), p.lines[2].column.y();
+    const Eigen::Matrix2d binv = b.inverse();
+    for (double h1 = p.lines[0].lower; h1 <= p.lines[0].upper; h1 += spacing) {
+        const Vec2 rest = binv * (p.required.head<2>() - h1 * p.lines[0].column.head<2>());
+        if (rest.minCoeff() < p.lines[1].lower || rest.maxCoeff() > p.lines[1].upper) continue;
+        const double g = std::max({quadratic_line(2.0 * kN, 8.0, h1).value,
+                                   quadratic_line(1.5 * kN, -4.0, rest[0]).value,
+                                   quadratic_line(1.0 * kN, -3.0, rest[1]).value});
+        best = std::min(best, g);
+    }
+    ASSERT_TRUE(std::isfinite(best));
+    // The SLP optimum is at most the best grid point (it is the true minimum up to the step
+    // tolerance of 0.1 % of the tension, theory.md 2.6.2) and the grid comes within one spacing
+    // times the largest slope of g (about 1.6 here, so 2 x spacing bounds it).
+    EXPECT_LE(r.largest_after, best + 1e-3 * best);
+    EXPECT_GE(r.largest_after, best - 2.0 * spacing);
+    EXPECT_LT(r.largest_after, r.largest_before);
+    // The optimum satisfies the force balance exactly (the constraints are linear in H).
+    Vec3 f = Vec3::Zero();
+    for (std::size_t i = 0; i < 3; ++i)
+        f += r.optimum[i] * p.lines[i].column;
+    EXPECT_NEAR((f - p.required).norm(), 0.0, 1e-6 * 4000 * kN); // Clp's scaled tolerance
+}
+
+TEST(MinimaxSlp, InfeasibleForceGivesAClearMessage) {
+    // Three lines of at most 4000 kN cannot give 20 MN north (line 1 gives at most 4000 kN and
+    // the others pull against it).
+    const MinimaxResult r = optimise_minimax(three_line_problem(20000 * kN));
+    EXPECT_FALSE(r.ok());
+    EXPECT_EQ(r.status, SolveStatus::numerical_failure);
+    EXPECT_NE(r.message.find("no set of line tensions"), std::string::npos) << r.message;
+    EXPECT_NE(r.message.find("surge 20000.0 kN"), std::string::npos) << r.message;
+    EXPECT_NE(r.message.find("at most"), std::string::npos) << r.message;
+}
+
+TEST(MinimaxSlp, SymmetricSpreadInCalmWaterGoesToTheLowerLimit) {
+    // Four lines in a symmetric spread, no environment: every line at its lower limit balances,
+    // and no smaller largest tension is possible. The optimum vertex is not unique (degenerate
+    // LP): only the objective is checked, and the force balance.
+    MinimaxProblem p;
+    const std::vector<double> dirs = {45, 135, 225, 315};
+    const std::vector<Vec2> arms = {{40, 30}, {-40, 30}, {-40, -30}, {40, -30}};
+    for (std::size_t i = 0; i < 4; ++i) {
+        MinimaxLine l;
+        l.number = static_cast<int>(i + 1);
+        l.column = column_of(dirs[i], arms[i]);
+        l.initial = (1000 + 100 * static_cast<double>(i)) * kN;
+        l.lower = 400 * kN;
+        l.upper = 5000 * kN;
+        p.lines.push_back(l);
+    }
+    const MinimaxResult r = optimise_minimax(p);
+    ASSERT_TRUE(r.ok()) << r.message;
+    EXPECT_EQ(r.rank, 3);
+    // Clp's tolerance on the scaled LP (1e-9 x 5000 kN) with margin: 1 N.
+    EXPECT_NEAR(r.largest_after, 400 * kN, 1.0);
+    for (double h : r.optimum)
+        EXPECT_NEAR(h, 400 * kN, 1.0);
+}
+
+TEST(MinimaxSlp, ParallelLinesAreDegenerateAndSayWhy) {
+    // Two free lines both pointing north cannot give a sway force.
+    MinimaxProblem p;
+    for (int i = 0; i < 2; ++i) {
+        MinimaxLine l;
+        l.number = i + 1;
+        l.column = column_of(0.0);
+        l.initial = 500 * kN;
+        l.lower = 100 * kN;
+        l.upper = 2000 * kN;
+        p.lines.push_back(l);
+    }
+    p.required = Vec3(800 * kN, 300 * kN, 0.0);
+    const MinimaxResult r = optimise_minimax(p);
+    EXPECT_FALSE(r.ok());
+    EXPECT_EQ(r.rank, 1);
+    EXPECT_NE(r.message.find("degenerate"), std::string::npos) << r.message;
+    EXPECT_NE(r.message.find("no set of line tensions"), std::string::npos) << r.message;
+    // Without the sway force the same lines share 800 kN: 400 kN each (the minimax of two
+    // parallel lines), 1 N as above.
+    p.required = Vec3(800 * kN, 0.0, 0.0);
+    const MinimaxResult ok = optimise_minimax(p);
+    ASSERT_TRUE(ok.ok()) << ok.message;
+    EXPECT_NEAR(ok.largest_after, 400 * kN, 1.0);
+    ASSERT_FALSE(ok.warnings.empty());
+}
+
+TEST(MinimaxSlp, NoFreeLineIsRefused) {
+    MinimaxProblem p = three_line_problem(0.0);
+    for (auto& l : p.lines)
+        l.free = false;
+    const MinimaxResult r = optimise_minimax(p);
+    EXPECT_EQ(r.status, SolveStatus::invalid_input);
+    EXPECT_NE(r.message.find("no line may be winched"), std::string::npos);
+}
+
+/// Two lines along +x and a thruster along -x (no arms): the hand solution of T.6 in the text.
+std::vector<LeastSquaresElement> one_dimensional_elements() {
+    std::vector<LeastSquaresElement> e(3);
+    const std::vector<double> initial = {320, 480, 10}, bias = {300, 500, 0},
+                              reference = {100, 200, 50};
+    for (std::size_t i = 0; i < 3; ++i) {
+        e[i].number = static_cast<int>(i + 1);
+        e[i].thruster = i == 2;
+        e[i].column = i == 2 ? Vec3(-1, 0, 0) : Vec3(1, 0, 0);
+        e[i].initial = initial[i] * kN;
+        e[i].bias = bias[i] * kN;
+        e[i].reference = reference[i] * kN;
+        e[i].lower = i == 2 ? -50 * kN : 0.0;
+        e[i].upper = i == 2 ? 50 * kN : 1000 * kN;
+    }
+    return e;
+}
+
+TEST(LeastSquares, MatchesHandSolution) {
+    // F_now = 320 + 480 - 10 = 790 kN; A H0 = 800 kN; A W^-1 A^T = 100^2 + 200^2 + 50^2 = 52500;
+    // H = H0 + W^-1 A^T (-10 / 52500): 300 - 10^5/52500, 500 - 4 10^5/52500, +2.5 10^4/52500 kN.
+    const LeastSquaresResult r = optimise_least_squares(one_dimensional_elements());
+    ASSERT_TRUE(r.ok()) << r.message;
+    // Closed form on exact inputs: rounding only, 1e-9 relative to the 500 kN scale.
+    const double tol = 1e-9 * 500 * kN;
+    EXPECT_NEAR(r.optimum[0], (300 - 1e5 / 52500) * kN, tol);
+    EXPECT_NEAR(r.optimum[1], (500 - 4e5 / 52500) * kN, tol);
+    EXPECT_NEAR(r.optimum[2], (2.5e4 / 52500) * kN, tol);
+    EXPECT_NEAR(r.resultant[0], 790 * kN, tol);
+    EXPECT_LT(r.objective_after, r.objective_before);
+}
+
+TEST(LeastSquares, HoldsAnElementAtItsBound) {
+    // Line 1 may not go below 299 kN: held there, the rest solves 491.5294 + (-0.5294) = 491 kN
+    // (hand: residual -9 kN shared by 200^2 : 50^2 over 42500).
+    auto e = one_dimensional_elements();
+    e[0].lower = 299 * kN;
+    const LeastSquaresResult r = optimise_least_squares(e);
+    ASSERT_TRUE(r.ok()) << r.message;
+    const double tol = 1e-9 * 500 * kN; // closed form, rounding only
+    EXPECT_NEAR(r.optimum[0], 299 * kN, tol);
+    EXPECT_NEAR(r.optimum[1], (500 - 4e4 * 9 / 42500) * kN, tol);
+    EXPECT_NEAR(r.optimum[2], (2500.0 * 9 / 42500) * kN, tol);
+    ASSERT_EQ(r.at_bound.size(), 1U);
+    EXPECT_EQ(r.at_bound[0], 0);
+}
+
+TEST(LeastSquares, RejectsAZeroReference) {
+    auto e = one_dimensional_elements();
+    e[1].reference = 0.0;
+    const LeastSquaresResult r = optimise_least_squares(e);
+    EXPECT_EQ(r.status, SolveStatus::invalid_input);
+    EXPECT_NE(r.message.find("line 2"), std::string::npos) << r.message;
+}
+
+} // namespace
+} // namespace hawser::mooring
