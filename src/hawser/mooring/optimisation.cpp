@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "hawser/core/error.hpp"
+#include "hawser/core/roots.hpp"
 #include "hawser/core/units.hpp"
 
 namespace hawser::mooring {
@@ -23,6 +24,10 @@ constexpr double opt_clp_infinity = std::numeric_limits<double>::max();
 constexpr double opt_min_length_scale = 1.0;
 /// Simplex iterations Clp may take on one LP (these LPs have a few dozen rows).
 constexpr int opt_max_simplex_iterations = 10000;
+/// The winch change is first bracketed this far either side of the characteristic's estimate
+/// [m], or this share of the estimate when larger [-]; expand_bracket widens it as needed.
+constexpr double opt_winch_bracket_half_width = 1.0;
+constexpr double opt_winch_bracket_share = 0.1;
 
 /// A column-ordered LP for Clp: min obj x, row_lo <= M x <= row_up, col_lo <= x <= col_up.
 struct OptClpLp {
@@ -721,67 +726,68 @@ WinchResult realise_tensions(const std::vector<LineState>& lines,
         WinchChange w;
         w.number = o.number;
         w.target = targets[i];
-        const MonotoneCubic& hx = *o.characteristic.tension_of_distance;
         w.characteristic_change =
             o.characteristic.distance_of_tension->value(w.target) - o.distance;
-        double change = w.characteristic_change;
         const LineState& base = lines[i];
-        LineState trial = base;
-        bool solved = false;
-        for (int k = 0; k < options.winch_iterations; ++k) {
-            trial = base;
-            if (!trial.is_table() && !trial.model.segments.empty()) {
-                auto& top = trial.model.segments.back();
-                if (!(top.length - change > 0.0)) {
-                    w.status = SolveStatus::invalid_input;
-                    w.message = fmt::format("line {}: the optimum tension needs {:.3f} m hauled "
-                                            "in; the top segment has {:.3f} m",
-                                            o.number,
-                                            change,
-                                            top.length);
-                    break;
-                }
-                top.length -= change;
-            }
+        // The line with `change` hauled in: a table line through its anchor (winch run), a
+        // catenary line by its top segment (as move_by_winches); NaN where it does not solve.
+        const bool has_top = !base.is_table() && !base.model.segments.empty();
+        const double top_length = has_top ? base.model.segments.back().length : opt_infinity;
+        const auto winched = [&](double change) {
+            LineState trial = base;
+            if (has_top) trial.model.segments.back().length -= change;
             trial.winch_run += change;
-            const line::LineSolution s =
-                solve_line_at(trial, o.distance, trial.fairlead.z(), positioning);
+            return trial;
+        };
+        const auto misfit = [&](double change) {
             ++r.iterations;
-            if (!s.ok()) {
-                w.status = s.status;
-                w.message = fmt::format("line {}: no solution after a winch change of {:.3f} m: "
-                                        "{}",
-                                        o.number,
-                                        change,
-                                        s.message);
-                break;
-            }
-            trial.solution = s;
-            w.achieved = s.fairlead_horizontal;
-            w.tension = s.fairlead_tension;
-            w.change = change;
-            if (std::abs(w.achieved - w.target) <= options.winch_tolerance * w.target) {
-                solved = true;
-                break;
-            }
-            // Newton on the change: hauling in dl acts as moving the anchor dl away.
-            const double k_h = hx.derivative(o.distance + change);
-            const double slope = k_h > 0.0 ? k_h : s.stiffness(0, 0);
-            if (!(slope > 0.0)) break;
-            change += (w.target - w.achieved) / slope;
-        }
-        if (w.ok() && !solved) {
-            w.status = SolveStatus::max_iterations;
-            w.message = fmt::format("line {}: the winch change did not reach the target "
-                                    "{:.1f} kN ({:.1f} kN)",
-                                    o.number,
-                                    w.target / units::kN,
-                                    w.achieved / units::kN);
+            const line::LineSolution s =
+                solve_line_at(winched(change), o.distance, base.fairlead.z(), positioning);
+            return s.ok() ? s.fairlead_horizontal - w.target
+                          : std::numeric_limits<double>::quiet_NaN();
+        };
+        // The top segment keeps at least this share of its length [-].
+        constexpr double min_top_share = 1e-6;
+        BracketOptions bo;
+        bo.upper_limit = has_top ? top_length * (1.0 - min_top_share) : opt_infinity;
+        const double c0 =
+            std::min(w.characteristic_change, 0.5 * (bo.upper_limit + w.characteristic_change));
+        const double half =
+            std::max(opt_winch_bracket_half_width, opt_winch_bracket_share * std::abs(c0));
+        Bracket start{c0 - half, std::min(c0 + half, bo.upper_limit)};
+        if (!(start.upper > start.lower)) start.lower = start.upper - half;
+        const BracketResult b = expand_bracket(misfit, start, bo);
+        RootOptions ro;
+        ro.f_tolerance = options.winch_tolerance * w.target;
+        ro.max_iterations = options.winch_iterations;
+        RootResult root;
+        if (b.ok()) root = toms748(misfit, b.bracket, b.f_lower, b.f_upper, ro);
+        if (!b.ok() || !root.ok()) {
+            const bool too_short = has_top && w.characteristic_change >= bo.upper_limit;
+            w.status = too_short ? SolveStatus::invalid_input : (b.ok() ? root.status : b.status);
+            w.message = too_short
+                            ? fmt::format("line {}: the optimum tension needs {:.3f} m hauled in; "
+                                          "the top segment has {:.3f} m",
+                                          o.number,
+                                          w.characteristic_change,
+                                          top_length)
+                            : fmt::format("line {}: no winch change gives {:.1f} kN at {:.1f} m: "
+                                          "{}",
+                                          o.number,
+                                          w.target / units::kN,
+                                          o.distance,
+                                          b.ok() ? root.message : b.message);
+        } else {
+            w.change = root.x;
+            LineState trial = winched(root.x);
+            trial.solution = solve_line_at(trial, o.distance, base.fairlead.z(), positioning);
+            w.achieved = trial.solution.fairlead_horizontal;
+            w.tension = trial.solution.fairlead_tension;
+            r.lines[i] = trial;
         }
         if (w.target > 0.0)
             r.residual = std::max(r.residual, std::abs(w.achieved - w.target) / w.target);
         if (w.ok()) {
-            r.lines[i] = trial;
         } else if (r.ok()) {
             r.status = w.status;
             r.message = w.message;

@@ -72,7 +72,7 @@ struct OptimisationOptions {
     /// The winch change is refined until the line at its distance gives the optimum horizontal
     /// tension to this fraction [-] ...
     double winch_tolerance = 1e-7;
-    int winch_iterations = 20; ///< ... in at most this many line solves
+    int winch_iterations = 50; ///< ... in at most this many line solves after the bracket
     /// Default lower limit of a free line: this fraction of its present fairlead tension, so that
     /// a leeward line keeps part of its pretension and the system its stiffness (manual 2.6.2.1
     /// "No tension must fall below a given limit"; decisions D-137) [-].

@@ -1,0 +1,138 @@
+// The tension optimisation of a case (analysis/optimise.hpp) on the shipped example: the largest
+// tension does not grow, the winched system rests where it was optimised with the optimum
+// tensions, and the problems the method cannot take are refused with their reason.
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "hawser/analysis/optimise.hpp"
+
+namespace hawser::analysis {
+namespace {
+
+std::filesystem::path example(const char* file) {
+    return std::filesystem::path(HAWSER_SOURCE_DIR) / "examples" / "semi-400m" / file;
+}
+
+const Case& example_case() {
+    static const Case c = Case::load(example("case.toml"));
+    return c;
+}
+
+/// The example with every line's winch operable (lines 10-12 have IWIRUN = 0 in the file), in a
+/// folder of its own.
+const Case& all_winches_case() {
+    static const Case c = [] {
+        const auto dir = std::filesystem::temp_directory_path() / "hawser-optimise-all-winches";
+        std::filesystem::create_directories(dir);
+        for (const char* f : {"case.toml", "vessel.mos", "coefficients.mos"})
+            std::filesystem::copy_file(
+                example(f), dir / f, std::filesystem::copy_options::overwrite_existing);
+        std::ifstream in(example("mooring.mim"));
+        std::stringstream text;
+        text << in.rdbuf();
+        std::string s = text.str();
+        for (const char* line : {"10 4 1 0", "11 4 2 0", "12 4 3 0"}) {
+            const auto at = s.find(line);
+            EXPECT_NE(at, std::string::npos) << line;
+            if (at != std::string::npos) s[at + 7] = '1';
+        }
+        std::ofstream(dir / "mooring.mim") << s;
+        return Case::load(dir / "case.toml");
+    }();
+    return c;
+}
+
+TEST(Optimise, ExampleMinimaxDoesNotRaiseTheLargestTension) {
+    const OptimiseAnalysis r = optimise(example_case());
+    ASSERT_TRUE(r.ok()) << r.message;
+    // The start is an equilibrium, so the present tensions are feasible: the optimum cannot be
+    // larger (1e-6 relative: the SLP's LP tolerance on the scaled problem, with margin).
+    EXPECT_LE(r.largest_after, r.largest_before * (1.0 + 1e-6));
+    ASSERT_EQ(r.lines.size(), 12U);
+    EXPECT_FALSE(r.lines[11].free); // IWIRUN = 0
+}
+
+TEST(Optimise, AllWinchesLowerTheLargestTensionAndTheSystemRestsThere) {
+    const OptimiseAnalysis r = optimise(all_winches_case());
+    ASSERT_TRUE(r.ok()) << r.message;
+    // With every line free the storm's most loaded line (12) can shed load to its neighbours.
+    EXPECT_LT(r.largest_after, 0.98 * r.largest_before);
+    // The winched lines give the optimum at the position, so the position is an equilibrium:
+    // the new equilibrium is where the optimisation was (the equilibrium solver's tolerance on
+    // a system of ~1e5 N/m stiffness: 1 cm) and the final tensions are the optimum ones (0.1 %:
+    // the winch refinement is 1e-7, the rest is the equilibrium's small shift times stiffness).
+    EXPECT_LT(r.equilibrium_shift, 0.01);
+    for (const auto& l : r.lines) {
+        if (!l.intact) continue;
+        EXPECT_NEAR(l.final_horizontal, l.optimum, 1e-3 * l.optimum) << "line " << l.number;
+        EXPECT_GE(l.optimum, l.lower * (1.0 - 1e-9)) << l.number;
+    }
+    EXPECT_NEAR(r.largest_final, r.largest_after, 1e-3 * r.largest_after);
+}
+
+TEST(Optimise, DynamicOffsetLowersTheLargestTensionAtTheOffset) {
+    OptimiseRequest q;
+    q.offset = Vec2(10.0, 0.0);
+    const OptimiseAnalysis r = optimise(all_winches_case(), q);
+    ASSERT_TRUE(r.ok()) << r.message;
+    EXPECT_LE(r.largest_after, r.largest_before * (1.0 + 1e-6)); // as above
+    ASSERT_TRUE(r.minimax);
+    EXPECT_GE(r.minimax->iterations, 2); // the offset makes it non-linear: more than one LP
+    // A northward offset stretches the lines whose anchors lie to the south: their tension at
+    // the offset exceeds the static one.
+    bool some_stretched = false;
+    for (const auto& l : r.lines)
+        if (l.intact && l.offset_optimum > l.optimum) some_stretched = true;
+    EXPECT_TRUE(some_stretched);
+}
+
+TEST(Optimise, LeastSquaresKeepsTheResultant) {
+    OptimiseRequest q;
+    q.method = OptimiseMethod::least_squares;
+    const OptimiseAnalysis r = optimise(all_winches_case(), q);
+    ASSERT_TRUE(r.ok()) << r.message;
+    ASSERT_TRUE(r.least_squares);
+    EXPECT_LE(r.least_squares->objective_after, r.least_squares->objective_before);
+    // The resultant kept and the start an equilibrium: the system stays put (1 cm as above).
+    EXPECT_LT(r.equilibrium_shift, 0.01);
+    EXPECT_FALSE(r.thrusters.empty()); // the example's manual thrusters take part
+}
+
+TEST(Optimise, InfeasibleLimitsSayNoTensionsHoldTheVessel) {
+    OptimiseRequest q;
+    q.limits.min_tension = 100e3;
+    q.limits.max_tension = 400e3; // below what the storm needs of the lines
+    const OptimiseAnalysis r = optimise(all_winches_case(), q);
+    EXPECT_FALSE(r.ok());
+    EXPECT_EQ(r.status, SolveStatus::numerical_failure);
+    EXPECT_NE(r.message.find("no set of line tensions"), std::string::npos) << r.message;
+}
+
+TEST(Optimise, SixDofIsRefused) {
+    const Case c = Case::load(example("case-6dof.toml"));
+    const OptimiseAnalysis r = optimise(c);
+    EXPECT_EQ(r.status, SolveStatus::invalid_input);
+    EXPECT_NE(r.message.find("3-DOF"), std::string::npos);
+}
+
+TEST(Optimise, EveryLineFixedIsRefused) {
+    OptimiseRequest q;
+    q.limits.fixed = {1, 2, 3, 4, 5, 6, 7, 8, 9};
+    const OptimiseAnalysis r = optimise(example_case(), q);
+    EXPECT_EQ(r.status, SolveStatus::invalid_input);
+    EXPECT_NE(r.message.find("no line may be winched"), std::string::npos) << r.message;
+}
+
+TEST(Optimise, FixedNumberThatIsNoLineIsAnInputError) {
+    OptimiseRequest q;
+    q.limits.fixed = {99};
+    EXPECT_THROW((void)optimise(example_case(), q), InputError);
+}
+
+} // namespace
+} // namespace hawser::analysis
