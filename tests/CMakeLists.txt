@@ -118,6 +118,12 @@ add_test(NAME cli_moves_command
                  ${CMAKE_CURRENT_BINARY_DIR}/moves-out)
 set_tests_properties(cli_moves_command PROPERTIES LABELS regression)
 
+add_test(NAME cli_optimise_command
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/cli/optimise_command.sh $<TARGET_FILE:hawser>
+                 ${PROJECT_SOURCE_DIR}/examples/semi-400m/case.toml
+                 ${PROJECT_SOURCE_DIR}/examples/semi-400m/case-6dof.toml)
+set_tests_properties(cli_optimise_command PROPERTIES LABELS regression)
+
 add_test(NAME cli_motion_command
          COMMAND ${PROJECT_SOURCE_DIR}/tests/cli/motion_command.sh $<TARGET_FILE:hawser>
                  ${PROJECT_SOURCE_DIR}/examples/semi-400m/case.toml
