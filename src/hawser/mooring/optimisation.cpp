@@ -645,6 +645,7 @@ std::vector<OptimisedLine> optimisation_lines(const std::vector<LineState>& line
         o.distance = lf.solution.horizontal_distance;
         o.initial = lf.solution.fairlead_horizontal;
         o.initial_tension = lf.solution.fairlead_tension;
+        o.stiffness = lf.solution.stiffness(0, 0);
         const double local = lf.azimuth - heading;
         const Vec2 e(std::cos(local), std::sin(local));
         const Vec2 arm_global = lf.fairlead.head<2>() - pose.head<2>();
@@ -700,6 +701,10 @@ MinimaxProblem minimax_problem(const std::vector<OptimisedLine>& lines, const Ve
                 return OffsetTension{hx->value(x + delta),
                                      hx->derivative(x + delta) * xh->derivative(h)};
             };
+        } else if (o.offset_change != 0.0 && !o.free) {
+            // A line that keeps its length: its tension at the offset to first order.
+            const double change = o.stiffness * o.offset_change;
+            m.at_offset = [change](double h) { return OffsetTension{h + change, 1.0}; };
         }
         p.lines.push_back(std::move(m));
     }

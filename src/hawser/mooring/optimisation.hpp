@@ -253,6 +253,7 @@ struct OptimisedLine {
     double lower = 0.0;           ///< H limits [N]
     double upper = 0.0;
     double offset_change = 0.0; ///< change of L at the offset position [m]
+    double stiffness = 0.0;     ///< dH/dL of the line as it is [N/m]
     Vec3 column = Vec3::Zero();
     HorizontalCharacteristic characteristic; ///< free lines only
 };

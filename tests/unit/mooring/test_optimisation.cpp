@@ -78,9 +78,15 @@ TEST(MinimaxLp, OptimumSatisfiesKktConditionsWithClpMultipliers) {
         EXPECT_NEAR(r.max_multipliers[i] * lp.slope[i] - at[i] - nu, 0.0, mult_tol) << i;
         const bool at_lower = r.tension[i] <= lp.lower[i] + force_tol;
         const bool at_upper = r.tension[i] >= lp.upper[i] - force_tol;
-        if (at_lower) EXPECT_GE(nu, -mult_tol);
-        if (at_upper) EXPECT_LE(nu, mult_tol);
-        if (!at_lower && !at_upper) EXPECT_NEAR(nu, 0.0, mult_tol);
+        if (at_lower) {
+            EXPECT_GE(nu, -mult_tol);
+        }
+        if (at_upper) {
+            EXPECT_LE(nu, mult_tol);
+        }
+        if (!at_lower && !at_upper) {
+            EXPECT_NEAR(nu, 0.0, mult_tol);
+        }
     }
     // lambda is d t / d F: a finite difference of the optimum in the surge force agrees. The LP
     // value is piecewise linear in F; a 1 kN step on 300 kN stays on the same basis here, so the
