@@ -124,7 +124,7 @@ MinimaxProblem three_line_problem(double force_north) {
         MinimaxLine l;
         l.number = static_cast<int>(i + 1);
         l.column = column_of(dirs[i]);
-        l.initial = 800 * kN;
+        l.initial = 1000 * kN; // not an equilibrium for the required force
         l.lower = 300 * kN;
         l.upper = 4000 * kN;
         const double ki = k[i], di = delta[i];
