@@ -159,6 +159,19 @@ optimise(const Case& c, const mooring::SeaStateLoads& loads, const OptimiseReque
                       "IWIRUN = 0 in the mooring file");
         return r;
     }
+    // A dynamic offset as long as a line is no small motion about the position: refused.
+    const double offset_length = request.offset.norm();
+    for (const auto& o : lines)
+        if (o.intact && offset_length >= o.distance) {
+            optimise_fail(r,
+                          SolveStatus::invalid_input,
+                          fmt::format("--offset: a dynamic offset of {:.1f} m reaches line {}'s "
+                                      "anchor ({:.1f} m away horizontally)",
+                                      offset_length,
+                                      o.number,
+                                      o.distance));
+            return r;
+        }
     // What the lines must give: minus every other planar force at the position.
     r.required = optimise_planar(forces.mooring.force - forces.total);
 
@@ -180,6 +193,21 @@ optimise(const Case& c, const mooring::SeaStateLoads& loads, const OptimiseReque
         std::size_t k = 0;
         for (std::size_t i = 0; i < lines.size(); ++i)
             if (lines[i].intact) targets[i] = r.minimax->optimum[k++];
+        for (std::size_t i = 0; i < lines.size(); ++i) {
+            const auto& o = lines[i];
+            if (!o.free || o.offset_change == 0.0 || !o.characteristic.ok()) continue;
+            const auto& hx = *o.characteristic.tension_of_distance;
+            const double x =
+                o.characteristic.distance_of_tension->value(targets[i]) + o.offset_change;
+            if (x > hx.x().back() || x < hx.x().front())
+                r.warnings.push_back(fmt::format(
+                    "line {}: at the dynamic offset its tension is extrapolated beyond its "
+                    "characteristic (at {:.1f} m; the table covers {:.1f} to {:.1f} m)",
+                    o.number,
+                    x,
+                    hx.x().front(),
+                    hx.x().back()));
+        }
         r.largest_before = r.minimax->largest_before;
         r.largest_after = r.minimax->largest_after;
     } else {
