@@ -8,6 +8,7 @@
 #include <string>
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include "hawser/analysis/optimise.hpp"
 
@@ -27,7 +28,9 @@ const Case& example_case() {
 /// folder of its own.
 const Case& all_winches_case() {
     static const Case c = [] {
-        const auto dir = std::filesystem::temp_directory_path() / "hawser-optimise-all-winches";
+        // One folder per process: ctest runs the tests of this file in parallel processes.
+        const auto dir = std::filesystem::temp_directory_path() /
+                         ("hawser-optimise-all-winches-" + std::to_string(::getpid()));
         std::filesystem::create_directories(dir);
         for (const char* f : {"case.toml", "vessel.mos", "coefficients.mos"})
             std::filesystem::copy_file(
@@ -42,7 +45,9 @@ const Case& all_winches_case() {
             if (at != std::string::npos) s[at + 7] = '1';
         }
         std::ofstream(dir / "mooring.mim") << s;
-        return Case::load(dir / "case.toml");
+        Case loaded = Case::load(dir / "case.toml"); // reads every file at once
+        std::filesystem::remove_all(dir);
+        return loaded;
     }();
     return c;
 }
