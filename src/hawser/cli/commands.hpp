@@ -38,6 +38,10 @@ Runner add_motion_command(CLI::App& app);
 /// `hawser tension case.toml [--method quasi-static|sam|external] [--line N] [--json | --csv]
 /// [--ata-off] [--broken N,...]` (exit 1 when the equilibrium, the LF motion or a line fails)
 Runner add_tension_command(CLI::App& app);
+/// `hawser line-dynamics case.toml --line N [--method fem|sam] (--harmonic C --amplitude A
+/// --period T | --transfer-function FROM:TO:COUNT [--amplitude A] [--write-table FILE]) [--json]`
+/// (exit 1 when the line or its linearisation does not solve)
+Runner add_line_dynamics_command(CLI::App& app);
 /// `hawser assess case.toml [--code dnv-os-e301|api-rp-2sk] [--consequence-class 1|2]
 /// [--headings GRID_DEG] [--method M] [--threads N] [--json | --csv | --summary]` (exit 1 when a
 /// condition has no answer)

@@ -84,6 +84,7 @@ int main(int argc, char** argv) {
     const auto run_convert = hawser::cli::add_convert_command(app);
     const auto run_move = hawser::cli::add_move_command(app);
     const auto run_tension = hawser::cli::add_tension_command(app);
+    const auto run_line_dynamics = hawser::cli::add_line_dynamics_command(app);
     const auto run_assess = hawser::cli::add_assess_command(app);
     const auto run_worst = hawser::cli::add_worst_environment_command(app);
     const auto run_lts = hawser::cli::add_lts_command(app);
@@ -108,6 +109,7 @@ int main(int argc, char** argv) {
         if (app.got_subcommand("convert")) return run_convert();
         if (app.got_subcommand("move")) return run_move();
         if (app.got_subcommand("tension")) return run_tension();
+        if (app.got_subcommand("line-dynamics")) return run_line_dynamics();
         if (app.got_subcommand("assess")) return run_assess();
         if (app.got_subcommand("worst-environment")) return run_worst();
         if (app.got_subcommand("lts")) return run_lts();

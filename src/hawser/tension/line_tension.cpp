@@ -302,8 +302,9 @@ void fill_spectra(LineTension& t, const LineContext& x) {
     if (side.lf.sdev > 0.0) lf_motion = x.fairlead.lf_spectrum(side.lf_direction);
     const bool has_lf = !lf_motion.empty() && lf_motion.size() == lf_omega.size();
     if (side.lf.sdev > 0.0 && !has_lf)
-        t.warnings.push_back("the LF motion analysis kept no response spectra "
-                             "(LfGridOptions::keep_spectra): the LF tension spectrum is left out");
+        t.warnings.emplace_back("the LF motion analysis kept no response spectra "
+                                "(LfGridOptions::keep_spectra): the LF tension spectrum is left "
+                                "out");
     const TensionMoments lf_unit = has_lf ? tension_moments(lf_omega, lf_motion) : TensionMoments{};
     std::vector<double> dynamic = dynamic_wf_spectrum(t, x);
     std::vector<double> wf_motion;
