@@ -2,14 +2,19 @@
 // statics"): the example's chain-wire-chain line (examples/semi-400m/mooring.mim, line
 // characteristic 1; fairlead 20 m and anchor 400 m deep, 1250 kN pretension, no seabed friction)
 // with 50 bars (the argument 0) or bars of at most 2 m (900 bars, argument 1), in still water and
-// in a 1 m/s current across the line; the catenary's shape it starts from included.
+// in a 1 m/s current across the line; the catenary's shape it starts from included. And the
+// frequency-domain dynamics of the same 50-bar line (docs/performance.md, "Finite-element line
+// dynamics"): the storm's fairlead motion along the top tangent (std 1.5 m, Pierson-Moskowitz
+// shape peaking at 0.55 rad/s) on 200 frequencies, the drag linearised to its fixed point.
 
 #include <cmath>
 
 #include <benchmark/benchmark.h>
 
 #include "hawser/line/fem_statics.hpp"
+#include "hawser/linedyn/fem_dynamics.hpp"
 
+#include "support/fem_line.hpp"
 #include "support/sam_line.hpp"
 
 namespace {
@@ -59,5 +64,25 @@ void BM_FemStaticsCrossCurrent(benchmark::State& state) {
 }
 BENCHMARK(BM_FemStaticsStillWater)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_FemStaticsCrossCurrent)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+
+void BM_FemDynamicsSpectral200(benchmark::State& state) {
+    const auto line = test::example_fem_line();
+    if (!line.statics.ok()) {
+        state.SkipWithError(line.statics.message.c_str());
+        return;
+    }
+    linedyn::FemSpectralExcitation x;
+    x.omega = test::frequency_grid(0.2, 2.0, 200);
+    x.wave_spectrum = test::pm_motion_spectrum(x.omega, 1.5, 0.55);
+    x.fairlead_rao.assign(x.omega.size(), line.dynamics.top_tangent.cast<linedyn::Complex>());
+    int iterations = 0;
+    for (auto _ : state) {
+        const auto r = linedyn::fem_spectral_response(line.dynamics, x);
+        iterations = r.iterations;
+        benchmark::DoNotOptimize(r.tension_std.data());
+    }
+    state.counters["iterations"] = iterations;
+}
+BENCHMARK(BM_FemDynamicsSpectral200)->Unit(benchmark::kMillisecond);
 
 } // namespace

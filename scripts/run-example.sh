@@ -58,6 +58,15 @@ if [ -f "$example/case.toml" ]; then
     "$hawser" tension "$example/case.toml" --method sam --json > "$out/tension-sam.json" 2> /dev/null
     "$hawser" tension "$example/case-6dof.toml" > "$out/tension-6dof.txt" 2> /dev/null
     "$hawser" tension "$example/case-6dof.toml" --json > "$out/tension-6dof.json" 2> /dev/null
+    # The finite-element dynamics of line 1 (docs/user/line-dynamics.md; the FEM solves any line
+    # with a make-up, LINPTY 2 as here too): a 2 m inline fairlead motion of 10 s, and the tension
+    # transfer functions, written also as a line transfer function file (Appendix C).
+    "$hawser" line-dynamics "$example/case.toml" --line 1 --harmonic inline --amplitude 2 \
+        --period 10 --json > "$out/line-dynamics-line1.json"
+    "$hawser" line-dynamics "$example/case.toml" --line 1 --harmonic inline --amplitude 2 \
+        --period 10 > "$out/line-dynamics-line1.txt"
+    "$hawser" line-dynamics "$example/case.toml" --line 1 --transfer-function 0.2:1.6:8 \
+        --write-table "$out/line-dynamics-line1.rao" --json > "$out/line-dynamics-transfer-line1.json"
     # The design assessment (docs/user/assess.md): the intact, every one-line-damaged and every
     # transient condition at 12 headings against DNV-OS-E301; its summary ends the run.
     "$hawser" assess "$example/case.toml" --headings 0:330:30 > "$out/assess.txt"
@@ -170,6 +179,13 @@ sam = json.load(open(f"{out}/tension-sam.json"))
 dynamic = [t for t in sam["lines"] if t.get("dynamic")]
 assert dynamic and all(t["dynamic"]["maximum_side"]["std"] > 0 for t in dynamic), sam["lines"]
 assert all(t["not_applicable"] for t in sam["lines"] if not t.get("dynamic")), sam["lines"]
+dyn = json.load(open(f"{out}/line-dynamics-line1.json"))
+assert dyn["converged"] and dyn["nodes"] and dyn["fairlead_tension_amplitude"] > 0, dyn["message"]
+dyn_tf = json.load(open(f"{out}/line-dynamics-transfer-line1.json"))
+assert len(dyn_tf["fairlead"]["inline"]) == len(dyn_tf["omega"]) == 8, dyn_tf.keys()
+print(f"hawser: line 1 by FEM, 2 m inline at 10 s: tension amplitude "
+      f"{dyn['fairlead_tension_amplitude'] / 1e3:.0f} kN at the fairlead, "
+      f"{dyn['anchor_tension_amplitude'] / 1e3:.0f} kN at the anchor")
 tension6 = json.load(open(f"{out}/tension-6dof.json"))
 assert all(t["status"] == "converged" for t in tension6["lines"]), tension6["lines"]
 print(f"hawser: {len(lines)} lines solved; sea Hm0 {waves['Hm0']:.2f} m, Tz {waves['Tz']:.2f} s; outputs in {out}/")

@@ -124,6 +124,12 @@ add_test(NAME cli_motion_command
                  ${CMAKE_CURRENT_BINARY_DIR}/motion-out)
 set_tests_properties(cli_motion_command PROPERTIES LABELS regression)
 
+add_test(NAME cli_line_dynamics_command
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/cli/line_dynamics_command.sh $<TARGET_FILE:hawser>
+                 ${PROJECT_SOURCE_DIR}/examples/semi-400m/case.toml
+                 ${CMAKE_CURRENT_BINARY_DIR}/line-dynamics-out)
+set_tests_properties(cli_line_dynamics_command PROPERTIES LABELS regression)
+
 # Golden files of whole analyses (tests/regression/README.md): one test per file, picked up by the
 # glob, so a new golden file needs no edit here (CONFIGURE_DEPENDS re-globs at build time).
 file(GLOB hawser_golden_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/regression/*/*.json)

@@ -123,11 +123,32 @@ void fem_wave_velocity(const FemDynamicModel& m,
     }
 }
 
+/// The inverse of a 3 x 3 complex matrix by its cofactors, and its determinant (the block
+/// solve's pivot: one pass instead of Eigen's determinant and inverse).
+Mat3c fem_inverse(const Mat3c& a, Complex& det) {
+    Mat3c adj;
+    adj(0, 0) = a(1, 1) * a(2, 2) - a(1, 2) * a(2, 1);
+    adj(1, 0) = a(1, 2) * a(2, 0) - a(1, 0) * a(2, 2);
+    adj(2, 0) = a(1, 0) * a(2, 1) - a(1, 1) * a(2, 0);
+    adj(0, 1) = a(0, 2) * a(2, 1) - a(0, 1) * a(2, 2);
+    adj(1, 1) = a(0, 0) * a(2, 2) - a(0, 2) * a(2, 0);
+    adj(2, 1) = a(0, 1) * a(2, 0) - a(0, 0) * a(2, 1);
+    adj(0, 2) = a(0, 1) * a(1, 2) - a(0, 2) * a(1, 1);
+    adj(1, 2) = a(0, 2) * a(1, 0) - a(0, 0) * a(1, 2);
+    adj(2, 2) = a(0, 0) * a(1, 1) - a(0, 1) * a(1, 0);
+    det = a(0, 0) * adj(0, 0) + a(0, 1) * adj(1, 0) + a(0, 2) * adj(2, 0);
+    return adj / det;
+}
+
 /// The block-tridiagonal complex solve of one frequency, with its work space.
 class FemFrequencySolver {
 public:
     explicit FemFrequencySolver(const FemDynamicModel& m)
-        : model_(m), pivots_(m.nodes()), forward_(m.nodes()), x_(m.nodes()) {}
+        : model_(m), static_(m.nodes(), Mat3::Zero()), pivots_(m.nodes()), forward_(m.nodes()),
+          x_(m.nodes()) {
+        for (std::size_t i = 1; i + 1 < m.nodes(); ++i)
+            static_[i] = m.stiffness[i - 1] + m.stiffness[i] + m.support[i];
+    }
 
     /// Solves for the free nodes with the fairlead at x_f and wave velocities u (node damping
     /// `damping`, one per node). False (with `failure`) at a singular pivot.
@@ -142,10 +163,9 @@ public:
         x_.assign(n, Vec3c::Zero());
         x_.back() = x_f;
         for (std::size_t i = 1; i + 1 < n; ++i) {
-            Mat3c a = (model_.stiffness[i - 1] + model_.stiffness[i] + model_.support[i] -
-                       w2 * model_.mass[i])
-                          .cast<Complex>() +
-                      (imaginary_unit * omega) * damping[i].cast<Complex>();
+            Mat3c a;
+            a.real() = static_[i] - w2 * model_.mass[i];
+            a.imag() = omega * damping[i];
             Vec3c b = damping[i] * u[i];
             if (i + 2 == n) b += model_.stiffness[i] * x_f;
             if (i > 1) {
@@ -154,17 +174,18 @@ public:
                 a -= model_.stiffness[i - 1] * pivots_[i - 1];
                 b += model_.stiffness[i - 1] * forward_[i - 1];
             }
-            const double scale = a.cwiseAbs().maxCoeff();
-            const Complex det = a.determinant();
-            if (!(std::abs(det) > singular * scale * scale * scale) || !std::isfinite(scale)) {
+            const double scale2 = a.cwiseAbs2().maxCoeff();
+            Complex det;
+            const Mat3c inverse = fem_inverse(a, det);
+            const double bound2 = singular * singular * scale2 * scale2 * scale2;
+            if (!(std::norm(det) > bound2) || !std::isfinite(scale2)) {
                 failure = fmt::format("the block solve met a singular pivot at node {} (|det| "
                                       "{:.3g} against {:.3g})",
                                       i,
                                       std::abs(det),
-                                      scale * scale * scale);
+                                      std::sqrt(scale2 * scale2 * scale2));
                 return false;
             }
-            const Mat3c inverse = a.inverse();
             // The coupling to node i + 1 is -K_i: x_i = forward_i + pivots_i x_(i+1).
             pivots_[i] = i + 2 < n ? Mat3c(inverse * model_.stiffness[i]) : Mat3c(Mat3c::Zero());
             forward_[i] = inverse * b;
@@ -180,6 +201,7 @@ public:
 
 private:
     const FemDynamicModel& model_;
+    std::vector<Mat3> static_; ///< K_(i-1) + K_i + support_i of each free node
     std::vector<Mat3c> pivots_;
     std::vector<Vec3c> forward_;
     std::vector<Vec3c> x_;
@@ -729,6 +751,7 @@ FemSpectralResponse fem_spectral_response(const FemDynamicModel& model,
     FemSpectralResponse out;
     const std::size_t nn = model.nodes();
     std::vector<Complex> element, node;
+    std::vector<std::vector<Vec3c>> displacement(w.size());
     std::string failure;
     for (int it = 1; it <= options.max_iterations; ++it) {
         out.iterations = it;
@@ -753,17 +776,21 @@ FemSpectralResponse fem_spectral_response(const FemDynamicModel& model,
                 return out;
             }
             fem_accumulate(model, w[k], solver.displacement(), u[k], s[k], v);
-            fem_tensions(model, solver.displacement(), element, node);
-            for (std::size_t i = 0; i < nn; ++i) {
-                const double a2 = std::norm(node[i]) * s[k];
-                out.tension_std[i] += a2;
-                out.tension_rate_std[i] += w[k] * w[k] * a2;
-            }
-            out.fairlead_rao[k] = std::abs(node.back());
+            displacement[k] = solver.displacement();
         }
         const FemLinearDrag next = fem_coefficients(model, v, stochastic_drag_factor);
         out.residual = relaxation.step(drag, next);
         if (out.residual <= options.tolerance) {
+            // The tensions of the pass whose coefficients the fixed point accepted.
+            for (std::size_t k = 0; k < w.size(); ++k) {
+                fem_tensions(model, displacement[k], element, node);
+                for (std::size_t i = 0; i < nn; ++i) {
+                    const double a2 = std::norm(node[i]) * s[k];
+                    out.tension_std[i] += a2;
+                    out.tension_rate_std[i] += w[k] * w[k] * a2;
+                }
+                out.fairlead_rao[k] = std::abs(node.back());
+            }
             for (std::size_t i = 0; i < nn; ++i) {
                 out.tension_std[i] = std::sqrt(out.tension_std[i]);
                 out.tension_rate_std[i] = std::sqrt(out.tension_rate_std[i]);
