@@ -236,17 +236,20 @@ TEST(FemDynamics, TransferTableRoundTripsThroughTheAppendixCReader) {
     const auto back = io::read_line_transfer_table(text, "fem.rao");
     ASSERT_EQ(back.moduli.size(), omega.size());
     for (std::size_t k = 0; k < omega.size(); ++k) {
-        // The writer writes numbers that read back as the same doubles.
-        EXPECT_EQ(back.moduli[k], table.moduli[k]) << k;
-        EXPECT_EQ(back.moduli[k], std::abs(tf.top_tangent[k]));
+        // The writer's numbers read back as the same doubles, or (a modulus in N that no double
+        // in kN converts to, io/line_transfer_file.hpp) as a neighbouring one: 1e-15.
+        EXPECT_TRUE(is_close(back.moduli[k], table.moduli[k], 1e-15, 0.0)) << k;
+        EXPECT_EQ(table.moduli[k], std::abs(tf.top_tangent[k]));
         // At the table's own tension, deviation and depth the interpolation is the value.
-        EXPECT_EQ(back.modulus(omega[k],
-                               line.dynamics.fairlead_tension,
-                               1.0 / std::numbers::sqrt2,
-                               line.dynamics.anchor_depth),
-                  table.moduli[k]);
+        EXPECT_TRUE(is_close(back.modulus(omega[k],
+                                          line.dynamics.fairlead_tension,
+                                          1.0 / std::numbers::sqrt2,
+                                          line.dynamics.anchor_depth),
+                             back.moduli[k],
+                             1e-15,
+                             0.0));
     }
-    EXPECT_EQ(back.tension.front(), line.dynamics.fairlead_tension);
+    EXPECT_TRUE(is_close(back.tension.front(), line.dynamics.fairlead_tension, 1e-15, 0.0));
 }
 
 TEST(FemDynamics, UndampedLineAtANaturalFrequencyFailsWithALocatedMessage) {
