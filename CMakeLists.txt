@@ -106,7 +106,8 @@ endif()
 # (BSD licence). Without libedit the terminal is read with std::getline.
 file(GLOB hawser_mais_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/hawser/mais/*.cpp)
 add_library(hawser_mais STATIC ${hawser_mais_sources})
-target_link_libraries(hawser_mais PUBLIC hawser_core PRIVATE hawser_warnings)
+# The DRAW items render with hawser_plot.
+target_link_libraries(hawser_mais PUBLIC hawser_core hawser_plot PRIVATE hawser_warnings)
 find_package(PkgConfig QUIET)
 if(PKG_CONFIG_FOUND)
     pkg_check_modules(LIBEDIT QUIET IMPORTED_TARGET libedit)

@@ -26,6 +26,7 @@
 #include "hawser/report/line_report.hpp"
 #include "hawser/report/motion_report.hpp"
 #include "hawser/report/move_report.hpp"
+#include "hawser/report/plot_figure.hpp"
 #include "hawser/report/positioning_report.hpp"
 #include "hawser/report/transient_report.hpp"
 
@@ -339,10 +340,7 @@ void MenuProgram::restoring_item() {
         for (const double deg : items_steps(largest, steps))
             request.offsets.push_back(units::from_degrees(deg));
     }
-    if (!items_print_or_draw(input_)) {
-        not_available();
-        return;
-    }
+    const bool print = items_print_or_draw(input_);
     analysis::RestoringAnalysis r;
     try {
         r = analysis::restoring(*c, request);
@@ -352,6 +350,11 @@ void MenuProgram::restoring_item() {
     }
     const std::string failures =
         force ? report::restoring_failures(r.points) : report::yaw_restoring_failures(r.points);
+    if (!print) {
+        if (!failures.empty()) input_.print(failures);
+        draw(report::restoring_figure(r), force ? "restoring" : "restoring-yaw");
+        return;
+    }
     result_to_file((force ? report::restoring_report(r.direction, r.points)
                           : report::yaw_restoring_report(r.points)) +
                    failures);
@@ -466,8 +469,22 @@ void MenuProgram::transient_item() {
         a.transient = &r.transient;
     });
     const Menu menu = transient_main_menu();
-    while (ask_menu(input_, menu) != 0)
-        not_available();
+    for (bool more = true; more;) {
+        switch (ask_menu(input_, menu)) {
+        case 0:
+            more = false;
+            break;
+        case 2:
+            transient_point_menu(*c, request);
+            break;
+        case 3:
+            transient_tension_menu(r.transient);
+            break;
+        default:
+            not_available();
+            break;
+        }
+    }
     // The vessel is not moved (decisions D-134, D-158): the answer is recorded.
     (void)ask_yes_no(input_, "Shall vessel remain in last position of transient ?", false);
 }
@@ -491,10 +508,6 @@ void MenuProgram::characteristics_item() {
         input_.application_error(fmt::format("*** No line uses characteristic {} ***", number));
         return;
     }
-    if (!print) {
-        not_available();
-        return;
-    }
     analysis::CharacteristicAnalysis r;
     try {
         r = analysis::characteristics(*c, line->number);
@@ -504,6 +517,10 @@ void MenuProgram::characteristics_item() {
     }
     if (!r.ok()) {
         input_.application_error("*** " + r.message + " ***");
+        return;
+    }
+    if (!print) {
+        draw(report::characteristic_figure(r), fmt::format("characteristic-{}", number));
         return;
     }
     result_to_file(r.is_given() ? report::characteristic_table(r.characteristic, r.given)

@@ -22,6 +22,7 @@
 #include "hawser/report/equilibrium_report.hpp"
 #include "hawser/report/forces_report.hpp"
 #include "hawser/report/line_report.hpp"
+#include "hawser/report/plot_figure.hpp"
 #include "hawser/report/tension_report.hpp"
 
 namespace hawser::mais {
@@ -970,6 +971,12 @@ void MenuProgram::print_menu() {
             result_to_file(report::environment_block(c->sea_state()));
             break;
         }
+        case 4:
+            projection_item(true);
+            break;
+        case 5:
+            projection_item(false);
+            break;
         default:
             not_available();
             break;
@@ -1169,7 +1176,36 @@ void MenuProgram::line_data_item() {
     }
     result_to_file(report::lines_report(solved));
     if (ask_yes_no(input_, "Print line profile ?", false)) not_available();
-    if (ask_yes_no(input_, "Draw line profile ?", false)) not_available();
+    if (!ask_yes_no(input_, "Draw line profile ?", false)) return;
+    // The profile of the line as solved here, at the tension or distance given (D-184).
+    request.profile = true;
+    analysis::LineDataAnalysis p;
+    try {
+        p = analysis::line_data(*c, request);
+    } catch (const std::exception& e) {
+        input_.application_error(std::string("*** ") + e.what() + " ***");
+        return;
+    }
+    if (p.lines.empty() || !p.lines.front().ok() || p.lines.front().profile.empty()) {
+        input_.application_error("*** No line profile ***");
+        return;
+    }
+    const auto& answer = p.lines.front();
+    report::PlotFigure figure;
+    figure.title = fmt::format("Profile of line {}", answer.number);
+    report::PlotPanel panel;
+    panel.title = "The line in its vertical plane, anchor at 0";
+    panel.x = {"Horizontal distance from the anchor", "m"};
+    panel.y = {"Height above still water", "m"};
+    report::PlotSeries series;
+    series.name = fmt::format("line {}", answer.number);
+    for (const auto& q : answer.profile) {
+        series.x.push_back(q.x);
+        series.y.push_back(-q.depth);
+    }
+    panel.series.push_back(std::move(series));
+    figure.panels.push_back(std::move(panel));
+    draw(std::move(figure), fmt::format("profile-{}", answer.number));
 }
 
 // Long-term simulation (dialogue.md 6) -------------------------------------------------------

@@ -18,8 +18,13 @@
 
 #include "hawser/analysis/case.hpp"
 #include "hawser/analysis/lts.hpp"
+#include "hawser/analysis/statics.hpp"
 #include "hawser/io/lts_environment_file.hpp"
 #include "hawser/mais/input_system.hpp"
+
+namespace hawser::report {
+struct PlotFigure;
+} // namespace hawser::report
 
 namespace hawser::mais {
 
@@ -29,7 +34,15 @@ inline constexpr std::string_view not_available_yet = "*** Option not available 
 inline constexpr std::string_view no_mooring = "*** No mooring system defined ***";
 inline constexpr std::string_view no_vessel = "*** No vessel data defined ***";
 inline constexpr std::string_view equilibrium_not_found = "*** Equilibrium position not found ***";
+inline constexpr std::string_view no_plotting =
+    "*** Plots not drawn: this hawser was built without PLplot ***";
 } // namespace program_messages
+
+/// The name of the session's plot number `number` showing `what`, without an extension:
+/// `<report file without its extension>-plot-<nn>-<what>` beside the report file (decisions
+/// D-181), e.g. "REPORT-plot-01-plan" for REPORT.DAT.
+[[nodiscard]] std::string
+plot_file_stem(const std::string& report_name, int number, const std::string& what);
 
 /// The environment as the MODIFY ENVIRONMENT dialogues left it (dialogue.md 5.3): the current
 /// values, which are the defaults of the next dialogue, in the units shown (m, s, deg, m/s).
@@ -172,6 +185,17 @@ private:
     void tension_item(bool maximum);
     void line_data_item();
 
+    // The DRAW items (menu_draw.cpp, decisions D-181..D-186).
+    /// DRAW HORIZONTAL (or VERTICAL) PROJECTION OF VESSEL (dialogue.md 5.6 items 4 and 5).
+    void projection_item(bool horizontal);
+    /// TRANSIENT MOTION OF SELECTED POINT and TENSION DURING TRANSIENT of the TRANSIENT menu.
+    void transient_point_menu(const analysis::Case& c, analysis::TransientRequest request);
+    void transient_tension_menu(const mooring::TransientResult& transient);
+    /// Writes `figure`, with the run identification as its identification lines, as the
+    /// session's next plot: plot_file_stem(...) + .svg, .png (drawn when the build draws) and
+    /// .json (its data); one line naming the files, on the screen and in the report file.
+    void draw(report::PlotFigure figure, const std::string& what);
+
     /// The case of the files read, in the session's environment; null without a mooring file.
     [[nodiscard]] const analysis::Case* current_case();
     /// Rebuilds the case from the files read; false (message shown) when it cannot.
@@ -202,6 +226,7 @@ private:
     std::vector<PickedValue> picked_;
     std::string response_open_;     ///< the response file written to last ("" = none)
     std::size_t last_set_size_ = 0; ///< values of the set written last
+    int plots_ = 0;                 ///< the number of the plot drawn last
 };
 
 /// Runs one session of the menu program on `input`; returns the exit status.

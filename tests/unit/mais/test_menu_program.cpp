@@ -103,6 +103,39 @@ TEST(MenuProgram, EveryItemWithoutDataAnswersAndTheMenuComesBack) {
     EXPECT_EQ(screen.find("Illegal input"), std::string::npos) << screen;
 }
 
+TEST(MenuProgram, PlotFilesAreNamedAfterTheReportFile) {
+    EXPECT_EQ(plot_file_stem("REPORT.DAT", 1, "plan"), "REPORT-plot-01-plan");
+    EXPECT_EQ(plot_file_stem("out/study.rep", 12, "restoring"), "out/study-plot-12-restoring");
+    EXPECT_EQ(plot_file_stem("NOEXT", 100, "x"), "NOEXT-plot-100-x");
+}
+
+TEST(MenuProgram, DrawItemsWriteThePlotFilesAndAskAgainOnWrongAnswers) {
+    // The projections of the shipped example: a wrong answer at "Include curves ?" and at
+    // "Direction of projection plane (deg)" is refused and the question asked again; each
+    // drawing writes its data (and, with PLplot, SVG and PNG) and names them on the screen
+    // and in the report file.
+    std::string input = menu_startup;
+    input += "1\n7\nmooring.mim\n0\n";
+    input += "4\n4\nmaybe\ny\n5\n400\n90\nn\n0\n99\n";
+    ProgramSession session(input);
+    std::filesystem::copy_file(std::filesystem::path(HAWSER_MAIS_TEST_DIR) /
+                                   "../../examples/semi-400m/mooring.mim",
+                               session.directory / "mooring.mim");
+    EXPECT_EQ(session.run(), exit_status::normal);
+    const std::string screen = session.screen.str();
+    EXPECT_NE(screen.find("Illegal input"), std::string::npos) << screen;
+    EXPECT_NE(screen.find("*** Value outside allowed range ["), std::string::npos) << screen;
+    for (const char* name : {"REPORT-plot-01-plan.json", "REPORT-plot-02-elevation.json"})
+        EXPECT_TRUE(std::filesystem::exists(session.directory / name)) << name;
+    EXPECT_NE(screen.find("Plot 2 written: "), std::string::npos) << screen;
+    EXPECT_NE(session.report().find("Plot 1 written: "), std::string::npos);
+    std::ifstream json(session.directory / "REPORT-plot-01-plan.json");
+    const std::string text{std::istreambuf_iterator<char>(json), {}};
+    // The run identification texts are the figure's identification lines.
+    EXPECT_NE(text.find("\"Test run\""), std::string::npos) << text;
+    EXPECT_NE(text.find("\"No data\""), std::string::npos) << text;
+}
+
 TEST(MenuProgram, WaveDialogueMakesTheEnvironmentLine) {
     ProgramSession session(std::string(menu_startup) +
                            "2\nwave\njo\n5\n7\n/\n/\n/\n/\n200\n0\n0\n99\n");

@@ -1,0 +1,271 @@
+// The menu program's DRAW items (manual 3.1.3, 3.4.4 items 4 and 5, 3.6.1, 3.7.10; dialogue.md
+// 5.6, 5.8, 5.9): each builds the figure of report/plot_figure.hpp that `hawser plot` draws
+// (docs/user/plot.md), with the run identification as its identification lines, and writes it
+// as the session's next plot files beside the report file (decisions D-181..D-186).
+
+#include <algorithm>
+#include <charconv>
+#include <exception>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <system_error>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "hawser/analysis/lines.hpp"
+#include "hawser/analysis/statics.hpp"
+#include "hawser/core/error.hpp"
+#include "hawser/core/units.hpp"
+#include "hawser/mais/menu_program.hpp"
+#include "hawser/mais/prompts.hpp"
+#include "hawser/report/json.hpp"
+#include "hawser/report/plot_figure.hpp"
+#include "hawser/report/plot_render.hpp"
+#include "hawser/report/transient_report.hpp"
+
+namespace hawser::mais {
+
+namespace {
+
+constexpr double draw_max_direction = 360.0;  ///< deg: the projection plane's direction
+constexpr double draw_max_coordinate = 1.0e4; ///< m: the largest vessel coordinate asked
+constexpr double draw_newton_per_kn = 1000.0; ///< N per kN: tensions shown in kN
+/// The plot numbers' digits in the file names (dialogue.md 7: PLOT<nn>).
+constexpr int draw_number_width = 2;
+
+Menu draw_menu(std::string title, std::vector<MenuItem> items) {
+    Menu menu;
+    menu.label = title;
+    menu.title = std::move(title);
+    menu.style = MenuStyle::plain;
+    menu.items = std::move(items);
+    return menu;
+}
+
+/// TRANSIENT. MOTION PRESENTATION (dialogue.md 5.9 item 10).
+Menu draw_motion_presentation_menu() {
+    return draw_menu("TRANSIENT. MOTION PRESENTATION",
+                     {{0, "Return"},
+                      {1, "PRINT RESULTS"},
+                      {2, "PRINT TRANSIENT"},
+                      {3, "DRAW MOTION IN NORTH - EAST SYSTEM"},
+                      {4, "DRAW TIME SERIES OF TRANSIENT MOTION"}});
+}
+
+/// TRANSIENT. TENSION PRESENTATION (dialogue.md 5.9 item 10).
+Menu draw_tension_presentation_menu() {
+    return draw_menu("TRANSIENT. TENSION PRESENTATION",
+                     {{0, "Return"},
+                      {1, "PRINT TENSION DURING TRANSIENT"},
+                      {2, "DRAW LINE TENSION"},
+                      {3, "MAXIMUM TENSION"}});
+}
+
+/// `figure` with panel `index` alone (the transient's track, tensions or offsets).
+report::PlotFigure draw_one_panel(const report::PlotFigure& figure, std::size_t index) {
+    report::PlotFigure one;
+    one.title = figure.title;
+    if (index < figure.panels.size()) one.panels.push_back(figure.panels[index]);
+    return one;
+}
+
+/// The highest plot number of files `<stem name>-plot-<n>-...` in `folder` (0 = none).
+int draw_last_number(const std::filesystem::path& folder, const std::string& stem) {
+    int last = 0;
+    std::error_code error;
+    const std::string prefix = stem + "-plot-";
+    for (const auto& entry : std::filesystem::directory_iterator(
+             folder.empty() ? std::filesystem::path(".") : folder, error)) {
+        const std::string name = entry.path().filename().string();
+        if (name.rfind(prefix, 0) != 0) continue;
+        int n = 0;
+        const char* first = name.data() + prefix.size();
+        const auto [end, ec] = std::from_chars(first, name.data() + name.size(), n);
+        if (ec == std::errc() && end != first && *end == '-') last = std::max(last, n);
+    }
+    return last;
+}
+
+} // namespace
+
+std::string plot_file_stem(const std::string& report_name, int number, const std::string& what) {
+    const std::filesystem::path report(report_name.empty() ? "REPORT.DAT" : report_name);
+    const std::string name =
+        fmt::format("{}-plot-{:0{}d}-{}", report.stem().string(), number, draw_number_width, what);
+    return (report.parent_path() / name).string();
+}
+
+void MenuProgram::draw(report::PlotFigure figure, const std::string& what) {
+    if (plots_ == 0 && state_.append) {
+        // Appending to a report: the plots of the earlier sessions stay, numbered before.
+        const std::filesystem::path report(state_.report_name);
+        plots_ = draw_last_number(resolve(report.parent_path().string()), report.stem().string());
+    }
+    const std::string stem = plot_file_stem(state_.report_name, plots_ + 1, what);
+    figure.identification = state_.identification;
+    std::vector<std::string> written;
+    const std::string data = stem + ".json";
+    {
+        std::ofstream out(resolve(data));
+        out << report::dump(report::figure_json(figure));
+        if (!out) {
+            input_.application_error("*** Plot file cannot be written: " + data + " ***");
+            return;
+        }
+    }
+    ++plots_;
+    if (report::plotting_available()) {
+        for (const auto* extension : {".svg", ".png"}) {
+            const std::string file = stem + extension;
+            try {
+                report::render(figure, resolve(file));
+            } catch (const InputError&) {
+                input_.application_error("*** Plot file cannot be written: " + file + " ***");
+                continue;
+            } catch (const std::exception& e) {
+                input_.application_error(std::string("*** ") + e.what() + " ***");
+                continue;
+            }
+            written.push_back(file);
+        }
+    } else {
+        input_.print_line(program_messages::no_plotting);
+    }
+    written.push_back(data);
+    std::string files;
+    for (const auto& f : written)
+        files += (files.empty() ? "" : ", ") + f;
+    const std::string line = fmt::format("Plot {} written: {}", plots_, files);
+    input_.print_line(line);
+    to_report(" " + line);
+}
+
+void MenuProgram::projection_item(bool horizontal) {
+    const analysis::Case* c = current_case();
+    if (c == nullptr) {
+        if (!base_case_) input_.application_error(program_messages::no_mooring);
+        return;
+    }
+    report::LayoutOptions options;
+    if (!horizontal)
+        options.vertical_direction =
+            units::from_degrees(ask_real(input_,
+                                         "Direction of projection plane (deg)",
+                                         0.0,
+                                         -draw_max_direction,
+                                         draw_max_direction));
+    const auto& curves = c->mooring().curves;
+    options.include_curves = !curves.empty() && ask_yes_no(input_, "Include curves ?", false);
+    try {
+        const analysis::SystemRef system(*c, system_variant());
+        if (horizontal)
+            draw(report::horizontal_projection_figure(*system, curves, options), "plan");
+        else
+            draw(report::vertical_projection_figure(*system, curves, options), "elevation");
+    } catch (const InputError& e) {
+        input_.application_error(e.describe());
+    } catch (const std::exception& e) {
+        input_.application_error(std::string("*** ") + e.what() + " ***");
+    }
+}
+
+void MenuProgram::transient_point_menu(const analysis::Case& c,
+                                       analysis::TransientRequest request) {
+    auto& point = request.transient.point;
+    point[0] =
+        ask_real(input_, "Point in vessel x (m)", 0.0, -draw_max_coordinate, draw_max_coordinate);
+    point[1] =
+        ask_real(input_, "Point in vessel y (m)", 0.0, -draw_max_coordinate, draw_max_coordinate);
+    point[2] =
+        ask_real(input_, "Point in vessel z (m)", 0.0, -draw_max_coordinate, draw_max_coordinate);
+    // The point's track: the transient again with that point followed (the motion is the same).
+    request.tension_with_motion = false;
+    analysis::TransientAnalysis r;
+    try {
+        r = analysis::transient(c, request);
+    } catch (const InputError& e) {
+        input_.application_error(e.describe());
+        return;
+    }
+    if (!r.intact.ok()) {
+        input_.application_error(program_messages::equilibrium_not_found);
+        return;
+    }
+    const Menu menu = draw_motion_presentation_menu();
+    for (;;) {
+        switch (ask_menu(input_, menu)) {
+        case 0:
+            return;
+        case 1:
+            result_to_file(report::point_motion_block(point, r.transient.point_motion));
+            break;
+        case 3:
+            draw(draw_one_panel(report::transient_figure(r.transient), 0), "transient-track");
+            break;
+        case 4:
+            draw(draw_one_panel(report::transient_figure(r.transient), 2), "transient-motion");
+            break;
+        default:
+            not_available();
+            break;
+        }
+    }
+}
+
+void MenuProgram::transient_tension_menu(const mooring::TransientResult& transient) {
+    const auto& numbers = transient.line_numbers;
+    if (numbers.empty() || transient.time.empty()) {
+        input_.application_error("*** No line tensions in the transient ***");
+        return;
+    }
+    int largest = 0;
+    for (const int n : numbers)
+        largest = std::max(largest, n);
+    const int fallback =
+        transient.max_tension.line > 0 ? transient.max_tension.line : numbers.front();
+    int line = 0;
+    std::size_t row = 0;
+    for (;;) {
+        line = ask_integer(input_, "Line number", fallback, 1, largest);
+        const auto it = std::find(numbers.begin(), numbers.end(), line);
+        if (it != numbers.end()) {
+            row = static_cast<std::size_t>(it - numbers.begin());
+            break;
+        }
+        input_.application_error(fmt::format("*** No line {} ***", line));
+    }
+    const auto& tension = transient.tensions[row];
+    const auto top = std::max_element(tension.begin(), tension.end());
+    const auto step = static_cast<std::size_t>(top - tension.begin());
+    if (top != tension.end() && step < transient.time.size())
+        input_.print_line(fmt::format("Maximum tension in line {:.2f} kN at time {:.1f} s",
+                                      *top / draw_newton_per_kn,
+                                      transient.time[step]));
+    const Menu menu = draw_tension_presentation_menu();
+    for (;;) {
+        switch (ask_menu(input_, menu)) {
+        case 0:
+            return;
+        case 2: {
+            auto figure = draw_one_panel(report::transient_figure(transient), 1);
+            const std::string name = fmt::format("line {}", line);
+            if (!figure.panels.empty()) {
+                auto& series = figure.panels.front().series;
+                series.erase(std::remove_if(series.begin(),
+                                            series.end(),
+                                            [&name](const auto& s) { return s.name != name; }),
+                             series.end());
+            }
+            draw(std::move(figure), fmt::format("transient-tension-{}", line));
+            break;
+        }
+        default:
+            not_available();
+            break;
+        }
+    }
+}
+
+} // namespace hawser::mais
