@@ -88,8 +88,9 @@ if [ -f "$example/case.toml" ]; then
 fi
 
 # The menu program in batch (docs/user/mais.md): study.mac answers every prompt; its report
-# file STUDY.REP and the long-term simulation's RES.DAT and ID_RES.DAT are written under
-# OUT/mais. The three hindcast sea states of its LTS cycle give the RES.DAT of `hawser lts` on
+# file STUDY.REP, its plots STUDY-plot-<nn>-<what>.svg, .png, .json (a restoring curve, the plan
+# and the vertical projection) and the long-term simulation's RES.DAT and ID_RES.DAT are
+# written under OUT/mais. The three hindcast sea states of its LTS cycle give the RES.DAT of `hawser lts` on
 # the same records with the same picks, byte for byte.
 if [ -f "$example/study.mac" ]; then
     mais="$out/mais"
@@ -225,6 +226,7 @@ done
 if [ -f "$out/mais/RES.DAT" ]; then
     echo
     echo "hawser (menu program, study.mac): $(wc -l < "$out/mais/STUDY.REP") report lines in mais/STUDY.REP;"
+    grep '^ Plot [0-9]* written: ' "$out/mais/STUDY.REP" | sed 's/^ /  /'
     echo "RES.DAT of 3 hindcast sea states as hawser lts writes it:"
     cat "$out/mais/RES.DAT"
 fi
