@@ -230,11 +230,20 @@ void MenuProgram::transient_tension_menu(const mooring::TransientResult& transie
     for (;;) {
         line = ask_integer(input_, "Line number", fallback, 1, largest);
         const auto it = std::find(numbers.begin(), numbers.end(), line);
-        if (it != numbers.end()) {
+        const auto state = std::find_if(transient.lines.begin(),
+                                        transient.lines.end(),
+                                        [line](const auto& l) { return l.number == line; });
+        const bool broken = state != transient.lines.end() && !state->intact;
+        if (it != numbers.end() && !broken) {
             row = static_cast<std::size_t>(it - numbers.begin());
             break;
         }
-        input_.application_error(fmt::format("*** No line {} ***", line));
+        input_.application_error(broken ? fmt::format("*** Line {} is broken ***", line)
+                                        : fmt::format("*** No line {} ***", line));
+    }
+    if (row >= transient.tensions.size()) {
+        input_.application_error("*** No line tensions in the transient ***");
+        return;
     }
     const auto& tension = transient.tensions[row];
     const auto top = std::max_element(tension.begin(), tension.end());
