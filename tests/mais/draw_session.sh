@@ -86,8 +86,9 @@ print("restoring curve: as hawser plot --data")
 PY
 # A wrong answer at a DRAW prompt in batch (a projection plane of 400 deg): status 1.
 sed -e 's/^90 *.*Direction of projection plane.*/400                 '"'"' Direction of projection plane (deg)/' \
-    semi400_draw.mac > draw_wrong.mac
-grep -q '^400 ' draw_wrong.mac || fail "no wrong answer in draw_wrong.mac"
+    -e 's/^DRAW\.REP$/WRONG.REP/' semi400_draw.mac > draw_wrong.mac
+grep -q '^400 ' draw_wrong.mac && grep -q '^WRONG.REP$' draw_wrong.mac ||
+    fail "no wrong answer in draw_wrong.mac"
 echo "@DO draw_wrong" | "$hawser" /BATCH=ON > wrong.txt 2>&1
 status=$?
 [ "$status" -eq 1 ] || fail "wrong answer in batch: status $status, not 1"
