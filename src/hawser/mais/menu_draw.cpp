@@ -31,7 +31,6 @@ namespace {
 
 constexpr double draw_max_direction = 360.0;  ///< deg: the projection plane's direction
 constexpr double draw_max_coordinate = 1.0e4; ///< m: the largest vessel coordinate asked
-constexpr double draw_newton_per_kn = 1000.0; ///< N per kN: tensions shown in kN
 /// The plot numbers' digits in the file names (dialogue.md 7: PLOT<nn>).
 constexpr int draw_number_width = 2;
 
@@ -250,7 +249,7 @@ void MenuProgram::transient_tension_menu(const mooring::TransientResult& transie
     const auto step = static_cast<std::size_t>(top - tension.begin());
     if (top != tension.end() && step < transient.time.size())
         input_.print_line(fmt::format("Maximum tension in line {:.2f} kN at time {:.1f} s",
-                                      *top / draw_newton_per_kn,
+                                      *top / units::kN,
                                       transient.time[step]));
     const Menu menu = draw_tension_presentation_menu();
     for (;;) {
