@@ -3,7 +3,8 @@
 # the session names ("Plot <n> written: ..." in the report file) exists; each SVG is well-formed
 # XML with an <svg> root, each PNG starts with the PNG signature, each JSON is the figure's data
 # with the run identification texts as its identification lines; the restoring curve's data are
-# those of `hawser plot restoring --data`. A wrong answer at a DRAW prompt in batch: status 1.
+# those of `hawser plot restoring --data`; appending to the report numbers the plots on. A wrong
+# answer at a DRAW prompt in batch: status 1.
 set -u
 hawser=$1
 example=$2
@@ -84,6 +85,11 @@ for p, q in zip(menu["panels"], cli["panels"]):
                 sys.exit(f"{p['title']}, {s['name']}: {axis} differs")
 print("restoring curve: as hawser plot --data")
 PY
+# The same session appending to DRAW.REP: its plots are numbered on from the first session's.
+sed -e '0,/^N  *. Append/s/^N  *\(. Append.*\)/Y                   \1/' semi400_draw.mac > append.mac
+echo "@DO append" | "$hawser" /BATCH=ON > append.txt 2>&1 || fail "the appending session failed"
+grep -q '^ Plot 10 written: DRAW-plot-10-plan.svg' DRAW.REP || fail "appended plots not numbered on"
+[ "$(grep -c '^ Plot [0-9]* written: ' DRAW.REP)" -eq 18 ] || fail "not 18 plots after appending"
 # A wrong answer at a DRAW prompt in batch (a projection plane of 400 deg): status 1.
 sed -e 's/^90 *.*Direction of projection plane.*/400                 '"'"' Direction of projection plane (deg)/' \
     -e 's/^DRAW\.REP$/WRONG.REP/' semi400_draw.mac > draw_wrong.mac
