@@ -60,4 +60,45 @@ void BM_FemStaticsCrossCurrent(benchmark::State& state) {
 BENCHMARK(BM_FemStaticsStillWater)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_FemStaticsCrossCurrent)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
+/// As the positioning system solves a line while it iterates: from the solution with the
+/// fairlead 1 m away (along and across the line), in the cross current.
+void BM_FemStaticsWarmStart(benchmark::State& state) {
+    const line::LineModel model = meshed_model(state.range(0) == 1);
+    line::FemLineInput input;
+    input.model = &model;
+    input.ends = test::ends_at_tension(model, pretension);
+    for (const auto& s : test::example_sam_characteristic().segments)
+        input.drag.push_back({s.diameter, s.drag_normal, s.drag_longitudinal});
+    input.current = [](double) { return Vec3(0.0, cross_current, 0.0); };
+    const auto previous = line::solve_fem_line(input);
+    if (!previous.ok()) {
+        state.SkipWithError(previous.message.c_str());
+        return;
+    }
+    input.ends.horizontal_distance += 1.0;
+    input.transverse_offset = 1.0;
+    input.start = &previous;
+    for (auto _ : state) {
+        const auto s = line::solve_fem_line(input);
+        benchmark::DoNotOptimize(s.fairlead_tension);
+    }
+}
+
+/// The tension-given problem (BVP 1) at the pretension in the cross current, cold.
+void BM_FemStaticsTensionGiven(benchmark::State& state) {
+    const line::LineModel model = meshed_model(state.range(0) == 1);
+    line::FemLineInput input;
+    input.model = &model;
+    input.ends = test::ends_at_tension(model, pretension);
+    for (const auto& s : test::example_sam_characteristic().segments)
+        input.drag.push_back({s.diameter, s.drag_normal, s.drag_longitudinal});
+    input.current = [](double) { return Vec3(0.0, cross_current, 0.0); };
+    for (auto _ : state) {
+        const auto s = line::solve_fem_line_tension(input, pretension);
+        benchmark::DoNotOptimize(s.fairlead_tension);
+    }
+}
+BENCHMARK(BM_FemStaticsWarmStart)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_FemStaticsTensionGiven)->Arg(0)->Unit(benchmark::kMicrosecond);
+
 } // namespace

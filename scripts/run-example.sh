@@ -179,6 +179,35 @@ tables = re.split(r"(?m)^(?= \* )", open(f"{out}/tension.txt").read())
 print("".join(t for t in tables if " Line Seg. " not in t and "OPTIONS" not in t).rstrip())
 PY
 
+# The example's finite-element variant beside it (examples/semi-400m-fem: LINPTY 3 lines in a
+# current profile, docs/theory/fem-line.md), under OUT/fem: the equilibrium, the stiffness, a
+# restoring curve, the line tensions and the line data (FEM lines marked "FEM - analysis").
+fem_example="${example%/}-fem"
+if [ -f "$fem_example/case.toml" ]; then
+    mkdir -p "$out/fem"
+    "$hawser" equilibrium "$fem_example/case.toml" > "$out/fem/equilibrium.txt"
+    "$hawser" equilibrium "$fem_example/case.toml" --json > "$out/fem/equilibrium.json"
+    "$hawser" stiffness "$fem_example/case.toml" --json > "$out/fem/stiffness.json"
+    "$hawser" restoring "$fem_example/case.toml" --direction 180 --offsets 0:40:10 --csv \
+        > "$out/fem/restoring.csv"
+    "$hawser" tension "$fem_example/case.toml" > "$out/fem/tension.txt"
+    "$hawser" line "$fem_example/case.toml" > "$out/fem/lines.txt"
+    "$hawser" line "$fem_example/case.toml" --json > "$out/fem/lines.json"
+    "$hawser" line "$fem_example/case.toml" --line 1 --profile > "$out/fem/profile-line1.csv"
+    python3 - "$out/fem" <<'PY'
+import json, math, sys
+out = sys.argv[1]
+eq = json.load(open(f"{out}/equilibrium.json"))
+assert eq["converged"], eq["message"]
+lines = json.load(open(f"{out}/lines.json"))["lines"]
+fem = [l["line"] for l in lines if l["method"] == "finite_element"]
+assert fem == [1, 2, 3, 5], fem
+print(f"hawser: finite-element example: equilibrium offset {eq['offset']:.2f} m towards "
+      f"{math.degrees(eq['offset_direction']):.1f} deg; lines {fem} by FEM, largest tension "
+      f"{max(l['tension'] for l in eq['lines']) / 1e3:.0f} kN")
+PY
+fi
+
 # The long-term simulation's summaries.
 for study in hindcast scatter; do
     if [ -f "$out/$study-lts.txt" ]; then

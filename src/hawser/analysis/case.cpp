@@ -43,8 +43,11 @@ Case Case::from_parts(io::LoadedCase parts) {
     state->parts = std::move(parts);
     const io::LoadedCase& c = state->parts;
     try {
-        state->positioning = mooring::make_positioning_system(
-            c.mooring, c.vessel ? &*c.vessel : nullptr, c.file.force_options);
+        state->positioning =
+            mooring::make_positioning_system(c.mooring,
+                                             c.vessel ? &*c.vessel : nullptr,
+                                             c.file.force_options,
+                                             line_solve_options(c.file, c.sea_state));
         state->loads = mooring::SeaStateLoads(*state->positioning, c.sea_state);
     } catch (const InputError& e) {
         // A library argument error here is a problem of the case's data: located at the case.
@@ -71,6 +74,18 @@ Case Case::with_environment(std::string_view line) const {
     if (state->positioning)
         state->loads = mooring::SeaStateLoads(*state->positioning, state->parts.sea_state);
     return Case(std::move(state));
+}
+
+mooring::LineSolveOptions line_solve_options(const io::CaseFile& file,
+                                             const env::SeaState& sea_state) {
+    mooring::LineSolveOptions lines;
+    lines.fem.water_density = file.constants.water_density;
+    lines.current = mooring::make_line_current(sea_state.current);
+    return lines;
+}
+
+mooring::LineSolveOptions line_solve_options(const Case& c) {
+    return line_solve_options(c.file(), c.sea_state());
 }
 
 const io::CaseFile& Case::file() const noexcept {

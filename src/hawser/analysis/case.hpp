@@ -68,4 +68,11 @@ private:
     std::shared_ptr<const State> state_;
 };
 
+/// How the lines of a case are solved: the finite-element model with the case file's water
+/// density ([constants]) and the current profile of its sea state on the lines with ICURLI = 1.
+/// Throws InputError as mooring::LineCurrent for a profile that does not check.
+[[nodiscard]] mooring::LineSolveOptions line_solve_options(const io::CaseFile& file,
+                                                           const env::SeaState& sea_state);
+[[nodiscard]] mooring::LineSolveOptions line_solve_options(const Case& c);
+
 } // namespace hawser::analysis

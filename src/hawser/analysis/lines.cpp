@@ -1,5 +1,8 @@
 #include "hawser/analysis/lines.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 #include <fmt/format.h>
 
 namespace hawser::analysis {
@@ -17,14 +20,37 @@ std::vector<const mooring::LineData*> select_lines(const mooring::MooringSystem&
     return lines;
 }
 
+/// The profile of a finite-element line from its nodes: the horizontal distance from the
+/// anchor, the depth, the tension of the element above (the fairlead: the top element's).
+std::vector<line::ProfilePoint> fem_profile(const mooring::LineState& state,
+                                            const line::LineEnds& ends,
+                                            const mooring::LineSolveOptions& options) {
+    const auto fem = mooring::solve_fem_at(
+        state, Vec3(ends.horizontal_distance, 0.0, ends.vertical_span()), options);
+    std::vector<line::ProfilePoint> profile;
+    if (!fem.ok()) return profile;
+    for (std::size_t i = 0; i < fem.nodes.size(); ++i) {
+        const auto& n = fem.nodes[i];
+        const std::size_t e = std::min(i, fem.element_tensions.size() - 1);
+        profile.push_back(
+            {n.arc_length,
+             std::hypot(n.position.x(), n.position.y()),
+             ends.anchor_depth - n.position.z(),
+             i + 1 == fem.nodes.size() ? fem.fairlead_tension : fem.element_tensions[e],
+             n.segment});
+    }
+    return profile;
+}
+
 LineAnswer answer(const mooring::MooringSystem& system,
                   const mooring::LineData& data,
-                  const LineRequest& request) {
+                  const LineRequest& request,
+                  const mooring::LineSolveOptions& options) {
     LineAnswer a;
     a.number = data.number;
     mooring::LineState state;
     try {
-        state = mooring::initialise_line(system, data);
+        state = mooring::initialise_line(system, data, options);
     } catch (const ConvergenceError& e) {
         a.status = SolveStatus::numerical_failure;
         a.message = e.what();
@@ -32,8 +58,9 @@ LineAnswer answer(const mooring::MooringSystem& system,
     }
     a.table = state.is_table();
     a.solution = state.solution;
-    if (request.tension) a.solution = mooring::solve_with_tension(state, *request.tension);
-    if (request.distance) a.solution = mooring::solve_with_distance(state, *request.distance);
+    if (request.tension) a.solution = mooring::solve_with_tension(state, *request.tension, options);
+    if (request.distance)
+        a.solution = mooring::solve_with_distance(state, *request.distance, options);
     a.ends = line::LineEnds{a.solution.horizontal_distance,
                             state.fairlead.z(),
                             state.anchor_depth.value_or(state.fairlead.z())};
@@ -48,7 +75,8 @@ LineAnswer answer(const mooring::MooringSystem& system,
         if (a.table)
             throw NotApplicable(
                 fmt::format("line {} has a direct characteristic: no profile", data.number));
-        a.profile = line::line_profile(state.model, a.ends, a.solution);
+        a.profile = state.finite_element ? fem_profile(state, a.ends, options)
+                                         : line::line_profile(state.model, a.ends, a.solution);
     }
     return a;
 }
@@ -57,8 +85,9 @@ LineAnswer answer(const mooring::MooringSystem& system,
 
 LineDataAnalysis line_data(const Case& c, const LineRequest& request) {
     LineDataAnalysis r;
+    const mooring::LineSolveOptions options = line_solve_options(c);
     for (const auto* data : select_lines(c.mooring(), request.line)) {
-        r.lines.push_back(answer(c.mooring(), *data, request));
+        r.lines.push_back(answer(c.mooring(), *data, request, options));
         if (!r.lines.back().ok()) {
             ++r.failures;
             if (r.ok()) r.status = r.lines.back().status;

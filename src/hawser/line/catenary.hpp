@@ -133,12 +133,13 @@ enum class LineRegime {
 
 /// How the solution was found (recorded because fallbacks exist, style.md 3.6).
 enum class LineMethod {
-    newton,        ///< Newton on both ends
-    bracketing,    ///< a fallback after Newton stalled (the message says which: bracketing on
-                   ///< H, or continuation in the distance from the hanging line), or the
-                   ///< hanging line
-    tension_given, ///< boundary-value problem 1
-    table,         ///< interpolated in a characteristic table (LINPTY = 1)
+    newton,         ///< Newton on both ends
+    bracketing,     ///< a fallback after Newton stalled (the message says which: bracketing on
+                    ///< H, or continuation in the distance from the hanging line), or the
+                    ///< hanging line
+    tension_given,  ///< boundary-value problem 1
+    table,          ///< interpolated in a characteristic table (LINPTY = 1)
+    finite_element, ///< the finite-element model (LINPTY = 3, line/fem_statics.hpp)
 };
 
 /// Values per segment or per joint of a solution, kept inline for lines of up to eight segments:
@@ -174,8 +175,13 @@ struct LineSolution {
     LineMethod method = LineMethod::newton;
     SolveStatus status = SolveStatus::invalid_input;
     int iterations = 0;
-    double residual = 0.0; ///< anchor closure error [m]
-    std::string message;   ///< what happened, with numbers
+    /// Anchor closure error [m]; with method finite_element the largest node imbalance [N].
+    double residual = 0.0;
+    std::string message; ///< what happened, with numbers
+    /// Horizontal force at the fairlead across the line's vertical plane (to the left, looking
+    /// from the anchor), pulling the vessel: a current on a finite-element line, or the
+    /// approximate top force of the current on a catenary line (ICURLI = 1) [N].
+    double fairlead_transverse = 0.0;
 
     [[nodiscard]] bool ok() const noexcept { return status == SolveStatus::converged; }
 };

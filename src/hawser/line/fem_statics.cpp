@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
-#include <optional>
+#include <limits>
 
 #include <fmt/format.h>
 
@@ -275,19 +275,25 @@ bool solve_step(const System& sys, std::vector<Vec3>& step) {
 }
 
 /// The line's stiffness at the fairlead, -dF/dr_f with the free nodes kept in balance:
-/// J_ii dr_i = -J_if dr_f, where only the node below the fairlead couples to it.
-std::optional<Mat3> fairlead_stiffness(const System& sys) {
+/// J_ii dr_i = -J_if dr_f, where only the node below the fairlead couples to it. The columns
+/// of dr_i/dr_f of every node go to `sensitivity` (anchor zero, fairlead identity).
+bool fairlead_stiffness(const System& sys, Mat3& stiffness, std::vector<Mat3>& sensitivity) {
     const std::size_t n = sys.residual.size();
     Mat3 dF = sys.diagonal[n - 1];
+    sensitivity.assign(n, Mat3::Zero());
+    sensitivity[n - 1] = Mat3::Identity();
     if (n >= 3) {
         std::vector<Vec3> rhs(n, Vec3::Zero()), x;
         for (int c = 0; c < 3; ++c) {
             rhs[n - 2] = -sys.upper[n - 2].col(c);
-            if (!solve_tridiagonal(sys, rhs, x)) return std::nullopt;
+            if (!solve_tridiagonal(sys, rhs, x)) return false;
+            for (std::size_t i = 1; i + 1 < n; ++i)
+                sensitivity[i].col(c) = x[i];
             dF.col(c) += sys.lower[n - 1] * x[n - 2];
         }
     }
-    return Mat3(-dF);
+    stiffness = -dF;
+    return true;
 }
 
 /// Newton with a backtracking line search on the squared imbalances. True when converged:
@@ -391,20 +397,39 @@ void check_input(const FemLineInput& input) {
 
 } // namespace
 
-FemStaticSolution solve_fem_line(const FemLineInput& input, const FemOptions& options) {
-    check_input(input);
-    const Mesh mesh = make_mesh(*input.model);
-    FemProblem problem(input, mesh, options);
-    std::vector<Vec3> r = starting_shape(input, mesh, options);
-    FemStaticSolution out;
-    const double tolerance = options.force_tolerance * mesh.load_scale;
+namespace {
 
-    // Still water first, then the current in levels: a level that fails is split in two.
+/// The start of a solve from a converged solution of the same mesh: its nodes moved to first
+/// order with the fairlead; false when `start` does not fit the mesh.
+bool predicted_shape(const FemLineInput& input, const Mesh& mesh, std::vector<Vec3>& r) {
+    const FemStaticSolution* start = input.start;
+    const std::size_t n = mesh.arc_length.size();
+    if (!start || !start->ok() || start->nodes.size() != n || start->node_sensitivity.size() != n)
+        return false;
+    const Vec3 fairlead(
+        input.ends.horizontal_distance, input.transverse_offset, input.ends.vertical_span());
+    const Vec3 move = fairlead - start->nodes.back().position;
+    r.resize(n);
+    for (std::size_t i = 0; i < n; ++i)
+        r[i] = start->nodes[i].position + start->node_sensitivity[i] * move;
+    r.front() = Vec3::Zero();
+    r.back() = fairlead;
+    return true;
+}
+
+/// Still water first, then the current in levels: a level that fails is split in two. True
+/// when the whole current balances; `problem.current_factor` is the level reached or tried.
+bool continuation(FemProblem& problem,
+                  std::vector<Vec3>& r,
+                  bool has_current,
+                  double tolerance,
+                  const FemOptions& options,
+                  FemStaticSolution& out) {
     double reached = 0.0;
-    double target = input.current ? 1.0 : 0.0;
+    const double target = has_current ? 1.0 : 0.0;
     problem.current_factor = 0.0;
     bool ok = newton(problem, r, tolerance, options, out.iterations, out.residual);
-    out.load_levels = 1;
+    out.load_levels += 1;
     while (ok && reached < target) {
         double next = target;
         while (true) {
@@ -423,25 +448,61 @@ FemStaticSolution solve_fem_line(const FemLineInput& input, const FemOptions& op
         }
         ++out.load_levels;
     }
+    return ok;
+}
+
+} // namespace
+
+FemStaticSolution solve_fem_line(const FemLineInput& input, const FemOptions& options) {
+    check_input(input);
+    const Mesh mesh = make_mesh(*input.model);
+    FemProblem problem(input, mesh, options);
+    FemStaticSolution out;
+    const double tolerance = options.force_tolerance * mesh.load_scale;
+    const bool has_current = static_cast<bool>(input.current);
+
+    std::vector<Vec3> r;
+    bool ok = false;
+    if (predicted_shape(input, mesh, r)) {
+        // From a nearby solution the whole current at once; the continuation when that fails.
+        problem.current_factor = has_current ? 1.0 : 0.0;
+        out.load_levels = 1;
+        ok = newton(problem, r, tolerance, options, out.iterations, out.residual);
+    }
+    if (!ok) {
+        r = starting_shape(input, mesh, options);
+        out.load_levels = 0;
+        ok = continuation(problem, r, has_current, tolerance, options, out);
+    }
     if (!ok) {
         out.status = SolveStatus::max_iterations;
         out.message = fmt::format("finite-element line statics: Newton did not balance the "
-                                  "nodes at {:.3g} of the current (largest out-of-balance force "
-                                  "{:.3g} N, tolerance {:.3g} N) after {} iterations",
+                                  "nodes at {:.3g} of the current (load level {}, largest "
+                                  "out-of-balance force {:.3g} N, tolerance {:.3g} N) after {} "
+                                  "iterations",
                                   problem.current_factor,
+                                  out.load_levels,
                                   out.residual,
                                   tolerance,
                                   out.iterations);
         return out;
     }
     const System sys = problem.evaluate(r, true);
-    if (const auto k = fairlead_stiffness(sys)) out.fairlead_stiffness = *k;
+    if (!fairlead_stiffness(sys, out.fairlead_stiffness, out.node_sensitivity)) {
+        out.fairlead_stiffness = Mat3::Zero();
+        out.node_sensitivity.clear();
+        out.warnings.emplace_back("the tangent at the solution is singular: no fairlead "
+                                  "stiffness");
+    }
     out.element_tensions = sys.tensions;
     out.nodes_on_seabed = sys.on_seabed;
     for (std::size_t i = 0; i < r.size(); ++i) {
         const std::size_t bar = std::min(i, mesh.bars.size() - 1);
+        const bool free = i > 0 && i + 1 < r.size();
+        const bool supported = free && input.model->seabed_contact &&
+                               seabed_height(*input.model, r[i].x()) - r[i].z() > 0.0;
         out.nodes.push_back(
-            {mesh.arc_length[i], r[i], static_cast<int>(mesh.bars[bar].segment) + 1});
+            {mesh.arc_length[i], r[i], static_cast<int>(mesh.bars[bar].segment) + 1, supported});
     }
     // The force of the line on its supports is minus the supports' reaction.
     out.fairlead_force = problem.end_force(r, r.size() - 1);
@@ -459,6 +520,186 @@ FemStaticSolution solve_fem_line(const FemLineInput& input, const FemOptions& op
                               out.load_levels,
                               out.residual);
     return out;
+}
+
+namespace {
+
+/// dT/dx of a solution: the fairlead moving along x with the free nodes in balance [N/m].
+double tension_slope_x(const FemStaticSolution& s) {
+    const Vec3 dF = -s.fairlead_stiffness.col(0);
+    return s.fairlead_tension > 0.0 ? s.fairlead_force.dot(dF) / s.fairlead_tension : 0.0;
+}
+
+} // namespace
+
+FemStaticSolution solve_fem_line_tension(const FemLineInput& input,
+                                         double fairlead_tension,
+                                         const FemOptions& options) {
+    check_input(input);
+    if (!(fairlead_tension > 0.0) || !std::isfinite(fairlead_tension))
+        throw invalid_value("solve_fem_line_tension(fairlead_tension)",
+                            fmt::format("the fairlead tension must be positive and finite, "
+                                        "found {} N",
+                                        fairlead_tension));
+    using fem_tension_defaults::max_iterations;
+    const double tolerance = fem_tension_defaults::tension_tolerance * fairlead_tension;
+    FemLineInput at = input;
+    // The catenary's answer to the same problem is close (it differs by the current and the
+    // lumping of the weight): Newton's first distance.
+    const LineSolution cat = solve_line_tension(*input.model,
+                                                fairlead_tension,
+                                                input.ends.fairlead_depth,
+                                                input.ends.anchor_depth,
+                                                options.catenary);
+    double x = cat.ok() ? cat.horizontal_distance : input.ends.horizontal_distance;
+    const double reach = input.model->total_length() * 2.0; // no line reaches twice its length
+    if (!(x > 0.0) || !(x < reach)) x = 0.5 * input.model->total_length();
+    // The bracket [low, high] of the distance: T(low) < T < T(high) once both are found.
+    double low = 0.0;
+    double high = reach;
+    bool high_found = false;
+    FemStaticSolution last;
+    FemStaticSolution best;
+    double error = 0.0;
+    int total_iterations = 0;
+    for (int k = 1; k <= max_iterations; ++k) {
+        at.ends.horizontal_distance = x;
+        at.start = last.ok() ? &last : input.start;
+        FemStaticSolution s = solve_fem_line(at, options);
+        total_iterations += s.iterations;
+        if (!s.ok()) {
+            // A shape that does not balance: halfway back to the last distance that did.
+            const double smallest_step = 1e-9 * input.model->total_length(); // [m]
+            if (last.ok() && std::abs(x - last.nodes.back().position.x()) > smallest_step) {
+                x = 0.5 * (x + last.nodes.back().position.x());
+                continue;
+            }
+            s.message = fmt::format("finite-element line statics, tension given: outer "
+                                    "iteration {} at horizontal distance {:.6g} m: {}",
+                                    k,
+                                    x,
+                                    s.message);
+            return s;
+        }
+        error = s.fairlead_tension - fairlead_tension;
+        if (error < 0.0) {
+            low = std::max(low, x);
+        } else {
+            high = x;
+            high_found = true;
+        }
+        if (std::abs(error) <= tolerance) {
+            s.iterations = total_iterations;
+            s.message = fmt::format("finite-element line statics, tension given: horizontal "
+                                    "distance {:.6g} m after {} outer iterations ({} Newton "
+                                    "iterations), tension error {:.3g} N",
+                                    x,
+                                    k,
+                                    total_iterations,
+                                    error);
+            return s;
+        }
+        const double slope = tension_slope_x(s);
+        double next = slope > 0.0 ? x - error / slope : std::numeric_limits<double>::quiet_NaN();
+        // A step outside the bracket (or without a slope) bisects it; without an upper end
+        // yet, the distance grows by at most a tenth of the line's length.
+        const double grow = 0.1 * input.model->total_length();
+        if (!std::isfinite(next) || next <= low || next >= high) {
+            next = high_found ? 0.5 * (low + high) : std::min(x + grow, 0.5 * (x + high));
+        }
+        if (!high_found) next = std::min(next, x + grow);
+        x = next;
+        last = std::move(s);
+    }
+    FemStaticSolution failed = std::move(last);
+    failed.status = SolveStatus::max_iterations;
+    failed.iterations = total_iterations;
+    failed.message = fmt::format("finite-element line statics, tension given: no horizontal "
+                                 "distance gives the fairlead tension {:.6g} N after {} outer "
+                                 "iterations (last distance {:.6g} m, tension error {:.3g} N)",
+                                 fairlead_tension,
+                                 max_iterations,
+                                 x,
+                                 error);
+    return failed;
+}
+
+LineSolution fem_line_solution(const LineModel& model,
+                               const LineEnds& ends,
+                               double transverse_offset,
+                               const FemStaticSolution& fem) {
+    LineSolution s;
+    s.method = LineMethod::finite_element;
+    s.status = fem.status;
+    s.iterations = fem.iterations;
+    s.residual = fem.residual;
+    s.message = fem.message;
+    s.horizontal_distance = std::hypot(ends.horizontal_distance, transverse_offset);
+    s.vertical_span = ends.vertical_span();
+    if (!fem.ok() || fem.nodes.size() < 2) return s;
+    // The plane through the anchor and the fairlead: u along it, v across (to the left).
+    const double reach = s.horizontal_distance;
+    const Vec3 u = reach > 0.0
+                       ? Vec3(ends.horizontal_distance / reach, transverse_offset / reach, 0.0)
+                       : Vec3::UnitX();
+    const Vec3 v(-u.y(), u.x(), 0.0);
+    const Vec3& F = fem.fairlead_force; // the line's pull on the vessel
+    s.fairlead_tension = fem.fairlead_tension;
+    s.fairlead_horizontal = -F.dot(u);
+    s.fairlead_transverse = F.dot(v);
+    s.fairlead_vertical = -F.z();
+    const Vec3& A = fem.anchor_force; // the line's pull on the anchor
+    s.anchor_tension = fem.anchor_tension;
+    s.anchor_horizontal = std::hypot(A.x(), A.y());
+    s.anchor_vertical = A.z();
+    s.top_angle_from_vertical = std::atan2(std::hypot(F.x(), F.y()), -F.z());
+    // The stiffness in the plane: rows (H, V), columns (distance along u, vertical span).
+    const Mat3& K = fem.fairlead_stiffness;
+    s.stiffness(0, 0) = u.dot(K * u);
+    s.stiffness(0, 1) = u.dot(K.col(2));
+    s.stiffness(1, 0) = K.row(2).dot(u);
+    s.stiffness(1, 1) = K(2, 2);
+    // Lengths: stretched bars, on the seabed when both of their nodes rest on it (the anchor
+    // counts as resting when the seabed is there).
+    const auto& nodes = fem.nodes;
+    const std::size_t bars = nodes.size() - 1;
+    s.segment_max_tensions.assign(model.segments.size(), 0.0);
+    const auto resting = [&](std::size_t i) {
+        return nodes[i].on_seabed || (i == 0 && model.seabed_contact);
+    };
+    double total = 0.0;
+    for (std::size_t e = 0; e < bars; ++e) {
+        const double l = (nodes[e + 1].position - nodes[e].position).norm();
+        total += l;
+        if (resting(e) && resting(e + 1)) {
+            s.length_on_seabed += l;
+            s.touchdown_segment = nodes[e].segment;
+        }
+        const auto k = static_cast<std::size_t>(nodes[e].segment - 1);
+        const double T = e < fem.element_tensions.size() ? fem.element_tensions[e] : 0.0;
+        if (k < s.segment_max_tensions.size())
+            s.segment_max_tensions[k] = std::max(s.segment_max_tensions[k], T);
+    }
+    // The top segment's largest tension is at the fairlead, with the node's share of the weight.
+    if (!s.segment_max_tensions.empty())
+        s.segment_max_tensions.back() = std::max(s.segment_max_tensions.back(), s.fairlead_tension);
+    s.suspended_length = total - s.length_on_seabed;
+    s.regime = s.length_on_seabed > 0.0 ? LineRegime::touchdown : LineRegime::fully_suspended;
+    if (s.regime == LineRegime::fully_suspended) s.touchdown_segment = 0;
+    // The suspended part's projections: from the last resting node to the fairlead.
+    std::size_t td = 0;
+    for (std::size_t i = 0; i < nodes.size(); ++i)
+        if (resting(i)) td = i;
+    const Vec3 span = nodes.back().position - nodes[td].position;
+    s.suspended_horizontal = std::hypot(span.x(), span.y());
+    s.suspended_vertical = span.z();
+    // The joints: the elements on either side of each segment boundary.
+    for (std::size_t e = 0; e + 1 < bars; ++e) {
+        if (nodes[e + 1].segment == nodes[e].segment) continue;
+        s.joint_tensions_below.push_back(fem.element_tensions[e]);
+        s.joint_tensions.push_back(fem.element_tensions[e + 1]);
+    }
+    return s;
 }
 
 } // namespace hawser::line

@@ -66,6 +66,8 @@ struct FemOptions {
     CatenaryOptions catenary; ///< for the starting shape
 };
 
+struct FemStaticSolution;
+
 /// The line's ends and its load for the finite-element statics.
 struct FemLineInput {
     const LineModel* model = nullptr; ///< the make-up (segments, buoys, seabed)
@@ -73,13 +75,20 @@ struct FemLineInput {
     LineEnds ends;                    ///< the fairlead at (horizontal distance, 0, span)
     double transverse_offset = 0.0;   ///< fairlead's y [m]
     CurrentAt current;                ///< none: still water
+    /// A converged solution of the same line (the same mesh) with its fairlead elsewhere, in the
+    /// same axes: Newton starts from its nodes moved to first order by their sensitivity to the
+    /// fairlead (FemStaticSolution::node_sensitivity), and the whole current at once. Null, or
+    /// a solution of another mesh: the catenary's shape and the continuation in the current.
+    /// The answer is the same to the force tolerance; the iterations are fewer when close.
+    const FemStaticSolution* start = nullptr;
 };
 
 /// One node of the solution.
 struct FemNode {
     double arc_length = 0.0; ///< unstretched, from the anchor [m]
     Vec3 position = Vec3::Zero();
-    int segment = 0; ///< 1-based, of the element above (the fairlead: the top segment)
+    int segment = 0;        ///< 1-based, of the element above (the fairlead: the top segment)
+    bool on_seabed = false; ///< a free node the seabed supports
 };
 
 struct FemStaticSolution {
@@ -100,6 +109,10 @@ struct FemStaticSolution {
     double residual = 0.0; ///< largest out-of-balance node force at the end [N]
     std::string message;
     std::vector<std::string> warnings;
+    /// d(node position)/d(fairlead position) with the free nodes kept in balance, one per node
+    /// (anchor: zero, fairlead: identity) [-]: the first-order move of the shape with the
+    /// fairlead, from which a solve at nearby ends starts (FemLineInput::start).
+    std::vector<Mat3> node_sensitivity;
 
     [[nodiscard]] bool ok() const noexcept { return status == SolveStatus::converged; }
 };
@@ -109,5 +122,42 @@ struct FemStaticSolution {
 /// that cannot describe a line (no model, drag data of the wrong size, non-positive lengths).
 [[nodiscard]] FemStaticSolution solve_fem_line(const FemLineInput& input,
                                                const FemOptions& options = {});
+
+/// Defaults of the tension-given problem.
+namespace fem_tension_defaults {
+/// The outer iteration stops when the fairlead tension is within this fraction of the one
+/// asked for: 1e-9, a thousand times the relative round-off the node balance leaves in the
+/// tension (force_tolerance 1e-9 of the weight, some 1e-12 of the tension), far below any
+/// physical effect [-].
+inline constexpr double tension_tolerance = 1.0e-9;
+/// Outer iterations (each a solve with both ends given) before the problem is given up [-].
+inline constexpr int max_iterations = 50;
+} // namespace fem_tension_defaults
+
+/// Boundary-value problem 1 with the finite-element model: the fairlead tension and the depths
+/// of both ends given, the fairlead moved along the x axis (the line's vertical plane, y =
+/// input.transverse_offset kept) until |fairlead force| = `fairlead_tension` [N]. Newton on the
+/// horizontal distance with the converged tangent (dT/dx = -(F/T) . K e_x), safeguarded by a
+/// bracket (bisection when a step leaves it); it starts from the catenary's tension-given
+/// distance, or input.ends.horizontal_distance when that does not solve, and each inner solve
+/// from the last. input.ends.horizontal_distance is otherwise ignored. The solution's message
+/// names the outer iteration; a failure names the solver, the outer iteration, the inner
+/// level and the residual (tension error [N], or the inner solve's node imbalance). InputError
+/// as solve_fem_line, and for a tension that is not positive and finite.
+[[nodiscard]] FemStaticSolution solve_fem_line_tension(const FemLineInput& input,
+                                                       double fairlead_tension,
+                                                       const FemOptions& options = {});
+
+/// The quantities of a catenary solution (tensions, their components, geometry, the 2x2
+/// stiffness in the plane through the anchor and the fairlead, per-segment and joint
+/// tensions, regime) from a finite-element solution of `model` between `ends`, with the
+/// fairlead at transverse offset `transverse_offset` [m]: H is the horizontal force towards
+/// the anchor in that plane, `fairlead_transverse` the horizontal force across it (to the
+/// left, looking from the anchor), V the downward one. method = finite_element; residual = the
+/// largest node imbalance [N].
+[[nodiscard]] LineSolution fem_line_solution(const LineModel& model,
+                                             const LineEnds& ends,
+                                             double transverse_offset,
+                                             const FemStaticSolution& fem);
 
 } // namespace hawser::line

@@ -59,6 +59,119 @@ const line::LineSolution& converged(const line::LineSolution& s, const LineData&
     return line::require_converged(s, data.number);
 }
 
+/// The finite-element input of a line with its fairlead at `fairlead` (line axes).
+line::FemLineInput fem_input(const LineState& state,
+                             const Vec3& fairlead,
+                             const LineSolveOptions& options,
+                             const line::FemStaticSolution* start) {
+    line::FemLineInput input;
+    input.model = &state.model;
+    input.drag = state.drag;
+    const double anchor_depth = state.anchor_depth.value_or(state.fairlead.z());
+    input.ends = {fairlead.x(), anchor_depth - fairlead.z(), anchor_depth};
+    input.transverse_offset = fairlead.y();
+    input.current = state.current_at(options.current);
+    input.start = start ? start : state.fem.get();
+    return input;
+}
+
+line::FemOptions fem_options(const LineSolveOptions& options) {
+    line::FemOptions fem = options.fem;
+    fem.catenary = options.catenary;
+    return fem;
+}
+
+} // namespace
+
+LineCurrent::LineCurrent(const env::Current& current) {
+    env::validate(current);
+    for (const auto& level : current.profile) {
+        depths_.push_back(level.depth);
+        velocities_.push_back(env::velocity(level.speed, level.direction));
+    }
+}
+
+Vec2 LineCurrent::at(double depth) const {
+    // As env::profile_current, without its checks at every call.
+    if (depths_.empty() || depth < depths_.front() || depth > depths_.back()) return Vec2::Zero();
+    for (std::size_t i = 1; i < depths_.size(); ++i) {
+        if (depth > depths_[i]) continue;
+        const double t = (depth - depths_[i - 1]) / (depths_[i] - depths_[i - 1]);
+        return (1.0 - t) * velocities_[i - 1] + t * velocities_[i];
+    }
+    return velocities_.front(); // one level, at its depth
+}
+
+std::shared_ptr<const LineCurrent> make_line_current(const env::Current& current) {
+    if (current.profile.empty()) return nullptr;
+    return std::make_shared<const LineCurrent>(current);
+}
+
+line::CurrentAt current_in_line_axes(const std::shared_ptr<const LineCurrent>& current,
+                                     const Vec2& plane) {
+    if (!current || current->empty()) return {};
+    // x along the plane, y = z x x: (north, east) -> (p . u, (p_e, -p_n) . u).
+    const Vec2 x = plane;
+    const Vec2 y(plane.y(), -plane.x());
+    return [current, x, y](double depth) {
+        const Vec2 u = current->at(depth);
+        return Vec3(u.dot(x), u.dot(y), 0.0);
+    };
+}
+
+Mat3 line_axes_to_global(const Vec2& plane) {
+    // Global axes are north, east, down; the line's x is `plane`, its z up, y = z x x.
+    Mat3 R;
+    R << plane.x(), plane.y(), 0.0, plane.y(), -plane.x(), 0.0, 0.0, 0.0, -1.0;
+    return R;
+}
+
+line::CurrentAt LineState::current_at(const std::shared_ptr<const LineCurrent>& current) const {
+    if (!current_on_line) return {};
+    return current_in_line_axes(current, plane);
+}
+
+Mat3 LineState::line_to_global() const {
+    return line_axes_to_global(plane);
+}
+
+Vec3 LineState::to_global_axes(const Vec3& v) const {
+    return line_to_global() * v;
+}
+
+line::FemStaticSolution solve_fem_at(const LineState& state,
+                                     const Vec3& fairlead,
+                                     const LineSolveOptions& options,
+                                     const line::FemStaticSolution* start) {
+    return line::solve_fem_line(fem_input(state, fairlead, options, start), fem_options(options));
+}
+
+namespace {
+
+/// The fairlead of a line at horizontal distance `distance` in its plane, line axes.
+Vec3 in_plane(const LineState& state, double distance) {
+    const double anchor_depth = state.anchor_depth.value_or(state.fairlead.z());
+    return {distance, 0.0, anchor_depth - state.fairlead.z()};
+}
+
+/// Places a finite-element line whose plane (and, for INILIN 2 and 3, distance) is known:
+/// solves it, keeps its solution. Returns the horizontal distance.
+double place_fem_line(LineState& state,
+                      const LineData& data,
+                      double distance,
+                      const LineSolveOptions& options) {
+    line::FemLineInput input = fem_input(state, in_plane(state, distance), options, nullptr);
+    const line::FemStaticSolution fem =
+        data.initialisation == LineInitialisation::fairlead_tension
+            ? line::solve_fem_line_tension(input, data.tension, fem_options(options))
+            : line::solve_fem_line(input, fem_options(options));
+    const double x = fem.ok() ? fem.nodes.back().position.x() : distance;
+    state.solution = line::fem_line_solution(
+        state.model, {x, input.ends.fairlead_depth, input.ends.anchor_depth}, 0.0, fem);
+    if (fem.ok()) state.fem = std::make_shared<const line::FemStaticSolution>(fem);
+    return x;
+}
+
 } // namespace
 
 line::LineEnds LineState::ends() const {
@@ -77,6 +190,14 @@ Vec3 to_global(const VesselPosition& vessel, const Vec3& local) {
 LineState initialise_line(const MooringSystem& system,
                           const LineData& data,
                           const line::CatenaryOptions& options) {
+    LineSolveOptions lines;
+    lines.catenary = options;
+    return initialise_line(system, data, lines);
+}
+
+LineState initialise_line(const MooringSystem& system,
+                          const LineData& data,
+                          const LineSolveOptions& options) {
     const auto& vessel = vessel_of(system);
     const auto& c = characteristic_of(system, data);
     LineState state;
@@ -87,6 +208,8 @@ LineState initialise_line(const MooringSystem& system,
     state.winch_operable = data.winch_operable;
     state.winch_run = data.winch_run;
     const bool table = c.source == line::CharacteristicSource::direct_table;
+    state.finite_element = c.source == line::CharacteristicSource::finite_element;
+    state.current_on_line = !table && c.current_on_line;
     const double fairlead_z = table ? 0.0 : c.fairlead_z;
     state.fairlead_local = {data.fairlead.x(), data.fairlead.y(), fairlead_z};
     state.fairlead = to_global(vessel, state.fairlead_local);
@@ -101,6 +224,8 @@ LineState initialise_line(const MooringSystem& system,
         state.model = line::make_line_model(c, system.buoys);
         state.anchor_depth = c.anchor_z;
         state.breaking_strength = weakest_segment(c);
+        for (const auto& seg : c.segments)
+            state.drag.push_back({seg.diameter, seg.drag_normal, seg.drag_longitudinal});
         apply_winch(state, data);
     }
 
@@ -110,16 +235,26 @@ LineState initialise_line(const MooringSystem& system,
         const Vec2 d = data.anchor - fairlead_xy;
         distance = d.norm();
         state.azimuth = std::atan2(d.y(), d.x());
+        state.plane = -Vec2(std::cos(state.azimuth), std::sin(state.azimuth));
         state.anchor = data.anchor;
-        state.solution = solve_with_distance(state, distance, options);
+        if (state.finite_element)
+            (void)place_fem_line(state, data, distance, options);
+        else
+            state.solution = solve_with_distance(state, distance, options.catenary);
     } else {
         state.azimuth = vessel.heading + data.angle;
-        if (data.initialisation == LineInitialisation::fairlead_tension) {
-            state.solution = solve_with_tension(state, data.tension, options);
+        state.plane = -Vec2(std::cos(state.azimuth), std::sin(state.azimuth));
+        if (state.finite_element) {
+            distance = data.initialisation == LineInitialisation::fairlead_tension
+                           ? 0.0
+                           : data.horizontal_distance;
+            distance = place_fem_line(state, data, distance, options);
+        } else if (data.initialisation == LineInitialisation::fairlead_tension) {
+            state.solution = solve_with_tension(state, data.tension, options.catenary);
             distance = state.solution.horizontal_distance;
         } else {
             distance = data.horizontal_distance;
-            state.solution = solve_with_distance(state, distance, options);
+            state.solution = solve_with_distance(state, distance, options.catenary);
         }
         state.anchor =
             fairlead_xy + distance * Vec2(std::cos(state.azimuth), std::sin(state.azimuth));
@@ -135,6 +270,38 @@ std::vector<LineState> initialise_lines(const MooringSystem& system,
     for (const auto& data : system.lines)
         states.push_back(initialise_line(system, data, options));
     return states;
+}
+
+std::vector<LineState> initialise_lines(const MooringSystem& system,
+                                        const LineSolveOptions& options) {
+    std::vector<LineState> states;
+    states.reserve(system.lines.size());
+    for (const auto& data : system.lines)
+        states.push_back(initialise_line(system, data, options));
+    return states;
+}
+
+line::LineSolution
+solve_with_tension(const LineState& state, double tension, const LineSolveOptions& options) {
+    if (!state.finite_element) return solve_with_tension(state, tension, options.catenary);
+    line::FemLineInput input =
+        fem_input(state, in_plane(state, state.solution.horizontal_distance), options, nullptr);
+    const auto fem = line::solve_fem_line_tension(input, tension, fem_options(options));
+    const double x = fem.ok() ? fem.nodes.back().position.x() : input.ends.horizontal_distance;
+    return line::fem_line_solution(
+        state.model, {x, input.ends.fairlead_depth, input.ends.anchor_depth}, 0.0, fem);
+}
+
+line::LineSolution solve_with_distance(const LineState& state,
+                                       double horizontal_distance,
+                                       const LineSolveOptions& options) {
+    if (!state.finite_element)
+        return solve_with_distance(state, horizontal_distance, options.catenary);
+    const Vec3 f = in_plane(state, horizontal_distance);
+    const auto fem = solve_fem_at(state, f, options);
+    const double anchor_depth = state.anchor_depth.value_or(state.fairlead.z());
+    return line::fem_line_solution(
+        state.model, {horizontal_distance, state.fairlead.z(), anchor_depth}, 0.0, fem);
 }
 
 line::LineSolution

@@ -28,6 +28,14 @@ double tension_of(const LineForce& lf) {
     return lf.intact && lf.solution.ok() ? lf.solution.fairlead_tension : 0.0;
 }
 
+/// A line placed anew: a finite-element line's axes turn to its new azimuth, and its next solve
+/// starts from the catenary's shape (its last shape was in the old axes).
+void replane(LineState& state) {
+    if (!state.finite_element) return;
+    state.plane = -Vec2(std::cos(state.azimuth), std::sin(state.azimuth));
+    state.fem.reset();
+}
+
 double horizontal_distance(const LineState& state, const Vec3& fairlead) {
     return (state.anchor - fairlead.head<2>()).norm();
 }
@@ -39,7 +47,8 @@ LineState placed_at(const LineState& state, const Vec6& pose, const PositioningO
     const Vec2 d = state.anchor - placed.fairlead.head<2>();
     const double L = d.norm();
     if (L > options.vertical_line_distance) placed.azimuth = std::atan2(d.y(), d.x());
-    placed.solution = solve_with_distance(placed, L, options.catenary);
+    replane(placed);
+    placed.solution = solve_with_distance(placed, L, line_solve_options(options));
     return placed;
 }
 
@@ -271,12 +280,13 @@ MoveResult reset_vessel_position(const std::vector<LineState>& lines,
         case LineInitialisation::fairlead_tension:
         case LineInitialisation::horizontal_distance: {
             s.azimuth = to(yaw) + angle;
+            replane(s);
             double L = distance;
             if (state.initialisation == LineInitialisation::fairlead_tension) {
-                s.solution = solve_with_tension(s, tension, options.catenary);
+                s.solution = solve_with_tension(s, tension, line_solve_options(options));
                 L = s.solution.horizontal_distance;
             } else {
-                s.solution = solve_with_distance(s, L, options.catenary);
+                s.solution = solve_with_distance(s, L, line_solve_options(options));
             }
             if (s.solution.ok()) s.anchor = f + L * Vec2(std::cos(s.azimuth), std::sin(s.azimuth));
             break;
@@ -284,7 +294,8 @@ MoveResult reset_vessel_position(const std::vector<LineState>& lines,
         case LineInitialisation::anchor_position: {
             const Vec2 d = state.anchor - f;
             if (d.norm() > options.vertical_line_distance) s.azimuth = std::atan2(d.y(), d.x());
-            s.solution = solve_with_distance(s, d.norm(), options.catenary);
+            replane(s);
+            s.solution = solve_with_distance(s, d.norm(), line_solve_options(options));
             break;
         }
         }

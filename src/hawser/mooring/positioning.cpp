@@ -6,6 +6,8 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include "hawser/line/catenary_current.hpp"
+
 namespace hawser::mooring {
 
 namespace {
@@ -105,10 +107,25 @@ void record_failure(MooringForce& result, const LineForce& lf) {
 
 } // namespace
 
+LineSolveOptions line_solve_options(const PositioningOptions& options) {
+    LineSolveOptions lines;
+    lines.catenary = options.catenary;
+    lines.fem = options.fem;
+    lines.current = options.line_current;
+    return lines;
+}
+
 line::LineSolution solve_line_at(const LineState& state,
                                  double distance,
                                  double fairlead_depth,
                                  const PositioningOptions& options) {
+    if (state.finite_element) {
+        const double anchor_depth = state.anchor_depth.value_or(state.fairlead.z());
+        const Vec3 fairlead(distance, 0.0, anchor_depth - fairlead_depth);
+        const auto fem = solve_fem_at(state, fairlead, line_solve_options(options));
+        return line::fem_line_solution(
+            state.model, {distance, fairlead_depth, anchor_depth}, 0.0, fem);
+    }
     if (state.table) {
         // The winch moves a table line's anchor away (decisions.md D-2).
         auto s = state.table->solution_at(distance + state.winch_run);
@@ -165,7 +182,45 @@ Mat3 MooringForce::planar_stiffness() const {
 MooringForce mooring_force(const std::vector<LineState>& lines,
                            const Vec6& pose,
                            const PositioningOptions& options) {
+    return mooring_force(lines, pose, options, nullptr);
+}
+
+namespace {
+
+/// A finite-element line at its fairlead `lf.fairlead` (global): solved in its fixed axes,
+/// its 3-D force and the gradient G = d(force, global)/d(fairlead, global) = -R K R^T.
+bool solve_fem_line_force(LineForce& lf,
+                          const LineState& state,
+                          const LineSolveOptions& options,
+                          const line::FemStaticSolution* start,
+                          Mat3& G) {
+    const double anchor_depth = state.anchor_depth.value_or(state.fairlead.z());
+    const Vec2 d = lf.fairlead.head<2>() - state.anchor; // anchor -> fairlead
+    const Vec2 left(state.plane.y(), -state.plane.x());
+    const Vec3 f(d.dot(state.plane), d.dot(left), anchor_depth - lf.fairlead.z());
+    auto fem =
+        std::make_shared<const line::FemStaticSolution>(solve_fem_at(state, f, options, start));
+    lf.solution =
+        line::fem_line_solution(state.model, {f.x(), lf.fairlead.z(), anchor_depth}, f.y(), *fem);
+    const double L = d.norm();
+    const Vec2 e = L > 0.0 ? Vec2(-d / L) : Vec2(std::cos(state.azimuth), std::sin(state.azimuth));
+    lf.azimuth = std::atan2(e.y(), e.x());
+    if (!fem->ok()) return false;
+    const Mat3 R = state.line_to_global();
+    lf.force_global = R * fem->fairlead_force;
+    G = -R * fem->fairlead_stiffness * R.transpose();
+    lf.fem = std::move(fem);
+    return true;
+}
+
+} // namespace
+
+MooringForce mooring_force(const std::vector<LineState>& lines,
+                           const Vec6& pose,
+                           const PositioningOptions& options,
+                           FemStarts* starts) {
     const DofModel dof = options.dof;
+    const LineSolveOptions solve_options = line_solve_options(options);
     MooringForce result;
     result.dof = dof;
     result.pose = pose;
@@ -177,7 +232,9 @@ MooringForce mooring_force(const std::vector<LineState>& lines,
     std::vector<int> table_lines_6dof;
     std::vector<int> extrapolated;
 
-    for (const LineState& state : lines) {
+    if (starts) starts->lines.resize(lines.size());
+    for (std::size_t index = 0; index < lines.size(); ++index) {
+        const LineState& state = lines[index];
         LineForce& lf = result.lines.emplace_back();
         lf.number = state.number;
         lf.intact = state.intact;
@@ -190,6 +247,25 @@ MooringForce mooring_force(const std::vector<LineState>& lines,
             ++broken;
             lf.azimuth = state.azimuth;
             lf.solution.message = "line broken (INTACT = 0): no force";
+            continue;
+        }
+        if (state.finite_element) {
+            const line::FemStaticSolution* start = starts ? starts->lines[index].get() : nullptr;
+            Mat3 G = Mat3::Zero();
+            const bool solved = solve_fem_line_force(lf, state, solve_options, start, G);
+            result.iterations += lf.solution.iterations;
+            if (!solved) {
+                record_failure(result, lf);
+                continue;
+            }
+            if (starts) starts->lines[index] = lf.fem;
+            fill_safety_factors(lf, state);
+            lf.force_local = T.transpose() * lf.force_global;
+            if (options.stiffness) {
+                add_line(sums, a, lf.force_global, G, dof);
+            } else {
+                add_force(sums, a, lf.force_global);
+            }
             continue;
         }
         const Vec2 d = state.anchor - lf.fairlead.head<2>();
@@ -213,6 +289,23 @@ MooringForce mooring_force(const std::vector<LineState>& lines,
         const double H = lf.solution.fairlead_horizontal;
         const double V = lf.solution.fairlead_vertical;
         lf.force_global = Vec3(H * e.x(), H * e.y(), V); // V pulls the vessel down (X3)
+        if (state.current_on_line && options.line_current && !state.table) {
+            // ICURLI = 1 on a catenary line: the current's approximate top force, on the
+            // shape in the vertical plane (D-165); it adds no stiffness.
+            const Vec2 plane = -e; // anchor -> fairlead
+            const line::LineEnds ends{
+                L, lf.fairlead.z(), state.anchor_depth.value_or(state.fairlead.z())};
+            const Vec3 top =
+                line::catenary_current_force(state.model,
+                                             ends,
+                                             lf.solution,
+                                             state.drag,
+                                             current_in_line_axes(options.line_current, plane),
+                                             options.fem.water_density);
+            lf.current_force = line_axes_to_global(plane) * top;
+            lf.solution.fairlead_transverse = top.y();
+            lf.force_global += lf.current_force;
+        }
         lf.force_local = T.transpose() * lf.force_global;
         if (options.stiffness) {
             const Mat3 G = force_gradient(e, H, L, lf.solution.stiffness, vertical_line);

@@ -14,6 +14,7 @@
 // carries no force and is reported with its status: the aggregate never throws (the equilibrium
 // solver decides what to do); require_converged() turns a failure into ConvergenceError.
 
+#include <memory>
 #include <optional>
 #include <span>
 #include <string>
@@ -46,6 +47,24 @@ struct PositioningOptions {
     /// solved for). Off where only the force is wanted, as in the explicit time integration of
     /// the transient; MooringForce's matrices are then zero.
     bool stiffness = true;
+    /// The finite-element model of LINPTY 3 lines; its water density is that of the current's
+    /// drag on every line (the case file's [constants]).
+    line::FemOptions fem;
+    /// The current on the lines with ICURLI = 1 (a finite-element line is deflected by it, a
+    /// catenary line gets its approximate top force, line/catenary_current.hpp); null: still
+    /// water. static_forces uses its sea state's instead.
+    std::shared_ptr<const LineCurrent> line_current;
+};
+
+/// The line-solver options of positioning options.
+[[nodiscard]] LineSolveOptions line_solve_options(const PositioningOptions& options);
+
+/// The last finite-element solution of each line in a sequence of evaluations of the same lines
+/// (an equilibrium iteration, a restoring curve): the next solve of a line starts from it. One
+/// object per sequence, owned by its caller (never shared between threads); mooring_force fills
+/// it. Entries are by the line's position in the list.
+struct FemStarts {
+    std::vector<std::shared_ptr<const line::FemStaticSolution>> lines;
 };
 
 /// The initial pose of the mooring file: VESSEL POSITION (x1, x2, x3, heading), roll = pitch = 0;
@@ -54,9 +73,11 @@ struct PositioningOptions {
 
 /// The line `state` solved with its fairlead at `distance` [m] horizontally from its anchor and at
 /// depth `fairlead_depth` [m] (global, down), in the line's vertical plane; the winch run and the
-/// start of the Newton iteration as options say. A table line (LINPTY = 1) depends on the
-/// horizontal distance only (one vertical level, manual 2.6.1.3): its stiffness column for the
-/// vertical span is zero. A failure is returned with its status.
+/// start of the Newton iteration as options say. A finite-element line (LINPTY 3) is solved in
+/// the plane where it was placed (LineState::plane), in the current of options.line_current. A
+/// table line (LINPTY = 1) depends on the horizontal distance only (one vertical level,
+/// manual 2.6.1.3): its stiffness column for the vertical span is zero. A failure is returned with
+/// its status.
 [[nodiscard]] line::LineSolution solve_line_at(const LineState& state,
                                                double distance,
                                                double fairlead_depth,
@@ -80,6 +101,12 @@ struct LineForce {
     line::LineSolution solution;
     double breaking_strength = 0.0;      ///< weakest segment or BRKSTR; 0 = unknown [N]
     std::optional<double> safety_factor; ///< breaking strength / fairlead tension [-]
+    /// The finite-element solution of a LINPTY 3 line (line axes, LineState::plane): its 3-D
+    /// shape; null for other lines.
+    std::shared_ptr<const line::FemStaticSolution> fem;
+    /// The approximate top force of the current on a catenary line with ICURLI = 1, global axes,
+    /// included in force_global [N]; zero otherwise.
+    Vec3 current_force = Vec3::Zero();
     /// Per segment (anchor first): breaking strength / largest tension in the segment; none when
     /// either is unknown or zero (direct-table lines have no segments) [-].
     boost::container::small_vector<std::optional<double>, 8> segment_safety_factors;
@@ -130,6 +157,12 @@ struct MooringForce {
 [[nodiscard]] MooringForce mooring_force(const std::vector<LineState>& lines,
                                          const Vec6& pose,
                                          const PositioningOptions& options = {});
+/// The same, each finite-element line started from its entry in `starts` (when present) and
+/// its solution stored there.
+[[nodiscard]] MooringForce mooring_force(const std::vector<LineState>& lines,
+                                         const Vec6& pose,
+                                         const PositioningOptions& options,
+                                         FemStarts* starts);
 
 /// The body perturbation per unit change of the pose (P.9): d(u, phi) = R d(pose), u a translation
 /// along the vessel axes and phi a small rotation about them, at `pose` (3-DOF: the heading

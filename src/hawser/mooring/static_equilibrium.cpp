@@ -32,9 +32,21 @@ PositioningSystem make_positioning_system(const MooringSystem& system,
                                           const vessel::Vessel* vessel,
                                           const loads::EnvironmentForceOptions& load_options,
                                           const line::CatenaryOptions& catenary) {
+    LineSolveOptions lines;
+    lines.catenary = catenary;
+    return make_positioning_system(system, vessel, load_options, lines);
+}
+
+PositioningSystem make_positioning_system(const MooringSystem& system,
+                                          const vessel::Vessel* vessel,
+                                          const loads::EnvironmentForceOptions& load_options,
+                                          const LineSolveOptions& lines) {
+    const line::CatenaryOptions& catenary = lines.catenary;
     PositioningSystem s;
     s.dof = load_options.dof;
-    s.lines = initialise_lines(system, catenary);
+    s.lines = initialise_lines(system, lines);
+    s.positioning.fem = lines.fem;
+    s.positioning.line_current = lines.current;
     s.thrusters = system.thrusters;
     s.assistance = system.assistance;
     if (s.assistance) {
@@ -78,7 +90,7 @@ PositioningSystem with_ata(const PositioningSystem& system, bool on) {
 }
 
 SeaStateLoads::SeaStateLoads(const PositioningSystem& system, env::SeaState sea_state)
-    : sea_state_(std::move(sea_state)) {
+    : sea_state_(std::move(sea_state)), line_current_(make_line_current(sea_state_.current)) {
     if (system.has_vessel)
         drift_weights_ = loads::drift_weights(system.loads, sea_state_, system.load_options);
 }
@@ -86,10 +98,17 @@ SeaStateLoads::SeaStateLoads(const PositioningSystem& system, env::SeaState sea_
 StaticForces static_forces(const PositioningSystem& system,
                            const SeaStateLoads& loads,
                            const Vec6& pose,
-                           const Vec6& velocity) {
+                           const Vec6& velocity,
+                           FemStarts* starts) {
     StaticForces f;
     f.pose = pose;
-    f.mooring = mooring_force(system.lines, pose, system.positioning);
+    if (loads.line_current() == system.positioning.line_current) {
+        f.mooring = mooring_force(system.lines, pose, system.positioning, starts);
+    } else {
+        PositioningOptions in_sea_state = system.positioning;
+        in_sea_state.line_current = loads.line_current();
+        f.mooring = mooring_force(system.lines, pose, in_sea_state, starts);
+    }
     f.thrust = thrust_at(system, pose, velocity);
     f.environment = loads::environment_forces(system.loads,
                                               loads.sea_state(),
@@ -119,13 +138,15 @@ Equilibrium find_equilibrium(const PositioningSystem& system,
                              const SeaStateLoads& loads,
                              const std::optional<Vec6>& start,
                              const EquilibriumOptions& options) {
-    const StaticForceModel model = [&system, &loads](const Vec6& pose) {
-        const StaticForces f = static_forces(system, loads, pose);
+    // The finite-element lines start each solve where the last pose left them.
+    FemStarts starts;
+    const StaticForceModel model = [&system, &loads, &starts](const Vec6& pose) {
+        const StaticForces f = static_forces(system, loads, pose, Vec6::Zero(), &starts);
         return StaticEvaluation{f.total, f.d_pose, f.ok, f.message};
     };
     Equilibrium e;
     e.solution = solve_equilibrium(model, start.value_or(system.initial_pose), system.dof, options);
-    e.forces = static_forces(system, loads, e.solution.pose);
+    e.forces = static_forces(system, loads, e.solution.pose, Vec6::Zero(), &starts);
     e.offset = e.solution.pose.head<2>() - system.initial_pose.head<2>();
     e.offset_distance = e.offset.norm();
     if (e.offset_distance > 0.0) {
@@ -173,12 +194,14 @@ Mat6 positioning_stiffness(const PositioningSystem& system, const Vec6& pose, St
 
 namespace {
 
-PositioningPoint
-positioning_point(const PositioningSystem& system, double offset, const Vec6& pose) {
+PositioningPoint positioning_point(const PositioningSystem& system,
+                                   double offset,
+                                   const Vec6& pose,
+                                   FemStarts& starts) {
     PositioningPoint p;
     p.offset = offset;
     p.pose = pose;
-    const MooringForce lines = mooring_force(system.lines, p.pose, system.positioning);
+    const MooringForce lines = mooring_force(system.lines, p.pose, system.positioning, &starts);
     const ThrustForces thrust = thrust_at(system, p.pose, Vec6::Zero());
     p.force = lines.force + thrust.force;
     for (const auto& l : lines.lines)
@@ -195,10 +218,11 @@ std::vector<PositioningPoint> positioning_restoring(const PositioningSystem& sys
                                                     const std::vector<double>& offsets) {
     std::vector<PositioningPoint> points;
     const Vec2 along(std::cos(direction), std::sin(direction));
+    FemStarts starts; // each point's finite-element lines from the last point's
     for (const double offset : offsets) {
         Vec6 pose = system.initial_pose;
         pose.head<2>() += offset * along;
-        points.push_back(positioning_point(system, offset, pose));
+        points.push_back(positioning_point(system, offset, pose, starts));
     }
     return points;
 }
@@ -206,10 +230,11 @@ std::vector<PositioningPoint> positioning_restoring(const PositioningSystem& sys
 std::vector<PositioningPoint> positioning_yaw_restoring(const PositioningSystem& system,
                                                         const std::vector<double>& rotations) {
     std::vector<PositioningPoint> points;
+    FemStarts starts;
     for (const double rotation : rotations) {
         Vec6 pose = system.initial_pose;
         pose[5] += rotation;
-        points.push_back(positioning_point(system, rotation, pose));
+        points.push_back(positioning_point(system, rotation, pose, starts));
     }
     return points;
 }

@@ -4,6 +4,7 @@
 // in 6-DOF the hydrostatic restoring about the ballasted initial position; and the equilibrium
 // pose where they balance.
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -58,6 +59,14 @@ make_positioning_system(const MooringSystem& system,
                         const vessel::Vessel* vessel,
                         const loads::EnvironmentForceOptions& load_options,
                         const line::CatenaryOptions& catenary = {});
+/// The same with the finite-element model and the current on the lines of `lines` (a case's
+/// sea state and [constants]): the lines are placed with them, and the system's
+/// PositioningOptions keep them.
+[[nodiscard]] PositioningSystem
+make_positioning_system(const MooringSystem& system,
+                        const vessel::Vessel* vessel,
+                        const loads::EnvironmentForceOptions& load_options,
+                        const LineSolveOptions& lines);
 
 /// `system` with the lines `numbers` broken (intact = false) or restored; InputError naming a
 /// line number the system does not have.
@@ -81,9 +90,14 @@ public:
     [[nodiscard]] const loads::DriftSpectralWeights* drift_weights() const noexcept {
         return drift_weights_ ? &*drift_weights_ : nullptr;
     }
+    /// The sea state's current profile on the lines; null without one.
+    [[nodiscard]] const std::shared_ptr<const LineCurrent>& line_current() const noexcept {
+        return line_current_;
+    }
 
 private:
     env::SeaState sea_state_;
+    std::shared_ptr<const LineCurrent> line_current_;
     std::optional<loads::DriftSpectralWeights> drift_weights_;
 };
 
@@ -103,11 +117,13 @@ struct StaticForces {
 /// The forces of `system` in the sea state of `loads` at `pose`, with the vessel moving at
 /// `velocity` (over ground, vessel axes; zero for statics): the current force then acts on the
 /// relative velocity, and the damping models and the ATA's velocity feedback act. Lines are
-/// quasi-static.
+/// quasi-static, in the current of the sea state (SeaStateLoads::line_current); each
+/// finite-element line starts from its entry in `starts` when given (and is stored there).
 [[nodiscard]] StaticForces static_forces(const PositioningSystem& system,
                                          const SeaStateLoads& loads,
                                          const Vec6& pose,
-                                         const Vec6& velocity = Vec6::Zero());
+                                         const Vec6& velocity = Vec6::Zero(),
+                                         FemStarts* starts = nullptr);
 
 /// The equilibrium and the forces there.
 struct Equilibrium {

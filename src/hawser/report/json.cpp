@@ -38,6 +38,8 @@ std::string_view to_string(line::LineMethod method) noexcept {
         return "tension_given";
     case line::LineMethod::table:
         return "table";
+    case line::LineMethod::finite_element:
+        return "finite_element";
     }
     return "unknown";
 }

@@ -119,8 +119,15 @@ line_data_block(int line_number, const line::LineSolution& solution, std::string
 
 std::string lines_report(const std::vector<SolvedLine>& lines) {
     std::string text;
-    for (const auto& l : lines)
-        text += line_data_block(l.number, l.solution, l.table ? "table" : "CAT") + '\n';
+    for (const auto& l : lines) {
+        const bool fem = l.solution.method == line::LineMethod::finite_element;
+        text += line_data_block(l.number,
+                                l.solution,
+                                l.table ? "table"
+                                : fem   ? "FEM"
+                                        : "CAT") +
+                '\n';
+    }
     return text;
 }
 

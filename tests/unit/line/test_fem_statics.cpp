@@ -2,8 +2,10 @@
 // hold (no current: the same physics, the FEM's bars and lumped loads against the exact
 // integration), and against closed forms where only the FEM applies.
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -194,6 +196,194 @@ TEST(FemStatics, TheTensionAtAStrainInvertsTheStrainLaw) {
     // Below zero strain the first piece goes on: 200 kN per 0.4 % of strain.
     EXPECT_TRUE(is_close(curve.tension(-0.002), -1.0e5, 1e-12, 0.0));
     EXPECT_TRUE(is_close(Elasticity::linear(6.0e8).tension(1.0e-3), 6.0e5, 1e-14, 0.0));
+}
+
+/// The line of tests/validation/fem_cross_current/reference.py: one suspended segment (no
+/// seabed) of 500 m, w = 800 N/m, EA = 6e8 N, between the anchor and (400, 0, 250) m, in a
+/// uniform 1.5 m/s current across its plane (+y), DIA 0.1 m, CDN 1.2, CDL 0.3.
+LineModel validation_model(int elements) {
+    LineModel model;
+    CatenarySegment s;
+    s.length = 500.0;
+    s.w = 800.0;
+    s.elasticity = Elasticity::linear(6.0e8);
+    s.elements = elements;
+    model.segments = {s};
+    model.seabed_contact = false;
+    return model;
+}
+
+FemLineInput validation_input(const LineModel& model) {
+    FemLineInput input;
+    input.model = &model;
+    input.ends = {400.0, 250.0, 500.0};
+    input.drag = {{0.1, 1.2, 0.3}};
+    input.current = [](double) { return Vec3(0.0, 1.5, 0.0); };
+    return input;
+}
+
+TEST(FemStatics, TheOutOfPlaneTopForceConvergesToTheContinuousLine) {
+    // The continuous line's force on the vessel, by shooting with scipy at rtol 1e-12
+    // (tests/validation/fem_cross_current/reference.txt): closed to 1.4e-9 m, so exact here.
+    const Vec3 reference(-232764.826845, 38246.852821, -366861.361296);
+    std::vector<double> errors;
+    for (const int n : {25, 50, 100, 200}) {
+        const LineModel model = validation_model(n);
+        const FemStaticSolution fem = solve_fem_line(validation_input(model));
+        ASSERT_TRUE(fem.ok()) << fem.message;
+        errors.push_back((fem.fairlead_force - reference).norm());
+    }
+    // Bars with their loads lumped at the nodes err by O(h^2): each halving of the bars divides
+    // the error by 4 (3..5 allows for the next order, h^4, still a few per cent at 20 m bars).
+    for (std::size_t k = 0; k + 1 < errors.size(); ++k) {
+        const double ratio = errors[k] / errors[k + 1];
+        EXPECT_GT(ratio, 3.0) << k << ": " << errors[k] << " " << errors[k + 1];
+        EXPECT_LT(ratio, 5.0) << k << ": " << errors[k] << " " << errors[k + 1];
+    }
+    // With 2.5 m bars the out-of-plane force is the continuous line's to 1e-4 of the tension
+    // (the convergence above puts the error at some 1e-5).
+    EXPECT_LT(errors.back(), 1e-4 * reference.norm()) << errors.back();
+}
+
+TEST(FemStatics, TheTensionGivenProblemReturnsTheEndsOfTheEndsGivenOne) {
+    const LineModel model = example_model(4.0);
+    const LineEnds plane = test::ends_at_tension(model, 1.25e6);
+    std::vector<FemSegmentDrag> drag;
+    for (const auto& s : test::example_sam_characteristic().segments)
+        drag.push_back({s.diameter, s.drag_normal, s.drag_longitudinal});
+    for (const bool current : {false, true}) {
+        SCOPED_TRACE(current);
+        FemLineInput input;
+        input.model = &model;
+        input.ends = plane;
+        input.ends.horizontal_distance += 15.0; // not the catenary's distance
+        if (current) {
+            input.drag = drag;
+            // 0.8 m/s going 30 degrees off the plane, fading below 200 m.
+            input.current = [](double depth) {
+                const double f = std::max(0.0, 1.0 - depth / 200.0);
+                return Vec3(0.8 * f * std::cos(0.5), 0.8 * f * std::sin(0.5), 0.0);
+            };
+        }
+        const FemStaticSolution ends_given = solve_fem_line(input);
+        ASSERT_TRUE(ends_given.ok()) << ends_given.message;
+        FemLineInput asked = input;
+        asked.ends.horizontal_distance = 0.0; // the answer
+        const FemStaticSolution tension_given =
+            solve_fem_line_tension(asked, ends_given.fairlead_tension);
+        ASSERT_TRUE(tension_given.ok()) << tension_given.message;
+        // The tension is met to 1e-9 of itself; through dT/dx (~1e4 N/m at 1.3 MN) that leaves
+        // 1e-7 m of distance, and the force differs by the node balance's 1e-9.
+        EXPECT_NEAR(tension_given.nodes.back().position.x(), input.ends.horizontal_distance, 1e-5);
+        EXPECT_TRUE(
+            is_close(tension_given.fairlead_tension, ends_given.fairlead_tension, 1e-8, 0.0));
+        EXPECT_LT((tension_given.fairlead_force - ends_given.fairlead_force).norm(),
+                  1e-7 * ends_given.fairlead_tension);
+    }
+}
+
+TEST(FemStatics, ATensionBelowTheHangingLinesFailsWithALocatedMessage) {
+    const LineModel model = example_model(20.0);
+    FemLineInput input;
+    input.model = &model;
+    input.ends = test::ends_at_tension(model, 1.25e6);
+    // The line hanging straight down from 20 m weighs far more than 1 kN at its top.
+    const FemStaticSolution s = solve_fem_line_tension(input, 1.0e3);
+    EXPECT_FALSE(s.ok());
+    EXPECT_NE(s.message.find("tension given"), std::string::npos) << s.message;
+    EXPECT_THROW((void)solve_fem_line_tension(input, -1.0), InputError);
+}
+
+TEST(FemStatics, AStartFromANearbySolutionGivesTheSameAnswerInFewerIterations) {
+    const LineModel model = validation_model(100);
+    FemLineInput input = validation_input(model);
+    const FemStaticSolution first = solve_fem_line(input);
+    ASSERT_TRUE(first.ok()) << first.message;
+    input.ends.horizontal_distance += 3.0;
+    input.transverse_offset = -2.0;
+    const FemStaticSolution cold = solve_fem_line(input);
+    input.start = &first;
+    const FemStaticSolution warm = solve_fem_line(input);
+    ASSERT_TRUE(cold.ok()) << cold.message;
+    ASSERT_TRUE(warm.ok()) << warm.message;
+    // Both balance the nodes to 1e-9 of the tension: forces alike to a few times that.
+    EXPECT_LT((warm.fairlead_force - cold.fairlead_force).norm(), 1e-7 * cold.fairlead_tension);
+    EXPECT_LT(warm.iterations, cold.iterations);
+    EXPECT_EQ(warm.load_levels, 1);
+}
+
+TEST(FemStatics, TheFairleadStiffnessIsTheDifferenceOfTheForceInACurrent) {
+    // The suspended line in the cross current, and the example's line (partly on the seabed) in
+    // a current going 30 degrees off its plane.
+    const LineModel suspended = validation_model(100);
+    const LineModel grounded = example_model(4.0);
+    std::vector<FemSegmentDrag> drag;
+    for (const auto& s : test::example_sam_characteristic().segments)
+        drag.push_back({s.diameter, s.drag_normal, s.drag_longitudinal});
+    FemLineInput a = validation_input(suspended);
+    FemLineInput b;
+    b.model = &grounded;
+    b.ends = test::ends_at_tension(grounded, 2.0e6);
+    b.drag = drag;
+    b.current = [](double) { return Vec3(0.5 * std::cos(0.5), 0.5 * std::sin(0.5), 0.0); };
+    for (FemLineInput* input : {&a, &b}) {
+        const FemStaticSolution at = solve_fem_line(*input);
+        ASSERT_TRUE(at.ok()) << at.message;
+        // Central differences with 1 cm steps: the truncation (h^2 of the third derivative) is
+        // far below the node balance's noise, 1e-9 of the tension over 2 cm (some 0.1 N/m).
+        constexpr double h = 0.01;
+        Mat3 K = Mat3::Zero();
+        for (int c = 0; c < 3; ++c) {
+            FemLineInput plus = *input, minus = *input;
+            const Vec3 step = h * Vec3::Unit(c);
+            plus.ends.horizontal_distance += step.x();
+            minus.ends.horizontal_distance -= step.x();
+            plus.transverse_offset += step.y();
+            minus.transverse_offset -= step.y();
+            plus.ends.fairlead_depth -= step.z(); // z up: the fairlead rises
+            minus.ends.fairlead_depth += step.z();
+            plus.start = minus.start = &at;
+            const FemStaticSolution p = solve_fem_line(plus);
+            const FemStaticSolution m = solve_fem_line(minus);
+            ASSERT_TRUE(p.ok() && m.ok()) << p.message << m.message;
+            K.col(c) = -(p.fairlead_force - m.fairlead_force) / (2.0 * h);
+        }
+        // 0.5 % of the largest term: on the seabed a node entering or leaving contact within
+        // the step changes the force by its contact spring's share (the seabed's 1 mm
+        // penetration), which the tangent at the solution does not see.
+        const double scale = K.cwiseAbs().maxCoeff();
+        for (int i = 0; i < 3; ++i)
+            for (int j = 0; j < 3; ++j)
+                EXPECT_NEAR(at.fairlead_stiffness(i, j), K(i, j), 5e-3 * scale)
+                    << i << " " << j << (input == &a ? " suspended" : " grounded");
+    }
+}
+
+TEST(FemStatics, TheCatenaryQuantitiesOfAFiniteElementSolution) {
+    const LineModel model = example_model(2.0);
+    const LineEnds ends = test::ends_at_tension(model, 1.25e6);
+    const LineSolution cat = solve_line_ends(model, ends);
+    const FemStaticSolution fem = still_water(model, ends);
+    ASSERT_TRUE(cat.ok() && fem.ok());
+    const LineSolution s = fem_line_solution(model, ends, 0.0, fem);
+    EXPECT_EQ(s.method, LineMethod::finite_element);
+    EXPECT_EQ(s.regime, LineRegime::touchdown);
+    EXPECT_EQ(s.touchdown_segment, cat.touchdown_segment);
+    // Tensions within 0.1 % of the fairlead tension (as above); lengths within two bars (4 m)
+    // of 1800 m, the touchdown moved by the lumping.
+    const double T = cat.fairlead_tension;
+    EXPECT_NEAR(s.fairlead_horizontal, cat.fairlead_horizontal, 1e-3 * T);
+    EXPECT_NEAR(s.fairlead_vertical, cat.fairlead_vertical, 1e-3 * T);
+    EXPECT_NEAR(s.fairlead_transverse, 0.0, 1e-9 * T);
+    EXPECT_NEAR(s.suspended_length, cat.suspended_length, 4.0);
+    EXPECT_NEAR(s.length_on_seabed, cat.length_on_seabed, 4.0);
+    ASSERT_EQ(s.segment_max_tensions.size(), cat.segment_max_tensions.size());
+    for (std::size_t k = 0; k < s.segment_max_tensions.size(); ++k)
+        EXPECT_NEAR(s.segment_max_tensions[k], cat.segment_max_tensions[k], 1e-3 * T) << k;
+    ASSERT_EQ(s.joint_tensions.size(), cat.joint_tensions.size());
+    for (std::size_t k = 0; k < s.joint_tensions.size(); ++k)
+        EXPECT_NEAR(s.joint_tensions[k], cat.joint_tensions[k], 1e-3 * T) << k;
+    EXPECT_NEAR(s.stiffness(0, 0), cat.stiffness(0, 0), 5e-3 * cat.stiffness.cwiseAbs().maxCoeff());
 }
 
 TEST(FemStatics, BadInputIsAnInputError) {
