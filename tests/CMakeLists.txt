@@ -52,7 +52,7 @@ function(hawser_test_tier name label)
             add_test(NAME ${name}_sanitized_${shard} COMMAND ${name} --gtest_brief=1)
             set_tests_properties(${name}_sanitized_${shard} PROPERTIES
                 LABELS sanitized
-                ENVIRONMENT "GTEST_TOTAL_SHARDS=2;GTEST_SHARD_INDEX=${shard}")
+                ENVIRONMENT "GTEST_TOTAL_SHARDS=2;GTEST_SHARD_INDEX=${shard};LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/sanitizer/lsan.supp:print_suppressions=0")
         endforeach()
     else()
         gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
