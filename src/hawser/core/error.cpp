@@ -1,5 +1,7 @@
 #include "hawser/core/error.hpp"
 
+#include <cmath>
+
 #include <fmt/format.h>
 
 namespace hawser {
@@ -24,6 +26,16 @@ std::string InputError::describe() const {
 
 InputError invalid_value(std::string_view field, const std::string& message) {
     return InputError(SourceLocation({}, 0, 0, std::string(field)), message);
+}
+
+void require_positive(double value, std::string_view field) {
+    if (!(value > 0.0) || !std::isfinite(value))
+        throw invalid_value(field, fmt::format("must be finite and > 0, found {}", value));
+}
+
+void require_non_negative(double value, std::string_view field) {
+    if (!(value >= 0.0) || !std::isfinite(value))
+        throw invalid_value(field, fmt::format("must be finite and >= 0, found {}", value));
 }
 
 InputError located(const InputError& error, const SourceLocation& at, std::string_view context) {

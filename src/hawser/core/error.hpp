@@ -50,6 +50,12 @@ private:
 /// (e.g. "JonswapParameters::hs" or "--dt"), without a file.
 [[nodiscard]] InputError invalid_value(std::string_view field, const std::string& message);
 
+/// Throws invalid_value at `field` unless `value` is finite and > 0.
+void require_positive(double value, std::string_view field);
+
+/// Throws invalid_value at `field` unless `value` is finite and >= 0.
+void require_non_negative(double value, std::string_view field);
+
 /// `error` placed at `at` (its file, line and column): for a reader that passed a value to a lower
 /// layer and got it back as an InputError. The field of `error` is kept (`at`'s when it names
 /// none), and `context`, when given, goes before the message ("environment: ..."). An `error`

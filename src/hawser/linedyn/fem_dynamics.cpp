@@ -22,20 +22,12 @@ constexpr Complex imaginary_unit{0.0, 1.0};
 /// overflow near 710; at 20 they equal e^(k z) to 4e-18) [-].
 constexpr double fem_deep_water_kh = 20.0;
 
-void fem_require_positive(double value, std::string_view field) {
-    if (!(value > 0.0) || !std::isfinite(value))
-        throw invalid_value(field, fmt::format("must be finite and > 0, found {}", value));
-}
-
 void fem_check_options(const FemDynamicsOptions& o) {
-    fem_require_positive(o.water_density, "FemDynamicsOptions::water_density");
-    fem_require_positive(o.gravity, "FemDynamicsOptions::gravity");
-    fem_require_positive(o.tolerance, "FemDynamicsOptions::tolerance");
-    fem_require_positive(o.singular_pivot, "FemDynamicsOptions::singular_pivot");
-    if (!(o.added_mass_coefficient >= 0.0) || !std::isfinite(o.added_mass_coefficient))
-        throw invalid_value(
-            "FemDynamicsOptions::added_mass_coefficient",
-            fmt::format("must be finite and >= 0, found {}", o.added_mass_coefficient));
+    require_positive(o.water_density, "FemDynamicsOptions::water_density");
+    require_positive(o.gravity, "FemDynamicsOptions::gravity");
+    require_positive(o.tolerance, "FemDynamicsOptions::tolerance");
+    require_positive(o.singular_pivot, "FemDynamicsOptions::singular_pivot");
+    require_non_negative(o.added_mass_coefficient, "FemDynamicsOptions::added_mass_coefficient");
     if (o.max_iterations < 1)
         throw invalid_value("FemDynamicsOptions::max_iterations",
                             fmt::format("must be >= 1, found {}", o.max_iterations));
@@ -591,7 +583,7 @@ FemHarmonicResponse fem_harmonic_response(const FemDynamicModel& model,
                                           const WaveKinematics& waves) {
     fem_check_options(options);
     fem_check_model(model, "fem_harmonic_response(model)");
-    fem_require_positive(omega, "fem_harmonic_response(omega)");
+    require_positive(omega, "fem_harmonic_response(omega)");
     FemHarmonicResponse out;
     out.omega = omega;
     std::vector<Vec3c> u;
@@ -643,9 +635,9 @@ FemTransferFunctions fem_transfer_functions(const FemDynamicModel& model,
                                             std::span<const double> omega,
                                             double amplitude,
                                             const FemDynamicsOptions& options) {
-    fem_require_positive(amplitude, "fem_transfer_functions(amplitude)");
+    require_positive(amplitude, "fem_transfer_functions(amplitude)");
     for (const double w : omega)
-        fem_require_positive(w, "fem_transfer_functions(omega)");
+        require_positive(w, "fem_transfer_functions(omega)");
     FemTransferFunctions out;
     out.omega.assign(omega.begin(), omega.end());
     out.amplitude = amplitude;

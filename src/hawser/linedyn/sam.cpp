@@ -28,11 +28,6 @@ using Profile = std::vector<ProfilePoint>;
 /// of c_Q u'|u'| is c* u' with c* = sqrt(8/pi) c_Q sigma_u' (line-dynamics.md, "SAM").
 const double linearisation_factor = std::sqrt(8.0 / std::numbers::pi);
 
-void require_positive(double value, std::string_view field) {
-    if (!(value > 0.0) || !std::isfinite(value))
-        throw invalid_value(field, fmt::format("must be finite and > 0, found {}", value));
-}
-
 void check_options(const SamOptions& o) {
     require_positive(o.water_density, "SamOptions::water_density");
     require_positive(o.gravity, "SamOptions::gravity");
@@ -42,10 +37,7 @@ void check_options(const SamOptions& o) {
     require_positive(o.max_stiffness_ratio, "SamOptions::max_stiffness_ratio");
     require_positive(o.velocity_tolerance, "SamOptions::velocity_tolerance");
     require_positive(o.initial_velocity_ratio, "SamOptions::initial_velocity_ratio");
-    if (!(o.added_mass_coefficient >= 0.0) || !std::isfinite(o.added_mass_coefficient))
-        throw invalid_value(
-            "SamOptions::added_mass_coefficient",
-            fmt::format("must be finite and >= 0, found {}", o.added_mass_coefficient));
+    require_non_negative(o.added_mass_coefficient, "SamOptions::added_mass_coefficient");
     if (o.min_profile_elements < 1)
         throw invalid_value("SamOptions::min_profile_elements",
                             fmt::format("must be >= 1, found {}", o.min_profile_elements));

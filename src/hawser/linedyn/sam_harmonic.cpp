@@ -17,12 +17,8 @@ constexpr int sam_harmonic_max_halvings = 60;
 } // namespace
 
 SamHarmonicResult sam_harmonic_tension(const SamCoefficients& c, double omega, double amplitude) {
-    if (!(omega > 0.0) || !std::isfinite(omega))
-        throw invalid_value("sam_harmonic_tension(omega)",
-                            fmt::format("must be finite and > 0, found {}", omega));
-    if (!(amplitude >= 0.0) || !std::isfinite(amplitude))
-        throw invalid_value("sam_harmonic_tension(amplitude)",
-                            fmt::format("must be finite and >= 0, found {}", amplitude));
+    require_positive(omega, "sam_harmonic_tension(omega)");
+    require_non_negative(amplitude, "sam_harmonic_tension(amplitude)");
     SamHarmonicResult r;
     const double z0 = c.geometric_stiffness + c.elastic_stiffness - omega * omega * c.mass;
     const double beta = 8.0 / (3.0 * std::numbers::pi) * c.drag * omega * omega;

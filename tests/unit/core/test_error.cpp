@@ -1,5 +1,6 @@
 // Unit tests of hawser/core/error: locations, invalid_value, located and HAWSER_ASSERT.
 
+#include <limits>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -58,6 +59,30 @@ TEST(HawserAssert, ThrowsAnInternalErrorNamingTheCondition) {
         EXPECT_NE(what.find("n > 0"), std::string::npos) << what;
         EXPECT_NE(what.find("test_error.cpp"), std::string::npos) << what;
     }
+}
+
+TEST(RequirePositive, RefusesZeroNegativeAndNonFiniteValuesAtTheirField) {
+    EXPECT_NO_THROW(require_positive(1e-300, "x"));
+    for (const double bad : {0.0,
+                             -1.0,
+                             std::numeric_limits<double>::quiet_NaN(),
+                             std::numeric_limits<double>::infinity()}) {
+        try {
+            require_positive(bad, "Options::x");
+            FAIL() << bad << " accepted";
+        } catch (const InputError& e) {
+            EXPECT_EQ(e.where().field, "Options::x");
+            EXPECT_NE(std::string(e.what()).find("> 0"), std::string::npos) << e.what();
+        }
+    }
+}
+
+TEST(RequireNonNegative, AcceptsZeroAndRefusesNegativeAndNonFiniteValues) {
+    EXPECT_NO_THROW(require_non_negative(0.0, "x"));
+    for (const double bad : {-1e-300,
+                             std::numeric_limits<double>::quiet_NaN(),
+                             -std::numeric_limits<double>::infinity()})
+        EXPECT_THROW(require_non_negative(bad, "x"), InputError) << bad;
 }
 
 } // namespace
