@@ -6,18 +6,10 @@
 # those of `hawser plot restoring --data`; appending to the report numbers the plots on. A wrong
 # answer at a DRAW prompt in batch: status 1.
 set -u
-hawser=$1
-example=$2
-work=$3
-here=$(cd "$(dirname "$0")" && pwd)
-fail() { echo "FAIL: $1"; exit 1; }
-rm -rf "$work" && mkdir -p "$work" || fail "no work directory"
-cp "$example/mooring.mim" "$example/vessel.mos" "$example/case.toml" "$here/semi400_draw.mac" \
-    "$work/" || fail "cp"
-cd "$work" || fail "cd"
-echo "@DO semi400_draw" | "$hawser" /BATCH=ON > screen.txt 2>&1
-status=$?
-[ "$status" -eq 0 ] || { tail -30 screen.txt; fail "the session ended with status $status"; }
+. "$(dirname "$0")/session.sh"
+session_folder "$example/mooring.mim" "$example/vessel.mos" "$example/case.toml" \
+    "$here/semi400_draw.mac"
+run_batch '@DO semi400_draw\n'
 [ -f DRAW.REP ] || fail "no report file"
 grep -q "Option not available yet" screen.txt && {
     grep -n -B3 "Option not available yet" screen.txt | head; fail "a DRAW answer is not available"; }

@@ -5,18 +5,11 @@
 # with T1 T2 = 1 1 and 1 2; the 8 names), and RES.DAT is byte for byte what `hawser lts` writes
 # for the same records and picks on the same files.
 set -u
-hawser=$1
-example=$2
-work=$3
-here=$(cd "$(dirname "$0")" && pwd)
-fail() { echo "FAIL: $1"; exit 1; }
-rm -rf "$work" && mkdir -p "$work/cli" || fail "no work directory"
-cp "$example/mooring.mim" "$example/vessel.mos" "$here/MAIN.MAC" "$here/CYCLE.MAC" \
-    "$here/ENV.DAT" "$work/" || fail "cp"
-cd "$work" || fail "cd"
-printf '@DO MAIN\n99\n' | "$hawser" /BATCH=ON > screen.txt 2>&1
-status=$?
-[ "$status" -eq 0 ] || { tail -30 screen.txt; fail "the session ended with status $status"; }
+. "$(dirname "$0")/session.sh"
+session_folder "$example/mooring.mim" "$example/vessel.mos" "$here/MAIN.MAC" "$here/CYCLE.MAC" \
+    "$here/ENV.DAT"
+mkdir -p cli || fail "no cli directory"
+run_batch '@DO MAIN\n99\n'
 [ -f RES.DAT ] || fail "no RES.DAT"
 [ "$(wc -l < RES.DAT)" -eq 4 ] || { cat RES.DAT; fail "RES.DAT has not 4 lines"; }
 [ "$(awk 'NR % 2 == 1 { print NF } NR % 2 == 0 { print NF }' RES.DAT | tr '\n' ' ')" = "5 3 5 3 " ] ||

@@ -6,18 +6,10 @@
 # line 1 deleted and a fixed force of 500 kN (the equilibrium of `hawser equilibrium --broken 1`
 # on a case with that [fixed_force]).
 set -u
-hawser=$1
-example=$2
-work=$3
-here=$(cd "$(dirname "$0")" && pwd)
-fail() { echo "FAIL: $1"; exit 1; }
-rm -rf "$work" && mkdir -p "$work" || fail "no work directory"
-cp "$example/mooring.mim" "$example/vessel.mos" "$example/case.toml" "$here/semi400_items.mac" \
-    "$work/" || fail "cp"
-cd "$work" || fail "cd"
-echo "@DO semi400_items" | "$hawser" /BATCH=ON > screen.txt 2>&1
-status=$?
-[ "$status" -eq 0 ] || { tail -30 screen.txt; fail "the session ended with status $status"; }
+. "$(dirname "$0")/session.sh"
+session_folder "$example/mooring.mim" "$example/vessel.mos" "$example/case.toml" \
+    "$here/semi400_items.mac"
+run_batch '@DO semi400_items\n'
 [ -f ITEMS.REP ] || fail "no report file"
 # The block of title "* $1 *" in file $2: from the title to the next title, blank lines at its
 # end dropped.

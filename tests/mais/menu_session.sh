@@ -4,17 +4,10 @@
 # and `hawser tension --method quasi-static` on examples/semi-400m/case.toml; a wrong answer in
 # batch ends the program with the input system's error status (1).
 set -u
-hawser=$1
-example=$2
-work=$3
-here=$(cd "$(dirname "$0")" && pwd)
-fail() { echo "FAIL: $1"; exit 1; }
-rm -rf "$work" && mkdir -p "$work" || fail "no work directory"
-cp "$example/mooring.mim" "$example/vessel.mos" "$here/semi400.mac" "$here/semi400_wrong.mac" "$work/"
-cd "$work" || fail "cd"
-echo "@DO semi400" | "$hawser" /BATCH=ON > screen.txt 2>&1
-status=$?
-[ "$status" -eq 0 ] || { tail -30 screen.txt; fail "the session ended with status $status"; }
+. "$(dirname "$0")/session.sh"
+session_folder "$example/mooring.mim" "$example/vessel.mos" "$here/semi400.mac" \
+    "$here/semi400_wrong.mac"
+run_batch '@DO semi400\n'
 [ -f SEMI400.REP ] || fail "no report file"
 "$hawser" equilibrium "$example/case.toml" > cli_equilibrium.txt 2>/dev/null || fail "hawser equilibrium"
 "$hawser" tension "$example/case.toml" --method quasi-static > cli_tension.txt 2>/dev/null ||
