@@ -13,6 +13,11 @@ namespace hawser::analysis {
 
 namespace {
 
+/// An azimuth thruster takes part as two components (vessel x1, x2), each within this share of
+/// its capacity: the resultant of two components within +-capacity/sqrt(2) is within the
+/// capacity whatever its direction (decisions D-187) [-].
+const double optimise_azimuth_component_share = 1.0 / std::sqrt(2.0);
+
 /// The planar triple (surge, sway, yaw) of a 6-vector.
 Vec3 optimise_planar(const Vec6& v) {
     return {v[component::surge], v[component::sway], v[component::yaw]};
@@ -29,7 +34,8 @@ void optimise_fail(OptimiseAnalysis& r, SolveStatus status, const std::string& m
 }
 
 /// The least-squares elements: the free lines, then the manual thrusters (a fixed one along its
-/// direction, an azimuth one as two components); `thruster_of` maps elements to thrusters.
+/// direction within +-capacity, an azimuth one as two components within +-capacity/sqrt(2) each,
+/// so that no thruster's force exceeds its capacity); `thruster_of` maps elements to thrusters.
 std::vector<mooring::LeastSquaresElement>
 least_squares_elements(const std::vector<mooring::OptimisedLine>& lines,
                        const mooring::PositioningSystem& system,
@@ -66,7 +72,7 @@ least_squares_elements(const std::vector<mooring::OptimisedLine>& lines,
             warnings.push_back(fmt::format("thruster {}: no capacity, left out", t.number));
             continue;
         }
-        const auto add = [&](const Vec2& u) {
+        const auto add = [&](const Vec2& u, double limit) {
             mooring::LeastSquaresElement e;
             e.number = t.number;
             e.thruster = true;
@@ -75,16 +81,17 @@ least_squares_elements(const std::vector<mooring::OptimisedLine>& lines,
             e.bias = 0.0; // thrusters have no bias (2.6.2.2)
             e.reference = data.capacity;
             e.weight_factor = request.weight_factor;
-            e.lower = -data.capacity;
-            e.upper = data.capacity;
+            e.lower = -limit;
+            e.upper = limit;
             out.push_back(e);
             thruster_of.push_back(static_cast<int>(k));
         };
         if (data.kind == mooring::ThrusterKind::azimuth) {
-            add(Vec2::UnitX());
-            add(Vec2::UnitY());
+            const double limit = optimise_azimuth_component_share * data.capacity;
+            add(Vec2::UnitX(), limit);
+            add(Vec2::UnitY(), limit);
         } else {
-            add(Vec2(std::cos(data.direction), std::sin(data.direction)));
+            add(Vec2(std::cos(data.direction), std::sin(data.direction)), data.capacity);
         }
     }
     return out;

@@ -2,6 +2,7 @@
 // tension does not grow, the winched system rests where it was optimised with the optimum
 // tensions, and the problems the method cannot take are refused with their reason.
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -106,6 +107,43 @@ TEST(Optimise, LeastSquaresKeepsTheResultant) {
     // The resultant kept and the start an equilibrium: the system stays put (1 cm as above).
     EXPECT_LT(r.equilibrium_shift, 0.01);
     EXPECT_FALSE(r.thrusters.empty()); // the example's manual thrusters take part
+}
+
+TEST(Optimise, LeastSquaresKeepsAnAzimuthThrusterWithinItsCapacity) {
+    // Manual thruster 4 (azimuth, 600 kN) at 550 kN at 45 deg and the tunnel thruster 5 at its
+    // 250 kN, with line 5 the only free line: the three planar equations leave one free element,
+    // and keeping the resultant while thruster 5 sheds load needs more of thruster 4 than it
+    // has. Bounded by +-600 kN per component its force would come out near 670 kN.
+    constexpr double kN = 1e3;
+    mooring::MooringSystem m = example_case().mooring();
+    ASSERT_TRUE(m.thrusters);
+    for (auto& t : m.thrusters->thrusters) {
+        if (t.number == 4) {
+            t.force = 550 * kN;
+            t.direction = M_PI / 4.0;
+        }
+        if (t.number == 5) t.force = 250 * kN;
+    }
+    const Case c = example_case().with_mooring(m);
+    OptimiseRequest q;
+    q.method = OptimiseMethod::least_squares;
+    q.limits.fixed = {1, 2, 3, 4, 6, 7, 8, 9}; // 10-12 have IWIRUN = 0
+    const OptimiseAnalysis r = optimise(c, q);
+    ASSERT_TRUE(r.ok()) << r.message;
+    ASSERT_TRUE(r.least_squares);
+    EXPECT_FALSE(r.least_squares->at_bound.empty()); // a thruster component saturates
+    bool seen = false;
+    for (const auto& t : r.thrusters) {
+        // The active set holds a component exactly at its bound: rounding only (1e-9).
+        EXPECT_LE(t.optimum.norm(), t.capacity * (1.0 + 1e-9)) << "thruster " << t.number;
+        if (t.number == 4) {
+            seen = true;
+            // Saturated: at least one component at its bound capacity/sqrt(2) (rounding only).
+            EXPECT_NEAR(
+                t.optimum.cwiseAbs().maxCoeff(), t.capacity / std::sqrt(2.0), 1e-9 * t.capacity);
+        }
+    }
+    EXPECT_TRUE(seen);
 }
 
 TEST(Optimise, InfeasibleLimitsSayNoTensionsHoldTheVessel) {
