@@ -131,7 +131,8 @@ optimise(const Case& c, const mooring::SeaStateLoads& loads, const OptimiseReque
         optimise_fail(r, SolveStatus::invalid_input, "the weight parameter c must be positive");
         return r;
     }
-    const auto& positioning = system->positioning;
+    // The lines in the sea state's current, as the equilibrium solves them (static_forces).
+    const mooring::PositioningOptions positioning = mooring::positioning_in(*system, loads);
     Vec6 pose = system->initial_pose;
     std::vector<mooring::LineState> placed = system->lines;
     if (request.at_equilibrium) {

@@ -95,6 +95,12 @@ SeaStateLoads::SeaStateLoads(const PositioningSystem& system, env::SeaState sea_
         drift_weights_ = loads::drift_weights(system.loads, sea_state_, system.load_options);
 }
 
+PositioningOptions positioning_in(const PositioningSystem& system, const SeaStateLoads& loads) {
+    PositioningOptions in_sea_state = system.positioning;
+    in_sea_state.line_current = loads.line_current();
+    return in_sea_state;
+}
+
 StaticForces static_forces(const PositioningSystem& system,
                            const SeaStateLoads& loads,
                            const Vec6& pose,
@@ -102,13 +108,10 @@ StaticForces static_forces(const PositioningSystem& system,
                            FemStarts* starts) {
     StaticForces f;
     f.pose = pose;
-    if (loads.line_current() == system.positioning.line_current) {
+    if (loads.line_current() == system.positioning.line_current)
         f.mooring = mooring_force(system.lines, pose, system.positioning, starts);
-    } else {
-        PositioningOptions in_sea_state = system.positioning;
-        in_sea_state.line_current = loads.line_current();
-        f.mooring = mooring_force(system.lines, pose, in_sea_state, starts);
-    }
+    else
+        f.mooring = mooring_force(system.lines, pose, positioning_in(system, loads), starts);
     f.thrust = thrust_at(system, pose, velocity);
     f.environment = loads::environment_forces(system.loads,
                                               loads.sea_state(),

@@ -101,6 +101,11 @@ private:
     std::optional<loads::DriftSpectralWeights> drift_weights_;
 };
 
+/// The line options of `system` in the sea state of `loads`: the system's, with the sea state's
+/// current profile on the lines (SeaStateLoads::line_current), as static_forces solves them.
+[[nodiscard]] PositioningOptions positioning_in(const PositioningSystem& system,
+                                                const SeaStateLoads& loads);
+
 /// Every force at one pose, at rest.
 struct StaticForces {
     Vec6 pose = Vec6::Zero();
