@@ -96,7 +96,8 @@ std::string opt_force_text(const Vec3& f) {
 }
 
 /// The largest share s of `required` the lines can give within their bounds (max s with
-/// A H = s required); infinity when unbounded, -1 when not even s = 0 is feasible.
+/// A H = s required); infinity when unbounded, -1 when not even s = 0 is feasible, NaN when Clp
+/// found no optimum (stopped or in numerical difficulties).
 double opt_capacity_share(const MinimaxLp& lp, double tolerance) {
     const auto n = static_cast<int>(lp.columns.cols());
     const double S = lp.force_scale;
@@ -124,6 +125,7 @@ double opt_capacity_share(const MinimaxLp& lp, double tolerance) {
     const OptClpAnswer a = opt_run_clp(c, tolerance);
     if (a.status == 1) return -1.0;
     if (a.status == 2) return opt_infinity;
+    if (a.status != 0) return std::numeric_limits<double>::quiet_NaN();
     return a.x.back();
 }
 
