@@ -365,6 +365,7 @@ MinimaxResult optimise_minimax(const MinimaxProblem& problem, const Optimisation
     r.last_lp = step;
     double radius = options.initial_trust_radius * scale;
     bool converged = false;
+    bool step_failed = false; // an SLP step's LP failed: its status and message are kept
     std::string why;
     while (r.iterations < options.max_iterations + 1) {
         linearise(h);
@@ -381,6 +382,7 @@ MinimaxResult optimise_minimax(const MinimaxProblem& problem, const Optimisation
             r.status = step.status;
             r.message = "SLP step: " + step.message;
             r.last_lp = step;
+            step_failed = true;
             break;
         }
         const double predicted = largest - step.largest;
@@ -428,7 +430,7 @@ MinimaxResult optimise_minimax(const MinimaxProblem& problem, const Optimisation
                                 r.largest_after / units::kN,
                                 r.iterations,
                                 why);
-    } else if (r.ok() || r.status == SolveStatus::invalid_input) {
+    } else if (!step_failed) {
         r.status = SolveStatus::max_iterations;
         r.message = fmt::format("the sequential LP did not converge in {} iterations (last step "
                                 "{:.3g} of the force scale)",

@@ -179,6 +179,22 @@ TEST(MinimaxSlp, InfeasibleForceGivesAClearMessage) {
     EXPECT_NE(r.message.find("at most"), std::string::npos) << r.message;
 }
 
+TEST(MinimaxSlp, AFailedStepKeepsItsStatusAndMessage) {
+    // Line 1's tension at the offset is known only at its initial tension: the first LP (about
+    // the initial tensions) solves, the first SLP step's linearisation is not finite and its LP
+    // refuses it (invalid_input), which must not turn into "did not converge".
+    MinimaxProblem p = three_line_problem(500 * kN);
+    const double initial = p.lines[0].initial;
+    p.lines[0].at_offset = [initial](double h) {
+        return h == initial ? quadratic_line(2.0 * kN, 8.0, h)
+                            : OffsetTension{std::numeric_limits<double>::quiet_NaN(), 1.0};
+    };
+    const MinimaxResult r = optimise_minimax(p);
+    EXPECT_EQ(r.status, SolveStatus::invalid_input) << r.message;
+    EXPECT_NE(r.message.find("SLP step"), std::string::npos) << r.message;
+    EXPECT_NE(r.message.find("not finite"), std::string::npos) << r.message;
+}
+
 TEST(MinimaxSlp, SymmetricSpreadInCalmWaterGoesToTheLowerLimit) {
     // Four lines in a symmetric spread, no environment: every line at its lower limit balances,
     // and no smaller largest tension is possible. The optimum vertex is not unique (degenerate
