@@ -6,7 +6,6 @@
 #include <fmt/format.h>
 
 #include "hawser/analysis/statics.hpp"
-#include "hawser/core/units.hpp"
 #include "hawser/mooring/moves.hpp"
 
 namespace hawser::analysis {
@@ -328,12 +327,12 @@ optimise(const Case& c, const mooring::SeaStateLoads& loads, const OptimiseReque
     }
     if (r.ok())
         r.message = fmt::format(
-            "{}: largest horizontal tension {:.1f} kN -> {:.1f} kN (at the new equilibrium "
-            "{:.1f} kN, {:.3f} m from the optimised position)",
+            "{}: largest horizontal tension {:.0f} N -> {:.0f} N (at the new equilibrium "
+            "{:.0f} N, {:.3f} m from the optimised position)",
             to_string(request.method),
-            r.largest_before / units::kN,
-            r.largest_after / units::kN,
-            r.largest_final / units::kN,
+            r.largest_before,
+            r.largest_after,
+            r.largest_final,
             r.equilibrium_shift);
     return r;
 }

@@ -9,7 +9,6 @@
 
 #include "hawser/core/error.hpp"
 #include "hawser/core/roots.hpp"
-#include "hawser/core/units.hpp"
 
 namespace hawser::mooring {
 
@@ -89,10 +88,7 @@ double opt_clp_bound(double v) {
 }
 
 std::string opt_force_text(const Vec3& f) {
-    return fmt::format("surge {:.1f} kN, sway {:.1f} kN, yaw {:.1f} kN m",
-                       f[0] / units::kN,
-                       f[1] / units::kN,
-                       f[2] / units::kN);
+    return fmt::format("surge {:.0f} N, sway {:.0f} N, yaw {:.0f} N m", f[0], f[1], f[2]);
 }
 
 /// The largest share s of `required` the lines can give within their bounds (max s with
@@ -165,11 +161,11 @@ MinimaxLpResult solve_minimax_lp(const MinimaxLp& lp, const OptimisationOptions&
     for (Eigen::Index j = 0; j < n; ++j) {
         if (std::isnan(lp.lower[j]) || std::isnan(lp.upper[j]) || lp.lower[j] > lp.upper[j]) {
             r.status = SolveStatus::invalid_input;
-            r.message = fmt::format("line index {}: lower limit {:.1f} kN above upper limit "
-                                    "{:.1f} kN",
-                                    j,
-                                    lp.lower[j] / units::kN,
-                                    lp.upper[j] / units::kN);
+            r.message =
+                fmt::format("line index {}: lower limit {:.0f} N above upper limit {:.0f} N",
+                            j,
+                            lp.lower[j],
+                            lp.upper[j]);
             return r;
         }
     }
@@ -238,8 +234,8 @@ MinimaxLpResult solve_minimax_lp(const MinimaxLp& lp, const OptimisationOptions&
     const Vec3 misfit = lp.columns * r.tension - lp.required;
     r.residual = (misfit.cwiseProduct(R)).cwiseAbs().maxCoeff() / S;
     r.status = SolveStatus::converged;
-    r.message = fmt::format(
-        "LP optimum {:.3f} kN in {} simplex iterations", r.largest / units::kN, r.iterations);
+    r.message =
+        fmt::format("LP optimum {:.1f} N in {} simplex iterations", r.largest, r.iterations);
     return r;
 }
 
@@ -424,10 +420,10 @@ MinimaxResult optimise_minimax(const MinimaxProblem& problem, const Optimisation
     r.largest_after = *std::max_element(r.offset_optimum.begin(), r.offset_optimum.end());
     if (converged) {
         r.status = SolveStatus::converged;
-        r.message = fmt::format("largest horizontal tension {:.1f} kN -> {:.1f} kN in {} LP "
+        r.message = fmt::format("largest horizontal tension {:.0f} N -> {:.0f} N in {} LP "
                                 "solves; {}",
-                                r.largest_before / units::kN,
-                                r.largest_after / units::kN,
+                                r.largest_before,
+                                r.largest_after,
                                 r.iterations,
                                 why);
     } else if (!step_failed) {
@@ -575,10 +571,8 @@ HorizontalCharacteristic horizontal_characteristic(
     const LineState& line, double low, double high, int points, const PositioningOptions& options) {
     HorizontalCharacteristic c;
     if (points < 3 || !(low > 0.0) || !(high > low) || !std::isfinite(high)) {
-        c.message = fmt::format("line {}: no characteristic between {:.1f} kN and {:.1f} kN",
-                                line.number,
-                                low / units::kN,
-                                high / units::kN);
+        c.message = fmt::format(
+            "line {}: no characteristic between {:.0f} N and {:.0f} N", line.number, low, high);
         return c;
     }
     std::vector<double> x, h;
@@ -603,13 +597,13 @@ HorizontalCharacteristic horizontal_characteristic(
     }
     if (x.size() < 3) {
         c.status = SolveStatus::numerical_failure;
-        c.message = fmt::format("line {}: only {} of {} characteristic points between {:.1f} kN "
-                                "and {:.1f} kN solved{}",
+        c.message = fmt::format("line {}: only {} of {} characteristic points between {:.0f} N "
+                                "and {:.0f} N solved{}",
                                 line.number,
                                 x.size(),
                                 points,
-                                low / units::kN,
-                                high / units::kN,
+                                low,
+                                high,
                                 last_error.empty() ? "" : ": " + last_error);
         return c;
     }
@@ -780,10 +774,10 @@ WinchResult realise_tensions(const std::vector<LineState>& lines,
                                           o.number,
                                           w.characteristic_change,
                                           top_length)
-                            : fmt::format("line {}: no winch change gives {:.1f} kN at {:.1f} m: "
+                            : fmt::format("line {}: no winch change gives {:.0f} N at {:.1f} m: "
                                           "{}",
                                           o.number,
-                                          w.target / units::kN,
+                                          w.target,
                                           o.distance,
                                           b.ok() ? root.message : b.message);
         } else {

@@ -175,7 +175,7 @@ TEST(MinimaxSlp, InfeasibleForceGivesAClearMessage) {
     EXPECT_FALSE(r.ok());
     EXPECT_EQ(r.status, SolveStatus::numerical_failure);
     EXPECT_NE(r.message.find("no set of line tensions"), std::string::npos) << r.message;
-    EXPECT_NE(r.message.find("surge 20000.0 kN"), std::string::npos) << r.message;
+    EXPECT_NE(r.message.find("surge 20000000 N"), std::string::npos) << r.message;
     EXPECT_NE(r.message.find("at most"), std::string::npos) << r.message;
 }
 
