@@ -27,6 +27,8 @@ constexpr int opt_max_simplex_iterations = 10000;
 /// [m], or this share of the estimate when larger [-]; expand_bracket widens it as needed.
 constexpr double opt_winch_bracket_half_width = 1.0;
 constexpr double opt_winch_bracket_share = 0.1;
+/// The fewest points a characteristic is sampled at and may keep (MIMOSA's NPOCHA range).
+constexpr int opt_min_characteristic_points = line::characteristic_limits::min_points;
 
 /// A column-ordered LP for Clp: min obj x, row_lo <= M x <= row_up, col_lo <= x <= col_up.
 struct OptClpLp {
@@ -551,7 +553,7 @@ LeastSquaresResult optimise_least_squares(const std::vector<LeastSquaresElement>
     if (!done) {
         r.status = SolveStatus::max_iterations;
         r.message = fmt::format("the active set did not settle in {} passes", r.iterations);
-    } else if (r.residual > std::sqrt(options.lp_tolerance)) {
+    } else if (r.residual > options.least_squares_misfit) {
         r.status = SolveStatus::numerical_failure;
         r.message = fmt::format("the present resultant ({}) cannot be kept with the elements "
                                 "within their limits (misfit {:.3g} of the force scale)",
@@ -570,7 +572,8 @@ LeastSquaresResult optimise_least_squares(const std::vector<LeastSquaresElement>
 HorizontalCharacteristic horizontal_characteristic(
     const LineState& line, double low, double high, int points, const PositioningOptions& options) {
     HorizontalCharacteristic c;
-    if (points < 3 || !(low > 0.0) || !(high > low) || !std::isfinite(high)) {
+    if (points < opt_min_characteristic_points || !(low > 0.0) || !(high > low) ||
+        !std::isfinite(high)) {
         c.message = fmt::format(
             "line {}: no characteristic between {:.0f} N and {:.0f} N", line.number, low, high);
         return c;
@@ -595,7 +598,7 @@ HorizontalCharacteristic horizontal_characteristic(
         x.push_back(s.horizontal_distance);
         h.push_back(s.fairlead_horizontal);
     }
-    if (x.size() < 3) {
+    if (x.size() < static_cast<std::size_t>(opt_min_characteristic_points)) {
         c.status = SolveStatus::numerical_failure;
         c.message = fmt::format("line {}: only {} of {} characteristic points between {:.0f} N "
                                 "and {:.0f} N solved{}",

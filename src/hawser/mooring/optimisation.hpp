@@ -33,6 +33,7 @@
 #include "hawser/core/interp.hpp"
 #include "hawser/core/solve_status.hpp"
 #include "hawser/core/vec.hpp"
+#include "hawser/line/characteristic.hpp"
 #include "hawser/mooring/line_state.hpp"
 #include "hawser/mooring/positioning.hpp"
 #include "hawser/mooring/system.hpp"
@@ -66,9 +67,13 @@ struct OptimisationOptions {
     /// Singular values of the scaled equilibrium matrix below this fraction of the largest count
     /// as zero: the free lines then span fewer than three planar components (degenerate) [-].
     double rank_tolerance = 1e-9;
+    /// The least squares fail when the resultant they keep misses the present one by more than
+    /// this fraction of the force scale (moments over the length scale): the elements within
+    /// their limits cannot give it. The square root of the default lp_tolerance [-].
+    double least_squares_misfit = 3.1622776601683795e-5;
     /// Samples of each free line's horizontal characteristic (evenly spaced in fairlead tension
-    /// from the lower to the upper limit; characteristic_limits::max_points as MIMOSA's tables).
-    int characteristic_points = 40;
+    /// from the lower to the upper limit; as many as MIMOSA's tables may have).
+    int characteristic_points = line::characteristic_limits::max_points;
     /// The winch change is refined until the line at its distance gives the optimum horizontal
     /// tension to this fraction [-] ...
     double winch_tolerance = 1e-7;
