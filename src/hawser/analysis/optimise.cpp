@@ -7,6 +7,7 @@
 
 #include "hawser/analysis/statics.hpp"
 #include "hawser/mooring/moves.hpp"
+#include "hawser/mooring/thrusters.hpp"
 
 namespace hawser::analysis {
 
@@ -20,11 +21,6 @@ const double optimise_azimuth_component_share = 1.0 / std::sqrt(2.0);
 /// The planar triple (surge, sway, yaw) of a 6-vector.
 Vec3 optimise_planar(const Vec6& v) {
     return {v[component::surge], v[component::sway], v[component::yaw]};
-}
-
-/// The planar column of a unit force along `u` (vessel axes) at `p` (vessel axes).
-Vec3 optimise_column(const Vec2& u, const Vec2& p) {
-    return {u.x(), u.y(), p.x() * u.y() - p.y() * u.x()};
 }
 
 void optimise_fail(OptimiseAnalysis& r, SolveStatus status, const std::string& message) {
@@ -75,7 +71,7 @@ least_squares_elements(const std::vector<mooring::OptimisedLine>& lines,
             mooring::LeastSquaresElement e;
             e.number = t.number;
             e.thruster = true;
-            e.column = optimise_column(u, t.position);
+            e.column = mooring::planar_of(t.position, u);
             e.initial = t.force_vector.dot(u);
             e.bias = 0.0; // thrusters have no bias (2.6.2.2)
             e.reference = data.capacity;
@@ -90,7 +86,7 @@ least_squares_elements(const std::vector<mooring::OptimisedLine>& lines,
             add(Vec2::UnitX(), limit);
             add(Vec2::UnitY(), limit);
         } else {
-            add(Vec2(std::cos(data.direction), std::sin(data.direction)), data.capacity);
+            add(mooring::unit_vector(data.direction), data.capacity);
         }
     }
     return out;
@@ -263,8 +259,7 @@ optimise(const Case& c, const mooring::SeaStateLoads& loads, const OptimiseReque
                     if (data.force > 0.0)
                         data.direction = std::atan2(optimum[t].y(), optimum[t].x());
                 } else {
-                    data.force =
-                        optimum[t].dot(Vec2(std::cos(data.direction), std::sin(data.direction)));
+                    data.force = optimum[t].dot(mooring::unit_vector(data.direction));
                 }
                 r.thrusters.push_back(row);
             }

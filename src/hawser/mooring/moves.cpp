@@ -8,6 +8,7 @@
 
 #include "hawser/core/constants.hpp"
 #include "hawser/core/error.hpp"
+#include "hawser/mooring/optimisation.hpp"
 
 namespace hawser::mooring {
 
@@ -230,8 +231,8 @@ MoveResult move_by_winches(const std::vector<LineState>& lines,
         // was wherever pulling in a metre equals moving the anchor a metre away (2.6.1.5).
         const double hauled = m.projection;
         if (!state.is_table() && !state.model.segments.empty()) {
-            auto& top = state.model.segments.back();
-            if (!(top.length - hauled > 0.0)) {
+            const double top = state.model.segments.back().length;
+            if (!(top - hauled > 0.0)) {
                 m.status = SolveStatus::invalid_input;
                 m.message = "the winch cannot haul in that much";
                 fail(r,
@@ -240,12 +241,11 @@ MoveResult move_by_winches(const std::vector<LineState>& lines,
                                  "has {:.6g} m left",
                                  state.number,
                                  hauled,
-                                 top.length));
+                                 top));
                 continue;
             }
-            top.length -= hauled;
         }
-        state.winch_run += hauled;
+        state = hauled_in(std::move(state), hauled);
         m.winch_change = hauled;
     }
     if (!r.ok()) {

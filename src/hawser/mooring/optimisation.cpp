@@ -7,8 +7,10 @@
 #include <ClpSimplex.hpp>
 #include <fmt/format.h>
 
+#include "hawser/core/dof.hpp"
 #include "hawser/core/error.hpp"
 #include "hawser/core/roots.hpp"
+#include "hawser/mooring/thrusters.hpp"
 
 namespace hawser::mooring {
 
@@ -569,6 +571,13 @@ LeastSquaresResult optimise_least_squares(const std::vector<LeastSquaresElement>
     return r;
 }
 
+LineState hauled_in(LineState line, double change) {
+    if (!line.is_table() && !line.model.segments.empty())
+        line.model.segments.back().length -= change;
+    line.winch_run += change;
+    return line;
+}
+
 HorizontalCharacteristic horizontal_characteristic(
     const LineState& line, double low, double high, int points, const PositioningOptions& options) {
     HorizontalCharacteristic c;
@@ -647,13 +656,9 @@ std::vector<OptimisedLine> optimisation_lines(const std::vector<LineState>& line
         o.initial = lf.solution.fairlead_horizontal;
         o.initial_tension = lf.solution.fairlead_tension;
         o.stiffness = lf.solution.stiffness(0, 0);
-        const double local = lf.azimuth - heading;
-        const Vec2 e(std::cos(local), std::sin(local));
-        const Vec2 arm_global = lf.fairlead.head<2>() - pose.head<2>();
-        const double c = std::cos(heading), s = std::sin(heading);
-        const Vec2 arm(c * arm_global.x() + s * arm_global.y(),
-                       -s * arm_global.x() + c * arm_global.y());
-        o.column = Vec3(e.x(), e.y(), arm.x() * e.y() - arm.y() * e.x());
+        const Vec2 e = unit_vector(lf.azimuth - heading);
+        const Vec2 arm = to_vessel_axes(lf.fairlead.head<2>() - pose.head<2>(), heading);
+        o.column = planar_of(arm, e);
         const Vec2 fair = lf.fairlead.head<2>();
         o.offset_change = (state.anchor - (fair + offset)).norm() - (state.anchor - fair).norm();
         if (!o.free) {
@@ -735,20 +740,14 @@ WinchResult realise_tensions(const std::vector<LineState>& lines,
         w.characteristic_change =
             o.characteristic.distance_of_tension->value(w.target) - o.distance;
         const LineState& base = lines[i];
-        // The line with `change` hauled in: a table line through its anchor (winch run), a
-        // catenary line by its top segment (as move_by_winches); NaN where it does not solve.
+        // The line with `change` hauled in (hauled_in, as move_by_winches): NaN where it does not
+        // solve.
         const bool has_top = !base.is_table() && !base.model.segments.empty();
         const double top_length = has_top ? base.model.segments.back().length : opt_infinity;
-        const auto winched = [&](double change) {
-            LineState trial = base;
-            if (has_top) trial.model.segments.back().length -= change;
-            trial.winch_run += change;
-            return trial;
-        };
         const auto misfit = [&](double change) {
             ++r.iterations;
             const line::LineSolution s =
-                solve_line_at(winched(change), o.distance, base.fairlead.z(), positioning);
+                solve_line_at(hauled_in(base, change), o.distance, base.fairlead.z(), positioning);
             return s.ok() ? s.fairlead_horizontal - w.target
                           : std::numeric_limits<double>::quiet_NaN();
         };
@@ -785,7 +784,7 @@ WinchResult realise_tensions(const std::vector<LineState>& lines,
                                           b.ok() ? root.message : b.message);
         } else {
             w.change = root.x;
-            LineState trial = winched(root.x);
+            LineState trial = hauled_in(base, root.x);
             trial.solution = solve_line_at(trial, o.distance, base.fairlead.z(), positioning);
             w.achieved = trial.solution.fairlead_horizontal;
             w.tension = trial.solution.fairlead_tension;

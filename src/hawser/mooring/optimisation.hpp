@@ -229,6 +229,12 @@ struct HorizontalCharacteristic {
     [[nodiscard]] bool ok() const noexcept { return status == SolveStatus::converged; }
 };
 
+/// `line` with `change` hauled in by its winch [m] (negative: paid out): the winch run grows by
+/// it and a catenary line's top segment (the last) shortens by it; a table line keeps its table
+/// (winching moves its anchor, theory.md 2.6.1.5). The caller keeps the top segment's length
+/// positive. Shared by the winch moves (move_by_winches) and the winching to an optimum.
+[[nodiscard]] LineState hauled_in(LineState line, double change);
+
 /// Samples `points` line solves with fairlead tensions evenly spaced in [low, high].
 [[nodiscard]] HorizontalCharacteristic
 horizontal_characteristic(const LineState& line,

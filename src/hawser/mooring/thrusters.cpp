@@ -24,16 +24,6 @@ constexpr double infinity = std::numeric_limits<double>::infinity();
 /// Length scale of the moment row when every ATA thruster sits at the vessel origin [m].
 constexpr double fallback_length_scale = 1.0;
 
-/// Unit vector of a direction from vessel x1, clockwise (towards x2).
-Vec2 unit_vector(double direction) {
-    return {std::cos(direction), std::sin(direction)};
-}
-
-/// Planar (surge, sway, yaw about the origin) of a force `f` at `r`, vessel axes.
-Vec3 planar_of(const Vec2& r, const Vec2& f) {
-    return {f.x(), f.y(), r.x() * f.y() - r.y() * f.x()};
-}
-
 void set_vector(ThrusterOutput& out, const Vec2& f, double fallback_direction, double capacity) {
     out.force_vector = f;
     out.force = f.norm();
@@ -62,6 +52,14 @@ const char* component_name(Eigen::Index i) {
 }
 
 } // namespace
+
+Vec2 unit_vector(double direction) {
+    return {std::cos(direction), std::sin(direction)};
+}
+
+Vec3 planar_of(const Vec2& r, const Vec2& f) {
+    return {f.x(), f.y(), r.x() * f.y() - r.y() * f.x()};
+}
 
 Vec3 planar_resultant(const std::vector<ThrusterOutput>& thrusters) {
     Vec3 sum = Vec3::Zero();

@@ -35,6 +35,14 @@ inline constexpr Eigen::Index sway = 1;
 inline constexpr Eigen::Index yaw = 2;
 } // namespace planar
 
+/// The unit vector (vessel axes) of a direction from vessel x1, clockwise (towards x2) [rad].
+[[nodiscard]] Vec2 unit_vector(double direction);
+
+/// The planar triple (surge, sway, yaw moment about the vessel origin) of a force `f` [N] at `r`
+/// [m], both in vessel axes: [f1, f2, r1 f2 - r2 f1] [N, N, N m] (a unit force gives the column
+/// of the element in the planar force balance).
+[[nodiscard]] Vec3 planar_of(const Vec2& r, const Vec2& f);
+
 /// The force of one thruster as it acts on the vessel.
 struct ThrusterOutput {
     int number = 0;                                    ///< ITHRUS

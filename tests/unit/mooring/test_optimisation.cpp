@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "hawser/mooring/optimisation.hpp"
+#include "hawser/mooring/thrusters.hpp"
 
 namespace hawser::mooring {
 namespace {
@@ -17,9 +18,7 @@ constexpr double kN = 1e3;
 
 /// A column [e1, e2, r1 e2 - r2 e1] of a line at direction `deg` (vessel axes) from fairlead r.
 Vec3 column_of(double deg, const Vec2& r = Vec2::Zero()) {
-    const double a = deg * M_PI / 180.0;
-    const Vec2 e(std::cos(a), std::sin(a));
-    return {e.x(), e.y(), r.x() * e.y() - r.y() * e.x()};
+    return planar_of(r, unit_vector(deg * M_PI / 180.0));
 }
 
 /// A four-line spread with moment arms, one SLP-like linearisation (slopes != 1), an
