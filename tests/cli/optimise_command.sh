@@ -27,7 +27,13 @@ for l in lines:
     if not l["free"]:
         assert l["winch_change"] == 0.0, l
 assert not lines[11]["free"], "line 12 has IWIRUN = 0"
-assert d["lp"]["iterations"] >= 2
+# 10 m north with the heading 20 deg stretches line 5 (anchor 155 deg from north) and slackens
+# line 11 (335 deg) by about 9 m: their tensions at the offset differ from the static ones by far
+# more than 0.1 %.
+south, north = lines[4], lines[10]
+assert south["line"] == 5 and north["line"] == 11
+assert south["offset_optimum"] > south["optimum"] * (1 + 1e-3), south
+assert north["offset_optimum"] < north["optimum"] * (1 - 1e-3), north
 PY
 text=$("$hawser" optimise "$case_file") || fail "optimise failed"
 grep -q "\* OPTIMUM LINE TENSIONS \*" <<< "$text" || fail "no title: $text"

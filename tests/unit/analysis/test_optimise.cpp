@@ -120,13 +120,19 @@ TEST(Optimise, DynamicOffsetLowersTheLargestTensionAtTheOffset) {
     ASSERT_TRUE(r.ok()) << r.message;
     EXPECT_LE(r.largest_after, r.largest_before * (1.0 + 1e-6)); // as above
     ASSERT_TRUE(r.minimax);
-    EXPECT_GE(r.minimax->iterations, 2); // the offset makes it non-linear: more than one LP
-    // A northward offset stretches the lines whose anchors lie to the south: their tension at
-    // the offset exceeds the static one.
-    bool some_stretched = false;
-    for (const auto& l : r.lines)
-        if (l.intact && l.offset_optimum > l.optimum) some_stretched = true;
-    EXPECT_TRUE(some_stretched);
+    // The offset 10 m north (global) with the heading 20 deg: line 5 (ALFA 135 deg, its anchor
+    // 155 deg from north) is stretched by about 9 m and line 11 (ALFA 315 deg, 335 deg) slackened
+    // as much; at a line stiffness of some tens of kN/m its tension at the offset differs from
+    // the static one by far more than 0.1 %.
+    ASSERT_EQ(r.lines.size(), 12U);
+    const OptimisedLineRow& south = r.lines[4];
+    const OptimisedLineRow& north = r.lines[10];
+    ASSERT_EQ(south.number, 5);
+    ASSERT_EQ(north.number, 11);
+    EXPECT_GT(south.offset_optimum, south.optimum * (1.0 + 1e-3));
+    EXPECT_GT(south.offset_initial, south.initial * (1.0 + 1e-3));
+    EXPECT_LT(north.offset_optimum, north.optimum * (1.0 - 1e-3));
+    EXPECT_LT(north.offset_initial, north.initial * (1.0 - 1e-3));
 }
 
 TEST(Optimise, LeastSquaresKeepsTheResultant) {
