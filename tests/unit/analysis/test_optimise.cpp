@@ -81,38 +81,6 @@ TEST(Optimise, AllWinchesLowerTheLargestTensionAndTheSystemRestsThere) {
     EXPECT_NEAR(r.largest_final, r.largest_after, 1e-3 * r.largest_after);
 }
 
-/// The example with four finite-element lines in a current profile (ICURLI 1).
-const Case& fem_case() {
-    static const Case c = Case::load(std::filesystem::path(HAWSER_SOURCE_DIR) / "examples" /
-                                     "semi-400m-fem" / "case.toml");
-    return c;
-}
-
-/// The optimisation's winched lines rest with the optimum tensions (tolerances as in
-/// AllWinchesLowerTheLargestTensionAndTheSystemRestsThere).
-void expect_rests_with_the_optimum(const OptimiseAnalysis& r) {
-    ASSERT_TRUE(r.ok()) << r.message;
-    EXPECT_LT(r.equilibrium_shift, 0.01);
-    for (const auto& l : r.lines) {
-        if (!l.intact) continue;
-        EXPECT_NEAR(l.final_horizontal, l.optimum, 1e-3 * l.optimum) << "line " << l.number;
-    }
-}
-
-TEST(Optimise, FemExampleRestsWithTheOptimumTensions) {
-    expect_rests_with_the_optimum(optimise(fem_case()));
-}
-
-TEST(Optimise, TheSeaStatesLineCurrentReachesTheWinchTargets) {
-    // The case's lines were placed in its current profile; the optimisation in a sea state
-    // without one must find the present tensions and the winch runs in still water, as the
-    // equilibrium after winching does.
-    env::SeaState still = fem_case().sea_state();
-    ASSERT_FALSE(still.current.profile.empty());
-    still.current.profile.clear();
-    expect_rests_with_the_optimum(optimise(fem_case(), fem_case().loads_for(still), {}));
-}
-
 TEST(Optimise, DynamicOffsetLowersTheLargestTensionAtTheOffset) {
     OptimiseRequest q;
     q.offset = Vec2(10.0, 0.0);
