@@ -38,11 +38,19 @@ void fail(LineDynamicsAnswer& a, SolveStatus status, const std::string& message)
 void fem_answer(LineDynamicsAnswer& a,
                 const mooring::LineState& state,
                 const line::LineCharacteristic& characteristic,
-                const LineDynamicsRequest& request) {
-    line::FemLineInput input;
-    input.model = &state.model;
-    input.ends = state.ends();
-    const auto statics = line::solve_fem_line(input);
+                const LineDynamicsRequest& request,
+                const mooring::LineSolveOptions& lines) {
+    // The statics the case's lines solve: a LINPTY 3 line's placed solution is that problem
+    // (its fairlead where the placement put it); any other line is solved by the FEM at its
+    // ends, with its drag in the case's current and the case's FemOptions.
+    line::FemStaticSolution solved;
+    const line::FemStaticSolution* placed = state.fem.get();
+    const line::LineEnds ends = state.ends();
+    const Vec3 fairlead = placed ? placed->nodes.back().position
+                                 : Vec3(ends.horizontal_distance, 0.0, ends.vertical_span());
+    const line::FemLineInput input = mooring::fem_line_input(state, fairlead, lines);
+    if (!placed) solved = mooring::solve_fem_at(state, fairlead, lines);
+    const line::FemStaticSolution& statics = placed ? *placed : solved;
     if (!statics.ok()) return fail(a, statics.status, statics.message);
     a.warnings = statics.warnings;
     const auto props = linedyn::fem_segment_properties(characteristic, request.options);
@@ -165,15 +173,21 @@ LineDynamicsAnswer line_dynamics(const Case& c, const LineDynamicsRequest& reque
     LineDynamicsAnswer a;
     a.line = request.line;
     a.method = request.method;
-    const auto state = mooring::initialise_line(system, *data);
+    // The line as the case places it: its water density and current, and the dynamics in the
+    // case's water with its gravity ([constants]).
+    const mooring::LineSolveOptions lines = line_solve_options(c);
+    const auto state = mooring::initialise_line(system, *data, lines);
     const auto* characteristic = system.find_characteristic(data->characteristic);
     HAWSER_ASSERT(characteristic != nullptr, "an initialised line has its characteristic");
     if (state.is_table())
         throw NotApplicable(fmt::format("line {} has a direct characteristic (LINPTY 1): no "
                                         "make-up for a dynamic model",
                                         a.line));
+    LineDynamicsRequest in_case = request;
+    in_case.options.water_density = c.file().constants.water_density;
+    in_case.options.gravity = c.file().constants.gravity;
     if (request.method == LineDynamicsMethod::fem)
-        fem_answer(a, state, *characteristic, request);
+        fem_answer(a, state, *characteristic, in_case, lines);
     else
         sam_answer(a, state, *characteristic, request);
     return a;

@@ -30,6 +30,8 @@ struct LineDynamicsRequest {
     /// When not empty: the transfer functions at these frequencies [rad/s], each component
     /// linearised at `amplitude`.
     std::vector<double> omega;
+    /// The solver's parameters; its water density and gravity are replaced by the case's
+    /// [constants].
     linedyn::FemDynamicsOptions options;
 };
 
@@ -60,7 +62,9 @@ struct LineDynamicsAnswer : AnalysisStatus {
     linedyn::LineTransferTable table;
 };
 
-/// The line's dynamics as asked. InputError for a line the case does not hold, a period or
+/// The line's dynamics as asked, about the line as the case places it (line_solve_options: the
+/// FEM statics with the segments' drag in the case's current profile where ICURLI = 1, the
+/// case's water density). InputError for a line the case does not hold, a period or
 /// amplitude <= 0, frequencies <= 0; NotApplicable for a direct-table line (no make-up), and for
 /// SAM on a line with buoys or clump weights. A line or linearisation that does not solve gives
 /// its status and message.

@@ -59,22 +59,6 @@ const line::LineSolution& converged(const line::LineSolution& s, const LineData&
     return line::require_converged(s, data.number);
 }
 
-/// The finite-element input of a line with its fairlead at `fairlead` (line axes).
-line::FemLineInput fem_input(const LineState& state,
-                             const Vec3& fairlead,
-                             const LineSolveOptions& options,
-                             const line::FemStaticSolution* start) {
-    line::FemLineInput input;
-    input.model = &state.model;
-    input.drag = state.drag;
-    const double anchor_depth = state.anchor_depth.value_or(state.fairlead.z());
-    input.ends = {fairlead.x(), anchor_depth - fairlead.z(), anchor_depth};
-    input.transverse_offset = fairlead.y();
-    input.current = state.current_at(options.current);
-    input.start = start ? start : state.fem.get();
-    return input;
-}
-
 line::FemOptions fem_options(const LineSolveOptions& options) {
     line::FemOptions fem = options.fem;
     fem.catenary = options.catenary;
@@ -139,11 +123,27 @@ Vec3 LineState::to_global_axes(const Vec3& v) const {
     return line_to_global() * v;
 }
 
+line::FemLineInput fem_line_input(const LineState& state,
+                                  const Vec3& fairlead,
+                                  const LineSolveOptions& options,
+                                  const line::FemStaticSolution* start) {
+    line::FemLineInput input;
+    input.model = &state.model;
+    input.drag = state.drag;
+    const double anchor_depth = state.anchor_depth.value_or(state.fairlead.z());
+    input.ends = {fairlead.x(), anchor_depth - fairlead.z(), anchor_depth};
+    input.transverse_offset = fairlead.y();
+    input.current = state.current_at(options.current);
+    input.start = start ? start : state.fem.get();
+    return input;
+}
+
 line::FemStaticSolution solve_fem_at(const LineState& state,
                                      const Vec3& fairlead,
                                      const LineSolveOptions& options,
                                      const line::FemStaticSolution* start) {
-    return line::solve_fem_line(fem_input(state, fairlead, options, start), fem_options(options));
+    return line::solve_fem_line(fem_line_input(state, fairlead, options, start),
+                                fem_options(options));
 }
 
 namespace {
@@ -160,7 +160,7 @@ double place_fem_line(LineState& state,
                       const LineData& data,
                       double distance,
                       const LineSolveOptions& options) {
-    line::FemLineInput input = fem_input(state, in_plane(state, distance), options, nullptr);
+    line::FemLineInput input = fem_line_input(state, in_plane(state, distance), options, nullptr);
     const line::FemStaticSolution fem =
         data.initialisation == LineInitialisation::fairlead_tension
             ? line::solve_fem_line_tension(input, data.tension, fem_options(options))
@@ -284,8 +284,8 @@ std::vector<LineState> initialise_lines(const MooringSystem& system,
 line::LineSolution
 solve_with_tension(const LineState& state, double tension, const LineSolveOptions& options) {
     if (!state.finite_element) return solve_with_tension(state, tension, options.catenary);
-    line::FemLineInput input =
-        fem_input(state, in_plane(state, state.solution.horizontal_distance), options, nullptr);
+    line::FemLineInput input = fem_line_input(
+        state, in_plane(state, state.solution.horizontal_distance), options, nullptr);
     const auto fem = line::solve_fem_line_tension(input, tension, fem_options(options));
     const double x = fem.ok() ? fem.nodes.back().position.x() : input.ends.horizontal_distance;
     return line::fem_line_solution(

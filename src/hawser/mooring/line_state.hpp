@@ -101,6 +101,13 @@ struct LineState {
     [[nodiscard]] Mat3 line_to_global() const;
 };
 
+/// The finite-element problem of a line with its fairlead at `fairlead` in the line's axes (as
+/// solve_fem_at): its make-up, segment drag, the current of `options` where the line has
+/// ICURLI = 1, and `start` (null: LineState::fem). The input points into `state`.
+[[nodiscard]] line::FemLineInput fem_line_input(const LineState& state,
+                                                const Vec3& fairlead,
+                                                const LineSolveOptions& options,
+                                                const line::FemStaticSolution* start = nullptr);
 /// A finite-element line solved with its fairlead at `fairlead` in the line's axes (x along
 /// LineState::plane from the anchor, y to the left, z up from the anchor), in the current of
 /// `options`, from `start` (a solution of the same line nearby; null: LineState::fem).

@@ -2,7 +2,10 @@
 // placed and solved by the FEM, the case's current and water density reach them, the
 // equilibrium, line data and profile use them, and the answers do not depend on the thread.
 
+#include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -10,16 +13,32 @@
 #include <gtest/gtest.h>
 
 #include "hawser/analysis/case.hpp"
+#include "hawser/analysis/line_dynamics.hpp"
 #include "hawser/analysis/lines.hpp"
 #include "hawser/analysis/statics.hpp"
 
 namespace hawser::analysis {
 namespace {
 
+std::filesystem::path fem_case_path() {
+    return std::filesystem::path(HAWSER_SOURCE_DIR) / "examples" / "semi-400m-fem" / "case.toml";
+}
+
 const Case& fem_case() {
-    static const Case c = Case::load(std::filesystem::path(HAWSER_SOURCE_DIR) / "examples" /
-                                     "semi-400m-fem" / "case.toml");
+    static const Case c = Case::load(fem_case_path());
     return c;
+}
+
+/// The example's case file with `from` replaced by `to` (which must be there).
+Case fem_case_edited(const std::string& from, const std::string& to) {
+    std::ifstream in(fem_case_path());
+    std::stringstream text;
+    text << in.rdbuf();
+    std::string s = text.str();
+    const auto at = s.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    if (at != std::string::npos) s.replace(at, from.size(), to);
+    return Case::from_text(s, fem_case_path());
 }
 
 bool is_fem(int line) {
@@ -73,6 +92,44 @@ TEST(FemCase, TheEquilibriumAndTheLineDataUseTheFiniteElementLines) {
         t.join();
     for (const auto& p : poses)
         EXPECT_EQ(p, e.equilibrium.solution.pose); // the same arithmetic: identical
+}
+
+TEST(FemCase, TheLineDynamicsSolveTheLineInTheCasesCurrentAndWater) {
+    LineDynamicsRequest request;
+    request.line = 1;
+    request.amplitude = 2.0;
+    request.period = 10.0;
+    const LineDynamicsAnswer current = line_dynamics(fem_case(), request);
+    ASSERT_TRUE(current.ok()) << current.message;
+    // The profile crosses the line's plane: the static shape leaves it (a line in still water
+    // lies in it to rounding).
+    double sideways = 0.0;
+    for (const auto& n : current.nodes)
+        sideways = std::max(sideways, std::abs(n.position.y()));
+    EXPECT_GT(sideways, 1.0);
+    // The placed line's own solution: INILIN 1 at 1250 kN (1e-9 of the tension).
+    EXPECT_NEAR(current.mean_fairlead_tension, 1.25e6, 1e-3);
+
+    // Still water: the same line, another shape and drag, another answer (the current's mean
+    // velocity enters the linearised drag: well over 1 % apart).
+    const std::string profile = "CU 1.0 180 3 0 1.0 180 150 0.7 160 400 0.3 140";
+    const std::string still = "CU 1.0 180 0";
+    const LineDynamicsAnswer calm = line_dynamics(fem_case_edited(profile, still), request);
+    ASSERT_TRUE(calm.ok()) << calm.message;
+    for (const auto& n : calm.nodes)
+        EXPECT_EQ(n.position.y(), 0.0); // no force across the plane: exactly in it
+    EXPECT_GT(std::abs(calm.fairlead_tension_amplitude - current.fairlead_tension_amplitude),
+              0.01 * current.fairlead_tension_amplitude);
+
+    // The case's water density: the drag, and so the damped tension, changes with it (20 %
+    // denser water moves the amplitude by well over 0.1 %).
+    const LineDynamicsAnswer dense =
+        line_dynamics(fem_case_edited("water_density = 1025.0", "water_density = 1230.0")
+                          .with_environment("WA JO 10 14 / 3.3 / / 180 0 WI I 30 10 180 " + still),
+                      request);
+    ASSERT_TRUE(dense.ok()) << dense.message;
+    EXPECT_GT(std::abs(dense.fairlead_tension_amplitude - calm.fairlead_tension_amplitude),
+              1e-3 * calm.fairlead_tension_amplitude);
 }
 
 } // namespace
