@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 
 #include "hawser/core/error.hpp"
+#include "hawser/vessel/wave_number.hpp"
 
 namespace hawser::linedyn {
 
@@ -94,7 +95,7 @@ void fem_wave_velocity(const FemDynamicModel& m,
     u.assign(m.nodes(), Vec3c::Zero());
     if (!waves.enabled) return;
     const double h = waves.water_depth > 0.0 ? waves.water_depth : m.anchor_depth;
-    const double k = wave_number(omega, h, gravity);
+    const double k = vessel::wave_number(omega, h, gravity);
     const Vec2 dir(std::cos(waves.heading), std::sin(waves.heading));
     for (std::size_t i = 1; i + 1 < m.nodes(); ++i) {
         const Vec3& r = m.positions[i];
@@ -378,22 +379,6 @@ double stochastic_drag_factor(double mean, double sigma) {
     const double r = u / (sigma * std::numbers::sqrt2);
     // 2 E|U + v| = 2 (sigma sqrt(2/pi) exp(-U^2 / (2 sigma^2)) + U erf(U / (sigma sqrt 2))).
     return 2.0 * (sigma * std::sqrt(2.0 / std::numbers::pi) * std::exp(-r * r) + u * std::erf(r));
-}
-
-double wave_number(double omega, double depth, double gravity) {
-    const double deep = omega * omega / gravity;
-    if (!(depth > 0.0) || deep * depth > fem_deep_water_kh) return deep;
-    // Newton on f(k) = g k tanh(k h) - omega^2 from the larger of the deep and shallow values.
-    double k = std::max(deep, omega / std::sqrt(gravity * depth));
-    for (int it = 0; it < 50; ++it) {
-        const double t = std::tanh(k * depth);
-        const double f = gravity * k * t - omega * omega;
-        const double df = gravity * (t + k * depth * (1.0 - t * t));
-        const double step = f / df;
-        k -= step;
-        if (std::abs(step) <= 1.0e-14 * k) break;
-    }
-    return k;
 }
 
 std::vector<FemSegmentProperties>

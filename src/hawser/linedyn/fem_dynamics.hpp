@@ -225,7 +225,5 @@ struct FemSpectralResponse : FemSolveReport {
 /// The stochastic-linearisation coefficient E[d(v|v|)/dv] = 2 E|v| for a Gaussian v of mean U
 /// and standard deviation sigma: sqrt(8/pi) sigma at U = 0, 2 |U| for sigma = 0 [m/s].
 [[nodiscard]] double stochastic_drag_factor(double mean, double sigma);
-/// The wave number k of omega^2 = g k tanh(k h) [1/m].
-[[nodiscard]] double wave_number(double omega, double depth, double gravity);
 
 } // namespace hawser::linedyn

@@ -180,17 +180,6 @@ TEST(FemDynamics, StochasticDragFactorIsTheExpectedSlope) {
     EXPECT_DOUBLE_EQ(stochastic_drag_factor(-0.5, 0.0), 1.0);
 }
 
-TEST(FemDynamics, WaveNumberSolvesTheDispersionRelation) {
-    constexpr double g = 9.81;
-    for (const double h : {10.0, 100.0, 1000.0}) {
-        for (const double w : {0.2, 0.6, 1.5}) {
-            const double k = wave_number(w, h, g);
-            // Newton to 1e-14 of k; the relation then holds to rounding.
-            EXPECT_NEAR(g * k * std::tanh(k * h), w * w, 1e-12 * w * w) << h << " " << w;
-        }
-    }
-}
-
 TEST(FemDynamics, SpectralTensionOfAFairleadMotionSpectrum) {
     const auto line = test::example_fem_line();
     ASSERT_TRUE(line.statics.ok()) << line.statics.message;
