@@ -85,6 +85,9 @@ public:
 
     double current_factor = 1.0;
 
+    /// The seabed's support per metre of line on it [N/m per m].
+    [[nodiscard]] double seabed_stiffness() const { return seabed_stiffness_; }
+
     /// Residual (and, when `tangent`, its Jacobian) at node positions r.
     System evaluate(const std::vector<Vec3>& r, bool tangent) const {
         const std::size_t n = r.size();
@@ -458,6 +461,7 @@ FemStaticSolution solve_fem_line(const FemLineInput& input, const FemOptions& op
     const Mesh mesh = make_mesh(*input.model);
     FemProblem problem(input, mesh, options);
     FemStaticSolution out;
+    out.seabed_stiffness = problem.seabed_stiffness();
     const double tolerance = options.force_tolerance * mesh.load_scale;
     const bool has_current = static_cast<bool>(input.current);
 

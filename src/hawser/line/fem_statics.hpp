@@ -103,6 +103,10 @@ struct FemStaticSolution {
     double fairlead_tension = 0.0; ///< |fairlead_force| [N]
     double anchor_tension = 0.0;   ///< the tension of the first element [N]
     int nodes_on_seabed = 0;       ///< free nodes the seabed supports
+    /// The seabed's support per metre of line on it, the lightest segment's weight in water
+    /// over FemOptions::seabed_penetration: node i on the seabed is held by this times its
+    /// share of the bars' lengths, as in the tangent [N/m per m].
+    double seabed_stiffness = 0.0;
     SolveStatus status = SolveStatus::invalid_input;
     int iterations = 0;    ///< Newton iterations over all load levels
     int load_levels = 0;   ///< levels of the current the continuation used

@@ -439,24 +439,15 @@ FemDynamicModel build_fem_dynamic_model(const line::FemLineInput& input,
     std::vector<std::size_t> bar_segment;
     std::vector<double> bar_length;
     std::vector<const line::Buoy*> node_load(1, nullptr);
-    double weight = 0.0;
-    double largest_point = 0.0;
-    double w_min = 0.0;
     for (std::size_t k = 0; k < model.segments.size(); ++k) {
         const auto& s = model.segments[k];
         const int n = std::max(1, s.elements);
-        if (s.load) {
-            node_load.back() = &*s.load;
-            for (const auto& p : s.load->force)
-                largest_point = std::max(largest_point, std::abs(p.force));
-        }
+        if (s.load) node_load.back() = &*s.load;
         for (int e = 0; e < n; ++e) {
             bar_segment.push_back(k);
             bar_length.push_back(s.length / n);
             node_load.push_back(nullptr);
         }
-        weight += std::abs(s.w) * s.length;
-        if (s.w > 0.0) w_min = w_min == 0.0 ? s.w : std::min(w_min, s.w);
     }
     const std::size_t ne = bar_segment.size();
     if (statics.nodes.size() != ne + 1 || statics.element_tensions.size() != ne || ne < 2)
@@ -465,8 +456,6 @@ FemDynamicModel build_fem_dynamic_model(const line::FemLineInput& input,
                                         "least 3 needed)",
                                         statics.nodes.size(),
                                         ne + 1));
-    if (!(w_min > 0.0)) w_min = std::max({weight, largest_point, 1.0}) / model.total_length();
-    const double seabed_stiffness = w_min / line::fem_defaults::seabed_penetration;
 
     FemDynamicModel m;
     m.anchor_depth = input.ends.anchor_depth;
@@ -511,8 +500,9 @@ FemDynamicModel build_fem_dynamic_model(const line::FemLineInput& input,
                                        .asDiagonal();
             m.point_drag[i] = Vec3(b->drag_horizontal, b->drag_horizontal, b->drag_vertical);
         }
-        if (model.seabed_contact && r.x() * std::tan(model.seabed_slope) - r.z() > 0.0) {
-            const double k = seabed_stiffness * 0.5 * (bar_length[i - 1] + bar_length[i]);
+        if (statics.nodes[i].on_seabed) {
+            // The support the statics' tangent held the node with.
+            const double k = statics.seabed_stiffness * 0.5 * (bar_length[i - 1] + bar_length[i]);
             m.support[i](2, 2) += k;
             m.support[i](2, 0) -= k * std::tan(model.seabed_slope);
         }

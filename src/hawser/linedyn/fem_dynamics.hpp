@@ -117,8 +117,11 @@ struct FemDynamicModel {
 };
 
 /// The model about the converged static solution `statics` of the problem `input`, with
-/// `segments` from fem_segment_properties. Throws InputError at "build_fem_dynamic_model(...)"
-/// for a solution that did not converge, sizes that do not match, or invalid options.
+/// `segments` from fem_segment_properties; the seabed holds the nodes the statics put on it
+/// with the statics' stiffness (FemNode::on_seabed, FemStaticSolution::seabed_stiffness), so
+/// that K is the statics' tangent whatever FemOptions::seabed_penetration. Throws InputError at
+/// "build_fem_dynamic_model(...)" for a solution that did not converge, sizes that do not match, or
+/// invalid options.
 [[nodiscard]] FemDynamicModel
 build_fem_dynamic_model(const line::FemLineInput& input,
                         const line::FemStaticSolution& statics,

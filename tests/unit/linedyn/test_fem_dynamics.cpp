@@ -3,6 +3,7 @@
 // against the FEM statics' condensed fairlead stiffness, the drag linearisation factors against
 // quadrature, the fixed point, the Appendix C table through the reader, and bad input.
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <numbers>
@@ -118,6 +119,44 @@ TEST(FemDynamics, StaticLimitOfTheTensionTransferFunctionIsTheQuasiStaticStiffne
     const Complex along = m.top_tangent.dot(m.motion_axes.col(0)) * tf.fairlead[0][0] +
                           m.top_tangent.dot(m.motion_axes.col(2)) * tf.fairlead[2][0];
     EXPECT_NEAR(std::abs(tf.top_tangent[0] - along), 0.0, 1e-5 * inline_stiffness);
+}
+
+TEST(FemDynamics, TheSeabedHoldsTheNodesAsTheStaticsHeldThem) {
+    // The example's line on a seabed 50 times softer than the default (5 cm of penetration
+    // under the lightest segment's weight): the model's seabed is the statics' (its nodes, its
+    // stiffness), so its static limit is still the statics' condensed fairlead stiffness.
+    const auto line = test::example_fem_line();
+    line::FemOptions soft;
+    soft.seabed_penetration = 50.0 * line::fem_defaults::seabed_penetration;
+    const auto statics = line::solve_fem_line(line.input, soft);
+    ASSERT_TRUE(statics.ok()) << statics.message;
+    ASSERT_GT(statics.nodes_on_seabed, 0);
+    const double w_min =
+        std::min({line.model->segments[0].w, line.model->segments[1].w, line.model->segments[2].w});
+    EXPECT_TRUE(is_close(statics.seabed_stiffness, w_min / soft.seabed_penetration, 1e-15, 0.0));
+    const auto m =
+        build_fem_dynamic_model(line.input, statics, fem_segment_properties(line.characteristic));
+    const auto bars = [&](std::size_t i) { return (m.arc[i + 1] - m.arc[i - 1]) / 2.0; };
+    for (std::size_t i = 1; i + 1 < m.nodes(); ++i) {
+        // The example has no buoys: the support is the seabed's alone (the arc lengths' rounding
+        // in the tributary length: 1e-12).
+        const double k = statics.nodes[i].on_seabed ? statics.seabed_stiffness * bars(i) : 0.0;
+        EXPECT_TRUE(is_close(m.support[i](2, 2), k, 1e-12, 0.0)) << i;
+    }
+    const double omega[] = {1.0e-3};
+    const auto tf = fem_transfer_functions(m, omega, 1.0, {});
+    ASSERT_TRUE(tf.ok()) << tf.message;
+    const Vec3 unit = m.fairlead_force / m.fairlead_tension;
+    const Mat3& K = statics.fairlead_stiffness;
+    const double inline_stiffness = -unit.dot(K * m.motion_axes.col(0));
+    for (int c = 0; c < 3; ++c) {
+        // As the static-limit test: 1e-5 of the inline stiffness.
+        EXPECT_TRUE(is_close(tf.fairlead[c][0].real(),
+                             -unit.dot(K * m.motion_axes.col(c)),
+                             0.0,
+                             1e-5 * inline_stiffness))
+            << c;
+    }
 }
 
 TEST(FemDynamics, DynamicTensionExceedsTheQuasiStaticAtWaveFrequencies) {
