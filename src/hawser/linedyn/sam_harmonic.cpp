@@ -23,6 +23,13 @@ SamHarmonicResult sam_harmonic_tension(const SamCoefficients& c, double omega, d
     const double z0 = c.geometric_stiffness + c.elastic_stiffness - omega * omega * c.mass;
     const double beta = 8.0 / (3.0 * std::numbers::pi) * c.drag * omega * omega;
     const double drive = c.elastic_stiffness * amplitude;
+    if (drive == 0.0) {
+        // No drive (no motion, or no elastic link to it): the line stays still, at any Z0
+        // (at Z0 = 0 the solve below would divide 0 by 0).
+        r.status = SolveStatus::converged;
+        r.message = fmt::format("SAM (harmonic, omega {:.4g} rad/s): no drive, no motion", omega);
+        return r;
+    }
     const auto excess = [&](double a) { return a * std::hypot(z0, beta * a) - drive; };
     double lo = 0.0;
     double hi = 0.0;

@@ -45,5 +45,30 @@ TEST(SamHarmonic, DampingIsTheHarmonicLinearisationAtTheMotionItGives) {
                                  "sam_harmonic_tension(omega)"));
 }
 
+TEST(SamHarmonic, NoMotionAtResonanceIsAConvergedZero) {
+    // Z0 = kG + kE - omega^2 m* = 0 exactly (omega^2 = 4, m* = 2 kg, kG + kE = 8 N/m, all
+    // exact in binary), the drag present, the top still: the solve must not divide 0 by 0.
+    SamCoefficients k;
+    k.mass = 2.0;
+    k.drag = 10.0;
+    k.geometric_stiffness = 3.0;
+    k.elastic_stiffness = 5.0;
+    const auto r = sam_harmonic_tension(k, 2.0, 0.0);
+    ASSERT_TRUE(r.ok()) << r.message;
+    EXPECT_EQ(r.tension, std::complex<double>(0.0, 0.0));
+    EXPECT_EQ(r.motion, std::complex<double>(0.0, 0.0));
+    EXPECT_EQ(r.damping, 0.0);
+    // Without drag too (beta = 0): the same.
+    k.drag = 0.0;
+    const auto undamped = sam_harmonic_tension(k, 2.0, 0.0);
+    ASSERT_TRUE(undamped.ok()) << undamped.message;
+    EXPECT_EQ(undamped.tension, std::complex<double>(0.0, 0.0));
+    // A drive at that resonance with drag is still solved (the drag bounds |u|).
+    k.drag = 10.0;
+    const auto driven = sam_harmonic_tension(k, 2.0, 1.0);
+    ASSERT_TRUE(driven.ok()) << driven.message;
+    EXPECT_TRUE(std::isfinite(std::abs(driven.tension)));
+}
+
 } // namespace
 } // namespace hawser::linedyn
