@@ -556,8 +556,9 @@ FemStaticSolution solve_fem_line_tension(const FemLineInput& input,
                                                 input.ends.anchor_depth,
                                                 options.catenary);
     double x = cat.ok() ? cat.horizontal_distance : input.ends.horizontal_distance;
-    const double reach = input.model->total_length() * 2.0; // no line reaches twice its length
-    if (!(x > 0.0) || !(x < reach)) x = 0.5 * input.model->total_length();
+    const double length = input.model->total_length();
+    const double reach = fem_tension_defaults::reach_factor * length;
+    if (!(x > 0.0) || !(x < reach)) x = fem_tension_defaults::fallback_start_fraction * length;
     // The bracket [low, high] of the distance: T(low) < T < T(high) once both are found.
     double low = 0.0;
     double high = reach;
@@ -573,7 +574,8 @@ FemStaticSolution solve_fem_line_tension(const FemLineInput& input,
         total_iterations += s.iterations;
         if (!s.ok()) {
             // A shape that does not balance: halfway back to the last distance that did.
-            const double smallest_step = 1e-9 * input.model->total_length(); // [m]
+            const double smallest_step =
+                fem_tension_defaults::smallest_step_fraction * length; // [m]
             if (last.ok() && std::abs(x - last.nodes.back().position.x()) > smallest_step) {
                 x = 0.5 * (x + last.nodes.back().position.x());
                 continue;
@@ -607,7 +609,7 @@ FemStaticSolution solve_fem_line_tension(const FemLineInput& input,
         double next = slope > 0.0 ? x - error / slope : std::numeric_limits<double>::quiet_NaN();
         // A step outside the bracket (or without a slope) bisects it; without an upper end
         // yet, the distance grows by at most a tenth of the line's length.
-        const double grow = 0.1 * input.model->total_length();
+        const double grow = fem_tension_defaults::max_growth_fraction * length;
         if (!std::isfinite(next) || next <= low || next >= high) {
             next = high_found ? 0.5 * (low + high) : std::min(x + grow, 0.5 * (x + high));
         }

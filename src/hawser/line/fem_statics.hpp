@@ -136,6 +136,19 @@ namespace fem_tension_defaults {
 inline constexpr double tension_tolerance = 1.0e-9;
 /// Outer iterations (each a solve with both ends given) before the problem is given up [-].
 inline constexpr int max_iterations = 50;
+/// The bracket's top, as a multiple of the line's unstretched length: no line reaches twice its
+/// length (a strain of 100 %) [-].
+inline constexpr double reach_factor = 2.0;
+/// The start, as a fraction of the line's length, when the catenary's distance does not solve
+/// or lies outside (0, reach) [-].
+inline constexpr double fallback_start_fraction = 0.5;
+/// A failed inner solve halves the step back to the last distance that balanced, down to this
+/// fraction of the line's length (a micrometre on a kilometre of line: the steps then no
+/// longer change the shape) [-].
+inline constexpr double smallest_step_fraction = 1.0e-9;
+/// Until a distance above the tension is found, a step grows the distance by at most this
+/// fraction of the line's length (the tension rises steeply as the line straightens) [-].
+inline constexpr double max_growth_fraction = 0.1;
 } // namespace fem_tension_defaults
 
 /// Boundary-value problem 1 with the finite-element model: the fairlead tension and the depths

@@ -34,11 +34,16 @@ void fem_check_options(const FemDynamicsOptions& o) {
                             fmt::format("must be >= 1, found {}", o.max_iterations));
 }
 
+/// A bar whose direction's sine against the vertical is below this is vertical: its vertical
+/// plane is taken through x (1e-6 rad, far above the rounding of the normalisation, far below
+/// any slope the frame's orientation matters for) [-].
+constexpr double fem_vertical_bar_sine = 1.0e-6;
+
 /// The element frame: t along the bar, n1 normal to it in the vertical plane through it (or in
 /// the plane of x for a vertical bar), n2 = t x n1.
 Mat3 fem_element_frame(const Vec3& t) {
     Vec3 n1 = Vec3::UnitZ() - t.z() * t;
-    if (n1.norm() < 1.0e-6) n1 = Vec3::UnitX() - t.x() * t;
+    if (n1.norm() < fem_vertical_bar_sine) n1 = Vec3::UnitX() - t.x() * t;
     n1.normalize();
     Mat3 f;
     f.col(0) = t;
@@ -268,13 +273,22 @@ FemVelocityMeasure fem_uniform_measure(const FemDynamicModel& m, double speed) {
     return v;
 }
 
+/// The smallest change of ln c between two steps from which the secant slope is taken: below
+/// it the difference is rounding and the first step's slope is used [-].
+constexpr double fem_secant_min_step = 1.0e-12;
+/// The steepest secant slope the relaxation takes: the step is then a fifth of g - y, which
+/// keeps a steep (or noisy) secant from stalling the iteration [-].
+constexpr double fem_steepest_slope = -4.0;
+/// The slope of the first step: the geometric mean of the old and new coefficient [-].
+constexpr double fem_first_slope = -1.0;
+
 /// The fixed point's step on each coefficient c, in y = ln c towards the root of
 /// g(y) - y, g = ln of the coefficient the response gives: y + (g - y) / (1 - s), s the slope
-/// of g from the previous step (secant), kept in [-1, 0] (more damping, less velocity; at most
-/// as 1/c when drag alone restrains the motion); s = -1 (the geometric mean of the old and new
-/// coefficient) at the first step. A coefficient that is or becomes zero (a component the
-/// motion does not reach) takes the new value at once. Returns the largest change over the
-/// largest coefficient.
+/// of g from the previous step (secant), kept in [fem_steepest_slope, 0] = [-4, 0] (more
+/// damping, less velocity: s <= 0; s = -1 when drag alone restrains the motion, |u| as 1/c);
+/// s = -1 (the geometric mean of the old and new coefficient) at the first step. A coefficient that
+/// is or becomes zero (a component the motion does not reach) takes the new value at once. Returns
+/// the largest change over the largest coefficient.
 class FemRelaxation {
 public:
     double step(FemLinearDrag& current, const FemLinearDrag& next) {
@@ -308,9 +322,11 @@ public:
             }
             const double y = std::log(x);
             const double gy = std::log(g);
-            double slope = -1.0;
-            if (!first && previous_y_[k] != 0.0 && std::abs(y - previous_y_[k]) > 1e-12)
-                slope = std::clamp((gy - previous_g_[k]) / (y - previous_y_[k]), -4.0, 0.0);
+            double slope = fem_first_slope;
+            if (!first && previous_y_[k] != 0.0 &&
+                std::abs(y - previous_y_[k]) > fem_secant_min_step)
+                slope = std::clamp(
+                    (gy - previous_g_[k]) / (y - previous_y_[k]), fem_steepest_slope, 0.0);
             previous_y_[k] = y;
             previous_g_[k] = gy;
             x = std::exp(y + (gy - y) / (1.0 - slope));
