@@ -153,27 +153,67 @@ TEST(FemPositioning, TheSeaStatesCurrentActsInTheEquilibriumAndICurliZeroIgnores
 
 TEST(FemPositioning, ACatenaryLineWithICurliOneCarriesTheTopForceOfTheCurrent) {
     MooringSystem system = test::spread(4);
+    constexpr double cdn = 2.4;
     for (auto& c : system.characteristics) {
         c.current_on_line = true;
-        for (auto& seg : c.segments)
-            seg.drag_normal = 2.4;
+        for (auto& seg : c.segments) {
+            seg.drag_normal = cdn;
+            seg.drag_longitudinal = 0.0;
+        }
     }
     const PositioningSystem s =
         make_positioning_system(system, nullptr, loads::EnvironmentForceOptions{});
+    // 1 m/s over the whole depth, going across the vertical planes of lines 1 and 3 (the
+    // heading + 90 deg) and along those of lines 2 and 4.
+    const double going = s.initial_pose[5] + std::numbers::pi / 2;
+    const Vec3 along(std::cos(going), std::sin(going), 0.0);
     PositioningOptions options = s.positioning;
-    options.line_current = make_line_current(profile(1.0, std::numbers::pi / 2));
+    options.line_current = make_line_current(profile(1.0, going));
     const MooringForce plain = mooring_force(s.lines, s.initial_pose, s.positioning);
     const MooringForce f = mooring_force(s.lines, s.initial_pose, options);
     ASSERT_TRUE(f.ok());
+    const double q = 0.5 * options.fem.water_density * 0.084 * cdn; // U = 1 m/s [N/m]
     for (std::size_t k = 0; k < f.lines.size(); ++k) {
         const auto& l = f.lines[k];
         // The catenary's own force is unchanged; the current's top force is added to it.
         EXPECT_TRUE(is_close(
             l.solution.fairlead_tension, plain.lines[k].solution.fairlead_tension, 1e-12, 0.0));
         EXPECT_LT((l.force_global - plain.lines[k].force_global - l.current_force).norm(), 1e-6);
-        EXPECT_GE(l.current_force.y(), 0.0) << k; // the drag goes with the current (east)
+        // The drag goes with the current, on every line (on 2 and 4 through the normal part of
+        // the current on their inclined elements): some hundreds of newtons at least.
+        EXPECT_GT(l.current_force.dot(along), 1.0e2) << k;
+        if (k % 2 != 0) continue;
+        // Lines 1 and 3 by hand: the current is normal to every element, q l on each; the
+        // suspended elements' share (x_mid - x_td) / (X - x_td) at the fairlead, the grounded
+        // ones none (manual's approximation, D-165).
+        const LineState& state = s.lines[k];
+        const line::LineEnds ends{
+            l.solution.horizontal_distance, state.fairlead.z(), *state.anchor_depth};
+        const auto points = line::line_profile(state.model, ends, l.solution);
+        ASSERT_GE(points.size(), 2u);
+        const double X = points.back().x;
+        const double x_td = X - l.solution.suspended_horizontal;
+        ASSERT_GT(x_td, 0.0) << "the chain rests on the seabed";
+        double hand = 0.0;
+        double suspended = 0.0;
+        for (std::size_t p = 0; p + 1 < points.size(); ++p) {
+            const double x_mid = 0.5 * (points[p].x + points[p + 1].x);
+            if (x_mid <= x_td) continue;
+            const double ds =
+                std::hypot(points[p + 1].x - points[p].x, points[p + 1].depth - points[p].depth);
+            hand += (x_mid - x_td) / (X - x_td) * q * ds;
+            suspended += ds;
+        }
+        // Of the suspended chain's whole drag q S, the fairlead carries about half (the shares
+        // average a half along it) and less than all.
+        EXPECT_GT(hand, 0.4 * q * suspended);
+        EXPECT_LT(hand, q * suspended);
+        // The force is the hand sum along the current (the sum's rounding: 1e-12).
+        EXPECT_TRUE(is_close(l.current_force.dot(along), hand, 1e-12, 0.0))
+            << k << " " << l.current_force.transpose() << " " << hand;
+        EXPECT_NEAR((l.current_force - hand * along).norm(), 0.0, 1e-9 * hand);
     }
-    EXPECT_GT(f.force_global[1] - plain.force_global[1], 1.0e3);
+    EXPECT_GT((f.force_global - plain.force_global).head<2>().dot(along.head<2>()), 1.0e3);
 }
 
 } // namespace
