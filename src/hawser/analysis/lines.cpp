@@ -61,9 +61,8 @@ LineAnswer answer(const mooring::MooringSystem& system,
     if (request.tension) a.solution = mooring::solve_with_tension(state, *request.tension, options);
     if (request.distance)
         a.solution = mooring::solve_with_distance(state, *request.distance, options);
-    a.ends = line::LineEnds{a.solution.horizontal_distance,
-                            state.fairlead.z(),
-                            state.anchor_depth.value_or(state.fairlead.z())};
+    a.ends = line::LineEnds{
+        a.solution.horizontal_distance, state.fairlead.z(), state.anchor_depth_or_fairlead()};
     try {
         (void)line::require_converged(a.solution, data.number);
     } catch (const ConvergenceError& e) {

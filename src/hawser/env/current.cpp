@@ -55,18 +55,11 @@ Vec2 vessel_current(const Current& current) {
 Vec2 profile_current(const Current& current, double depth) {
     validate(current);
     const auto& levels = current.profile;
-    if (levels.empty() || depth < levels.front().depth || depth > levels.back().depth) {
-        return Vec2::Zero();
-    }
-    for (std::size_t i = 1; i < levels.size(); ++i) {
-        const CurrentLevel& upper = levels[i - 1];
-        const CurrentLevel& lower = levels[i];
-        if (depth > lower.depth) continue;
-        const double t = (depth - upper.depth) / (lower.depth - upper.depth);
-        return (1.0 - t) * velocity(upper.speed, upper.direction) +
-               t * velocity(lower.speed, lower.direction);
-    }
-    return velocity(levels.front().speed, levels.front().direction); // one level, at its depth
+    return interpolate_profile(
+        levels.size(),
+        [&](std::size_t i) { return levels[i].depth; },
+        [&](std::size_t i) { return velocity(levels[i].speed, levels[i].direction); },
+        depth);
 }
 
 void validate(const Current& current) {

@@ -3,6 +3,7 @@
 // depth profile of horizontal vectors on the mooring lines, interpolated component by
 // component between the given depths and zero above the first and below the last.
 
+#include <cstddef>
 #include <vector>
 
 #include "hawser/core/vec.hpp"
@@ -37,5 +38,23 @@ struct Current {
 /// Throws InputError at the member ("Current::speed", "Current::profile[1].depth", ...) for a
 /// negative speed, a non-finite value or depths that are not strictly increasing.
 void validate(const Current& current);
+
+/// profile_current's interpolation without its checks, over `levels` levels already validated
+/// (depths strictly increasing): `level_depth(i)` [m] and `level_velocity(i)` (north, east)
+/// [m/s] of level i. For callers that check a profile once and interpolate it often.
+template <class DepthOf, class VelocityOf>
+[[nodiscard]] Vec2 interpolate_profile(std::size_t levels,
+                                       const DepthOf& level_depth,
+                                       const VelocityOf& level_velocity,
+                                       double depth) {
+    if (levels == 0 || depth < level_depth(0) || depth > level_depth(levels - 1))
+        return Vec2::Zero();
+    for (std::size_t i = 1; i < levels; ++i) {
+        if (depth > level_depth(i)) continue;
+        const double t = (depth - level_depth(i - 1)) / (level_depth(i) - level_depth(i - 1));
+        return (1.0 - t) * level_velocity(i - 1) + t * level_velocity(i);
+    }
+    return level_velocity(0); // one level, at its depth
+}
 
 } // namespace hawser::env

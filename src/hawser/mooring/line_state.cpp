@@ -76,14 +76,12 @@ LineCurrent::LineCurrent(const env::Current& current) {
 }
 
 Vec2 LineCurrent::at(double depth) const {
-    // As env::profile_current, without its checks at every call.
-    if (depths_.empty() || depth < depths_.front() || depth > depths_.back()) return Vec2::Zero();
-    for (std::size_t i = 1; i < depths_.size(); ++i) {
-        if (depth > depths_[i]) continue;
-        const double t = (depth - depths_[i - 1]) / (depths_[i] - depths_[i - 1]);
-        return (1.0 - t) * velocities_[i - 1] + t * velocities_[i];
-    }
-    return velocities_.front(); // one level, at its depth
+    // As env::profile_current, without its checks at every call (the constructor's).
+    return env::interpolate_profile(
+        depths_.size(),
+        [this](std::size_t i) { return depths_[i]; },
+        [this](std::size_t i) { return velocities_[i]; },
+        depth);
 }
 
 std::shared_ptr<const LineCurrent> make_line_current(const env::Current& current) {
@@ -119,10 +117,6 @@ Mat3 LineState::line_to_global() const {
     return line_axes_to_global(plane);
 }
 
-Vec3 LineState::to_global_axes(const Vec3& v) const {
-    return line_to_global() * v;
-}
-
 line::FemLineInput fem_line_input(const LineState& state,
                                   const Vec3& fairlead,
                                   const LineSolveOptions& options,
@@ -130,7 +124,7 @@ line::FemLineInput fem_line_input(const LineState& state,
     line::FemLineInput input;
     input.model = &state.model;
     input.drag = state.drag;
-    const double anchor_depth = state.anchor_depth.value_or(state.fairlead.z());
+    const double anchor_depth = state.anchor_depth_or_fairlead();
     input.ends = {fairlead.x(), anchor_depth - fairlead.z(), anchor_depth};
     input.transverse_offset = fairlead.y();
     input.current = state.current_at(options.current);
@@ -150,7 +144,7 @@ namespace {
 
 /// The fairlead of a line at horizontal distance `distance` in its plane, line axes.
 Vec3 in_plane(const LineState& state, double distance) {
-    const double anchor_depth = state.anchor_depth.value_or(state.fairlead.z());
+    const double anchor_depth = state.anchor_depth_or_fairlead();
     return {distance, 0.0, anchor_depth - state.fairlead.z()};
 }
 
@@ -175,7 +169,7 @@ double place_fem_line(LineState& state,
 } // namespace
 
 line::LineEnds LineState::ends() const {
-    const double depth = anchor_depth.value_or(fairlead.z());
+    const double depth = anchor_depth_or_fairlead();
     return {std::hypot(anchor.x() - fairlead.x(), anchor.y() - fairlead.y()), fairlead.z(), depth};
 }
 
@@ -299,7 +293,7 @@ line::LineSolution solve_with_distance(const LineState& state,
         return solve_with_distance(state, horizontal_distance, options.catenary);
     const Vec3 f = in_plane(state, horizontal_distance);
     const auto fem = solve_fem_at(state, f, options);
-    const double anchor_depth = state.anchor_depth.value_or(state.fairlead.z());
+    const double anchor_depth = state.anchor_depth_or_fairlead();
     return line::fem_line_solution(
         state.model, {horizontal_distance, state.fairlead.z(), anchor_depth}, 0.0, fem);
 }
@@ -313,11 +307,8 @@ solve_with_tension(const LineState& state, double tension, const line::CatenaryO
         s.horizontal_distance = x - state.winch_run;
         return s;
     }
-    return line::solve_line_tension(state.model,
-                                    tension,
-                                    state.fairlead.z(),
-                                    state.anchor_depth.value_or(state.fairlead.z()),
-                                    options);
+    return line::solve_line_tension(
+        state.model, tension, state.fairlead.z(), state.anchor_depth_or_fairlead(), options);
 }
 
 line::LineSolution solve_with_distance(const LineState& state,
@@ -329,7 +320,7 @@ line::LineSolution solve_with_distance(const LineState& state,
         return s;
     }
     const line::LineEnds ends{
-        horizontal_distance, state.fairlead.z(), state.anchor_depth.value_or(state.fairlead.z())};
+        horizontal_distance, state.fairlead.z(), state.anchor_depth_or_fairlead()};
     return line::solve_line_ends(state.model, ends, options);
 }
 

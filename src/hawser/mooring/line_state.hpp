@@ -91,12 +91,15 @@ struct LineState {
 
     [[nodiscard]] bool is_table() const { return table.has_value(); }
     [[nodiscard]] line::LineEnds ends() const;
+    /// The anchor's depth, or for a direct-table line (which has none) the fairlead's: a line
+    /// of no vertical span (global) [m].
+    [[nodiscard]] double anchor_depth_or_fairlead() const {
+        return anchor_depth.value_or(fairlead.z());
+    }
     /// The current on this line in its axes (x along `plane`, y to its left, z up) at a depth
     /// [m/s]; none (still water) when ICURLI = 0 or `current` is null or empty.
     [[nodiscard]] line::CurrentAt
     current_at(const std::shared_ptr<const LineCurrent>& current) const;
-    /// A global horizontal vector (north, east, down) of a vector in the line's axes.
-    [[nodiscard]] Vec3 to_global_axes(const Vec3& in_line_axes) const;
     /// The rotation from the line's axes to global axes (columns: x, y, z of the line) [-].
     [[nodiscard]] Mat3 line_to_global() const;
 };

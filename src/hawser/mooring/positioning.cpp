@@ -120,7 +120,7 @@ line::LineSolution solve_line_at(const LineState& state,
                                  double fairlead_depth,
                                  const PositioningOptions& options) {
     if (state.finite_element) {
-        const double anchor_depth = state.anchor_depth.value_or(state.fairlead.z());
+        const double anchor_depth = state.anchor_depth_or_fairlead();
         const Vec3 fairlead(distance, 0.0, anchor_depth - fairlead_depth);
         const auto fem = solve_fem_at(state, fairlead, line_solve_options(options));
         return line::fem_line_solution(
@@ -132,8 +132,7 @@ line::LineSolution solve_line_at(const LineState& state,
         s.horizontal_distance = distance;
         return s;
     }
-    const line::LineEnds ends{
-        distance, fairlead_depth, state.anchor_depth.value_or(state.fairlead.z())};
+    const line::LineEnds ends{distance, fairlead_depth, state.anchor_depth_or_fairlead()};
     const auto& last = state.solution;
     std::optional<Vec2> start;
     if (options.start_from_last_solution && last.ok() && last.regime != line::LineRegime::slack) {
@@ -194,7 +193,7 @@ bool solve_fem_line_force(LineForce& lf,
                           const LineSolveOptions& options,
                           const line::FemStaticSolution* start,
                           Mat3& G) {
-    const double anchor_depth = state.anchor_depth.value_or(state.fairlead.z());
+    const double anchor_depth = state.anchor_depth_or_fairlead();
     const Vec2 d = lf.fairlead.head<2>() - state.anchor; // anchor -> fairlead
     const Vec2 left(state.plane.y(), -state.plane.x());
     const Vec3 f(d.dot(state.plane), d.dot(left), anchor_depth - lf.fairlead.z());
@@ -293,8 +292,7 @@ MooringForce mooring_force(const std::vector<LineState>& lines,
             // ICURLI = 1 on a catenary line: the current's approximate top force, on the
             // shape in the vertical plane (D-165); it adds no stiffness.
             const Vec2 plane = -e; // anchor -> fairlead
-            const line::LineEnds ends{
-                L, lf.fairlead.z(), state.anchor_depth.value_or(state.fairlead.z())};
+            const line::LineEnds ends{L, lf.fairlead.z(), state.anchor_depth_or_fairlead()};
             const Vec3 top =
                 line::catenary_current_force(state.model,
                                              ends,
