@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 
 #include "hawser/core/error.hpp"
+#include "hawser/vessel/wave_number.hpp"
 
 namespace hawser::linedyn {
 
@@ -33,11 +34,16 @@ void fem_check_options(const FemDynamicsOptions& o) {
                             fmt::format("must be >= 1, found {}", o.max_iterations));
 }
 
+/// A bar whose direction's sine against the vertical is below this is vertical: its vertical
+/// plane is taken through x (1e-6 rad, far above the rounding of the normalisation, far below
+/// any slope the frame's orientation matters for) [-].
+constexpr double fem_vertical_bar_sine = 1.0e-6;
+
 /// The element frame: t along the bar, n1 normal to it in the vertical plane through it (or in
 /// the plane of x for a vertical bar), n2 = t x n1.
 Mat3 fem_element_frame(const Vec3& t) {
     Vec3 n1 = Vec3::UnitZ() - t.z() * t;
-    if (n1.norm() < 1.0e-6) n1 = Vec3::UnitX() - t.x() * t;
+    if (n1.norm() < fem_vertical_bar_sine) n1 = Vec3::UnitX() - t.x() * t;
     n1.normalize();
     Mat3 f;
     f.col(0) = t;
@@ -94,7 +100,7 @@ void fem_wave_velocity(const FemDynamicModel& m,
     u.assign(m.nodes(), Vec3c::Zero());
     if (!waves.enabled) return;
     const double h = waves.water_depth > 0.0 ? waves.water_depth : m.anchor_depth;
-    const double k = wave_number(omega, h, gravity);
+    const double k = vessel::wave_number(omega, h, gravity);
     const Vec2 dir(std::cos(waves.heading), std::sin(waves.heading));
     for (std::size_t i = 1; i + 1 < m.nodes(); ++i) {
         const Vec3& r = m.positions[i];
@@ -267,13 +273,22 @@ FemVelocityMeasure fem_uniform_measure(const FemDynamicModel& m, double speed) {
     return v;
 }
 
+/// The smallest change of ln c between two steps from which the secant slope is taken: below
+/// it the difference is rounding and the first step's slope is used [-].
+constexpr double fem_secant_min_step = 1.0e-12;
+/// The steepest secant slope the relaxation takes: the step is then a fifth of g - y, which
+/// keeps a steep (or noisy) secant from stalling the iteration [-].
+constexpr double fem_steepest_slope = -4.0;
+/// The slope of the first step: the geometric mean of the old and new coefficient [-].
+constexpr double fem_first_slope = -1.0;
+
 /// The fixed point's step on each coefficient c, in y = ln c towards the root of
 /// g(y) - y, g = ln of the coefficient the response gives: y + (g - y) / (1 - s), s the slope
-/// of g from the previous step (secant), kept in [-1, 0] (more damping, less velocity; at most
-/// as 1/c when drag alone restrains the motion); s = -1 (the geometric mean of the old and new
-/// coefficient) at the first step. A coefficient that is or becomes zero (a component the
-/// motion does not reach) takes the new value at once. Returns the largest change over the
-/// largest coefficient.
+/// of g from the previous step (secant), kept in [fem_steepest_slope, 0] = [-4, 0] (more
+/// damping, less velocity: s <= 0; s = -1 when drag alone restrains the motion, |u| as 1/c);
+/// s = -1 (the geometric mean of the old and new coefficient) at the first step. A coefficient that
+/// is or becomes zero (a component the motion does not reach) takes the new value at once. Returns
+/// the largest change over the largest coefficient.
 class FemRelaxation {
 public:
     double step(FemLinearDrag& current, const FemLinearDrag& next) {
@@ -307,9 +322,11 @@ public:
             }
             const double y = std::log(x);
             const double gy = std::log(g);
-            double slope = -1.0;
-            if (!first && previous_y_[k] != 0.0 && std::abs(y - previous_y_[k]) > 1e-12)
-                slope = std::clamp((gy - previous_g_[k]) / (y - previous_y_[k]), -4.0, 0.0);
+            double slope = fem_first_slope;
+            if (!first && previous_y_[k] != 0.0 &&
+                std::abs(y - previous_y_[k]) > fem_secant_min_step)
+                slope = std::clamp(
+                    (gy - previous_g_[k]) / (y - previous_y_[k]), fem_steepest_slope, 0.0);
             previous_y_[k] = y;
             previous_g_[k] = gy;
             x = std::exp(y + (gy - y) / (1.0 - slope));
@@ -380,22 +397,6 @@ double stochastic_drag_factor(double mean, double sigma) {
     return 2.0 * (sigma * std::sqrt(2.0 / std::numbers::pi) * std::exp(-r * r) + u * std::erf(r));
 }
 
-double wave_number(double omega, double depth, double gravity) {
-    const double deep = omega * omega / gravity;
-    if (!(depth > 0.0) || deep * depth > fem_deep_water_kh) return deep;
-    // Newton on f(k) = g k tanh(k h) - omega^2 from the larger of the deep and shallow values.
-    double k = std::max(deep, omega / std::sqrt(gravity * depth));
-    for (int it = 0; it < 50; ++it) {
-        const double t = std::tanh(k * depth);
-        const double f = gravity * k * t - omega * omega;
-        const double df = gravity * (t + k * depth * (1.0 - t * t));
-        const double step = f / df;
-        k -= step;
-        if (std::abs(step) <= 1.0e-14 * k) break;
-    }
-    return k;
-}
-
 std::vector<FemSegmentProperties>
 fem_segment_properties(const line::LineCharacteristic& characteristic,
                        const FemDynamicsOptions& options) {
@@ -454,24 +455,15 @@ FemDynamicModel build_fem_dynamic_model(const line::FemLineInput& input,
     std::vector<std::size_t> bar_segment;
     std::vector<double> bar_length;
     std::vector<const line::Buoy*> node_load(1, nullptr);
-    double weight = 0.0;
-    double largest_point = 0.0;
-    double w_min = 0.0;
     for (std::size_t k = 0; k < model.segments.size(); ++k) {
         const auto& s = model.segments[k];
         const int n = std::max(1, s.elements);
-        if (s.load) {
-            node_load.back() = &*s.load;
-            for (const auto& p : s.load->force)
-                largest_point = std::max(largest_point, std::abs(p.force));
-        }
+        if (s.load) node_load.back() = &*s.load;
         for (int e = 0; e < n; ++e) {
             bar_segment.push_back(k);
             bar_length.push_back(s.length / n);
             node_load.push_back(nullptr);
         }
-        weight += std::abs(s.w) * s.length;
-        if (s.w > 0.0) w_min = w_min == 0.0 ? s.w : std::min(w_min, s.w);
     }
     const std::size_t ne = bar_segment.size();
     if (statics.nodes.size() != ne + 1 || statics.element_tensions.size() != ne || ne < 2)
@@ -480,8 +472,6 @@ FemDynamicModel build_fem_dynamic_model(const line::FemLineInput& input,
                                         "least 3 needed)",
                                         statics.nodes.size(),
                                         ne + 1));
-    if (!(w_min > 0.0)) w_min = std::max({weight, largest_point, 1.0}) / model.total_length();
-    const double seabed_stiffness = w_min / line::fem_defaults::seabed_penetration;
 
     FemDynamicModel m;
     m.anchor_depth = input.ends.anchor_depth;
@@ -526,8 +516,9 @@ FemDynamicModel build_fem_dynamic_model(const line::FemLineInput& input,
                                        .asDiagonal();
             m.point_drag[i] = Vec3(b->drag_horizontal, b->drag_horizontal, b->drag_vertical);
         }
-        if (model.seabed_contact && r.x() * std::tan(model.seabed_slope) - r.z() > 0.0) {
-            const double k = seabed_stiffness * 0.5 * (bar_length[i - 1] + bar_length[i]);
+        if (statics.nodes[i].on_seabed) {
+            // The support the statics' tangent held the node with.
+            const double k = statics.seabed_stiffness * 0.5 * (bar_length[i - 1] + bar_length[i]);
             m.support[i](2, 2) += k;
             m.support[i](2, 0) -= k * std::tan(model.seabed_slope);
         }

@@ -117,8 +117,11 @@ struct FemDynamicModel {
 };
 
 /// The model about the converged static solution `statics` of the problem `input`, with
-/// `segments` from fem_segment_properties. Throws InputError at "build_fem_dynamic_model(...)"
-/// for a solution that did not converge, sizes that do not match, or invalid options.
+/// `segments` from fem_segment_properties; the seabed holds the nodes the statics put on it
+/// with the statics' stiffness (FemNode::on_seabed, FemStaticSolution::seabed_stiffness), so
+/// that K is the statics' tangent whatever FemOptions::seabed_penetration. Throws InputError at
+/// "build_fem_dynamic_model(...)" for a solution that did not converge, sizes that do not match, or
+/// invalid options.
 [[nodiscard]] FemDynamicModel
 build_fem_dynamic_model(const line::FemLineInput& input,
                         const line::FemStaticSolution& statics,
@@ -225,7 +228,5 @@ struct FemSpectralResponse : FemSolveReport {
 /// The stochastic-linearisation coefficient E[d(v|v|)/dv] = 2 E|v| for a Gaussian v of mean U
 /// and standard deviation sigma: sqrt(8/pi) sigma at U = 0, 2 |U| for sigma = 0 [m/s].
 [[nodiscard]] double stochastic_drag_factor(double mean, double sigma);
-/// The wave number k of omega^2 = g k tanh(k h) [1/m].
-[[nodiscard]] double wave_number(double omega, double depth, double gravity);
 
 } // namespace hawser::linedyn

@@ -91,16 +91,26 @@ struct LineState {
 
     [[nodiscard]] bool is_table() const { return table.has_value(); }
     [[nodiscard]] line::LineEnds ends() const;
+    /// The anchor's depth, or for a direct-table line (which has none) the fairlead's: a line
+    /// of no vertical span (global) [m].
+    [[nodiscard]] double anchor_depth_or_fairlead() const {
+        return anchor_depth.value_or(fairlead.z());
+    }
     /// The current on this line in its axes (x along `plane`, y to its left, z up) at a depth
     /// [m/s]; none (still water) when ICURLI = 0 or `current` is null or empty.
     [[nodiscard]] line::CurrentAt
     current_at(const std::shared_ptr<const LineCurrent>& current) const;
-    /// A global horizontal vector (north, east, down) of a vector in the line's axes.
-    [[nodiscard]] Vec3 to_global_axes(const Vec3& in_line_axes) const;
     /// The rotation from the line's axes to global axes (columns: x, y, z of the line) [-].
     [[nodiscard]] Mat3 line_to_global() const;
 };
 
+/// The finite-element problem of a line with its fairlead at `fairlead` in the line's axes (as
+/// solve_fem_at): its make-up, segment drag, the current of `options` where the line has
+/// ICURLI = 1, and `start` (null: LineState::fem). The input points into `state`.
+[[nodiscard]] line::FemLineInput fem_line_input(const LineState& state,
+                                                const Vec3& fairlead,
+                                                const LineSolveOptions& options,
+                                                const line::FemStaticSolution* start = nullptr);
 /// A finite-element line solved with its fairlead at `fairlead` in the line's axes (x along
 /// LineState::plane from the anchor, y to the left, z up from the anchor), in the current of
 /// `options`, from `start` (a solution of the same line nearby; null: LineState::fem).
