@@ -19,6 +19,7 @@
 #include "hawser/core/error.hpp"
 #include "hawser/core/solve_status.hpp"
 #include "hawser/core/units.hpp"
+#include "hawser/mais/menu_helpers.hpp"
 #include "hawser/mais/menu_program.hpp"
 #include "hawser/mais/prompts.hpp"
 #include "hawser/report/assess_report.hpp"
@@ -202,12 +203,8 @@ void MenuProgram::vessel_motion_item() {
     // One response point for WF + LF: one analysis (decisions D-157).
     ask_response_point(options);
     analysis::MotionAnalysis r;
-    try {
-        r = analysis::motion(*c, {system_variant(), options});
-    } catch (const InputError& e) {
-        input_.application_error(e.describe());
+    if (!run_analysis(input_, [&] { r = analysis::motion(*c, {system_variant(), options}); }))
         return;
-    }
     if (!r.equilibrium.ok()) {
         input_.application_error(program_messages::equilibrium_not_found);
         return;
@@ -275,12 +272,8 @@ void MenuProgram::specific_force_item() {
     options.point = point;
     options.direction.reset();
     analysis::MotionAnalysis r;
-    try {
-        r = analysis::motion(*c, {system_variant(), options});
-    } catch (const InputError& e) {
-        input_.application_error(e.describe());
+    if (!run_analysis(input_, [&] { r = analysis::motion(*c, {system_variant(), options}); }))
         return;
-    }
     if (!r.equilibrium.ok()) {
         input_.application_error(program_messages::equilibrium_not_found);
         return;
@@ -303,12 +296,7 @@ void MenuProgram::maximum_force_item() {
     for (double h = 0.0; h < items_max_direction - 1e-9; h += step)
         request.headings.push_back(units::from_degrees(h));
     analysis::WorstEnvironmentAnalysis r;
-    try {
-        r = analysis::worst_environment(*c, request);
-    } catch (const InputError& e) {
-        input_.application_error(e.describe());
-        return;
-    }
+    if (!run_analysis(input_, [&] { r = analysis::worst_environment(*c, request); })) return;
     result_to_file(report::worst_environment_report(r));
     if (!r.ok()) input_.application_error("*** " + r.message + " ***");
 }
@@ -342,12 +330,7 @@ void MenuProgram::restoring_item() {
     }
     const bool print = items_print_or_draw(input_);
     analysis::RestoringAnalysis r;
-    try {
-        r = analysis::restoring(*c, request);
-    } catch (const std::exception& e) {
-        input_.application_error(std::string("*** ") + e.what() + " ***");
-        return;
-    }
+    if (!run_analysis(input_, [&] { r = analysis::restoring(*c, request); })) return;
     const std::string failures =
         force ? report::restoring_failures(r.points) : report::yaw_restoring_failures(r.points);
     if (!print) {
@@ -367,12 +350,9 @@ void MenuProgram::move_item() {
         return;
     }
     Vec6 pose = Vec6::Zero();
-    try {
-        pose = analysis::initial_mooring_force(*c, system_variant()).pose;
-    } catch (const std::exception& e) {
-        input_.application_error(std::string("*** ") + e.what() + " ***");
+    if (!run_analysis(input_,
+                      [&] { pose = analysis::initial_mooring_force(*c, system_variant()).pose; }))
         return;
-    }
     // A winch move is 3-DOF only (dialogue.md 5.9 item 4): the question is asked in 3-DOF.
     const bool winches =
         c->dof().six()
@@ -394,12 +374,7 @@ void MenuProgram::move_item() {
                                                      -items_max_direction,
                                                      items_max_direction));
     analysis::MoveAnalysis r;
-    try {
-        r = analysis::move(*c, request);
-    } catch (const std::exception& e) {
-        input_.application_error(std::string("*** ") + e.what() + " ***");
-        return;
-    }
+    if (!run_analysis(input_, [&] { r = analysis::move(*c, request); })) return;
     if (r.move.status == SolveStatus::invalid_input) {
         input_.application_error("*** " + r.move.message + " ***");
         return;
@@ -416,13 +391,11 @@ void MenuProgram::mooring_force_item() {
         return;
     }
     std::unique_ptr<mooring::MooringForce> force;
-    try {
-        force = std::make_unique<mooring::MooringForce>(
-            analysis::initial_mooring_force(*c, system_variant()));
-    } catch (const std::exception& e) {
-        input_.application_error(std::string("*** ") + e.what() + " ***");
+    if (!run_analysis(input_, [&] {
+            force = std::make_unique<mooring::MooringForce>(
+                analysis::initial_mooring_force(*c, system_variant()));
+        }))
         return;
-    }
     result_to_file(report::mooring_force_table(*force, c->dof()));
 }
 
@@ -450,12 +423,7 @@ void MenuProgram::transient_item() {
         return;
     }
     analysis::TransientAnalysis r;
-    try {
-        r = analysis::transient(*c, request);
-    } catch (const InputError& e) {
-        input_.application_error(e.describe());
-        return;
-    }
+    if (!run_analysis(input_, [&] { r = analysis::transient(*c, request); })) return;
     if (!r.intact.ok()) {
         input_.application_error(program_messages::equilibrium_not_found);
         return;
@@ -509,12 +477,7 @@ void MenuProgram::characteristics_item() {
         return;
     }
     analysis::CharacteristicAnalysis r;
-    try {
-        r = analysis::characteristics(*c, line->number);
-    } catch (const std::exception& e) {
-        input_.application_error(std::string("*** ") + e.what() + " ***");
-        return;
-    }
+    if (!run_analysis(input_, [&] { r = analysis::characteristics(*c, line->number); })) return;
     if (!r.ok()) {
         input_.application_error("*** " + r.message + " ***");
         return;
@@ -736,12 +699,10 @@ void MenuProgram::line_data_menu() {
                 if (!base_case_) input_.application_error(program_messages::no_mooring);
                 break;
             }
-            try {
+            (void)run_analysis(input_, [&] {
                 result_to_file(report::line_tensions_table(
                     analysis::initial_mooring_force(*c, system_variant()), "LINE DATA"));
-            } catch (const std::exception& e) {
-                input_.application_error(std::string("*** ") + e.what() + " ***");
-            }
+            });
             break;
         }
         default:

@@ -18,6 +18,7 @@
 #include "hawser/analysis/statics.hpp"
 #include "hawser/core/error.hpp"
 #include "hawser/core/units.hpp"
+#include "hawser/mais/menu_helpers.hpp"
 #include "hawser/mais/menu_program.hpp"
 #include "hawser/mais/prompts.hpp"
 #include "hawser/report/json.hpp"
@@ -157,17 +158,13 @@ void MenuProgram::projection_item(bool horizontal) {
                                          draw_max_direction));
     const auto& curves = c->mooring().curves;
     options.include_curves = !curves.empty() && ask_yes_no(input_, "Include curves ?", false);
-    try {
+    (void)run_analysis(input_, [&] {
         const analysis::SystemRef system(*c, system_variant());
         if (horizontal)
             draw(report::horizontal_projection_figure(*system, curves, options), "plan");
         else
             draw(report::vertical_projection_figure(*system, curves, options), "elevation");
-    } catch (const InputError& e) {
-        input_.application_error(e.describe());
-    } catch (const std::exception& e) {
-        input_.application_error(std::string("*** ") + e.what() + " ***");
-    }
+    });
 }
 
 void MenuProgram::transient_point_menu(const analysis::Case& c,
@@ -182,12 +179,7 @@ void MenuProgram::transient_point_menu(const analysis::Case& c,
     // The point's track: the transient again with that point followed (the motion is the same).
     request.tension_with_motion = false;
     analysis::TransientAnalysis r;
-    try {
-        r = analysis::transient(c, request);
-    } catch (const InputError& e) {
-        input_.application_error(e.describe());
-        return;
-    }
+    if (!run_analysis(input_, [&] { r = analysis::transient(c, request); })) return;
     if (!r.intact.ok()) {
         input_.application_error(program_messages::equilibrium_not_found);
         return;

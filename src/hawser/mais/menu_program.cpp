@@ -17,6 +17,7 @@
 #include "hawser/core/units.hpp"
 #include "hawser/io/environment_line.hpp"
 #include "hawser/io/response_file.hpp"
+#include "hawser/mais/menu_helpers.hpp"
 #include "hawser/mais/prompts.hpp"
 #include "hawser/report/environment_report.hpp"
 #include "hawser/report/equilibrium_report.hpp"
@@ -483,12 +484,7 @@ bool MenuProgram::initialise_mooring() {
         return false;
     }
     analysis::LineDataAnalysis r;
-    try {
-        r = analysis::line_data(*c);
-    } catch (const InputError& e) {
-        input_.application_error(e.describe());
-        return false;
-    }
+    if (!run_analysis(input_, [&] { r = analysis::line_data(*c); })) return false;
     std::vector<report::SolvedLine> solved;
     std::string failures;
     for (const auto& a : r.lines) {
@@ -629,7 +625,7 @@ bool MenuProgram::rebuild_case() {
                             menu_toml_number(state_.fixed_point[0]),
                             menu_toml_number(state_.fixed_point[1]),
                             menu_toml_number(state_.fixed_point[2]));
-    try {
+    const auto build = [&] {
         // Without a vessel the mooring file alone makes the case (Case::load), for the statics
         // of the lines.
         const bool options_set =
@@ -655,37 +651,27 @@ bool MenuProgram::rebuild_case() {
             made = made.with_mooring(std::move(modified));
         }
         base_case_ = std::make_unique<analysis::Case>(std::move(made));
-    } catch (const InputError& e) {
-        input_.application_error(e.describe());
-        return false;
-    } catch (const std::exception& e) {
-        input_.application_error(std::string("*** ") + e.what() + " ***");
-        return false;
-    }
-    return true;
+    };
+    return run_analysis(input_, build);
 }
 
 const analysis::Case* MenuProgram::current_case() {
     if (!base_case_) return nullptr;
     if (!current_case_) {
         if (record_environment_ && record_) {
-            try {
-                current_case_ = std::make_unique<analysis::Case>(
-                    base_case_->with_sea_state(record_->sea_state));
-            } catch (const InputError& e) {
-                input_.application_error(e.describe());
+            if (!run_analysis(input_, [&] {
+                    current_case_ = std::make_unique<analysis::Case>(
+                        base_case_->with_sea_state(record_->sea_state));
+                }))
                 return nullptr;
-            }
         } else if (state_.environment.empty()) {
             current_case_ = std::make_unique<analysis::Case>(*base_case_);
         } else {
-            try {
-                current_case_ = std::make_unique<analysis::Case>(
-                    base_case_->with_environment(state_.environment));
-            } catch (const InputError& e) {
-                input_.application_error(e.describe());
+            if (!run_analysis(input_, [&] {
+                    current_case_ = std::make_unique<analysis::Case>(
+                        base_case_->with_environment(state_.environment));
+                }))
                 return nullptr;
-            }
         }
     }
     return current_case_.get();
@@ -948,11 +934,7 @@ void MenuProgram::compose_environment() {
     state_.environment = line;
     current_case_.reset();
     if (base_case_) {
-        try {
-            (void)base_case_->with_environment(line);
-        } catch (const InputError& e) {
-            input_.application_error(e.describe());
-        }
+        (void)run_analysis(input_, [&] { (void)base_case_->with_environment(line); });
     }
 }
 
@@ -991,17 +973,15 @@ void MenuProgram::equilibrium_item() {
         return;
     }
     analysis::EquilibriumAnalysis r;
-    try {
-        analysis::EquilibriumRequest request;
-        request.system = system_variant();
-        const auto& p = state_.reference_point;
-        if (p[0] != 0.0 || p[1] != 0.0 || p[2] != 0.0)
-            request.reference_point = Vec3(p[0], p[1], p[2]);
-        r = analysis::equilibrium(*c, request);
-    } catch (const InputError& e) {
-        input_.application_error(e.describe());
+    if (!run_analysis(input_, [&] {
+            analysis::EquilibriumRequest request;
+            request.system = system_variant();
+            const auto& p = state_.reference_point;
+            if (p[0] != 0.0 || p[1] != 0.0 || p[2] != 0.0)
+                request.reference_point = Vec3(p[0], p[1], p[2]);
+            r = analysis::equilibrium(*c, request);
+        }))
         return;
-    }
     const auto& e = r.equilibrium;
     std::string position = report::equilibrium_position_block(e, r.dof);
     if (r.reference_point)
@@ -1050,13 +1030,11 @@ void MenuProgram::external_forces_item() {
         input_.application_error(program_messages::no_vessel);
         return;
     }
-    try {
+    (void)run_analysis(input_, [&] {
         const auto r = analysis::forces(*c);
         auto table = report::external_forces(r.environment, r.pose, r.dof, r.thrust);
         result_to_file(report::external_forces_table(table, "STATIC EXTERNAL FORCES"));
-    } catch (const InputError& e) {
-        input_.application_error(e.describe());
-    }
+    });
 }
 
 void MenuProgram::tension_item(bool maximum) {
@@ -1095,12 +1073,7 @@ void MenuProgram::tension_item(bool maximum) {
     request.tension = options;
     request.system = system_variant();
     analysis::TensionAnalysis r;
-    try {
-        r = analysis::tension(*c, request);
-    } catch (const InputError& e) {
-        input_.application_error(e.describe());
-        return;
-    }
+    if (!run_analysis(input_, [&] { r = analysis::tension(*c, request); })) return;
     if (!r.equilibrium.ok()) {
         input_.application_error(program_messages::equilibrium_not_found);
         return;
@@ -1160,12 +1133,7 @@ void MenuProgram::line_data_item() {
         request.distance =
             ask_real(input_, "Horizontal distance to anchor (m)", 0.0, 0.0, menu_max_distance);
     analysis::LineDataAnalysis r;
-    try {
-        r = analysis::line_data(*c, request);
-    } catch (const InputError& e) {
-        input_.application_error(e.describe());
-        return;
-    }
+    if (!run_analysis(input_, [&] { r = analysis::line_data(*c, request); })) return;
     std::vector<report::SolvedLine> solved;
     for (const auto& a : r.lines) {
         if (!a.ok()) {
@@ -1180,12 +1148,7 @@ void MenuProgram::line_data_item() {
     // The profile of the line as solved here, at the tension or distance given (D-184).
     request.profile = true;
     analysis::LineDataAnalysis p;
-    try {
-        p = analysis::line_data(*c, request);
-    } catch (const std::exception& e) {
-        input_.application_error(std::string("*** ") + e.what() + " ***");
-        return;
-    }
+    if (!run_analysis(input_, [&] { p = analysis::line_data(*c, request); })) return;
     if (p.lines.empty() || !p.lines.front().ok() || p.lines.front().profile.empty()) {
         input_.application_error("*** No line profile ***");
         return;
@@ -1239,12 +1202,10 @@ void MenuProgram::environment_group_changed(const std::string& group) {
         return;
     }
     // The group changes the record's sea state; the next record is applied to the result.
-    try {
+    (void)run_analysis(input_, [&] {
         record_->sea_state =
             io::read_environment_groups(group, record_->sea_state, menu_environment_location());
-    } catch (const InputError& e) {
-        input_.application_error(e.describe());
-    }
+    });
     current_case_.reset();
 }
 
@@ -1285,12 +1246,7 @@ void MenuProgram::read_environment_file() {
         environment_file_open_ = name;
     }
     std::optional<io::LtsEnvironmentRecord> next;
-    try {
-        next = environment_file_->next(current_sea_state());
-    } catch (const InputError& e) {
-        input_.application_error(e.describe());
-        return;
-    }
+    if (!run_analysis(input_, [&] { next = environment_file_->next(current_sea_state()); })) return;
     if (!next) {
         input_.application_error("*** End of environment file " + name + " ***");
         return;
