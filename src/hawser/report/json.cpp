@@ -13,7 +13,9 @@ using constants::full_circle;
 } // namespace
 
 std::string dump(const nlohmann::json& j) {
-    return j.dump(json_indent) + '\n';
+    // Texts from files (identification, curve names) may be Latin-1: an invalid UTF-8 byte
+    // becomes U+FFFD instead of an exception (decisions D-191).
+    return j.dump(json_indent, ' ', false, nlohmann::json::error_handler_t::replace) + '\n';
 }
 
 std::string_view to_string(line::LineRegime regime) noexcept {

@@ -19,7 +19,8 @@ namespace hawser::report {
 /// Indentation of every JSON document hawser writes.
 inline constexpr int json_indent = 2;
 
-/// The text of the JSON document `j`: indented by json_indent, ending in '\n'.
+/// The text of the JSON document `j`: indented by json_indent, ending in '\n'. A string that is
+/// not valid UTF-8 (a Latin-1 text from a file) has each invalid byte replaced by U+FFFD.
 [[nodiscard]] std::string dump(const nlohmann::json& j);
 
 /// "fully_suspended", "touchdown" or "slack".

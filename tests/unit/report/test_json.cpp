@@ -1,6 +1,7 @@
 // What the JSON writers share: the document text, the pose and force forms, bearings in rad.
 
 #include <numbers>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -17,6 +18,15 @@ TEST(Json, DumpIndentsByTwoAndEndsTheLine) {
     EXPECT_EQ(dump({{"a", 1}, {"b", nlohmann::json::array({2.5})}}),
               "{\n  \"a\": 1,\n  \"b\": [\n    2.5\n  ]\n}\n");
     EXPECT_EQ(json_indent, 2);
+}
+
+TEST(Json, DumpReplacesAnInvalidUtf8ByteInsteadOfThrowing) {
+    // "Bjørnafjorden" in Latin-1 (0xF8 alone is not UTF-8), as an identification text from an
+    // older file would come.
+    const std::string latin1 = "Bj\xF8rnafjorden";
+    std::string text;
+    ASSERT_NO_THROW(text = dump({{"identification", latin1}}));
+    EXPECT_NE(text.find("Bj\xEF\xBF\xBDrnafjorden"), std::string::npos) << text;
 }
 
 TEST(Json, PoseAndForceComponentsInTheForceTablesOrder) {
