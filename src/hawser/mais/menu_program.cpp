@@ -1307,13 +1307,20 @@ void MenuProgram::write_response_file() {
         values.push_back(io::response_file_unit(p.value, p.item.file_unit));
         names.push_back(p.item.name);
     }
-    // RS-4: the first write to a name creates the file, later writes to it append.
+    // The identification file first: when it cannot be written the response file is left as
+    // it was (not truncated for a set that is not written).
+    std::ofstream id(resolve(state_.identification_file), std::ios::trunc);
+    if (!id) {
+        input_.application_error(
+            "*** Response file cannot be written: " + state_.identification_file + " ***");
+        return;
+    }
+    // RS-4: the first write to a name creates the file, later writes to it append; another name
+    // between them closes it (decisions D-154).
     const bool append = response_open_ == state_.response_file;
     std::ofstream response(resolve(state_.response_file), append ? std::ios::app : std::ios::trunc);
-    std::ofstream id(resolve(state_.identification_file), std::ios::trunc);
-    if (!response || !id) {
-        input_.application_error("*** Response file cannot be written: " +
-                                 (!response ? state_.response_file : state_.identification_file) +
+    if (!response) {
+        input_.application_error("*** Response file cannot be written: " + state_.response_file +
                                  " ***");
         return;
     }

@@ -188,5 +188,30 @@ TEST(MenuProgram, AnEnvironmentFileWithoutAMooringGivesItsRecordsAndTheirEnd) {
     EXPECT_EQ(session.state.environment_record, 1);
 }
 
+TEST(MenuProgram, AResponseSetWhoseIdentificationFileFailsLeavesTheResponseFile) {
+    // LTS on the shipped example's mooring: a set written to RES.DAT, then a second set whose
+    // identification file is a directory: the message, and RES.DAT keeps its first set.
+    std::string input = "y\n3\n/\nn\nLTS\nResponse\n1\n7\nmooring.mim\n";
+    input += "12\nTWO.DAT\nTIME1 on ENVFIL\n0\n13\n/\n5\n/\n";
+    input += "12\n/\nTIME1 on ENVFIL\n0\n13\n/\n5\nsub\n0\n99\n";
+    ProgramSession session(input);
+    std::filesystem::copy_file(std::filesystem::path(HAWSER_MAIS_TEST_DIR) /
+                                   "../../examples/semi-400m/mooring.mim",
+                               session.directory / "mooring.mim");
+    {
+        std::ofstream file(session.directory / "TWO.DAT");
+        file << "1 1 0 0 0 WA JO 6 10 / / / / 200 0\n1 2 0 0 0 WA JO 6 10 / / / / 200 0\n";
+    }
+    std::filesystem::create_directory(session.directory / "sub");
+    EXPECT_EQ(session.run(), exit_status::normal);
+    const std::string screen = session.screen.str();
+    EXPECT_NE(screen.find("*** Response file cannot be written: sub ***"), std::string::npos)
+        << screen;
+    EXPECT_EQ(session.state.response_sets, 1);
+    std::ifstream response(session.directory / "RES.DAT");
+    const std::string text{std::istreambuf_iterator<char>(response), {}};
+    EXPECT_NE(text.find("1.00000"), std::string::npos) << text;
+}
+
 } // namespace
 } // namespace hawser::mais
