@@ -387,6 +387,13 @@ void render(const PlotFigure& figure,
         throw InputError({path.string(), 0, 0},
                          fmt::format("a plot file ends in .svg, .png or .pdf, not '{}'",
                                      path.extension().string()));
+    // The device first: without it no file is created and an existing plot stays.
+    std::lock_guard lock(prd::plplot_lock());
+    if (!prd::has_device(prd::device_of(*format)))
+        throw NotApplicable(fmt::format("{}: PLplot has no '{}' device (install "
+                                        "plplot-driver-cairo)",
+                                        path.string(),
+                                        prd::device_of(*format)));
     // PLplot ends the process when it cannot open its file: try it first.
     {
         std::ofstream probe(path, std::ios::binary | std::ios::trunc);
@@ -404,13 +411,6 @@ void render(const PlotFigure& figure,
                            : static_cast<int>(rows) * prd::panel_height + static_cast<int>(top);
     const double w = width;
     const double h = height;
-
-    std::lock_guard lock(prd::plplot_lock());
-    if (!prd::has_device(prd::device_of(*format)))
-        throw NotApplicable(fmt::format("{}: PLplot has no '{}' device (install "
-                                        "plplot-driver-cairo)",
-                                        path.string(),
-                                        prd::device_of(*format)));
     PLINT previous = 0;
     plgstrm(&previous);
     PLINT stream = 0;
