@@ -126,6 +126,16 @@ std::vector<double> items_steps(double largest, int steps) {
     return values;
 }
 
+/// Whether `lines` (a mooring's lines) has one numbered `number`; else the message "*** No line
+/// <number> ***" is shown.
+template <class Lines> bool items_line_given(InputSystem& input, const Lines& lines, int number) {
+    if (std::any_of(
+            lines.begin(), lines.end(), [number](const auto& l) { return l.number == number; }))
+        return true;
+    input.application_error(fmt::format("*** No line {} ***", number));
+    return false;
+}
+
 bool items_print_or_draw(InputSystem& input) {
     return ask_choice(input, {"Print or draw (P or D)", {"P", "D"}, 0}) == 0;
 }
@@ -416,7 +426,8 @@ void MenuProgram::transient_item() {
     for (;;) {
         const int n = ask_integer(input_, "Line that breaks at t = 0 (0 = end)", 0, 0, largest);
         if (n == 0) break;
-        o.broken_lines.push_back(n);
+        // Each number checked as it is given, not by the analysis after the prompts.
+        if (items_line_given(input_, c->mooring().lines, n)) o.broken_lines.push_back(n);
     }
     if (o.broken_lines.empty()) {
         input_.application_error("*** No line breaks: no transient ***");
@@ -680,12 +691,7 @@ void MenuProgram::line_data_menu() {
             for (;;) {
                 const int n = ask_integer(input_, "Line number to delete (0 = end)", 0, 0, largest);
                 if (n == 0) break;
-                const auto& lines = base_case_->mooring().lines;
-                if (std::none_of(
-                        lines.begin(), lines.end(), [n](const auto& l) { return l.number == n; })) {
-                    input_.application_error(fmt::format("*** No line {} ***", n));
-                    continue;
-                }
+                if (!items_line_given(input_, base_case_->mooring().lines, n)) continue;
                 auto& removed = state_.removed_lines;
                 if (std::find(removed.begin(), removed.end(), n) == removed.end())
                     removed.push_back(n);
