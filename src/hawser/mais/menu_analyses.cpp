@@ -35,8 +35,6 @@ namespace hawser::mais {
 
 namespace {
 
-constexpr double items_max_coordinate = 1.0e4;  ///< m: the largest vessel coordinate asked
-constexpr double items_max_direction = 360.0;   ///< deg
 constexpr double items_max_offset = 1.0e4;      ///< m: the longest restoring offset
 constexpr double items_default_offset = 50.0;   ///< m (dialogue.md 5.9 item 1)
 constexpr double items_max_rotation = 180.0;    ///< deg: the largest restoring rotation
@@ -55,67 +53,53 @@ constexpr double items_max_force = 1.0e6;          ///< kN or kNm: the largest f
 constexpr double items_least_segment_length = 0.1; ///< m
 constexpr double items_max_segment_length = 1.0e5; ///< m
 
-Menu items_menu(std::string title,
-                std::string label,
-                MenuStyle style,
-                std::vector<MenuItem> items,
-                bool one_shot = false) {
-    Menu menu;
-    menu.title = std::move(title);
-    menu.label = std::move(label);
-    menu.style = style;
-    menu.items = std::move(items);
-    menu.one_shot = one_shot;
-    return menu;
-}
-
 /// VESSEL MOTION (dialogue.md 5.7): one-shot, no default.
 Menu vessel_motion_menu() {
-    return items_menu("CALCULATION OF VESSEL MOTION",
-                      "VESSEL MOTION - STATISTICS",
-                      MenuStyle::main,
-                      {{1, "WF MOTION"},
-                       {2, "LF MOTION"},
-                       {3, "WF + LF MOTION"},
-                       {4, "CALCULATION OPTION, LF motions"}},
-                      true);
+    return make_menu("CALCULATION OF VESSEL MOTION",
+                     "VESSEL MOTION - STATISTICS",
+                     MenuStyle::main,
+                     {{1, "WF MOTION"},
+                      {2, "LF MOTION"},
+                      {3, "WF + LF MOTION"},
+                      {4, "CALCULATION OPTION, LF motions"}},
+                     true);
 }
 
 /// SET STATISTICAL PARAMETERS (dialogue.md 5.5).
 Menu statistics_main_menu() {
-    return items_menu("SET STATISTICAL PARAMETERS",
-                      "SET STATISTICAL PARAMETERS",
-                      MenuStyle::plain,
-                      {{0, "Return"},
-                       {1, "DURATION;  Short term statistics"},
-                       {2, "LF MOTION; Rayleigh/Non-Rayleigh extremes"},
-                       {3, "WF TENSION; Rayleigh/Non-Rayleigh extremes"},
-                       {4, "EXPECTED MAXIMA should be calculated"},
-                       {5, "MOST PROBABLE MAXIMA should be calculated"},
-                       {6, "QUANTILE used to calculate maxima"},
-                       {7, "Value of QUANTILE"}});
+    return make_menu("SET STATISTICAL PARAMETERS",
+                     "SET STATISTICAL PARAMETERS",
+                     MenuStyle::plain,
+                     {{0, "Return"},
+                      {1, "DURATION;  Short term statistics"},
+                      {2, "LF MOTION; Rayleigh/Non-Rayleigh extremes"},
+                      {3, "WF TENSION; Rayleigh/Non-Rayleigh extremes"},
+                      {4, "EXPECTED MAXIMA should be calculated"},
+                      {5, "MOST PROBABLE MAXIMA should be calculated"},
+                      {6, "QUANTILE used to calculate maxima"},
+                      {7, "Value of QUANTILE"}});
 }
 
 /// LINE DATA of MODIFY SYSTEM (dialogue.md 5.4 item 2).
 Menu line_data_main_menu() {
-    return items_menu("LINE DATA",
-                      "SYSTEM.MODIFY.LINE DATA",
-                      MenuStyle::main,
-                      {{0, "Return"},
-                       {1, "MODIFY OR ADD LINE"},
-                       {2, "Delete data for line(s)"},
-                       {3, "LIST LINE DATA"}});
+    return make_menu("LINE DATA",
+                     "SYSTEM.MODIFY.LINE DATA",
+                     MenuStyle::main,
+                     {{0, "Return"},
+                      {1, "MODIFY OR ADD LINE"},
+                      {2, "Delete data for line(s)"},
+                      {3, "LIST LINE DATA"}});
 }
 
 /// The TRANSIENT menu (dialogue.md 5.9 item 10).
 Menu transient_main_menu() {
-    return items_menu("TRANSIENT",
-                      "TRANSIENT",
-                      MenuStyle::plain,
-                      {{0, "Return"},
-                       {1, "DATA MODIFICATION"},
-                       {2, "TRANSIENT MOTION OF SELECTED POINT"},
-                       {3, "TENSION DURING TRANSIENT"}});
+    return make_menu("TRANSIENT",
+                     "TRANSIENT",
+                     MenuStyle::plain,
+                     {{0, "Return"},
+                      {1, "DATA MODIFICATION"},
+                      {2, "TRANSIENT MOTION OF SELECTED POINT"},
+                      {3, "TENSION DURING TRANSIENT"}});
 }
 
 /// The offsets 0, max/n, ..., max of a restoring curve.
@@ -149,12 +133,15 @@ analysis::SystemVariant MenuProgram::system_variant() const {
     return v;
 }
 
-const analysis::Case* MenuProgram::case_with_vessel() {
+const analysis::Case* MenuProgram::mooring_case() {
     const analysis::Case* c = current_case();
-    if (c == nullptr) {
-        if (!base_case_) input_.application_error(program_messages::no_mooring);
-        return nullptr;
-    }
+    if (c == nullptr && !base_case_) input_.application_error(program_messages::no_mooring);
+    return c;
+}
+
+const analysis::Case* MenuProgram::case_with_vessel() {
+    const analysis::Case* c = mooring_case();
+    if (c == nullptr) return nullptr;
     if (c->vessel() == nullptr) {
         input_.application_error(program_messages::no_vessel);
         return nullptr;
@@ -172,18 +159,12 @@ void MenuProgram::ask_response_point(response::MotionOptions& options) {
     options.direction.reset();
     options.fairleads = kind == 3;
     if (kind == 1 || kind == 2) {
-        Vec3 point = Vec3::Zero();
-        point[0] = ask_real(
-            input_, "Point in vessel x (m)", 0.0, -items_max_coordinate, items_max_coordinate);
-        point[1] = ask_real(
-            input_, "Point in vessel y (m)", 0.0, -items_max_coordinate, items_max_coordinate);
-        point[2] = ask_real(
-            input_, "Point in vessel z (m)", 0.0, -items_max_coordinate, items_max_coordinate);
-        options.point = point;
+        const auto point = ask_vessel_point(input_, "Point in vessel");
+        options.point = Vec3(point[0], point[1], point[2]);
     }
     if (kind == 2)
         options.direction = units::from_degrees(ask_real(
-            input_, "Direction in vessel (deg)", 0.0, -items_max_direction, items_max_direction));
+            input_, "Direction in vessel (deg)", 0.0, -menu_max_direction, menu_max_direction));
 }
 
 void MenuProgram::vessel_motion_item() {
@@ -272,14 +253,8 @@ void MenuProgram::specific_force_item() {
     const analysis::Case* c = case_with_vessel();
     if (c == nullptr) return;
     auto options = c->file().motion_options;
-    Vec3 point = Vec3::Zero();
-    point[0] =
-        ask_real(input_, "Point in vessel x (m)", 0.0, -items_max_coordinate, items_max_coordinate);
-    point[1] =
-        ask_real(input_, "Point in vessel y (m)", 0.0, -items_max_coordinate, items_max_coordinate);
-    point[2] =
-        ask_real(input_, "Point in vessel z (m)", 0.0, -items_max_coordinate, items_max_coordinate);
-    options.point = point;
+    const auto point = ask_vessel_point(input_, "Point in vessel");
+    options.point = Vec3(point[0], point[1], point[2]);
     options.direction.reset();
     analysis::MotionAnalysis r;
     if (!run_analysis(input_, [&] { r = analysis::motion(*c, {system_variant(), options}); }))
@@ -303,7 +278,7 @@ void MenuProgram::maximum_force_item() {
     const double step =
         ask_real(input_, "Direction step (deg)", items_default_heading_step, 1.0, 180.0);
     analysis::WorstEnvironmentRequest request;
-    for (double h = 0.0; h < items_max_direction - 1e-9; h += step)
+    for (double h = 0.0; h < menu_max_direction - 1e-9; h += step)
         request.headings.push_back(units::from_degrees(h));
     analysis::WorstEnvironmentAnalysis r;
     if (!run_analysis(input_, [&] { r = analysis::worst_environment(*c, request); })) return;
@@ -312,18 +287,15 @@ void MenuProgram::maximum_force_item() {
 }
 
 void MenuProgram::restoring_item() {
-    const analysis::Case* c = current_case();
-    if (c == nullptr) {
-        if (!base_case_) input_.application_error(program_messages::no_mooring);
-        return;
-    }
+    const analysis::Case* c = mooring_case();
+    if (c == nullptr) return;
     const bool force =
         ask_choice(input_, {"Restoring force or moment (F or M)", {"F", "M"}, 0}) == 0;
     analysis::RestoringRequest request;
     request.system = system_variant();
     if (force) {
         request.direction = units::from_degrees(ask_real(
-            input_, "Direction of offset (deg)", 0.0, -items_max_direction, items_max_direction));
+            input_, "Direction of offset (deg)", 0.0, -menu_max_direction, menu_max_direction));
         const double largest =
             ask_real(input_, "Maximum offset (m)", items_default_offset, 0.0, items_max_offset);
         const int steps =
@@ -354,11 +326,8 @@ void MenuProgram::restoring_item() {
 }
 
 void MenuProgram::move_item() {
-    const analysis::Case* c = current_case();
-    if (c == nullptr) {
-        if (!base_case_) input_.application_error(program_messages::no_mooring);
-        return;
-    }
+    const analysis::Case* c = mooring_case();
+    if (c == nullptr) return;
     Vec6 pose = Vec6::Zero();
     if (!run_analysis(input_,
                       [&] { pose = analysis::initial_mooring_force(*c, system_variant()).pose; }))
@@ -375,14 +344,14 @@ void MenuProgram::move_item() {
     request.how = winches ? analysis::MoveHow::winches_running : analysis::MoveHow::winches_locked;
     request.target = pose;
     request.target[0] = ask_real(
-        input_, "New position X1, north (m)", pose[0], -items_max_coordinate, items_max_coordinate);
+        input_, "New position X1, north (m)", pose[0], -menu_max_coordinate, menu_max_coordinate);
     request.target[1] = ask_real(
-        input_, "New position X2, east (m)", pose[1], -items_max_coordinate, items_max_coordinate);
+        input_, "New position X2, east (m)", pose[1], -menu_max_coordinate, menu_max_coordinate);
     request.target[5] = units::from_degrees(ask_real(input_,
                                                      "New heading (deg)",
                                                      units::to_degrees(pose[5]),
-                                                     -items_max_direction,
-                                                     items_max_direction));
+                                                     -menu_max_direction,
+                                                     menu_max_direction));
     analysis::MoveAnalysis r;
     if (!run_analysis(input_, [&] { r = analysis::move(*c, request); })) return;
     if (r.move.status == SolveStatus::invalid_input) {
@@ -395,11 +364,8 @@ void MenuProgram::move_item() {
 }
 
 void MenuProgram::mooring_force_item() {
-    const analysis::Case* c = current_case();
-    if (c == nullptr) {
-        if (!base_case_) input_.application_error(program_messages::no_mooring);
-        return;
-    }
+    const analysis::Case* c = mooring_case();
+    if (c == nullptr) return;
     std::unique_ptr<mooring::MooringForce> force;
     if (!run_analysis(input_, [&] {
             force = std::make_unique<mooring::MooringForce>(
@@ -469,11 +435,8 @@ void MenuProgram::transient_item() {
 }
 
 void MenuProgram::characteristics_item() {
-    const analysis::Case* c = current_case();
-    if (c == nullptr) {
-        if (!base_case_) input_.application_error(program_messages::no_mooring);
-        return;
-    }
+    const analysis::Case* c = mooring_case();
+    if (c == nullptr) return;
     int largest = 1;
     for (const auto& l : c->mooring().lines)
         largest = std::max(largest, l.characteristic);
@@ -578,12 +541,7 @@ void MenuProgram::fixed_force_item() {
     }
     m[2] =
         ask_real(input_, "Fixed moment, local X3 (kNm)", m[2], -items_max_force, items_max_force);
-    p[0] = ask_real(
-        input_, "Point of attack x (m)", p[0], -items_max_coordinate, items_max_coordinate);
-    p[1] = ask_real(
-        input_, "Point of attack y (m)", p[1], -items_max_coordinate, items_max_coordinate);
-    p[2] = ask_real(
-        input_, "Point of attack z (m)", p[2], -items_max_coordinate, items_max_coordinate);
+    p = ask_vessel_point(input_, "Point of attack", p);
     rebuild_case();
 }
 
@@ -639,15 +597,15 @@ void MenuProgram::reset_position_item() {
     state_.vessel_position[0] = ask_real(input_,
                                          "Vessel position X1, north (m)",
                                          position[0],
-                                         -items_max_coordinate,
-                                         items_max_coordinate);
+                                         -menu_max_coordinate,
+                                         menu_max_coordinate);
     state_.vessel_position[1] = ask_real(input_,
                                          "Vessel position X2, east (m)",
                                          position[1],
-                                         -items_max_coordinate,
-                                         items_max_coordinate);
+                                         -menu_max_coordinate,
+                                         menu_max_coordinate);
     state_.vessel_position[2] = ask_real(
-        input_, "Vessel heading (deg)", position[2], -items_max_direction, items_max_direction);
+        input_, "Vessel heading (deg)", position[2], -menu_max_direction, menu_max_direction);
     if (state_.vessel_position == position) {
         state_ = previous;
         return;
@@ -662,12 +620,7 @@ void MenuProgram::reset_position_item() {
 
 void MenuProgram::reference_point_item() {
     auto& p = state_.reference_point;
-    p[0] = ask_real(
-        input_, "Reference point x (m)", p[0], -items_max_coordinate, items_max_coordinate);
-    p[1] = ask_real(
-        input_, "Reference point y (m)", p[1], -items_max_coordinate, items_max_coordinate);
-    p[2] = ask_real(
-        input_, "Reference point z (m)", p[2], -items_max_coordinate, items_max_coordinate);
+    p = ask_vessel_point(input_, "Reference point", p);
 }
 
 void MenuProgram::ata_item() {
@@ -700,11 +653,8 @@ void MenuProgram::line_data_menu() {
             break;
         }
         case 3: {
-            const analysis::Case* c = current_case();
-            if (c == nullptr) {
-                if (!base_case_) input_.application_error(program_messages::no_mooring);
-                break;
-            }
+            const analysis::Case* c = mooring_case();
+            if (c == nullptr) break;
             (void)run_analysis(input_, [&] {
                 result_to_file(report::line_tensions_table(
                     analysis::initial_mooring_force(*c, system_variant()), "LINE DATA"));

@@ -30,23 +30,14 @@ namespace hawser::mais {
 
 namespace {
 
-constexpr double draw_max_direction = 360.0;  ///< deg: the projection plane's direction
-constexpr double draw_max_coordinate = 1.0e4; ///< m: the largest vessel coordinate asked
 /// The plot numbers' digits in the file names (dialogue.md 7: PLOT<nn>).
 constexpr int draw_number_width = 2;
 
-Menu draw_menu(std::string title, std::vector<MenuItem> items) {
-    Menu menu;
-    menu.label = title;
-    menu.title = std::move(title);
-    menu.style = MenuStyle::plain;
-    menu.items = std::move(items);
-    return menu;
-}
-
 /// TRANSIENT. MOTION PRESENTATION (dialogue.md 5.9 item 10).
 Menu draw_motion_presentation_menu() {
-    return draw_menu("TRANSIENT. MOTION PRESENTATION",
+    return make_menu("TRANSIENT. MOTION PRESENTATION",
+                     "TRANSIENT. MOTION PRESENTATION",
+                     MenuStyle::plain,
                      {{0, "Return"},
                       {1, "PRINT RESULTS"},
                       {2, "PRINT TRANSIENT"},
@@ -56,7 +47,9 @@ Menu draw_motion_presentation_menu() {
 
 /// TRANSIENT. TENSION PRESENTATION (dialogue.md 5.9 item 10).
 Menu draw_tension_presentation_menu() {
-    return draw_menu("TRANSIENT. TENSION PRESENTATION",
+    return make_menu("TRANSIENT. TENSION PRESENTATION",
+                     "TRANSIENT. TENSION PRESENTATION",
+                     MenuStyle::plain,
                      {{0, "Return"},
                       {1, "PRINT TENSION DURING TRANSIENT"},
                       {2, "DRAW LINE TENSION"},
@@ -143,19 +136,16 @@ void MenuProgram::draw(report::PlotFigure figure, const std::string& what) {
 }
 
 void MenuProgram::projection_item(bool horizontal) {
-    const analysis::Case* c = current_case();
-    if (c == nullptr) {
-        if (!base_case_) input_.application_error(program_messages::no_mooring);
-        return;
-    }
+    const analysis::Case* c = mooring_case();
+    if (c == nullptr) return;
     report::LayoutOptions options;
     if (!horizontal)
         options.vertical_direction =
             units::from_degrees(ask_real(input_,
                                          "Direction of projection plane (deg)",
                                          0.0,
-                                         -draw_max_direction,
-                                         draw_max_direction));
+                                         -menu_max_direction,
+                                         menu_max_direction));
     const auto& curves = c->mooring().curves;
     options.include_curves = !curves.empty() && ask_yes_no(input_, "Include curves ?", false);
     (void)run_analysis(input_, [&] {
@@ -169,13 +159,9 @@ void MenuProgram::projection_item(bool horizontal) {
 
 void MenuProgram::transient_point_menu(const analysis::Case& c,
                                        analysis::TransientRequest request) {
+    const auto given = ask_vessel_point(input_, "Point in vessel");
     auto& point = request.transient.point;
-    point[0] =
-        ask_real(input_, "Point in vessel x (m)", 0.0, -draw_max_coordinate, draw_max_coordinate);
-    point[1] =
-        ask_real(input_, "Point in vessel y (m)", 0.0, -draw_max_coordinate, draw_max_coordinate);
-    point[2] =
-        ask_real(input_, "Point in vessel z (m)", 0.0, -draw_max_coordinate, draw_max_coordinate);
+    point = Vec3(given[0], given[1], given[2]);
     // The point's track: the transient again with that point followed (the motion is the same).
     request.tension_with_motion = false;
     analysis::TransientAnalysis r;

@@ -1,5 +1,6 @@
 #pragma once
 // What the menu program's sources (menu_program.cpp, menu_analyses.cpp, menu_draw.cpp) share:
+// the menu constructor, the limits of the coordinates and directions asked, the point prompts and
 // the running of an analysis whose error is shown as the menu's message line.
 
 #include <array>
@@ -15,6 +16,25 @@
 #include "hawser/mais/prompts.hpp"
 
 namespace hawser::mais {
+
+/// m: the largest vessel coordinate (point in the vessel, vessel position) asked.
+inline constexpr double menu_max_coordinate = 1.0e4;
+/// deg: the largest direction or heading asked (either sign).
+inline constexpr double menu_max_direction = 360.0;
+
+/// A menu of `items` titled `title`, labelled `label` (the @HELP and macro name), in `style`;
+/// `one_shot`: the menu is left after one item.
+[[nodiscard]] Menu make_menu(std::string title,
+                             std::string label,
+                             MenuStyle style,
+                             std::vector<MenuItem> items,
+                             bool one_shot = false);
+
+/// The three prompts "<lead> x (m)", "<lead> y (m)", "<lead> z (m)" of a point in the vessel's
+/// axes, each with its default in `defaults` and within +-menu_max_coordinate [m].
+[[nodiscard]] std::array<double, 3> ask_vessel_point(InputSystem& input,
+                                                     std::string_view lead,
+                                                     const std::array<double, 3>& defaults = {});
 
 /// Runs `call` (an analysis entry point and what it sets); true when it returned. An InputError
 /// (its describe()) or another error of the analysis (NotApplicable, ConvergenceError: "*** what

@@ -36,20 +36,6 @@ constexpr double menu_max_vessel_length = 1000.0;     ///< m: the longest vessel
 constexpr double menu_max_line_tension = 1.0e6;       ///< kN: the largest fairlead tension asked
 constexpr double menu_max_distance = 1.0e5;           ///< m: the longest horizontal distance asked
 
-Menu make_menu(std::string title,
-               std::string label,
-               MenuStyle style,
-               std::vector<MenuItem> items,
-               bool one_shot = false) {
-    Menu menu;
-    menu.title = std::move(title);
-    menu.label = std::move(label);
-    menu.style = style;
-    menu.items = std::move(items);
-    menu.one_shot = one_shot;
-    return menu;
-}
-
 Menu system_main_menu() {
     return make_menu("SYSTEM",
                      "SYSTEM",
@@ -258,6 +244,33 @@ std::string menu_toml_number(double value) {
 }
 
 } // namespace
+
+std::array<double, 3>
+ask_vessel_point(InputSystem& input, std::string_view lead, const std::array<double, 3>& defaults) {
+    constexpr std::array<std::string_view, 3> axes{"x", "y", "z"};
+    std::array<double, 3> point{};
+    for (std::size_t i = 0; i < axes.size(); ++i)
+        point[i] = ask_real(input,
+                            fmt::format("{} {} (m)", lead, axes[i]),
+                            defaults[i],
+                            -menu_max_coordinate,
+                            menu_max_coordinate);
+    return point;
+}
+
+Menu make_menu(std::string title,
+               std::string label,
+               MenuStyle style,
+               std::vector<MenuItem> items,
+               bool one_shot) {
+    Menu menu;
+    menu.title = std::move(title);
+    menu.label = std::move(label);
+    menu.style = style;
+    menu.items = std::move(items);
+    menu.one_shot = one_shot;
+    return menu;
+}
 
 MenuProgram::MenuProgram(InputSystem& input, std::filesystem::path directory)
     : input_(input), directory_(std::move(directory)) {}
@@ -768,7 +781,6 @@ namespace {
 constexpr double menu_max_hs = 30.0;             ///< m (dialogue.md 5.3)
 constexpr double menu_min_period = 0.5;          ///< s
 constexpr double menu_max_period = 40.0;         ///< s
-constexpr double menu_max_direction = 360.0;     ///< deg
 constexpr int menu_max_spreading = 30;           ///< cos^n exponent
 constexpr double menu_max_wind_speed = 100.0;    ///< m/s
 constexpr double menu_min_height = 1.0;          ///< m

@@ -177,6 +177,9 @@ private:
     void ask_response_point(response::MotionOptions& options);
     /// The positioning system the analyses run on: the removed lines broken, the ATA.
     [[nodiscard]] analysis::SystemVariant system_variant() const;
+    /// The case for an analysis of the mooring; null without it (no_mooring shown when no
+    /// mooring file is read; the environment's error was shown when the case cannot be built).
+    [[nodiscard]] const analysis::Case* mooring_case();
     /// The case for an analysis that needs the vessel; null (message shown) without it.
     [[nodiscard]] const analysis::Case* case_with_vessel();
 
