@@ -12,7 +12,7 @@ mkdir -p cli || fail "no cli directory"
 run_batch '@DO MAIN\n99\n'
 [ -f RES.DAT ] || fail "no RES.DAT"
 [ "$(wc -l < RES.DAT)" -eq 4 ] || { cat RES.DAT; fail "RES.DAT has not 4 lines"; }
-[ "$(awk 'NR % 2 == 1 { print NF } NR % 2 == 0 { print NF }' RES.DAT | tr '\n' ' ')" = "5 3 5 3 " ] ||
+[ "$(awk '{ print NF }' RES.DAT | tr '\n' ' ')" = "5 3 5 3 " ] ||
     fail "RES.DAT lines are not 5 and 3 values per set"
 [ "$(awk 'NR == 1 || NR == 3 { print $1, $2 }' RES.DAT | tr '\n' ' ')" = "1.00000 1.00000 1.00000 2.00000 " ] ||
     { cat RES.DAT; fail "T1 T2 of the sets are not (1, 1) and (1, 2)"; }
