@@ -40,11 +40,13 @@ constexpr PickUnit unit_degree{"deg", "rad"};
 constexpr PickUnit unit_kilonewton{"kN", "N"};
 constexpr PickUnit unit_kilonewton_metre{"kNm", "N m"};
 
-PickItem item(std::string name,
+/// An item of the menu program's pick list `list`.
+PickItem item(PickList list,
+              std::string name,
               PickNeed need,
               PickUnit unit,
               std::function<double(const SeaStateAnalyses&)> value) {
-    return {std::move(name), need, unit.file, unit.si, std::move(value), PickList::record};
+    return {std::move(name), need, unit.file, unit.si, std::move(value), list};
 }
 
 // The record's sea state in the terms of the old-form record (formats.md 8.1).
@@ -115,41 +117,52 @@ const env::SeaState& sea(const SeaStateAnalyses& a) {
 void add_record_items(std::vector<PickItem>& items, const PickCatalogueOptions& options) {
     for (std::size_t k = 0; k < lts_identification_items; ++k)
         items.push_back(
-            item(fmt::format("TIME{} on ENVFIL", k + 1),
+            item(PickList::record,
+                 fmt::format("TIME{} on ENVFIL", k + 1),
                  PickNeed::none,
                  unit_none,
                  [k](const SeaStateAnalyses& a) { return a.record->identification[k]; }));
-    items.push_back(item("HS on ENVFIL", PickNeed::none, unit_metre, [](const auto& a) {
-        return wave_height(sea(a));
-    }));
-    items.push_back(item("TP on ENVFIL", PickNeed::none, unit_second, [](const auto& a) {
-        return wave_period(sea(a));
-    }));
-    items.push_back(item("WAVDIR on ENVFIL", PickNeed::none, unit_degree, [](const auto& a) {
-        return wave_direction(sea(a));
-    }));
-    items.push_back(item("WINVEL on ENVFIL", PickNeed::none, unit_speed, [](const auto& a) {
-        return sea(a).wind ? sea(a).wind->speed : 0.0;
-    }));
-    items.push_back(item("WINDIR on ENVFIL", PickNeed::none, unit_degree, [](const auto& a) {
-        return sea(a).wind ? sea(a).wind->direction : 0.0;
-    }));
-    items.push_back(item("CURVEL on ENVFIL", PickNeed::none, unit_speed, [](const auto& a) {
-        return sea(a).current.speed;
-    }));
-    items.push_back(item("CURDIR on ENVFIL", PickNeed::none, unit_degree, [](const auto& a) {
-        return sea(a).current.direction;
-    }));
+    items.push_back(
+        item(PickList::record, "HS on ENVFIL", PickNeed::none, unit_metre, [](const auto& a) {
+            return wave_height(sea(a));
+        }));
+    items.push_back(
+        item(PickList::record, "TP on ENVFIL", PickNeed::none, unit_second, [](const auto& a) {
+            return wave_period(sea(a));
+        }));
+    items.push_back(
+        item(PickList::record, "WAVDIR on ENVFIL", PickNeed::none, unit_degree, [](const auto& a) {
+            return wave_direction(sea(a));
+        }));
+    items.push_back(
+        item(PickList::record, "WINVEL on ENVFIL", PickNeed::none, unit_speed, [](const auto& a) {
+            return sea(a).wind ? sea(a).wind->speed : 0.0;
+        }));
+    items.push_back(
+        item(PickList::record, "WINDIR on ENVFIL", PickNeed::none, unit_degree, [](const auto& a) {
+            return sea(a).wind ? sea(a).wind->direction : 0.0;
+        }));
+    items.push_back(
+        item(PickList::record, "CURVEL on ENVFIL", PickNeed::none, unit_speed, [](const auto& a) {
+            return sea(a).current.speed;
+        }));
+    items.push_back(
+        item(PickList::record, "CURDIR on ENVFIL", PickNeed::none, unit_degree, [](const auto& a) {
+            return sea(a).current.direction;
+        }));
     if (!options.swell) return;
-    items.push_back(item("SWELL HS on ENVFIL", PickNeed::none, unit_metre, [](const auto& a) {
-        return sea(a).swell ? sea(a).swell->Hs : 0.0;
-    }));
-    items.push_back(item("SWELL TP on ENVFIL", PickNeed::none, unit_second, [](const auto& a) {
-        return sea(a).swell ? sea(a).swell->Tp : 0.0;
-    }));
-    items.push_back(item("SWELL DIR on ENVFIL", PickNeed::none, unit_degree, [](const auto& a) {
-        return sea(a).swell ? sea(a).swell->direction : 0.0;
-    }));
+    items.push_back(
+        item(PickList::record, "SWELL HS on ENVFIL", PickNeed::none, unit_metre, [](const auto& a) {
+            return sea(a).swell ? sea(a).swell->Hs : 0.0;
+        }));
+    items.push_back(item(
+        PickList::record, "SWELL TP on ENVFIL", PickNeed::none, unit_second, [](const auto& a) {
+            return sea(a).swell ? sea(a).swell->Tp : 0.0;
+        }));
+    items.push_back(item(
+        PickList::record, "SWELL DIR on ENVFIL", PickNeed::none, unit_degree, [](const auto& a) {
+            return sea(a).swell ? sea(a).swell->direction : 0.0;
+        }));
 }
 
 // The line of number `n` in the initial mooring force, or null.
@@ -162,14 +175,16 @@ const mooring::LineForce* initial_line(const SeaStateAnalyses& a, int n) {
 
 void add_initialisation_items(std::vector<PickItem>& items, const std::vector<int>& lines) {
     for (int n : lines) {
-        items.push_back(item(fmt::format("Pretension, kN, line {}", n),
+        items.push_back(item(PickList::initialisation,
+                             fmt::format("Pretension, kN, line {}", n),
                              PickNeed::lines,
                              unit_kilonewton,
                              [n](const auto& a) {
                                  const auto* l = initial_line(a, n);
                                  return l ? l->solution.fairlead_tension : missing;
                              }));
-        items.push_back(item(fmt::format("Hor. distance to anchor, m, line {}", n),
+        items.push_back(item(PickList::initialisation,
+                             fmt::format("Hor. distance to anchor, m, line {}", n),
                              PickNeed::lines,
                              unit_metre,
                              [n](const auto& a) {
@@ -177,7 +192,8 @@ void add_initialisation_items(std::vector<PickItem>& items, const std::vector<in
                                  return l ? l->solution.horizontal_distance : missing;
                              }));
         // Named apart from the tension table's "Safety factor, line n" (decisions D-122).
-        items.push_back(item(fmt::format("Initial safety factor, line {}", n),
+        items.push_back(item(PickList::initialisation,
+                             fmt::format("Initial safety factor, line {}", n),
                              PickNeed::lines,
                              unit_none,
                              [n](const auto& a) {
@@ -220,10 +236,11 @@ Vec2 global_point(const Vec6& pose, const Vec3& p) {
 
 void add_equilibrium_items(std::vector<PickItem>& items, DofModel dof, bool reference_point) {
     const auto position = [&](std::string name, int component, PickUnit unit) {
-        items.push_back(
-            item(std::move(name), PickNeed::equilibrium, unit, [component](const auto& a) {
-                return pose_value(a, component);
-            }));
+        items.push_back(item(PickList::equilibrium_position,
+                             std::move(name),
+                             PickNeed::equilibrium,
+                             unit,
+                             [component](const auto& a) { return pose_value(a, component); }));
     };
     position("X_pos Equilibrium", 0, unit_metre);
     position("Y_pos Equilibrium", 1, unit_metre);
@@ -233,20 +250,27 @@ void add_equilibrium_items(std::vector<PickItem>& items, DofModel dof, bool refe
         position("ROLL     Equilibrium", 3, unit_degree);
         position("PITCH    Equilibrium", 4, unit_degree);
     }
-    items.push_back(
-        item("Offset Equilibrium, m", PickNeed::equilibrium, unit_metre, [](const auto& a) {
-            const auto* e = found(a);
-            return e ? e->offset_distance : missing;
-        }));
-    items.push_back(item(
-        "Offset direction Equilibrium, deg", PickNeed::equilibrium, unit_degree, [](const auto& a) {
-            const auto* e = found(a);
-            return e ? e->offset_direction : missing;
-        }));
+    items.push_back(item(PickList::equilibrium_position,
+                         "Offset Equilibrium, m",
+                         PickNeed::equilibrium,
+                         unit_metre,
+                         [](const auto& a) {
+                             const auto* e = found(a);
+                             return e ? e->offset_distance : missing;
+                         }));
+    items.push_back(item(PickList::equilibrium_position,
+                         "Offset direction Equilibrium, deg",
+                         PickNeed::equilibrium,
+                         unit_degree,
+                         [](const auto& a) {
+                             const auto* e = found(a);
+                             return e ? e->offset_direction : missing;
+                         }));
     if (reference_point)
         for (int k : {0, 1})
             items.push_back(
-                item(k == 0 ? "X_pos Ref. point Equilibrium" : "Y_pos Ref. point Equilibrium",
+                item(PickList::equilibrium_position,
+                     k == 0 ? "X_pos Ref. point Equilibrium" : "Y_pos Ref. point Equilibrium",
                      PickNeed::equilibrium,
                      unit_metre,
                      [k](const auto& a) {
@@ -255,7 +279,8 @@ void add_equilibrium_items(std::vector<PickItem>& items, DofModel dof, bool refe
                          return global_point(e->solution.pose, *a.reference_point)[k];
                      }));
 
-    items.push_back(item("Total environmental force,     kN",
+    items.push_back(item(PickList::equilibrium_forces,
+                         "Total environmental force,     kN",
                          PickNeed::equilibrium,
                          unit_kilonewton,
                          [](const auto& a) {
@@ -264,7 +289,8 @@ void add_equilibrium_items(std::vector<PickItem>& items, DofModel dof, bool refe
                              const Vec6 f = environmental_force(e->forces.environment);
                              return std::hypot(f[0], f[1]);
                          }));
-    items.push_back(item("Environmental force direction, deg",
+    items.push_back(item(PickList::equilibrium_forces,
+                         "Environmental force direction, deg",
                          PickNeed::equilibrium,
                          unit_degree,
                          [](const auto& a) {
@@ -273,11 +299,14 @@ void add_equilibrium_items(std::vector<PickItem>& items, DofModel dof, bool refe
                              return global_direction(environmental_force(e->forces.environment),
                                                      e->solution.pose[5]);
                          }));
-    items.push_back(item(
-        "Total yaw moment, kNm", PickNeed::equilibrium, unit_kilonewton_metre, [](const auto& a) {
-            const auto* e = found(a);
-            return e ? environmental_force(e->forces.environment)[5] : missing;
-        }));
+    items.push_back(item(PickList::equilibrium_forces,
+                         "Total yaw moment, kNm",
+                         PickNeed::equilibrium,
+                         unit_kilonewton_metre,
+                         [](const auto& a) {
+                             const auto* e = found(a);
+                             return e ? environmental_force(e->forces.environment)[5] : missing;
+                         }));
     using Source = loads::SourceForce loads::EnvironmentForces::*;
     const std::array<std::pair<const char*, Source>, 3> sources = {
         std::pair{"Wind", &loads::EnvironmentForces::wind},
@@ -290,7 +319,8 @@ void add_equilibrium_items(std::vector<PickItem>& items, DofModel dof, bool refe
               std::tuple{"moment yaw, kNm", 5, unit_kilonewton_metre}}) {
             const Source source = member;
             const int index = component;
-            items.push_back(item(fmt::format("{} {}", label, what),
+            items.push_back(item(PickList::equilibrium_forces,
+                                 fmt::format("{} {}", label, what),
                                  PickNeed::equilibrium,
                                  unit,
                                  [source, index](const auto& a) {
@@ -345,7 +375,8 @@ void add_tension_items(std::vector<PickItem>& items, const std::vector<int>& lin
     for (int n : lines) {
         for (const auto& [label, member] : columns) {
             const Row column = member;
-            items.push_back(item(fmt::format("{}, line {}", label, n),
+            items.push_back(item(PickList::maximum_tension,
+                                 fmt::format("{}, line {}", label, n),
                                  PickNeed::tension,
                                  unit_kilonewton,
                                  [n, column](const auto& a) {
@@ -353,7 +384,8 @@ void add_tension_items(std::vector<PickItem>& items, const std::vector<int>& lin
                                      return t ? t->max.*column : missing;
                                  }));
         }
-        items.push_back(item(fmt::format("Safety factor, line {}", n),
+        items.push_back(item(PickList::maximum_tension,
+                             fmt::format("Safety factor, line {}", n),
                              PickNeed::tension,
                              unit_none,
                              [n](const auto& a) {
@@ -361,7 +393,8 @@ void add_tension_items(std::vector<PickItem>& items, const std::vector<int>& lin
                                  const auto f = t ? table_safety_factor(*t) : std::nullopt;
                                  return f ? *f : missing;
                              }));
-        items.push_back(item(fmt::format("Max total anchor load, kN, line {}", n),
+        items.push_back(item(PickList::maximum_tension,
+                             fmt::format("Max total anchor load, kN, line {}", n),
                              PickNeed::tension,
                              unit_kilonewton,
                              [n](const auto& a) {
@@ -376,24 +409,32 @@ void add_tension_items(std::vector<PickItem>& items, const std::vector<int>& lin
         return t.min.total;
     };
     items.push_back(
-        item("Largest max total tension, kN",
+        item(PickList::maximum_tension,
+             "Largest max total tension, kN",
              PickNeed::tension,
              unit_kilonewton,
              [max_total](const auto& a) { return extreme_line(a, max_total, true).first; }));
     items.push_back(
-        item("Line with largest max total tension",
+        item(PickList::maximum_tension,
+             "Line with largest max total tension",
              PickNeed::tension,
              unit_none,
              [max_total](const auto& a) { return extreme_line(a, max_total, true).second; }));
-    items.push_back(item("Smallest safety factor", PickNeed::tension, unit_none, [](const auto& a) {
-        return extreme_line(a, table_safety_factor, false).first;
-    }));
     items.push_back(
-        item("Line with smallest safety factor", PickNeed::tension, unit_none, [](const auto& a) {
-            return extreme_line(a, table_safety_factor, false).second;
-        }));
+        item(PickList::maximum_tension,
+             "Smallest safety factor",
+             PickNeed::tension,
+             unit_none,
+             [](const auto& a) { return extreme_line(a, table_safety_factor, false).first; }));
+    items.push_back(
+        item(PickList::maximum_tension,
+             "Line with smallest safety factor",
+             PickNeed::tension,
+             unit_none,
+             [](const auto& a) { return extreme_line(a, table_safety_factor, false).second; }));
     for (int n : lines)
-        items.push_back(item(fmt::format("Min total tension, kN, line {}", n),
+        items.push_back(item(PickList::minimum_tension,
+                             fmt::format("Min total tension, kN, line {}", n),
                              PickNeed::tension,
                              unit_kilonewton,
                              [n](const auto& a) {
@@ -401,12 +442,14 @@ void add_tension_items(std::vector<PickItem>& items, const std::vector<int>& lin
                                  return t ? t->min.total : missing;
                              }));
     items.push_back(
-        item("Smallest min total tension, kN",
+        item(PickList::minimum_tension,
+             "Smallest min total tension, kN",
              PickNeed::tension,
              unit_kilonewton,
              [min_total](const auto& a) { return extreme_line(a, min_total, false).first; }));
     items.push_back(
-        item("Line with smallest min total tension",
+        item(PickList::minimum_tension,
+             "Line with smallest min total tension",
              PickNeed::tension,
              unit_none,
              [min_total](const auto& a) { return extreme_line(a, min_total, false).second; }));
@@ -415,11 +458,12 @@ void add_tension_items(std::vector<PickItem>& items, const std::vector<int>& lin
 void add_transient_items(std::vector<PickItem>& items) {
     using Extreme = mooring::TransientExtreme mooring::TransientResult::*;
     const auto add = [&](const char* name, Extreme extreme, PickUnit unit, int part) {
-        items.push_back(item(name, PickNeed::transient, unit, [extreme, part](const auto& a) {
-            if (!a.transient || !a.transient->ok()) return missing;
-            const auto& x = a.transient->*extreme;
-            return part == 0 ? x.value : part == 1 ? static_cast<double>(x.line) : x.time;
-        }));
+        items.push_back(item(
+            PickList::transient, name, PickNeed::transient, unit, [extreme, part](const auto& a) {
+                if (!a.transient || !a.transient->ok()) return missing;
+                const auto& x = a.transient->*extreme;
+                return part == 0 ? x.value : part == 1 ? static_cast<double>(x.line) : x.time;
+            }));
     };
     add("Max tension during transient, kN",
         &mooring::TransientResult::max_tension,
@@ -460,23 +504,33 @@ void add_motion_items(std::vector<PickItem>& items, DofModel dof) {
             return &*a.motion->components[m].wf;
         };
         const std::string mode = mode_names[m];
-        items.push_back(item(mode + " WF StD", PickNeed::motion, unit, [wf](const auto& a) {
-            const auto* s = wf(a);
-            return s ? s->position.sigma : missing;
-        }));
-        items.push_back(item(mode + " WF Sign.", PickNeed::motion, unit, [wf](const auto& a) {
-            const auto* s = wf(a);
-            return s ? s->position.significant : missing;
-        }));
-        items.push_back(item(mode + " WF Max", PickNeed::motion, unit, [wf](const auto& a) {
-            const auto* s = wf(a);
-            return s ? s->position.extreme.value : missing;
-        }));
-        items.push_back(
-            item(mode + " WF Tz, s", PickNeed::motion, unit_second, [wf](const auto& a) {
+        items.push_back(item(
+            PickList::vessel_motion, mode + " WF StD", PickNeed::motion, unit, [wf](const auto& a) {
                 const auto* s = wf(a);
-                return s ? optional_or_missing(s->position.zero_crossing_period) : missing;
+                return s ? s->position.sigma : missing;
             }));
+        items.push_back(item(PickList::vessel_motion,
+                             mode + " WF Sign.",
+                             PickNeed::motion,
+                             unit,
+                             [wf](const auto& a) {
+                                 const auto* s = wf(a);
+                                 return s ? s->position.significant : missing;
+                             }));
+        items.push_back(item(
+            PickList::vessel_motion, mode + " WF Max", PickNeed::motion, unit, [wf](const auto& a) {
+                const auto* s = wf(a);
+                return s ? s->position.extreme.value : missing;
+            }));
+        items.push_back(item(PickList::vessel_motion,
+                             mode + " WF Tz, s",
+                             PickNeed::motion,
+                             unit_second,
+                             [wf](const auto& a) {
+                                 const auto* s = wf(a);
+                                 return s ? optional_or_missing(s->position.zero_crossing_period)
+                                          : missing;
+                             }));
     }
     for (int m = 0; m < static_cast<int>(mode_names.size()); ++m) {
         if (!dof.six() && (m == 2 || m == 3 || m == 4)) continue;
@@ -486,26 +540,36 @@ void add_motion_items(std::vector<PickItem>& items, DofModel dof) {
             return &*a.motion->components[m].lf;
         };
         const std::string mode = mode_names[m];
-        items.push_back(item(mode + " LF StD", PickNeed::motion, unit, [lf](const auto& a) {
-            const auto* s = lf(a);
-            return s ? s->sigma : missing;
-        }));
-        items.push_back(item(mode + " LF Sign.", PickNeed::motion, unit, [lf](const auto& a) {
-            const auto* s = lf(a);
-            return s ? s->significant : missing;
-        }));
-        items.push_back(item(mode + " LF Max", PickNeed::motion, unit, [lf](const auto& a) {
-            const auto* s = lf(a);
-            return s ? s->max : missing;
-        }));
-        items.push_back(
-            item(mode + " LF Tz, s", PickNeed::motion, unit_second, [lf](const auto& a) {
+        items.push_back(item(
+            PickList::vessel_motion, mode + " LF StD", PickNeed::motion, unit, [lf](const auto& a) {
                 const auto* s = lf(a);
-                return s ? optional_or_missing(s->zero_crossing_period) : missing;
+                return s ? s->sigma : missing;
             }));
-        items.push_back(item(mode + " Tot Max", PickNeed::motion, unit, [m](const auto& a) {
-            return a.motion ? optional_or_missing(a.motion->components[m].total_max) : missing;
-        }));
+        items.push_back(item(PickList::vessel_motion,
+                             mode + " LF Sign.",
+                             PickNeed::motion,
+                             unit,
+                             [lf](const auto& a) {
+                                 const auto* s = lf(a);
+                                 return s ? s->significant : missing;
+                             }));
+        items.push_back(item(
+            PickList::vessel_motion, mode + " LF Max", PickNeed::motion, unit, [lf](const auto& a) {
+                const auto* s = lf(a);
+                return s ? s->max : missing;
+            }));
+        items.push_back(item(PickList::vessel_motion,
+                             mode + " LF Tz, s",
+                             PickNeed::motion,
+                             unit_second,
+                             [lf](const auto& a) {
+                                 const auto* s = lf(a);
+                                 return s ? optional_or_missing(s->zero_crossing_period) : missing;
+                             }));
+        items.push_back(item(
+            PickList::vessel_motion, mode + " Tot Max", PickNeed::motion, unit, [m](const auto& a) {
+                return a.motion ? optional_or_missing(a.motion->components[m].total_max) : missing;
+            }));
     }
     constexpr std::array<const char*, 3> axes = {"surge", "sway", "heave"};
     for (int k = 0; k < static_cast<int>(axes.size()); ++k) {
@@ -514,14 +578,16 @@ void add_motion_items(std::vector<PickItem>& items, DofModel dof) {
             if (!a.motion || !a.motion->specific_force) return nullptr;
             return &(*a.motion->specific_force)[k];
         };
-        items.push_back(item(fmt::format("Spec. force {} StD, m/s2", axes[k]),
+        items.push_back(item(PickList::specific_force,
+                             fmt::format("Spec. force {} StD, m/s2", axes[k]),
                              PickNeed::motion,
                              unit_acceleration,
                              [force](const auto& a) {
                                  const auto* s = force(a);
                                  return s ? s->sigma : missing;
                              }));
-        items.push_back(item(fmt::format("Spec. force {} Max, m/s2", axes[k]),
+        items.push_back(item(PickList::specific_force,
+                             fmt::format("Spec. force {} Max, m/s2", axes[k]),
                              PickNeed::motion,
                              unit_acceleration,
                              [force](const auto& a) {
@@ -547,7 +613,8 @@ void add_static_force_items(std::vector<PickItem>& items, DofModel dof) {
     components.push_back({"moment yaw, kNm", 5, unit_kilonewton_metre});
     for (const auto& c : components) {
         const int index = c.index;
-        items.push_back(item(fmt::format("Mooring {}", c.name),
+        items.push_back(item(PickList::mooring_force,
+                             fmt::format("Mooring {}", c.name),
                              PickNeed::equilibrium,
                              c.unit,
                              [index](const auto& a) {
@@ -558,7 +625,8 @@ void add_static_force_items(std::vector<PickItem>& items, DofModel dof) {
     for (const auto& c : components) {
         if (c.index != 0 && c.index != 1 && c.index != 5) continue;
         const int index = c.index;
-        items.push_back(item(fmt::format("Thruster {}", c.name),
+        items.push_back(item(PickList::thruster_force,
+                             fmt::format("Thruster {}", c.name),
                              PickNeed::equilibrium,
                              c.unit,
                              [index](const auto& a) {
@@ -610,41 +678,13 @@ bool needs(std::span<const PickItem> picks, PickNeed what) {
 std::vector<PickItem> pick_catalogue(const Case& c, const PickCatalogueOptions& options) {
     std::vector<PickItem> items;
     const std::vector<int> lines = line_numbers(c);
-    // The pick list of the items added since `from`.
-    std::size_t from = 0;
-    const auto shown_in = [&](PickList list) {
-        for (; from < items.size(); ++from)
-            items[from].list = list;
-    };
     add_record_items(items, options);
-    shown_in(PickList::record);
     add_initialisation_items(items, lines);
-    shown_in(PickList::initialisation);
     add_equilibrium_items(items, c.dof(), options.reference_point || default_reference_point(c));
-    // The force list runs from its first item to the end of the equilibrium items.
-    for (bool forces = false; from < items.size(); ++from) {
-        forces = forces || items[from].name.starts_with("Total environmental force");
-        items[from].list = forces ? PickList::equilibrium_forces : PickList::equilibrium_position;
-    }
     add_tension_items(items, lines);
-    for (; from < items.size(); ++from) {
-        const std::string& name = items[from].name;
-        items[from].list = name.starts_with("Min total tension") ||
-                                   name.starts_with("Smallest min total tension") ||
-                                   name.starts_with("Line with smallest min total tension")
-                               ? PickList::minimum_tension
-                               : PickList::maximum_tension;
-    }
     add_transient_items(items);
-    shown_in(PickList::transient);
     add_motion_items(items, c.dof());
-    for (; from < items.size(); ++from)
-        items[from].list = items[from].name.starts_with("Spec. force") ? PickList::specific_force
-                                                                       : PickList::vessel_motion;
     add_static_force_items(items, c.dof());
-    for (; from < items.size(); ++from)
-        items[from].list = items[from].name.starts_with("Thruster") ? PickList::thruster_force
-                                                                    : PickList::mooring_force;
     return items;
 }
 
