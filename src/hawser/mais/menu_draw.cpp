@@ -56,14 +56,6 @@ Menu draw_tension_presentation_menu() {
                       {3, "MAXIMUM TENSION"}});
 }
 
-/// `figure` with panel `index` alone (the transient's track, tensions or offsets).
-report::PlotFigure draw_one_panel(const report::PlotFigure& figure, std::size_t index) {
-    report::PlotFigure one;
-    one.title = figure.title;
-    if (index < figure.panels.size()) one.panels.push_back(figure.panels[index]);
-    return one;
-}
-
 /// The highest plot number of files `<stem name>-plot-<n>-...` in `folder` (0 = none).
 int draw_last_number(const std::filesystem::path& folder, const std::string& stem) {
     int last = 0;
@@ -179,10 +171,10 @@ void MenuProgram::transient_point_menu(const analysis::Case& c,
             result_to_file(report::point_motion_block(point, r.transient.point_motion));
             break;
         case 3:
-            draw(draw_one_panel(report::transient_figure(r.transient), 0), "transient-track");
+            draw(report::transient_track_figure(r.transient), "transient-track");
             break;
         case 4:
-            draw(draw_one_panel(report::transient_figure(r.transient), 2), "transient-motion");
+            draw(report::transient_offsets_figure(r.transient), "transient-motion");
             break;
         default:
             not_available();
@@ -222,31 +214,17 @@ void MenuProgram::transient_tension_menu(const mooring::TransientResult& transie
         input_.application_error("*** No line tensions in the transient ***");
         return;
     }
-    const auto& tension = transient.tensions[row];
-    const auto top = std::max_element(tension.begin(), tension.end());
-    const auto step = static_cast<std::size_t>(top - tension.begin());
-    if (top != tension.end() && step < transient.time.size())
-        input_.print_line(fmt::format("Maximum tension in line {:.2f} kN at time {:.1f} s",
-                                      *top / units::kN,
-                                      transient.time[step]));
+    const std::string maximum = report::transient_line_maximum(transient, row);
+    if (!maximum.empty()) input_.print_line(maximum);
     const Menu menu = draw_tension_presentation_menu();
     for (;;) {
         switch (ask_menu(input_, menu)) {
         case 0:
             return;
-        case 2: {
-            auto figure = draw_one_panel(report::transient_figure(transient), 1);
-            const std::string name = fmt::format("line {}", line);
-            if (!figure.panels.empty()) {
-                auto& series = figure.panels.front().series;
-                series.erase(std::remove_if(series.begin(),
-                                            series.end(),
-                                            [&name](const auto& s) { return s.name != name; }),
-                             series.end());
-            }
-            draw(std::move(figure), fmt::format("transient-tension-{}", line));
+        case 2:
+            draw(report::transient_tension_figure(transient, line),
+                 fmt::format("transient-tension-{}", line));
             break;
-        }
         default:
             not_available();
             break;

@@ -1166,21 +1166,8 @@ void MenuProgram::line_data_item() {
         return;
     }
     const auto& answer = p.lines.front();
-    report::PlotFigure figure;
-    figure.title = fmt::format("Profile of line {}", answer.number);
-    report::PlotPanel panel;
-    panel.title = "The line in its vertical plane, anchor at 0";
-    panel.x = {"Horizontal distance from the anchor", "m"};
-    panel.y = {"Height above still water", "m"};
-    report::PlotSeries series;
-    series.name = fmt::format("line {}", answer.number);
-    for (const auto& q : answer.profile) {
-        series.x.push_back(q.x);
-        series.y.push_back(-q.depth);
-    }
-    panel.series.push_back(std::move(series));
-    figure.panels.push_back(std::move(panel));
-    draw(std::move(figure), fmt::format("profile-{}", answer.number));
+    draw(report::line_profile_figure(answer.number, answer.profile),
+         fmt::format("profile-{}", answer.number));
 }
 
 // Long-term simulation (dialogue.md 6) -------------------------------------------------------

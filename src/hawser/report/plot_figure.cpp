@@ -543,9 +543,12 @@ PlotFigure restoring_figure(const analysis::RestoringAnalysis& r) {
     return f;
 }
 
-PlotFigure transient_figure(const mooring::TransientResult& t) {
-    PlotFigure f;
-    f.title = "Transient motion after line break";
+namespace {
+
+constexpr const char* plot_transient_title = "Transient motion after line break";
+
+/// The followed point's track in the north-east plane [m], its start and end marked.
+PlotPanel plot_transient_track(const mooring::TransientResult& t) {
     PlotPanel track;
     track.title = "Track of the point, north-east system";
     track.x = {"East", "m"};
@@ -569,13 +572,19 @@ PlotFigure transient_figure(const mooring::TransientResult& t) {
     track.series.push_back(std::move(path));
     track.series.push_back(std::move(start));
     track.series.push_back(std::move(end));
+    return track;
+}
 
+/// The fairlead tensions [kN] against time [s] of the intact lines (`only` > 0: line `only`
+/// alone, each line in its colour of the whole panel).
+PlotPanel plot_transient_tensions(const mooring::TransientResult& t, int only) {
     PlotPanel tensions;
     tensions.title = "Fairlead tensions of the intact lines";
     tensions.x = {"Time", "s"};
     tensions.y = {"Tension", "kN"};
     for (std::size_t i = 0; i < t.line_numbers.size() && i < t.tensions.size(); ++i) {
         const int number = t.line_numbers[i];
+        if (only > 0 && number != only) continue;
         const auto state = std::find_if(
             t.lines.begin(), t.lines.end(), [&](const auto& l) { return l.number == number; });
         if (state != t.lines.end() && !state->intact) continue;
@@ -589,7 +598,11 @@ PlotFigure transient_figure(const mooring::TransientResult& t) {
         }
         tensions.series.push_back(std::move(s));
     }
+    return tensions;
+}
 
+/// The point's north and east offsets from its start [m] against time [s].
+PlotPanel plot_transient_offsets(const mooring::TransientResult& t) {
     PlotPanel offsets;
     offsets.title = "Offset of the point from its start";
     offsets.x = {"Time", "s"};
@@ -609,11 +622,51 @@ PlotFigure transient_figure(const mooring::TransientResult& t) {
     }
     offsets.series.push_back(std::move(north));
     offsets.series.push_back(std::move(east));
+    return offsets;
+}
 
-    f.panels.push_back(std::move(track));
-    f.panels.push_back(std::move(tensions));
-    f.panels.push_back(std::move(offsets));
+PlotFigure plot_transient_panels(std::vector<PlotPanel> panels) {
+    PlotFigure f;
+    f.title = plot_transient_title;
+    f.panels = std::move(panels);
     return f;
+}
+
+} // namespace
+
+PlotFigure transient_figure(const mooring::TransientResult& t) {
+    return plot_transient_panels(
+        {plot_transient_track(t), plot_transient_tensions(t, 0), plot_transient_offsets(t)});
+}
+
+PlotFigure transient_track_figure(const mooring::TransientResult& t) {
+    return plot_transient_panels({plot_transient_track(t)});
+}
+
+PlotFigure transient_offsets_figure(const mooring::TransientResult& t) {
+    return plot_transient_panels({plot_transient_offsets(t)});
+}
+
+PlotFigure transient_tension_figure(const mooring::TransientResult& t, int line) {
+    return plot_transient_panels({plot_transient_tensions(t, line)});
+}
+
+PlotFigure line_profile_figure(int line, const std::vector<line::ProfilePoint>& profile) {
+    PlotFigure figure;
+    figure.title = fmt::format("Profile of line {}", line);
+    PlotPanel panel;
+    panel.title = "The line in its vertical plane, anchor at 0";
+    panel.x = {"Horizontal distance from the anchor", "m"};
+    panel.y = {"Height above still water", "m"};
+    PlotSeries series;
+    series.name = fmt::format("line {}", line);
+    for (const auto& q : profile) {
+        series.x.push_back(q.x);
+        series.y.push_back(-q.depth);
+    }
+    panel.series.push_back(std::move(series));
+    figure.panels.push_back(std::move(panel));
+    return figure;
 }
 
 PlotFigure spectrum_figure(const env::SpectrumSummary& sea, const analysis::MotionSpectra* motion) {

@@ -119,6 +119,12 @@ struct LayoutOptions {
 /// out.
 [[nodiscard]] PlotFigure profiles_figure(const mooring::PositioningSystem& system, int only = 0);
 
+/// Line `line`'s profile as solved on its own (analysis::line_data with `profile`, at a given
+/// tension or distance): horizontal distance from the anchor [m] against height above still
+/// water [m], anchor to fairlead.
+[[nodiscard]] PlotFigure line_profile_figure(int line,
+                                             const std::vector<line::ProfilePoint>& profile);
+
 /// A line's characteristic: its horizontal force, vertical force and tension at the fairlead
 /// [kN] against the horizontal distance to the anchor [m], per vertical level.
 [[nodiscard]] PlotFigure characteristic_figure(const analysis::CharacteristicAnalysis& table);
@@ -135,6 +141,17 @@ struct LayoutOptions {
 /// fairlead tensions of the lines that stay intact [kN] and the point's north, east offsets from
 /// its start [m] against time [s].
 [[nodiscard]] PlotFigure transient_figure(const mooring::TransientResult& transient);
+
+/// transient_figure's track panel alone: the followed point in the north-east plane [m].
+[[nodiscard]] PlotFigure transient_track_figure(const mooring::TransientResult& transient);
+
+/// transient_figure's offsets panel alone: the point's north, east offsets [m] against time [s].
+[[nodiscard]] PlotFigure transient_offsets_figure(const mooring::TransientResult& transient);
+
+/// transient_figure's tension panel with line `line`'s fairlead tension [kN] alone (no series
+/// when the line is broken or not in the run).
+[[nodiscard]] PlotFigure transient_tension_figure(const mooring::TransientResult& transient,
+                                                  int line);
 
 // Spectra
 // ------------------------------------------------------------------------------------------

@@ -32,6 +32,16 @@ nlohmann::json time_extreme_json(const mooring::TransientExtreme& e) {
 
 } // namespace
 
+std::string transient_line_maximum(const mooring::TransientResult& result, std::size_t row) {
+    if (row >= result.tensions.size()) return {};
+    const auto& tension = result.tensions[row];
+    const auto top = std::max_element(tension.begin(), tension.end());
+    const auto step = static_cast<std::size_t>(top - tension.begin());
+    if (top == tension.end() || step >= result.time.size()) return {};
+    return fmt::format(
+        "Maximum tension in line {:.2f} kN at time {:.1f} s", *top / units::kN, result.time[step]);
+}
+
 std::string transient_tension_block(const tension::TransientTensionMaximum& m) {
     std::string text = " MAXIMUM TENSION DURING TRANSIENT MOTION\n";
     text += " " + std::string(39, '-') + "\n";

@@ -6,6 +6,7 @@
 //
 // Writers of `hawser transient`: transient_report (text), transient_csv, transient_json.
 
+#include <cstddef>
 #include <string>
 #include <string_view>
 
@@ -45,6 +46,11 @@ namespace hawser::report {
 /// MAXIMUM TENSION DURING TRANSIENT MOTION (dialogue.md 8.6, manual 3.7.10): the largest
 /// quasi-static tension and its time, and the same with the significant WF, LF and LF + WF motion
 /// added, each with its safety factor; or why it could not be computed.
+/// "Maximum tension in line <T> kN at time <t> s": the largest fairlead tension [kN] of row
+/// `row` of `result.tensions` and its time [s]; "" without that row's tensions.
+[[nodiscard]] std::string transient_line_maximum(const mooring::TransientResult& result,
+                                                 std::size_t row);
+
 [[nodiscard]] std::string transient_tension_block(const tension::TransientTensionMaximum& maximum);
 /// {"line", "time", "quasi_static", "with_wf", "with_lf", "with_lf_and_wf" (each {"tension",
 /// "safety_factor"}), "wf_offset", "lf_offset", "breaking_strength", "status", "message"}; SI.

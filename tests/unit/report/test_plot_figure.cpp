@@ -256,6 +256,41 @@ TEST(PlotFigure, TransientSeriesAreTheRun) {
     ASSERT_NE(north, nullptr);
     EXPECT_DOUBLE_EQ(north->y.front(), 0.0);
     expect_same(t.point.back().x() - t.point.front().x(), north->y.back(), "north offset");
+
+    // The panels alone, as the menu program's TRANSIENT items draw them: the same series, from
+    // the same computation, so equal bit for bit (no tolerance).
+    const auto track_alone = transient_track_figure(t);
+    ASSERT_EQ(track_alone.panels.size(), 1U);
+    EXPECT_EQ(track_alone.title, f.title);
+    EXPECT_EQ(figure_json(track_alone)["panels"][0], figure_json(f)["panels"][0]);
+    const auto offsets_alone = transient_offsets_figure(t);
+    ASSERT_EQ(offsets_alone.panels.size(), 1U);
+    EXPECT_EQ(figure_json(offsets_alone)["panels"][0], figure_json(f)["panels"][2]);
+    const int kept = t.line_numbers.front() == 12 ? t.line_numbers.back() : t.line_numbers.front();
+    const auto one = transient_tension_figure(t, kept);
+    ASSERT_EQ(one.panels.size(), 1U);
+    ASSERT_EQ(one.panels[0].series.size(), 1U);
+    EXPECT_EQ(one.panels[0].series[0].name, "line " + std::to_string(kept));
+    const auto* in_all = find_series(f.panels[1], "line " + std::to_string(kept));
+    ASSERT_NE(in_all, nullptr);
+    EXPECT_EQ(one.panels[0].series[0].y, in_all->y) << "the same computation of the same run: equal bit for bit";
+    EXPECT_EQ(one.panels[0].series[0].style.color, in_all->style.color) << "its colour";
+    EXPECT_TRUE(transient_tension_figure(t, 12).panels[0].series.empty()) << "line 12 broke";
+}
+
+TEST(PlotFigure, LineProfileFigureIsTheProfileAboveStillWater) {
+    const std::vector<line::ProfilePoint> profile{
+        {.x = 0.0, .depth = 400.0}, {.x = 300.0, .depth = 350.0}, {.x = 900.0, .depth = 20.0}};
+    const auto f = line_profile_figure(4, profile);
+    EXPECT_EQ(f.title, "Profile of line 4");
+    ASSERT_EQ(f.panels.size(), 1U);
+    const auto* s = find_series(f.panels[0], "line 4");
+    ASSERT_NE(s, nullptr);
+    ASSERT_EQ(s->x.size(), profile.size());
+    for (std::size_t k = 0; k < profile.size(); ++k) {
+        expect_same(profile[k].x, s->x[k], "distance");
+        expect_same(-profile[k].depth, s->y[k], "height");
+    }
 }
 
 TEST(PlotFigure, SpectrumSeriesAreTheSpectraInPlottedUnits) {

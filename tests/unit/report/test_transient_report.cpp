@@ -74,6 +74,15 @@ TEST(TransientReport, ExtremesPointBlockAndTimeSeries) {
     EXPECT_EQ(transient_report(r, options()).find("safety factor"), std::string::npos);
 }
 
+TEST(TransientReport, LineMaximumIsTheLargestTensionAndItsTime) {
+    mooring::TransientResult t;
+    t.time = {0.0, 2.0, 4.0};
+    t.line_numbers = {3};
+    t.tensions = {{1.0 * units::kN, 5.25 * units::kN, 2.0 * units::kN}};
+    EXPECT_EQ(transient_line_maximum(t, 0), "Maximum tension in line 5.25 kN at time 2.0 s");
+    EXPECT_EQ(transient_line_maximum(t, 1), "") << "no row 1";
+}
+
 TEST(TransientCsv, OneRowPerStepHeadingInDegrees) {
     EXPECT_EQ(transient_csv(sample()),
               "time_s,x1_m,x2_m,heading_deg,tension_line11_N,tension_line12_N,point_x1_m,"
