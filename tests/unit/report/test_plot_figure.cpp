@@ -273,7 +273,8 @@ TEST(PlotFigure, TransientSeriesAreTheRun) {
     EXPECT_EQ(one.panels[0].series[0].name, "line " + std::to_string(kept));
     const auto* in_all = find_series(f.panels[1], "line " + std::to_string(kept));
     ASSERT_NE(in_all, nullptr);
-    EXPECT_EQ(one.panels[0].series[0].y, in_all->y) << "the same computation of the same run: equal bit for bit";
+    EXPECT_EQ(one.panels[0].series[0].y, in_all->y)
+        << "the same computation of the same run: equal bit for bit";
     EXPECT_EQ(one.panels[0].series[0].style.color, in_all->style.color) << "its colour";
     EXPECT_TRUE(transient_tension_figure(t, 12).panels[0].series.empty()) << "line 12 broke";
 }
