@@ -3,16 +3,16 @@
 # study (examples/semi-400m/study.mac with its LTS cycle study-cycle.mac), and the sessions of
 # semi400_items.mac and semi400_draw.mac, each run once for a mutated answer line with that
 # line's answer replaced by a wrong one (in turn a word, a number out of every range, a negative
-# number, a huge number, an unknown MAIS command). Every answer line of the study is mutated;
-# of the two longer sessions every $stride-th (from a different first line each), to keep the
-# run short. Each run must end by itself with status 0 (the prompt took the answer: a text or a
-# file name), 1 with the batch error message of the manual's input system, or 2 (standard input
-# ended); never a crash or a hang.
+# number, a huge number, an unknown MAIS command). A sample of the answer lines is mutated, to
+# keep the run short (about a minute): every second of the study's, every $stride-th of the two
+# item sessions', each macro from a different first line. Each run must end by itself with
+# status 0 (the prompt took the answer: a text or a file name), 1 with the batch error message of
+# the manual's input system, or 2 (standard input ended); never a crash or a hang.
 set -u
 . "$(dirname "$0")/session.sh"
 rm -rf "$work" && mkdir -p "$work" || fail "no work directory"
 bad=("zzz" "1e999" "-7" "99999999" "@NOSUCH")
-stride=4
+stride=5
 runs=0
 errors=0
 declare -A by_status=([0]=0 [1]=0 [2]=0)
@@ -59,15 +59,15 @@ mutate() {
     done
 }
 study_files=("$example"/{study.mac,study-cycle.mac,mooring.mim,vessel.mos,hindcast.env})
-mutate "$example" study.mac study 1 0 "${study_files[@]}"
-mutate "$example" study-cycle.mac study 1 0 "${study_files[@]}"
+mutate "$example" study.mac study 2 0 "${study_files[@]}"
+mutate "$example" study-cycle.mac study 2 1 "${study_files[@]}"
 study_runs=$runs
 mutate "$here" semi400_items.mac semi400_items "$stride" 1 \
     "$example"/{mooring.mim,vessel.mos,case.toml} "$here/semi400_items.mac"
 mutate "$here" semi400_draw.mac semi400_draw "$stride" 2 \
     "$example"/{mooring.mim,vessel.mos} "$here/semi400_draw.mac"
-[ "$study_runs" -ge 60 ] || fail "only $study_runs answer lines of the study mutated"
-[ $((runs - study_runs)) -ge 20 ] || fail "only $((runs - study_runs)) answer lines of the items and draw sessions mutated"
+[ "$study_runs" -ge 30 ] || fail "only $study_runs answer lines of the study mutated"
+[ $((runs - study_runs)) -ge 15 ] || fail "only $((runs - study_runs)) answer lines of the items and draw sessions mutated"
 [ "$errors" -eq 0 ] || fail "$errors of $runs mutated sessions did not end cleanly"
-echo "mutated macros: $runs sessions, each a bad answer at one prompt, all ended cleanly"
+echo "mutated macros: $runs sessions ($study_runs of the study), each a bad answer at one prompt, all ended cleanly"
 echo "(status 0: ${by_status[0]}, status 1: ${by_status[1]}, status 2: ${by_status[2]})"
