@@ -19,6 +19,7 @@
 #include "hawser/core/error.hpp"
 #include "hawser/core/solve_status.hpp"
 #include "hawser/core/units.hpp"
+#include "hawser/mais/menu_helpers.hpp"
 #include "hawser/mais/menu_program.hpp"
 #include "hawser/mais/prompts.hpp"
 #include "hawser/report/assess_report.hpp"
@@ -34,8 +35,6 @@ namespace hawser::mais {
 
 namespace {
 
-constexpr double items_max_coordinate = 1.0e4;  ///< m: the largest vessel coordinate asked
-constexpr double items_max_direction = 360.0;   ///< deg
 constexpr double items_max_offset = 1.0e4;      ///< m: the longest restoring offset
 constexpr double items_default_offset = 50.0;   ///< m (dialogue.md 5.9 item 1)
 constexpr double items_max_rotation = 180.0;    ///< deg: the largest restoring rotation
@@ -54,67 +53,53 @@ constexpr double items_max_force = 1.0e6;          ///< kN or kNm: the largest f
 constexpr double items_least_segment_length = 0.1; ///< m
 constexpr double items_max_segment_length = 1.0e5; ///< m
 
-Menu items_menu(std::string title,
-                std::string label,
-                MenuStyle style,
-                std::vector<MenuItem> items,
-                bool one_shot = false) {
-    Menu menu;
-    menu.title = std::move(title);
-    menu.label = std::move(label);
-    menu.style = style;
-    menu.items = std::move(items);
-    menu.one_shot = one_shot;
-    return menu;
-}
-
 /// VESSEL MOTION (dialogue.md 5.7): one-shot, no default.
 Menu vessel_motion_menu() {
-    return items_menu("CALCULATION OF VESSEL MOTION",
-                      "VESSEL MOTION - STATISTICS",
-                      MenuStyle::main,
-                      {{1, "WF MOTION"},
-                       {2, "LF MOTION"},
-                       {3, "WF + LF MOTION"},
-                       {4, "CALCULATION OPTION, LF motions"}},
-                      true);
+    return make_menu("CALCULATION OF VESSEL MOTION",
+                     "VESSEL MOTION - STATISTICS",
+                     MenuStyle::main,
+                     {{1, "WF MOTION"},
+                      {2, "LF MOTION"},
+                      {3, "WF + LF MOTION"},
+                      {4, "CALCULATION OPTION, LF motions"}},
+                     true);
 }
 
 /// SET STATISTICAL PARAMETERS (dialogue.md 5.5).
 Menu statistics_main_menu() {
-    return items_menu("SET STATISTICAL PARAMETERS",
-                      "SET STATISTICAL PARAMETERS",
-                      MenuStyle::plain,
-                      {{0, "Return"},
-                       {1, "DURATION;  Short term statistics"},
-                       {2, "LF MOTION; Rayleigh/Non-Rayleigh extremes"},
-                       {3, "WF TENSION; Rayleigh/Non-Rayleigh extremes"},
-                       {4, "EXPECTED MAXIMA should be calculated"},
-                       {5, "MOST PROBABLE MAXIMA should be calculated"},
-                       {6, "QUANTILE used to calculate maxima"},
-                       {7, "Value of QUANTILE"}});
+    return make_menu("SET STATISTICAL PARAMETERS",
+                     "SET STATISTICAL PARAMETERS",
+                     MenuStyle::plain,
+                     {{0, "Return"},
+                      {1, "DURATION;  Short term statistics"},
+                      {2, "LF MOTION; Rayleigh/Non-Rayleigh extremes"},
+                      {3, "WF TENSION; Rayleigh/Non-Rayleigh extremes"},
+                      {4, "EXPECTED MAXIMA should be calculated"},
+                      {5, "MOST PROBABLE MAXIMA should be calculated"},
+                      {6, "QUANTILE used to calculate maxima"},
+                      {7, "Value of QUANTILE"}});
 }
 
 /// LINE DATA of MODIFY SYSTEM (dialogue.md 5.4 item 2).
 Menu line_data_main_menu() {
-    return items_menu("LINE DATA",
-                      "SYSTEM.MODIFY.LINE DATA",
-                      MenuStyle::main,
-                      {{0, "Return"},
-                       {1, "MODIFY OR ADD LINE"},
-                       {2, "Delete data for line(s)"},
-                       {3, "LIST LINE DATA"}});
+    return make_menu("LINE DATA",
+                     "SYSTEM.MODIFY.LINE DATA",
+                     MenuStyle::main,
+                     {{0, "Return"},
+                      {1, "MODIFY OR ADD LINE"},
+                      {2, "Delete data for line(s)"},
+                      {3, "LIST LINE DATA"}});
 }
 
 /// The TRANSIENT menu (dialogue.md 5.9 item 10).
 Menu transient_main_menu() {
-    return items_menu("TRANSIENT",
-                      "TRANSIENT",
-                      MenuStyle::plain,
-                      {{0, "Return"},
-                       {1, "DATA MODIFICATION"},
-                       {2, "TRANSIENT MOTION OF SELECTED POINT"},
-                       {3, "TENSION DURING TRANSIENT"}});
+    return make_menu("TRANSIENT",
+                     "TRANSIENT",
+                     MenuStyle::plain,
+                     {{0, "Return"},
+                      {1, "DATA MODIFICATION"},
+                      {2, "TRANSIENT MOTION OF SELECTED POINT"},
+                      {3, "TENSION DURING TRANSIENT"}});
 }
 
 /// The offsets 0, max/n, ..., max of a restoring curve.
@@ -123,6 +108,16 @@ std::vector<double> items_steps(double largest, int steps) {
     for (int i = 0; i <= steps; ++i)
         values.push_back(largest * i / steps);
     return values;
+}
+
+/// Whether `lines` (a mooring's lines) has one numbered `number`; else the message "*** No line
+/// <number> ***" is shown.
+template <class Lines> bool items_line_given(InputSystem& input, const Lines& lines, int number) {
+    if (std::any_of(
+            lines.begin(), lines.end(), [number](const auto& l) { return l.number == number; }))
+        return true;
+    input.application_error(fmt::format("*** No line {} ***", number));
+    return false;
 }
 
 bool items_print_or_draw(InputSystem& input) {
@@ -138,12 +133,15 @@ analysis::SystemVariant MenuProgram::system_variant() const {
     return v;
 }
 
-const analysis::Case* MenuProgram::case_with_vessel() {
+const analysis::Case* MenuProgram::mooring_case() {
     const analysis::Case* c = current_case();
-    if (c == nullptr) {
-        if (!base_case_) input_.application_error(program_messages::no_mooring);
-        return nullptr;
-    }
+    if (c == nullptr && !base_case_) input_.application_error(program_messages::no_mooring);
+    return c;
+}
+
+const analysis::Case* MenuProgram::case_with_vessel() {
+    const analysis::Case* c = mooring_case();
+    if (c == nullptr) return nullptr;
     if (c->vessel() == nullptr) {
         input_.application_error(program_messages::no_vessel);
         return nullptr;
@@ -161,18 +159,12 @@ void MenuProgram::ask_response_point(response::MotionOptions& options) {
     options.direction.reset();
     options.fairleads = kind == 3;
     if (kind == 1 || kind == 2) {
-        Vec3 point = Vec3::Zero();
-        point[0] = ask_real(
-            input_, "Point in vessel x (m)", 0.0, -items_max_coordinate, items_max_coordinate);
-        point[1] = ask_real(
-            input_, "Point in vessel y (m)", 0.0, -items_max_coordinate, items_max_coordinate);
-        point[2] = ask_real(
-            input_, "Point in vessel z (m)", 0.0, -items_max_coordinate, items_max_coordinate);
-        options.point = point;
+        const auto point = ask_vessel_point(input_, "Point in vessel");
+        options.point = Vec3(point[0], point[1], point[2]);
     }
     if (kind == 2)
         options.direction = units::from_degrees(ask_real(
-            input_, "Direction in vessel (deg)", 0.0, -items_max_direction, items_max_direction));
+            input_, "Direction in vessel (deg)", 0.0, -menu_max_direction, menu_max_direction));
 }
 
 void MenuProgram::vessel_motion_item() {
@@ -202,12 +194,8 @@ void MenuProgram::vessel_motion_item() {
     // One response point for WF + LF: one analysis (decisions D-157).
     ask_response_point(options);
     analysis::MotionAnalysis r;
-    try {
-        r = analysis::motion(*c, {system_variant(), options});
-    } catch (const InputError& e) {
-        input_.application_error(e.describe());
+    if (!run_analysis(input_, [&] { r = analysis::motion(*c, {system_variant(), options}); }))
         return;
-    }
     if (!r.equilibrium.ok()) {
         input_.application_error(program_messages::equilibrium_not_found);
         return;
@@ -265,22 +253,12 @@ void MenuProgram::specific_force_item() {
     const analysis::Case* c = case_with_vessel();
     if (c == nullptr) return;
     auto options = c->file().motion_options;
-    Vec3 point = Vec3::Zero();
-    point[0] =
-        ask_real(input_, "Point in vessel x (m)", 0.0, -items_max_coordinate, items_max_coordinate);
-    point[1] =
-        ask_real(input_, "Point in vessel y (m)", 0.0, -items_max_coordinate, items_max_coordinate);
-    point[2] =
-        ask_real(input_, "Point in vessel z (m)", 0.0, -items_max_coordinate, items_max_coordinate);
-    options.point = point;
+    const auto point = ask_vessel_point(input_, "Point in vessel");
+    options.point = Vec3(point[0], point[1], point[2]);
     options.direction.reset();
     analysis::MotionAnalysis r;
-    try {
-        r = analysis::motion(*c, {system_variant(), options});
-    } catch (const InputError& e) {
-        input_.application_error(e.describe());
+    if (!run_analysis(input_, [&] { r = analysis::motion(*c, {system_variant(), options}); }))
         return;
-    }
     if (!r.equilibrium.ok()) {
         input_.application_error(program_messages::equilibrium_not_found);
         return;
@@ -300,32 +278,24 @@ void MenuProgram::maximum_force_item() {
     const double step =
         ask_real(input_, "Direction step (deg)", items_default_heading_step, 1.0, 180.0);
     analysis::WorstEnvironmentRequest request;
-    for (double h = 0.0; h < items_max_direction - 1e-9; h += step)
+    for (double h = 0.0; h < menu_max_direction - 1e-9; h += step)
         request.headings.push_back(units::from_degrees(h));
     analysis::WorstEnvironmentAnalysis r;
-    try {
-        r = analysis::worst_environment(*c, request);
-    } catch (const InputError& e) {
-        input_.application_error(e.describe());
-        return;
-    }
+    if (!run_analysis(input_, [&] { r = analysis::worst_environment(*c, request); })) return;
     result_to_file(report::worst_environment_report(r));
     if (!r.ok()) input_.application_error("*** " + r.message + " ***");
 }
 
 void MenuProgram::restoring_item() {
-    const analysis::Case* c = current_case();
-    if (c == nullptr) {
-        if (!base_case_) input_.application_error(program_messages::no_mooring);
-        return;
-    }
+    const analysis::Case* c = mooring_case();
+    if (c == nullptr) return;
     const bool force =
         ask_choice(input_, {"Restoring force or moment (F or M)", {"F", "M"}, 0}) == 0;
     analysis::RestoringRequest request;
     request.system = system_variant();
     if (force) {
         request.direction = units::from_degrees(ask_real(
-            input_, "Direction of offset (deg)", 0.0, -items_max_direction, items_max_direction));
+            input_, "Direction of offset (deg)", 0.0, -menu_max_direction, menu_max_direction));
         const double largest =
             ask_real(input_, "Maximum offset (m)", items_default_offset, 0.0, items_max_offset);
         const int steps =
@@ -342,12 +312,7 @@ void MenuProgram::restoring_item() {
     }
     const bool print = items_print_or_draw(input_);
     analysis::RestoringAnalysis r;
-    try {
-        r = analysis::restoring(*c, request);
-    } catch (const std::exception& e) {
-        input_.application_error(std::string("*** ") + e.what() + " ***");
-        return;
-    }
+    if (!run_analysis(input_, [&] { r = analysis::restoring(*c, request); })) return;
     const std::string failures =
         force ? report::restoring_failures(r.points) : report::yaw_restoring_failures(r.points);
     if (!print) {
@@ -361,18 +326,12 @@ void MenuProgram::restoring_item() {
 }
 
 void MenuProgram::move_item() {
-    const analysis::Case* c = current_case();
-    if (c == nullptr) {
-        if (!base_case_) input_.application_error(program_messages::no_mooring);
-        return;
-    }
+    const analysis::Case* c = mooring_case();
+    if (c == nullptr) return;
     Vec6 pose = Vec6::Zero();
-    try {
-        pose = analysis::initial_mooring_force(*c, system_variant()).pose;
-    } catch (const std::exception& e) {
-        input_.application_error(std::string("*** ") + e.what() + " ***");
+    if (!run_analysis(input_,
+                      [&] { pose = analysis::initial_mooring_force(*c, system_variant()).pose; }))
         return;
-    }
     // A winch move is 3-DOF only (dialogue.md 5.9 item 4): the question is asked in 3-DOF.
     const bool winches =
         c->dof().six()
@@ -385,21 +344,16 @@ void MenuProgram::move_item() {
     request.how = winches ? analysis::MoveHow::winches_running : analysis::MoveHow::winches_locked;
     request.target = pose;
     request.target[0] = ask_real(
-        input_, "New position X1, north (m)", pose[0], -items_max_coordinate, items_max_coordinate);
+        input_, "New position X1, north (m)", pose[0], -menu_max_coordinate, menu_max_coordinate);
     request.target[1] = ask_real(
-        input_, "New position X2, east (m)", pose[1], -items_max_coordinate, items_max_coordinate);
+        input_, "New position X2, east (m)", pose[1], -menu_max_coordinate, menu_max_coordinate);
     request.target[5] = units::from_degrees(ask_real(input_,
                                                      "New heading (deg)",
                                                      units::to_degrees(pose[5]),
-                                                     -items_max_direction,
-                                                     items_max_direction));
+                                                     -menu_max_direction,
+                                                     menu_max_direction));
     analysis::MoveAnalysis r;
-    try {
-        r = analysis::move(*c, request);
-    } catch (const std::exception& e) {
-        input_.application_error(std::string("*** ") + e.what() + " ***");
-        return;
-    }
+    if (!run_analysis(input_, [&] { r = analysis::move(*c, request); })) return;
     if (r.move.status == SolveStatus::invalid_input) {
         input_.application_error("*** " + r.move.message + " ***");
         return;
@@ -410,19 +364,14 @@ void MenuProgram::move_item() {
 }
 
 void MenuProgram::mooring_force_item() {
-    const analysis::Case* c = current_case();
-    if (c == nullptr) {
-        if (!base_case_) input_.application_error(program_messages::no_mooring);
-        return;
-    }
+    const analysis::Case* c = mooring_case();
+    if (c == nullptr) return;
     std::unique_ptr<mooring::MooringForce> force;
-    try {
-        force = std::make_unique<mooring::MooringForce>(
-            analysis::initial_mooring_force(*c, system_variant()));
-    } catch (const std::exception& e) {
-        input_.application_error(std::string("*** ") + e.what() + " ***");
+    if (!run_analysis(input_, [&] {
+            force = std::make_unique<mooring::MooringForce>(
+                analysis::initial_mooring_force(*c, system_variant()));
+        }))
         return;
-    }
     result_to_file(report::mooring_force_table(*force, c->dof()));
 }
 
@@ -443,19 +392,15 @@ void MenuProgram::transient_item() {
     for (;;) {
         const int n = ask_integer(input_, "Line that breaks at t = 0 (0 = end)", 0, 0, largest);
         if (n == 0) break;
-        o.broken_lines.push_back(n);
+        // Each number checked as it is given, not by the analysis after the prompts.
+        if (items_line_given(input_, c->mooring().lines, n)) o.broken_lines.push_back(n);
     }
     if (o.broken_lines.empty()) {
         input_.application_error("*** No line breaks: no transient ***");
         return;
     }
     analysis::TransientAnalysis r;
-    try {
-        r = analysis::transient(*c, request);
-    } catch (const InputError& e) {
-        input_.application_error(e.describe());
-        return;
-    }
+    if (!run_analysis(input_, [&] { r = analysis::transient(*c, request); })) return;
     if (!r.intact.ok()) {
         input_.application_error(program_messages::equilibrium_not_found);
         return;
@@ -490,11 +435,8 @@ void MenuProgram::transient_item() {
 }
 
 void MenuProgram::characteristics_item() {
-    const analysis::Case* c = current_case();
-    if (c == nullptr) {
-        if (!base_case_) input_.application_error(program_messages::no_mooring);
-        return;
-    }
+    const analysis::Case* c = mooring_case();
+    if (c == nullptr) return;
     int largest = 1;
     for (const auto& l : c->mooring().lines)
         largest = std::max(largest, l.characteristic);
@@ -509,12 +451,7 @@ void MenuProgram::characteristics_item() {
         return;
     }
     analysis::CharacteristicAnalysis r;
-    try {
-        r = analysis::characteristics(*c, line->number);
-    } catch (const std::exception& e) {
-        input_.application_error(std::string("*** ") + e.what() + " ***");
-        return;
-    }
+    if (!run_analysis(input_, [&] { r = analysis::characteristics(*c, line->number); })) return;
     if (!r.ok()) {
         input_.application_error("*** " + r.message + " ***");
         return;
@@ -604,12 +541,7 @@ void MenuProgram::fixed_force_item() {
     }
     m[2] =
         ask_real(input_, "Fixed moment, local X3 (kNm)", m[2], -items_max_force, items_max_force);
-    p[0] = ask_real(
-        input_, "Point of attack x (m)", p[0], -items_max_coordinate, items_max_coordinate);
-    p[1] = ask_real(
-        input_, "Point of attack y (m)", p[1], -items_max_coordinate, items_max_coordinate);
-    p[2] = ask_real(
-        input_, "Point of attack z (m)", p[2], -items_max_coordinate, items_max_coordinate);
+    p = ask_vessel_point(input_, "Point of attack", p);
     rebuild_case();
 }
 
@@ -665,15 +597,15 @@ void MenuProgram::reset_position_item() {
     state_.vessel_position[0] = ask_real(input_,
                                          "Vessel position X1, north (m)",
                                          position[0],
-                                         -items_max_coordinate,
-                                         items_max_coordinate);
+                                         -menu_max_coordinate,
+                                         menu_max_coordinate);
     state_.vessel_position[1] = ask_real(input_,
                                          "Vessel position X2, east (m)",
                                          position[1],
-                                         -items_max_coordinate,
-                                         items_max_coordinate);
+                                         -menu_max_coordinate,
+                                         menu_max_coordinate);
     state_.vessel_position[2] = ask_real(
-        input_, "Vessel heading (deg)", position[2], -items_max_direction, items_max_direction);
+        input_, "Vessel heading (deg)", position[2], -menu_max_direction, menu_max_direction);
     if (state_.vessel_position == position) {
         state_ = previous;
         return;
@@ -688,12 +620,7 @@ void MenuProgram::reset_position_item() {
 
 void MenuProgram::reference_point_item() {
     auto& p = state_.reference_point;
-    p[0] = ask_real(
-        input_, "Reference point x (m)", p[0], -items_max_coordinate, items_max_coordinate);
-    p[1] = ask_real(
-        input_, "Reference point y (m)", p[1], -items_max_coordinate, items_max_coordinate);
-    p[2] = ask_real(
-        input_, "Reference point z (m)", p[2], -items_max_coordinate, items_max_coordinate);
+    p = ask_vessel_point(input_, "Reference point", p);
 }
 
 void MenuProgram::ata_item() {
@@ -717,12 +644,7 @@ void MenuProgram::line_data_menu() {
             for (;;) {
                 const int n = ask_integer(input_, "Line number to delete (0 = end)", 0, 0, largest);
                 if (n == 0) break;
-                const auto& lines = base_case_->mooring().lines;
-                if (std::none_of(
-                        lines.begin(), lines.end(), [n](const auto& l) { return l.number == n; })) {
-                    input_.application_error(fmt::format("*** No line {} ***", n));
-                    continue;
-                }
+                if (!items_line_given(input_, base_case_->mooring().lines, n)) continue;
                 auto& removed = state_.removed_lines;
                 if (std::find(removed.begin(), removed.end(), n) == removed.end())
                     removed.push_back(n);
@@ -731,17 +653,12 @@ void MenuProgram::line_data_menu() {
             break;
         }
         case 3: {
-            const analysis::Case* c = current_case();
-            if (c == nullptr) {
-                if (!base_case_) input_.application_error(program_messages::no_mooring);
-                break;
-            }
-            try {
+            const analysis::Case* c = mooring_case();
+            if (c == nullptr) break;
+            (void)run_analysis(input_, [&] {
                 result_to_file(report::line_tensions_table(
                     analysis::initial_mooring_force(*c, system_variant()), "LINE DATA"));
-            } catch (const std::exception& e) {
-                input_.application_error(std::string("*** ") + e.what() + " ***");
-            }
+            });
             break;
         }
         default:

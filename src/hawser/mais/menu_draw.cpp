@@ -18,6 +18,7 @@
 #include "hawser/analysis/statics.hpp"
 #include "hawser/core/error.hpp"
 #include "hawser/core/units.hpp"
+#include "hawser/mais/menu_helpers.hpp"
 #include "hawser/mais/menu_program.hpp"
 #include "hawser/mais/prompts.hpp"
 #include "hawser/report/json.hpp"
@@ -29,23 +30,14 @@ namespace hawser::mais {
 
 namespace {
 
-constexpr double draw_max_direction = 360.0;  ///< deg: the projection plane's direction
-constexpr double draw_max_coordinate = 1.0e4; ///< m: the largest vessel coordinate asked
 /// The plot numbers' digits in the file names (dialogue.md 7: PLOT<nn>).
 constexpr int draw_number_width = 2;
 
-Menu draw_menu(std::string title, std::vector<MenuItem> items) {
-    Menu menu;
-    menu.label = title;
-    menu.title = std::move(title);
-    menu.style = MenuStyle::plain;
-    menu.items = std::move(items);
-    return menu;
-}
-
 /// TRANSIENT. MOTION PRESENTATION (dialogue.md 5.9 item 10).
 Menu draw_motion_presentation_menu() {
-    return draw_menu("TRANSIENT. MOTION PRESENTATION",
+    return make_menu("TRANSIENT. MOTION PRESENTATION",
+                     "TRANSIENT. MOTION PRESENTATION",
+                     MenuStyle::plain,
                      {{0, "Return"},
                       {1, "PRINT RESULTS"},
                       {2, "PRINT TRANSIENT"},
@@ -55,19 +47,13 @@ Menu draw_motion_presentation_menu() {
 
 /// TRANSIENT. TENSION PRESENTATION (dialogue.md 5.9 item 10).
 Menu draw_tension_presentation_menu() {
-    return draw_menu("TRANSIENT. TENSION PRESENTATION",
+    return make_menu("TRANSIENT. TENSION PRESENTATION",
+                     "TRANSIENT. TENSION PRESENTATION",
+                     MenuStyle::plain,
                      {{0, "Return"},
                       {1, "PRINT TENSION DURING TRANSIENT"},
                       {2, "DRAW LINE TENSION"},
                       {3, "MAXIMUM TENSION"}});
-}
-
-/// `figure` with panel `index` alone (the transient's track, tensions or offsets).
-report::PlotFigure draw_one_panel(const report::PlotFigure& figure, std::size_t index) {
-    report::PlotFigure one;
-    one.title = figure.title;
-    if (index < figure.panels.size()) one.panels.push_back(figure.panels[index]);
-    return one;
 }
 
 /// The highest plot number of files `<stem name>-plot-<n>-...` in `folder` (0 = none).
@@ -142,52 +128,36 @@ void MenuProgram::draw(report::PlotFigure figure, const std::string& what) {
 }
 
 void MenuProgram::projection_item(bool horizontal) {
-    const analysis::Case* c = current_case();
-    if (c == nullptr) {
-        if (!base_case_) input_.application_error(program_messages::no_mooring);
-        return;
-    }
+    const analysis::Case* c = mooring_case();
+    if (c == nullptr) return;
     report::LayoutOptions options;
     if (!horizontal)
         options.vertical_direction =
             units::from_degrees(ask_real(input_,
                                          "Direction of projection plane (deg)",
                                          0.0,
-                                         -draw_max_direction,
-                                         draw_max_direction));
+                                         -menu_max_direction,
+                                         menu_max_direction));
     const auto& curves = c->mooring().curves;
     options.include_curves = !curves.empty() && ask_yes_no(input_, "Include curves ?", false);
-    try {
+    (void)run_analysis(input_, [&] {
         const analysis::SystemRef system(*c, system_variant());
         if (horizontal)
             draw(report::horizontal_projection_figure(*system, curves, options), "plan");
         else
             draw(report::vertical_projection_figure(*system, curves, options), "elevation");
-    } catch (const InputError& e) {
-        input_.application_error(e.describe());
-    } catch (const std::exception& e) {
-        input_.application_error(std::string("*** ") + e.what() + " ***");
-    }
+    });
 }
 
 void MenuProgram::transient_point_menu(const analysis::Case& c,
                                        analysis::TransientRequest request) {
+    const auto given = ask_vessel_point(input_, "Point in vessel");
     auto& point = request.transient.point;
-    point[0] =
-        ask_real(input_, "Point in vessel x (m)", 0.0, -draw_max_coordinate, draw_max_coordinate);
-    point[1] =
-        ask_real(input_, "Point in vessel y (m)", 0.0, -draw_max_coordinate, draw_max_coordinate);
-    point[2] =
-        ask_real(input_, "Point in vessel z (m)", 0.0, -draw_max_coordinate, draw_max_coordinate);
+    point = Vec3(given[0], given[1], given[2]);
     // The point's track: the transient again with that point followed (the motion is the same).
     request.tension_with_motion = false;
     analysis::TransientAnalysis r;
-    try {
-        r = analysis::transient(c, request);
-    } catch (const InputError& e) {
-        input_.application_error(e.describe());
-        return;
-    }
+    if (!run_analysis(input_, [&] { r = analysis::transient(c, request); })) return;
     if (!r.intact.ok()) {
         input_.application_error(program_messages::equilibrium_not_found);
         return;
@@ -201,10 +171,10 @@ void MenuProgram::transient_point_menu(const analysis::Case& c,
             result_to_file(report::point_motion_block(point, r.transient.point_motion));
             break;
         case 3:
-            draw(draw_one_panel(report::transient_figure(r.transient), 0), "transient-track");
+            draw(report::transient_track_figure(r.transient), "transient-track");
             break;
         case 4:
-            draw(draw_one_panel(report::transient_figure(r.transient), 2), "transient-motion");
+            draw(report::transient_offsets_figure(r.transient), "transient-motion");
             break;
         default:
             not_available();
@@ -244,31 +214,17 @@ void MenuProgram::transient_tension_menu(const mooring::TransientResult& transie
         input_.application_error("*** No line tensions in the transient ***");
         return;
     }
-    const auto& tension = transient.tensions[row];
-    const auto top = std::max_element(tension.begin(), tension.end());
-    const auto step = static_cast<std::size_t>(top - tension.begin());
-    if (top != tension.end() && step < transient.time.size())
-        input_.print_line(fmt::format("Maximum tension in line {:.2f} kN at time {:.1f} s",
-                                      *top / units::kN,
-                                      transient.time[step]));
+    const std::string maximum = report::transient_line_maximum(transient, row);
+    if (!maximum.empty()) input_.print_line(maximum);
     const Menu menu = draw_tension_presentation_menu();
     for (;;) {
         switch (ask_menu(input_, menu)) {
         case 0:
             return;
-        case 2: {
-            auto figure = draw_one_panel(report::transient_figure(transient), 1);
-            const std::string name = fmt::format("line {}", line);
-            if (!figure.panels.empty()) {
-                auto& series = figure.panels.front().series;
-                series.erase(std::remove_if(series.begin(),
-                                            series.end(),
-                                            [&name](const auto& s) { return s.name != name; }),
-                             series.end());
-            }
-            draw(std::move(figure), fmt::format("transient-tension-{}", line));
+        case 2:
+            draw(report::transient_tension_figure(transient, line),
+                 fmt::format("transient-tension-{}", line));
             break;
-        }
         default:
             not_available();
             break;

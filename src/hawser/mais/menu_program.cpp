@@ -17,6 +17,7 @@
 #include "hawser/core/units.hpp"
 #include "hawser/io/environment_line.hpp"
 #include "hawser/io/response_file.hpp"
+#include "hawser/mais/menu_helpers.hpp"
 #include "hawser/mais/prompts.hpp"
 #include "hawser/report/environment_report.hpp"
 #include "hawser/report/equilibrium_report.hpp"
@@ -34,20 +35,6 @@ constexpr std::size_t menu_identification_width = 72; ///< characters of an iden
 constexpr double menu_max_vessel_length = 1000.0;     ///< m: the longest vessel asked for
 constexpr double menu_max_line_tension = 1.0e6;       ///< kN: the largest fairlead tension asked
 constexpr double menu_max_distance = 1.0e5;           ///< m: the longest horizontal distance asked
-
-Menu make_menu(std::string title,
-               std::string label,
-               MenuStyle style,
-               std::vector<MenuItem> items,
-               bool one_shot = false) {
-    Menu menu;
-    menu.title = std::move(title);
-    menu.label = std::move(label);
-    menu.style = style;
-    menu.items = std::move(items);
-    menu.one_shot = one_shot;
-    return menu;
-}
 
 Menu system_main_menu() {
     return make_menu("SYSTEM",
@@ -257,6 +244,33 @@ std::string menu_toml_number(double value) {
 }
 
 } // namespace
+
+std::array<double, 3>
+ask_vessel_point(InputSystem& input, std::string_view lead, const std::array<double, 3>& defaults) {
+    constexpr std::array<std::string_view, 3> axes{"x", "y", "z"};
+    std::array<double, 3> point{};
+    for (std::size_t i = 0; i < axes.size(); ++i)
+        point[i] = ask_real(input,
+                            fmt::format("{} {} (m)", lead, axes[i]),
+                            defaults[i],
+                            -menu_max_coordinate,
+                            menu_max_coordinate);
+    return point;
+}
+
+Menu make_menu(std::string title,
+               std::string label,
+               MenuStyle style,
+               std::vector<MenuItem> items,
+               bool one_shot) {
+    Menu menu;
+    menu.title = std::move(title);
+    menu.label = std::move(label);
+    menu.style = style;
+    menu.items = std::move(items);
+    menu.one_shot = one_shot;
+    return menu;
+}
 
 MenuProgram::MenuProgram(InputSystem& input, std::filesystem::path directory)
     : input_(input), directory_(std::move(directory)) {}
@@ -483,12 +497,7 @@ bool MenuProgram::initialise_mooring() {
         return false;
     }
     analysis::LineDataAnalysis r;
-    try {
-        r = analysis::line_data(*c);
-    } catch (const InputError& e) {
-        input_.application_error(e.describe());
-        return false;
-    }
+    if (!run_analysis(input_, [&] { r = analysis::line_data(*c); })) return false;
     std::vector<report::SolvedLine> solved;
     std::string failures;
     for (const auto& a : r.lines) {
@@ -629,7 +638,7 @@ bool MenuProgram::rebuild_case() {
                             menu_toml_number(state_.fixed_point[0]),
                             menu_toml_number(state_.fixed_point[1]),
                             menu_toml_number(state_.fixed_point[2]));
-    try {
+    const auto build = [&] {
         // Without a vessel the mooring file alone makes the case (Case::load), for the statics
         // of the lines.
         const bool options_set =
@@ -655,37 +664,27 @@ bool MenuProgram::rebuild_case() {
             made = made.with_mooring(std::move(modified));
         }
         base_case_ = std::make_unique<analysis::Case>(std::move(made));
-    } catch (const InputError& e) {
-        input_.application_error(e.describe());
-        return false;
-    } catch (const std::exception& e) {
-        input_.application_error(std::string("*** ") + e.what() + " ***");
-        return false;
-    }
-    return true;
+    };
+    return run_analysis(input_, build);
 }
 
 const analysis::Case* MenuProgram::current_case() {
     if (!base_case_) return nullptr;
     if (!current_case_) {
         if (record_environment_ && record_) {
-            try {
-                current_case_ = std::make_unique<analysis::Case>(
-                    base_case_->with_sea_state(record_->sea_state));
-            } catch (const InputError& e) {
-                input_.application_error(e.describe());
+            if (!run_analysis(input_, [&] {
+                    current_case_ = std::make_unique<analysis::Case>(
+                        base_case_->with_sea_state(record_->sea_state));
+                }))
                 return nullptr;
-            }
         } else if (state_.environment.empty()) {
             current_case_ = std::make_unique<analysis::Case>(*base_case_);
         } else {
-            try {
-                current_case_ = std::make_unique<analysis::Case>(
-                    base_case_->with_environment(state_.environment));
-            } catch (const InputError& e) {
-                input_.application_error(e.describe());
+            if (!run_analysis(input_, [&] {
+                    current_case_ = std::make_unique<analysis::Case>(
+                        base_case_->with_environment(state_.environment));
+                }))
                 return nullptr;
-            }
         }
     }
     return current_case_.get();
@@ -782,7 +781,6 @@ namespace {
 constexpr double menu_max_hs = 30.0;             ///< m (dialogue.md 5.3)
 constexpr double menu_min_period = 0.5;          ///< s
 constexpr double menu_max_period = 40.0;         ///< s
-constexpr double menu_max_direction = 360.0;     ///< deg
 constexpr int menu_max_spreading = 30;           ///< cos^n exponent
 constexpr double menu_max_wind_speed = 100.0;    ///< m/s
 constexpr double menu_min_height = 1.0;          ///< m
@@ -948,11 +946,7 @@ void MenuProgram::compose_environment() {
     state_.environment = line;
     current_case_.reset();
     if (base_case_) {
-        try {
-            (void)base_case_->with_environment(line);
-        } catch (const InputError& e) {
-            input_.application_error(e.describe());
-        }
+        (void)run_analysis(input_, [&] { (void)base_case_->with_environment(line); });
     }
 }
 
@@ -991,17 +985,15 @@ void MenuProgram::equilibrium_item() {
         return;
     }
     analysis::EquilibriumAnalysis r;
-    try {
-        analysis::EquilibriumRequest request;
-        request.system = system_variant();
-        const auto& p = state_.reference_point;
-        if (p[0] != 0.0 || p[1] != 0.0 || p[2] != 0.0)
-            request.reference_point = Vec3(p[0], p[1], p[2]);
-        r = analysis::equilibrium(*c, request);
-    } catch (const InputError& e) {
-        input_.application_error(e.describe());
+    if (!run_analysis(input_, [&] {
+            analysis::EquilibriumRequest request;
+            request.system = system_variant();
+            const auto& p = state_.reference_point;
+            if (p[0] != 0.0 || p[1] != 0.0 || p[2] != 0.0)
+                request.reference_point = Vec3(p[0], p[1], p[2]);
+            r = analysis::equilibrium(*c, request);
+        }))
         return;
-    }
     const auto& e = r.equilibrium;
     std::string position = report::equilibrium_position_block(e, r.dof);
     if (r.reference_point)
@@ -1050,13 +1042,11 @@ void MenuProgram::external_forces_item() {
         input_.application_error(program_messages::no_vessel);
         return;
     }
-    try {
+    (void)run_analysis(input_, [&] {
         const auto r = analysis::forces(*c);
         auto table = report::external_forces(r.environment, r.pose, r.dof, r.thrust);
         result_to_file(report::external_forces_table(table, "STATIC EXTERNAL FORCES"));
-    } catch (const InputError& e) {
-        input_.application_error(e.describe());
-    }
+    });
 }
 
 void MenuProgram::tension_item(bool maximum) {
@@ -1095,12 +1085,7 @@ void MenuProgram::tension_item(bool maximum) {
     request.tension = options;
     request.system = system_variant();
     analysis::TensionAnalysis r;
-    try {
-        r = analysis::tension(*c, request);
-    } catch (const InputError& e) {
-        input_.application_error(e.describe());
-        return;
-    }
+    if (!run_analysis(input_, [&] { r = analysis::tension(*c, request); })) return;
     if (!r.equilibrium.ok()) {
         input_.application_error(program_messages::equilibrium_not_found);
         return;
@@ -1160,12 +1145,7 @@ void MenuProgram::line_data_item() {
         request.distance =
             ask_real(input_, "Horizontal distance to anchor (m)", 0.0, 0.0, menu_max_distance);
     analysis::LineDataAnalysis r;
-    try {
-        r = analysis::line_data(*c, request);
-    } catch (const InputError& e) {
-        input_.application_error(e.describe());
-        return;
-    }
+    if (!run_analysis(input_, [&] { r = analysis::line_data(*c, request); })) return;
     std::vector<report::SolvedLine> solved;
     for (const auto& a : r.lines) {
         if (!a.ok()) {
@@ -1180,32 +1160,14 @@ void MenuProgram::line_data_item() {
     // The profile of the line as solved here, at the tension or distance given (D-184).
     request.profile = true;
     analysis::LineDataAnalysis p;
-    try {
-        p = analysis::line_data(*c, request);
-    } catch (const std::exception& e) {
-        input_.application_error(std::string("*** ") + e.what() + " ***");
-        return;
-    }
+    if (!run_analysis(input_, [&] { p = analysis::line_data(*c, request); })) return;
     if (p.lines.empty() || !p.lines.front().ok() || p.lines.front().profile.empty()) {
         input_.application_error("*** No line profile ***");
         return;
     }
     const auto& answer = p.lines.front();
-    report::PlotFigure figure;
-    figure.title = fmt::format("Profile of line {}", answer.number);
-    report::PlotPanel panel;
-    panel.title = "The line in its vertical plane, anchor at 0";
-    panel.x = {"Horizontal distance from the anchor", "m"};
-    panel.y = {"Height above still water", "m"};
-    report::PlotSeries series;
-    series.name = fmt::format("line {}", answer.number);
-    for (const auto& q : answer.profile) {
-        series.x.push_back(q.x);
-        series.y.push_back(-q.depth);
-    }
-    panel.series.push_back(std::move(series));
-    figure.panels.push_back(std::move(panel));
-    draw(std::move(figure), fmt::format("profile-{}", answer.number));
+    draw(report::line_profile_figure(answer.number, answer.profile),
+         fmt::format("profile-{}", answer.number));
 }
 
 // Long-term simulation (dialogue.md 6) -------------------------------------------------------
@@ -1239,12 +1201,10 @@ void MenuProgram::environment_group_changed(const std::string& group) {
         return;
     }
     // The group changes the record's sea state; the next record is applied to the result.
-    try {
+    (void)run_analysis(input_, [&] {
         record_->sea_state =
             io::read_environment_groups(group, record_->sea_state, menu_environment_location());
-    } catch (const InputError& e) {
-        input_.application_error(e.describe());
-    }
+    });
     current_case_.reset();
 }
 
@@ -1285,12 +1245,7 @@ void MenuProgram::read_environment_file() {
         environment_file_open_ = name;
     }
     std::optional<io::LtsEnvironmentRecord> next;
-    try {
-        next = environment_file_->next(current_sea_state());
-    } catch (const InputError& e) {
-        input_.application_error(e.describe());
-        return;
-    }
+    if (!run_analysis(input_, [&] { next = environment_file_->next(current_sea_state()); })) return;
     if (!next) {
         input_.application_error("*** End of environment file " + name + " ***");
         return;
@@ -1351,13 +1306,20 @@ void MenuProgram::write_response_file() {
         values.push_back(io::response_file_unit(p.value, p.item.file_unit));
         names.push_back(p.item.name);
     }
-    // RS-4: the first write to a name creates the file, later writes to it append.
+    // The identification file first: when it cannot be written the response file is left as
+    // it was (not truncated for a set that is not written).
+    std::ofstream id(resolve(state_.identification_file), std::ios::trunc);
+    if (!id) {
+        input_.application_error(
+            "*** Response file cannot be written: " + state_.identification_file + " ***");
+        return;
+    }
+    // RS-4: the first write to a name creates the file, later writes to it append; another name
+    // between them closes it (decisions D-154).
     const bool append = response_open_ == state_.response_file;
     std::ofstream response(resolve(state_.response_file), append ? std::ios::app : std::ios::trunc);
-    std::ofstream id(resolve(state_.identification_file), std::ios::trunc);
-    if (!response || !id) {
-        input_.application_error("*** Response file cannot be written: " +
-                                 (!response ? state_.response_file : state_.identification_file) +
+    if (!response) {
+        input_.application_error("*** Response file cannot be written: " + state_.response_file +
                                  " ***");
         return;
     }
