@@ -47,10 +47,15 @@ wind at 10 m, the reference of hawser's wind load):
   * the columns between the water line and the deck underside, no shielding (the usual MODU
     practice).
 
-Damping (236xx, 6-DOF form): linear damping of heave, roll and pitch only, for the 6-DOF LF
-model, which has no other damping in these modes: the external roll damping of the data set's
+Damping (236xx, 6-DOF form): linear damping of heave, roll and pitch for the 6-DOF LF model,
+which has no other damping in these modes: the external roll damping of the data set's
 semisub.frc (2e9 N m s/rad, 5.3 % of critical) and the same share of critical for heave and
-pitch (M + A and C from vessel.mos).
+pitch (M + A and C from vessel.mos). And yaw: the current force model has no yaw-rate term and
+the wave-drift damping leaves the moored yaw mode below 0.1 % of critical at some headings, so
+the columns' form drag linearised about a reference current, B66 = 3 rho C_D D h U r^2 (four
+columns at radius r; the sum over the columns is the same for every current direction), is
+given as linear yaw damping. U is the site's mean current of the hindcast (0.5 m/s), below
+the storm's 1.0 m/s, so the storm case is not damped more than its own current would damp it.
 
 Usage:
   scripts/make_example_coefficients.py            the MOSSI file on stdout
@@ -120,7 +125,7 @@ DIRECTIONS = [10.0 * i for i in range(19)]  # deg, 0..180
 # The data set's semisub.frc gives an external roll damping of 2e9 N m s/rad (WAMIT used it for
 # the RAOs); heave and pitch get the same share of their critical damping 2 sqrt(C M), with
 # M = mass + zero-frequency added mass and C the hydrostatic stiffness of vessel.mos (the WAMIT
-# .out converted by `hawser convert`). Surge, sway and yaw take none: their LF damping is the
+# .out converted by `hawser convert`). Surge and sway take none: their LF damping is the
 # current, the wave drift (Aranha) and the thruster assistance.
 ROLL_DAMPING = 2.0e9  # N m s/rad, semisub.frc
 VERTICAL_MASS = {  # mass + added mass: heave [kg], roll, pitch [kg m^2]
@@ -129,6 +134,15 @@ VERTICAL_MASS = {  # mass + added mass: heave [kg], roll, pitch [kg m^2]
     "pitch": 6.00886488e10 + 5.653993275e10,
 }
 VERTICAL_STIFFNESS = {"heave": 9.785152913175e6, "roll": 2.8190818458e9, "pitch": 2.81907179055e9}
+
+# --- Linear damping of yaw (for the LF model, 3 and 6 DOF) -----------------------------------
+# The columns' form drag linearised about a steady current U: a column moving at v along the
+# current feels d(1/2 rho C_D D h (U + v)^2)/dv = rho C_D D h U, across it half that. A yaw rate
+# moves each column at r psi' along its tangent; the four tangents form two perpendicular
+# pairs, so the sum of cos^2 (and of sin^2) of their angles to the current is 2 for every
+# current direction: B66 = rho C_D D h U r^2 (2 + 2/2). The pontoons' drag is left out (less
+# damping, the cautious side).
+YAW_REFERENCE_CURRENT = 0.5  # m/s, the mean current of hindcast.env (0.52 m/s; median 0.46)
 
 
 # --- Geometry checks against the data set ---------------------------------------------------
@@ -356,7 +370,7 @@ HEADER = """\
 ' Wind 241xx: coming-from direction relative to the vessel [deg];
 '   force = C V^2 with V the mean wind at 10 m.
 ' Last direction 180 deg: port/starboard symmetry.
-' Linear damping 236xx (6-DOF form): heave, roll, pitch only.
+' Linear damping 236xx (6-DOF form): heave, roll, pitch; yaw from the columns' drag.
 ' Assumptions and sources: examples/semi-400m/README.md, section Vessel."""
 
 
@@ -366,6 +380,13 @@ def vertical_damping():
         return 2.0 * math.sqrt(VERTICAL_STIFFNESS[mode] * VERTICAL_MASS[mode])
     ratio = ROLL_DAMPING / critical("roll")
     return {mode: ratio * critical(mode) for mode in VERTICAL_MASS}, ratio
+
+
+def yaw_damping():
+    """Linear yaw damping of the columns' drag about the reference current [N m s/rad]."""
+    column_radius_squared = (0.5 * COLUMN_SPACING) ** 2 + PONTOON_Y**2
+    linearised_drag = RHO_WATER * column_cd() * COLUMN_D * COLUMN_SUBMERGED * YAW_REFERENCE_CURRENT
+    return 3.0 * linearised_drag * column_radius_squared
 
 
 def print_mossi():
@@ -382,9 +403,10 @@ def print_mossi():
     print("' Dir WQ1 WQ2 WQ3 WQ4 WQ5 WQ6")
     print("\n".join(mossi_lines(24100, wind)))
     damping, ratio = vertical_damping()
-    print(f"' Linear damping, 6-DOF form: heave, roll, pitch at {100 * ratio:.1f} % of critical")
+    print(f"' Linear damping, 6-DOF form: heave, roll, pitch at {100 * ratio:.1f} % of critical;")
+    print(f"' yaw: the columns' drag linearised about {YAW_REFERENCE_CURRENT} m/s of current")
     print("23600 0. 0. 0.")
-    diagonal = [0.0, 0.0, damping["heave"], damping["roll"], damping["pitch"], 0.0]
+    diagonal = [0.0, 0.0, damping["heave"], damping["roll"], damping["pitch"], yaw_damping()]
     for i in range(6):
         row = ["0." if j != i or diagonal[i] == 0.0 else f"{diagonal[i]:.4E}" for j in range(6)]
         print(f"2360{i + 1} " + " ".join(row))
@@ -408,6 +430,8 @@ def print_summary():
             continue
         seen.add(name)
         print(f"  {name:15s} {cs:4.2f} {ch:5.3f} {ax:7.1f} {ay:7.1f} {x:6.1f}")
+    print(f"yaw damping: columns' drag about {YAW_REFERENCE_CURRENT} m/s: "
+          f"{yaw_damping():.4e} N m s/rad")
     print("dir   current C1 C2 [kN s2/m2] C6 [MN m s2/m2]   wind C1 C2 [kN s2/m2] C6 [MN m s2/m2]")
     rows = zip(table(current_coefficients), table(wind_coefficients))
     for (d, c1, c2, c6), (_, w1, w2, w6) in rows:

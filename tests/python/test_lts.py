@@ -18,10 +18,11 @@ PICKS = ["TIME5 on ENVFIL", "HS on ENVFIL", "X_pos Equilibrium", "Max total tens
 
 @pytest.fixture(scope="module")
 def records(tmp_path_factory):
-    """Twelve records of the example's hindcast, the last one with a current no mooring holds."""
+    """Twelve records of the example's hindcast, the last one with a current and a wind from one
+    side that no mooring holds."""
     lines = open(EXAMPLE / "hindcast.env").read().splitlines()
     chosen = [l for l in lines if l.strip() and not l.startswith("'")][:11]
-    chosen.append("2021 12 31 21 999 CU 9.0 180 0")
+    chosen.append("2021 12 31 21 999 WA JO 10 14 / 3.3 / / 150 0 WI I 100 10 150 CU 10.0 150 0")
     path = tmp_path_factory.mktemp("lts") / "records.env"
     path.write_text("\n".join(chosen) + "\n")
     return path
@@ -60,9 +61,9 @@ def test_a_failed_sea_state_is_nan_with_its_reason(records):
     assert r.failures[-1] is not None and r.messages[-1]
     assert r.values[-1][0] == 999.0, "the record's own values are kept"
     assert np.isnan(r.values[-1][-1]), "no tension without an equilibrium"
-    # The others answer, or stop in the LF analysis (the example's yaw has no damping in the
-    # lightest seas of its hindcast), each with its message.
-    assert all(f in (None, "LF motion not converged") for f in r.failures[:-1]), r.failures
+    assert r.failures[-1] == "no equilibrium", r.failures[-1]
+    # The hindcast's own records all answer (the example's yaw is damped, D-208).
+    assert all(f is None for f in r.failures[:-1]), r.failures
     assert all(bool(m) == (f is not None) for f, m in zip(r.failures, r.messages))
 
 

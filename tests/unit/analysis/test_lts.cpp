@@ -23,6 +23,10 @@
 namespace hawser::analysis {
 namespace {
 
+// A sea state no mooring of the example holds (see AFailedSeaStateKeepsItsRecordAndItsReason).
+constexpr std::string_view unheld_environment =
+    "WA JO 10 14 / 3.3 / / 150 0 WI I 100 10 150 CU 10.0 150 0";
+
 const Case& lts_semi() {
     static const Case c = Case::load(std::filesystem::path(HAWSER_SOURCE_DIR) / "examples" /
                                      "semi-400m" / "case.toml");
@@ -225,12 +229,13 @@ TEST(LtsPicks, TheMenusEvaluationIsTheSeaStatesOne) {
 TEST(LtsSeaState, AFailedSeaStateKeepsItsRecordAndItsReason) {
     const Case& c = lts_semi();
     const auto picks = select_picks(pick_catalogue(c), default_pick_names(c));
-    // A current far beyond what the lines hold: no equilibrium within the lines' reach.
+    // A 10 m/s current and a 100 m/s wind from the same side (going to 150 deg, against the
+    // lines of corner A) with the storm's waves: no equilibrium within the lines' reach.
     LtsRecord r = record_of(c, 2);
-    r.sea_state.current.speed = 9.0;
+    r.sea_state = c.with_environment(unheld_environment).sea_state();
     const auto out = analyse_sea_state(c, r, picks);
     EXPECT_FALSE(out.ok());
-    EXPECT_NE(out.failure, LtsFailure::method_not_applicable);
+    EXPECT_EQ(out.failure, LtsFailure::no_equilibrium) << out.message;
     EXPECT_FALSE(out.message.empty());
     EXPECT_EQ(out.values[4], 2.0) << "the record's own values are kept";
     EXPECT_TRUE(std::isnan(out.values.back())) << "no tension without an equilibrium";

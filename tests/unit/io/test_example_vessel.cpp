@@ -57,10 +57,14 @@ TEST(ExampleVessel, ReadsWithEveryBlockItIsMeantToHave) {
     EXPECT_TRUE(warnings.empty()) << warnings.front().describe();
     // semisub.frc: 51 979 800 kg (= rho * 50 709 m^3).
     EXPECT_EQ((*v.mass)(0, 0), 51979800.0);
-    // semisub.frc's external roll damping, and heave and pitch damping only (6-DOF form).
+    // semisub.frc's external roll damping, heave and pitch damping (6-DOF form), and the
+    // columns' drag as yaw damping (scripts/make_example_coefficients.py, D-208); none in
+    // surge and sway, which the current and the wave drift damp.
     EXPECT_EQ(v.damping.linear(3, 3), 2.0e9);
+    EXPECT_EQ(v.damping.linear(5, 5), 4.2375e8);
+    EXPECT_EQ(v.damping.linear.row(5).norm(), 4.2375e8) << "yaw damping couples nothing";
     EXPECT_TRUE(v.damping.six_dof);
-    for (const int i : {0, 1, 5})
+    for (const int i : {0, 1})
         EXPECT_EQ(v.damping.linear.row(i).norm(), 0.0);
     EXPECT_EQ(v.current_quadratic.symmetry, vessel::Symmetry::port_starboard);
     EXPECT_EQ(v.wind.symmetry, vessel::Symmetry::port_starboard);

@@ -41,15 +41,21 @@ std::string bytes_of(const std::filesystem::path& path) {
 }
 
 // `n` sea states of the example: the case's own sea state with the wave height and the current
-// speed changed record by record; record 3 carries a current no mooring holds (it fails).
+// speed changed record by record; record 3 carries a 10 m/s current and a 100 m/s wind from
+// one side that no mooring holds (it fails: no equilibrium).
 std::vector<analysis::LtsRecord> example_records(int n) {
+    const env::SeaState unheld =
+        runner_semi()
+            .with_environment("WA JO 10 14 / 3.3 / / 150 0 WI I 100 10 150 CU 10.0 150 0")
+            .sea_state();
     std::vector<analysis::LtsRecord> records;
     for (int k = 1; k <= n; ++k) {
         analysis::LtsRecord r;
         r.number = k;
         r.identification = {2020, 1, 1, 3.0 * k, static_cast<double>(k)};
         r.sea_state = runner_semi().sea_state();
-        r.sea_state.current.speed = k == 3 ? 9.0 : 0.1 * k;
+        r.sea_state.current.speed = 0.1 * k;
+        if (k == 3) r.sea_state = unheld;
         records.push_back(r);
     }
     return records;
