@@ -1,14 +1,17 @@
 // The frequency-domain FEM line dynamics against the time-domain integration of the same bar
 // model with quadratic drag (tests/support/fem_line.hpp), over wave frequencies, in a current
-// and for the three motion components (label `long`: about a minute).
+// and for the three motion components, and the tension std under irregular motion (label
+// `long`: about a minute).
 
 #include <complex>
 
 #include <gtest/gtest.h>
 
+#include "hawser/env/spectrum.hpp"
 #include "hawser/linedyn/fem_dynamics.hpp"
 
 #include "support/close.hpp"
+#include "support/fem_irregular.hpp"
 #include "support/fem_line.hpp"
 
 namespace hawser::linedyn {
@@ -46,6 +49,31 @@ TEST(FemTimeDomainLong, InACrossCurrent) {
     // 0.5 m/s across the line: the drag's mean velocity enters the linearisation.
     const auto line = test::example_fem_line({}, Vec3(0.0, 0.5, 0.0));
     expect_first_harmonic(line, 0.6, 0.5 * line.dynamics.motion_axes.col(0));
+}
+
+// The tension std in an irregular sea against the stochastic linearisation (the short test is
+// tests/validation/test_fem_irregular.cpp, which explains the record and the 10 %).
+void expect_irregular_std(const test::FemLine& line, double hs, double tp, const Vec3& direction) {
+    ASSERT_TRUE(line.statics.ok()) << line.statics.message;
+    env::Jonswap sea;
+    sea.Hs = hs;
+    sea.Tp = tp;
+    const auto run = test::irregular_fem_run(line.dynamics, env::WaveSpectrum(sea), direction, {});
+    ASSERT_TRUE(run.frequency_domain.ok()) << run.frequency_domain.message;
+    EXPECT_TRUE(test::is_close(run.fairlead_std, run.frequency_domain.fairlead_std(), 0.10, 0.0))
+        << hs << " " << tp << ": " << run.fairlead_std << " "
+        << run.frequency_domain.fairlead_std();
+}
+
+TEST(FemTimeDomainLong, IrregularInlineMotionOfAStormSea) {
+    // Hs 3 m, Tp 12 s: a fairlead motion std of 0.75 m, the drag further from linear.
+    const auto line = test::example_fem_line();
+    expect_irregular_std(line, 3.0, 12.0, line.dynamics.motion_axes.col(0));
+}
+
+TEST(FemTimeDomainLong, IrregularVerticalMotionInACrossCurrent) {
+    const auto line = test::example_fem_line({}, Vec3(0.0, 0.5, 0.0));
+    expect_irregular_std(line, 1.4, 10.0, line.dynamics.motion_axes.col(2));
 }
 
 } // namespace

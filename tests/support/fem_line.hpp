@@ -54,29 +54,19 @@ inline FemLine example_fem_line(std::vector<int> elements = {},
     return f;
 }
 
-/// The first harmonic of the fairlead and anchor tensions of the time-domain integration.
-struct TimeDomainHarmonic {
-    std::complex<double> fairlead;
-    std::complex<double> anchor;
-};
-
 /// Integrates M x'' + C(x') + K x = K0 x_f(t) (the model's lumped mass, its static tangent K,
 /// and each node's share of each adjacent bar's drag kept quadratic, q |V| V per component of
-/// the bar's frame on the relative velocity V = current - x', less its static value), the
-/// fairlead moving as x_f(t) = Re(amplitude e^(j omega t)) switched on by a half-cosine ramp over
-/// `ramp_periods`, by classical RK4 with `steps_per_period`. Returns the first harmonic of the
-/// tensions over the last `measured_periods` of `periods` (the same tension definitions as
-/// the frequency domain).
-inline TimeDomainHarmonic integrate_time_domain(const linedyn::FemDynamicModel& m,
-                                                double omega,
-                                                const Vec3& amplitude,
-                                                int periods,
-                                                int measured_periods,
-                                                int ramp_periods,
-                                                int steps_per_period) {
+/// the bar's frame on the relative velocity V = current - x', less its static value) from rest,
+/// the fairlead at `fairlead(t)` (line axes, from its static place) [m], by classical RK4 with
+/// the step `dt` [s] for `steps` steps. After each step it calls `sample(t, T_fairlead,
+/// T_anchor)` with the dynamic tensions [N] (the frequency domain's tension definitions).
+template <class Fairlead, class Sample>
+void integrate_fem_line(const linedyn::FemDynamicModel& m,
+                        const Fairlead& fairlead,
+                        double dt,
+                        int steps,
+                        const Sample& sample) {
     const std::size_t n = m.nodes();
-    const double period = 2.0 * std::numbers::pi / omega;
-    const double dt = period / steps_per_period;
     std::vector<Mat3> inverse_mass(n, Mat3::Zero());
     for (std::size_t i = 1; i + 1 < n; ++i)
         inverse_mass[i] = m.mass[i].inverse();
@@ -98,11 +88,6 @@ inline TimeDomainHarmonic integrate_time_domain(const linedyn::FemDynamicModel& 
         f += quadratic(m.point_drag[i], U - xd) - quadratic(m.point_drag[i], U);
         return f;
     };
-    const auto ramp = [&](double t) {
-        const double r = t / (ramp_periods * period);
-        return r >= 1.0 ? 1.0 : 0.5 * (1.0 - std::cos(std::numbers::pi * r));
-    };
-    const auto fairlead = [&](double t) { return Vec3(ramp(t) * std::cos(omega * t) * amplitude); };
     using State = std::vector<Vec3>; // x then v, 2n entries
     const auto rate = [&](double t, const State& s) {
         State d(2 * n, Vec3::Zero());
@@ -124,9 +109,6 @@ inline TimeDomainHarmonic integrate_time_domain(const linedyn::FemDynamicModel& 
             r[i] += h * b[i];
         return r;
     };
-    const int steps = periods * steps_per_period;
-    const int first_measured = (periods - measured_periods) * steps_per_period;
-    std::complex<double> top = 0.0, bottom = 0.0;
     const Vec3 unit = m.fairlead_force / m.fairlead_tension;
     for (int k = 0; k < steps; ++k) {
         const double t = k * dt;
@@ -136,18 +118,51 @@ inline TimeDomainHarmonic integrate_time_domain(const linedyn::FemDynamicModel& 
         const State k4 = rate(t + dt, axpy(s, dt, k3));
         for (std::size_t i = 0; i < s.size(); ++i)
             s[i] += dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
-        if (k + 1 > first_measured) {
-            const double tn = t + dt;
-            const Vec3 xf = fairlead(tn);
-            const double tf = unit.dot(-(m.stiffness.back() * (xf - s[n - 2])));
-            const double ta = m.axial_stiffness.front() * m.frame.front().col(0).dot(s[1]);
-            const std::complex<double> e = std::exp(std::complex<double>(0.0, -omega * tn));
-            top += tf * e;
-            bottom += ta * e;
-        }
+        const double tn = t + dt;
+        const double top = unit.dot(-(m.stiffness.back() * (fairlead(tn) - s[n - 2])));
+        const double bottom = m.axial_stiffness.front() * m.frame.front().col(0).dot(s[1]);
+        sample(tn, top, bottom);
     }
-    const double samples = static_cast<double>(steps - first_measured);
-    return {2.0 * top / samples, 2.0 * bottom / samples};
+}
+
+/// The first harmonic of the fairlead and anchor tensions of the time-domain integration.
+struct TimeDomainHarmonic {
+    std::complex<double> fairlead;
+    std::complex<double> anchor;
+};
+
+/// integrate_fem_line with the fairlead moving as x_f(t) = Re(amplitude e^(j omega t)) switched
+/// on by a half-cosine ramp over `ramp_periods`, `steps_per_period` RK4 steps. Returns the
+/// first harmonic of the tensions over the last `measured_periods` of `periods`.
+inline TimeDomainHarmonic integrate_time_domain(const linedyn::FemDynamicModel& m,
+                                                double omega,
+                                                const Vec3& amplitude,
+                                                int periods,
+                                                int measured_periods,
+                                                int ramp_periods,
+                                                int steps_per_period) {
+    const double period = 2.0 * std::numbers::pi / omega;
+    const auto ramp = [&](double t) {
+        const double r = t / (ramp_periods * period);
+        return r >= 1.0 ? 1.0 : 0.5 * (1.0 - std::cos(std::numbers::pi * r));
+    };
+    const auto fairlead = [&](double t) { return Vec3(ramp(t) * std::cos(omega * t) * amplitude); };
+    const double first_measured = (periods - measured_periods) * period;
+    std::complex<double> top = 0.0, bottom = 0.0;
+    int samples = 0;
+    integrate_fem_line(m,
+                       fairlead,
+                       period / steps_per_period,
+                       periods * steps_per_period,
+                       [&](double t, double tf, double ta) {
+                           // Half a step's margin: the first measured sample is at that time.
+                           if (t < first_measured + 0.5 * period / steps_per_period) return;
+                           const auto e = std::exp(std::complex<double>(0.0, -omega * t));
+                           top += tf * e;
+                           bottom += ta * e;
+                           ++samples;
+                       });
+    return {2.0 * top / static_cast<double>(samples), 2.0 * bottom / static_cast<double>(samples)};
 }
 
 } // namespace hawser::test
