@@ -127,6 +127,8 @@ void expect_same(const SeaState& a, const SeaState& b) {
     }
 }
 
+// The five example records of formats.md 8.2, each against its "Meaning" column: acceptance
+// scenario S-27 of macros.md 13 (the next four tests).
 TEST(EnvironmentLine, ManualExampleWithPm2HarrisSwellAndCurrent) {
     const auto r =
         record("2003 4 23 6 30  WA PM-2 7 8 200 3  WI H 22 / 120 / /  SW 2 14 1 90  CU 0.3 180 0");
