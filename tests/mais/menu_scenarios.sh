@@ -1,10 +1,12 @@
 #!/usr/bin/env bash
 # Acceptance scenarios S-07 and S-08 of macros.md 13, which need the menu program's own MODIFY
 # SYSTEM and SET STATISTICAL PARAMETERS menus (the input system's scenarios run on a small
-# menu tree in tests/unit/mais/test_acceptance.cpp):
+# menu tree in tests/unit/mais/test_acceptance.cpp), and the manual's Appendix D macro:
 #   S-07: "a" at MODIFY SYSTEM matches two items; in batch, status 1 and both candidates named.
 #   S-08: menu answers by prefix ("mod", "stat", "m") and a choice prompt; no error, the SYSTEM
 #         menu shown again when the macro ends.
+#   Appendix D (D3.3): APPD.MAC, the wave and wind answers with the wave direction from the
+#         terminal (*), run interactively on the example's mooring; the printout shows them.
 set -u
 . "$(dirname "$0")/session.sh"
 startup='N\n3\nREPORT.DAT\nN\nScenario\nMenus\n'
@@ -39,4 +41,17 @@ last_system=$(grep -n "^I *SYSTEM$" s08.txt | tail -1 | cut -d: -f1)
 last_modify=$(grep -n "^I *MODIFY SYSTEM$" s08.txt | tail -1 | cut -d: -f1)
 [ -n "$last_system" ] && [ -n "$last_modify" ] && [ "$last_system" -gt "$last_modify" ] ||
     fail "S-08: the SYSTEM menu is not shown after the macro"
-echo "S-07 and S-08 passed"
+cp "$here/APPD.MAC" "$example/mooring.mim" "$example/vessel.mos" . || fail "cp"
+read_system='READ SYSTEM\nMOORING SYSTEM\nmooring.mim\nALL DATA\nvessel.mos\nY\n115\nReturn\n'
+printf "${startup}${read_system}@DO APPD\n45\n99\n" | "$hawser" > appd.txt 2>&1
+status=$?
+[ "$status" -eq 0 ] || { tail -20 appd.txt; fail "Appendix D: status $status"; }
+! grep -q "^\*\*\* .*\(Error\|mismatch\|stopped\|Illegal\)" appd.txt ||
+    { grep "^\*\*\*" appd.txt; fail "Appendix D: an error"; }
+for expected in "Wave spectrum \.* : JONSWAP" "Significant wave height \.* : *5\.00 m" \
+    "Peak period \.* : *7\.00 s" "Gamma \.* : *3\.30" "Sigma B \.* : *0\.09" \
+    "Wave direction \.* : *45\.00 deg" "Wind spectrum \.* : ISO 19901-1" \
+    "Wind speed \.* : *22\.00 m/s" "Wind direction \.* : *180\.00 deg"; do
+    grep -q "$expected" appd.txt || fail "Appendix D: no '$expected' in the printout"
+done
+echo "S-07, S-08 and the Appendix D macro passed"
