@@ -57,6 +57,10 @@ Mesh make_mesh(const LineModel& model) {
 
 /// The seabed's height above the anchor at horizontal distance x (it slopes down towards the
 /// anchor for a positive slope) [m].
+/// How far above the seabed, in penetrations, the smoothed contact still pushes: there its force
+/// is below 1/(4 * 1000^2) of a penetration's, nothing against the tolerance.
+constexpr double contact_reach = 1000.0;
+
 double seabed_height(const LineModel& model, double x) {
     return x * std::tan(model.seabed_slope);
 }
@@ -74,6 +78,13 @@ struct System {
           upper(nodes, Mat3::Zero()), tensions(nodes - 1, 0.0) {}
 };
 
+/// The seabed's vertical force on a node [N] and its slope against the node's depth below the
+/// seabed [N/m].
+struct SeabedContact {
+    double force = 0.0;
+    double slope = 0.0;
+};
+
 /// The problem at one load level of the current.
 class FemProblem {
 public:
@@ -87,6 +98,21 @@ public:
 
     /// The seabed's support per metre of line on it [N/m per m].
     [[nodiscard]] double seabed_stiffness() const { return seabed_stiffness_; }
+
+    /// The seabed's push on free node i and its slope against the node's depth below the
+    /// seabed b: a penalty smoothed over the penetration d, k (b + sqrt(b^2 + d^2)) / 2 with k
+    /// the node's share of the support. Smooth, so that Newton does not cycle as nodes near
+    /// the touchdown come on and off the seabed (a kinked penalty stalled it with coarse bars);
+    /// it is k b less k d^2 / (4 b) deep in the seabed, and k d^2 / (4 |b|) above it.
+    [[nodiscard]] SeabedContact seabed_contact(const std::vector<Vec3>& r, std::size_t i) const {
+        const double below = seabed_height(*input_.model, r[i].x()) - r[i].z();
+        const double width = options_.seabed_penetration;
+        if (below <= -contact_reach * width) return {};
+        const double k =
+            seabed_stiffness_ * 0.5 * (mesh_.bars[i - 1].length + mesh_.bars[i].length);
+        const double root = std::hypot(below, width);
+        return {0.5 * k * (below + root), 0.5 * k * (1.0 + below / root)};
+    }
 
     /// Residual (and, when `tangent`, its Jacobian) at node positions r.
     System evaluate(const std::vector<Vec3>& r, bool tangent) const {
@@ -224,14 +250,12 @@ private:
         }
         if (!input_.model->seabed_contact) return;
         const double below = seabed_height(*input_.model, r[i].x()) - r[i].z();
-        if (below <= 0.0) return;
-        ++sys.on_seabed;
-        const double k =
-            seabed_stiffness_ * 0.5 * (mesh_.bars[i - 1].length + mesh_.bars[i].length);
-        sys.residual[i].z() += k * below;
+        if (below > 0.0) ++sys.on_seabed;
+        const SeabedContact contact = seabed_contact(r, i);
+        sys.residual[i].z() += contact.force;
         if (tangent) {
-            sys.diagonal[i](2, 2) -= k;
-            sys.diagonal[i](2, 0) += k * std::tan(input_.model->seabed_slope);
+            sys.diagonal[i](2, 2) -= contact.slope;
+            sys.diagonal[i](2, 0) += contact.slope * std::tan(input_.model->seabed_slope);
         }
     }
 
@@ -346,14 +370,17 @@ bool newton(const FemProblem& problem,
 
 /// The catenary's shape in the vertical plane at the mesh's nodes (linear between the points of
 /// its profile), turned towards a transverse fairlead offset; a straight chord when the
-/// catenary does not solve.
-std::vector<Vec3>
-starting_shape(const FemLineInput& input, const Mesh& mesh, const FemOptions& options) {
+/// catenary does not solve. `slack` tells whether the catenary is in its slack regime.
+std::vector<Vec3> starting_shape(const FemLineInput& input,
+                                 const Mesh& mesh,
+                                 const FemOptions& options,
+                                 bool& slack) {
     const double y_end = input.transverse_offset;
     const double reach = std::hypot(input.ends.horizontal_distance, y_end);
     LineEnds plane = input.ends;
     plane.horizontal_distance = reach;
     const LineSolution cat = solve_line_ends(*input.model, plane, options.catenary);
+    slack = cat.ok() && cat.regime == LineRegime::slack;
     const Vec3 fairlead(input.ends.horizontal_distance, y_end, input.ends.vertical_span());
     std::vector<Vec3> r(mesh.arc_length.size());
     const double total = mesh.arc_length.back();
@@ -474,7 +501,20 @@ FemStaticSolution solve_fem_line(const FemLineInput& input, const FemOptions& op
         ok = newton(problem, r, tolerance, options, out.iterations, out.residual);
     }
     if (!ok) {
-        r = starting_shape(input, mesh, options);
+        bool slack = false;
+        r = starting_shape(input, mesh, options, slack);
+        if (slack) {
+            // On a frictionless seabed a run of bars at no tension is a mechanism: nothing
+            // places the fold, and Newton has no tangent to solve with.
+            out.status = SolveStatus::invalid_input;
+            out.message = fmt::format(
+                "finite-element line statics: the line is slack (its ends, {:.1f} m apart "
+                "horizontally, are closer than the line hanging straight down allows: the "
+                "catenary's slack regime, H = 0), and bars on a frictionless seabed cannot "
+                "hold the surplus folded on it; the catenary (LINPTY 2) solves it",
+                std::hypot(input.ends.horizontal_distance, input.transverse_offset));
+            return out;
+        }
         out.load_levels = 0;
         ok = continuation(problem, r, has_current, tolerance, options, out);
     }
@@ -505,8 +545,13 @@ FemStaticSolution solve_fem_line(const FemLineInput& input, const FemOptions& op
         const bool free = i > 0 && i + 1 < r.size();
         const bool supported = free && input.model->seabed_contact &&
                                seabed_height(*input.model, r[i].x()) - r[i].z() > 0.0;
-        out.nodes.push_back(
-            {mesh.arc_length[i], r[i], static_cast<int>(mesh.bars[bar].segment) + 1, supported});
+        const double support =
+            free && input.model->seabed_contact ? problem.seabed_contact(r, i).slope : 0.0;
+        out.nodes.push_back({mesh.arc_length[i],
+                             r[i],
+                             static_cast<int>(mesh.bars[bar].segment) + 1,
+                             supported,
+                             support});
     }
     // The force of the line on its supports is minus the supports' reaction.
     out.fairlead_force = problem.end_force(r, r.size() - 1);

@@ -89,6 +89,10 @@ struct FemNode {
     Vec3 position = Vec3::Zero();
     int segment = 0;        ///< 1-based, of the element above (the fairlead: the top segment)
     bool on_seabed = false; ///< a free node the seabed supports
+    /// The seabed's vertical stiffness at the node in the tangent: the smoothed contact's slope
+    /// (nearly the full support on the seabed, falling to none within a few penetrations above
+    /// it) [N/m].
+    double seabed_support = 0.0;
 };
 
 struct FemStaticSolution {
@@ -104,8 +108,9 @@ struct FemStaticSolution {
     double anchor_tension = 0.0;   ///< the tension of the first element [N]
     int nodes_on_seabed = 0;       ///< free nodes the seabed supports
     /// The seabed's support per metre of line on it, the lightest segment's weight in water
-    /// over FemOptions::seabed_penetration: node i on the seabed is held by this times its
-    /// share of the bars' lengths, as in the tangent [N/m per m].
+    /// over FemOptions::seabed_penetration: node i deep in the seabed is held by this times its
+    /// share of the bars' lengths; the tangent's own value at each node is
+    /// FemNode::seabed_support [N/m per m].
     double seabed_stiffness = 0.0;
     SolveStatus status = SolveStatus::invalid_input;
     int iterations = 0;    ///< Newton iterations over all load levels

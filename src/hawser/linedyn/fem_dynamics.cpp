@@ -516,9 +516,8 @@ FemDynamicModel build_fem_dynamic_model(const line::FemLineInput& input,
                                        .asDiagonal();
             m.point_drag[i] = Vec3(b->drag_horizontal, b->drag_horizontal, b->drag_vertical);
         }
-        if (statics.nodes[i].on_seabed) {
+        if (const double k = statics.nodes[i].seabed_support; k > 0.0) {
             // The support the statics' tangent held the node with.
-            const double k = statics.seabed_stiffness * 0.5 * (bar_length[i - 1] + bar_length[i]);
             m.support[i](2, 2) += k;
             m.support[i](2, 0) -= k * std::tan(model.seabed_slope);
         }

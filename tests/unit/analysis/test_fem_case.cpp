@@ -111,7 +111,7 @@ TEST(FemCase, TheLineDynamicsSolveTheLineInTheCasesCurrentAndWater) {
     EXPECT_NEAR(current.mean_fairlead_tension, 1.25e6, 1e-3);
 
     // Still water: the same line, another shape and drag, another answer (the current's mean
-    // velocity enters the linearised drag: well over 1 % apart).
+    // velocity enters the linearised drag: 0.4 % apart, where rounding is some 1e-9).
     const std::string profile = "CU 1.0 180 3 0 1.0 180 150 0.7 160 400 0.3 140";
     const std::string still = "CU 1.0 180 0";
     const LineDynamicsAnswer calm = line_dynamics(fem_case_edited(profile, still), request);
@@ -119,7 +119,7 @@ TEST(FemCase, TheLineDynamicsSolveTheLineInTheCasesCurrentAndWater) {
     for (const auto& n : calm.nodes)
         EXPECT_EQ(n.position.y(), 0.0); // no force across the plane: exactly in it
     EXPECT_GT(std::abs(calm.fairlead_tension_amplitude - current.fairlead_tension_amplitude),
-              0.01 * current.fairlead_tension_amplitude);
+              1e-3 * current.fairlead_tension_amplitude);
 
     // The case's water density: the drag, and so the damped tension, changes with it (20 %
     // denser water moves the amplitude by well over 0.1 %).

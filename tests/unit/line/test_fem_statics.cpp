@@ -294,6 +294,55 @@ TEST(FemStatics, ATensionBelowTheHangingLinesFailsWithALocatedMessage) {
     EXPECT_THROW((void)solve_fem_line_tension(input, -1.0), InputError);
 }
 
+/// 2000 m of chain (1350 N/m, EA 6e8 N) on a frictionless seabed, fairlead 20 m and anchor
+/// 420 m deep, in bars of `bar` metres.
+LineModel long_chain(double bar) {
+    LineModel model;
+    CatenarySegment s;
+    s.length = 2000.0;
+    s.w = 1350.0;
+    s.elasticity = Elasticity::linear(6.0e8);
+    s.elements = static_cast<int>(std::ceil(s.length / bar));
+    model.segments = {s};
+    model.seabed_contact = true;
+    return model;
+}
+
+TEST(FemStatics, CoarseBarsBalanceOverTheWholeTouchdownRegime) {
+    // From 1610 m (all but the hanging 400 m on the seabed) to nearly taut, with bars of 20 and
+    // 40 m: the nodes near the touchdown come on and off the seabed as Newton goes, which the
+    // smoothed contact lets it do.
+    for (const double bar : {20.0, 40.0}) {
+        const LineModel model = long_chain(bar);
+        for (const double x : {1610.0, 1650.0, 1700.0, 1750.0, 1800.0, 1850.0, 1915.0, 1960.0}) {
+            SCOPED_TRACE(testing::Message() << bar << " m bars at " << x << " m");
+            const LineEnds ends{x, 20.0, 420.0};
+            const LineSolution cat = solve_line_ends(model, ends);
+            ASSERT_TRUE(cat.ok()) << cat.message;
+            const FemStaticSolution fem = still_water(model, ends);
+            ASSERT_TRUE(fem.ok()) << fem.message;
+            // The lumped weight moves the touchdown by up to half a bar: that much chain's
+            // weight is the FEM's departure from the catenary's top tension.
+            EXPECT_TRUE(
+                is_close(fem.fairlead_tension, cat.fairlead_tension, 0.0, 0.5 * 1350.0 * bar))
+                << fem.fairlead_tension << " " << cat.fairlead_tension;
+        }
+    }
+}
+
+TEST(FemStatics, ASlackLineSaysSoInsteadOfIterating) {
+    // 1500 m apart: the line hangs 400 m straight down and 1600 m would lie on 1500 m of
+    // seabed; the surplus is folded, which bars on a frictionless seabed cannot hold.
+    const LineModel model = long_chain(20.0);
+    const LineSolution cat = solve_line_ends(model, {1500.0, 20.0, 420.0});
+    ASSERT_TRUE(cat.ok());
+    ASSERT_EQ(cat.regime, LineRegime::slack);
+    const FemStaticSolution fem = still_water(model, {1500.0, 20.0, 420.0});
+    EXPECT_EQ(fem.status, SolveStatus::invalid_input);
+    EXPECT_EQ(fem.iterations, 0);
+    EXPECT_NE(fem.message.find("slack"), std::string::npos) << fem.message;
+}
+
 TEST(FemStatics, AStartFromANearbySolutionGivesTheSameAnswerInFewerIterations) {
     const LineModel model = validation_model(100);
     FemLineInput input = validation_input(model);

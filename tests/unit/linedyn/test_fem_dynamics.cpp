@@ -138,10 +138,17 @@ TEST(FemDynamics, TheSeabedHoldsTheNodesAsTheStaticsHeldThem) {
         build_fem_dynamic_model(line.input, statics, fem_segment_properties(line.characteristic));
     const auto bars = [&](std::size_t i) { return (m.arc[i + 1] - m.arc[i - 1]) / 2.0; };
     for (std::size_t i = 1; i + 1 < m.nodes(); ++i) {
-        // The example has no buoys: the support is the seabed's alone (the arc lengths' rounding
-        // in the tributary length: 1e-12).
-        const double k = statics.nodes[i].on_seabed ? statics.seabed_stiffness * bars(i) : 0.0;
-        EXPECT_TRUE(is_close(m.support[i](2, 2), k, 1e-12, 0.0)) << i;
+        // The example has no buoys: the support is the seabed's alone, the statics' tangent at
+        // the node exactly.
+        EXPECT_EQ(m.support[i](2, 2), statics.nodes[i].seabed_support) << i;
+        // The smoothed contact's slope is k (1 + b / sqrt(b^2 + d^2)) / 2: a node its own weight
+        // presses in (b >= 3/4 d under the lightest segment) has at least 0.8 k; one above the
+        // seabed less than k / 2 (the arc lengths' rounding in k: 1e-12).
+        const double k = statics.seabed_stiffness * bars(i);
+        if (statics.nodes[i].on_seabed)
+            EXPECT_GE(statics.nodes[i].seabed_support, (0.8 - 1e-12) * k) << i;
+        else
+            EXPECT_LT(statics.nodes[i].seabed_support, 0.5 * k) << i;
     }
     const double omega[] = {1.0e-3};
     const auto tf = fem_transfer_functions(m, omega, 1.0, {});
