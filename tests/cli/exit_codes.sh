@@ -52,8 +52,8 @@ expect 2 "--no-such-option" unknown-option -- "$hawser" equilibrium "$case_file"
 expect 2 "subcommand" unknown-command -- "$hawser" bogus
 # Without a command the menu program starts; standard input ends at its first prompt (MAIS: 2).
 expect 2 "End of input" menu-program-end-of-input -- bash -c '"$0" < /dev/null' "$hawser"
-expect 2 "expects quasi-static, sam or external" tension-method -- \
-    "$hawser" tension "$case_file" --method fem
+expect 2 "expects quasi-static, sam, external or fem" tension-method -- \
+    "$hawser" tension "$case_file" --method finite-element
 expect 2 "no intact line 99" tension-line -- "$hawser" tension "$case_file" --line 99
 expect 2 "needs a vessel" tension-without-vessel -- \
     "$hawser" tension "$cases/no-equilibrium/case.toml"

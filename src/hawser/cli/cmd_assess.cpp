@@ -60,7 +60,8 @@ analysis::AssessRequest assess_request(const analysis::Case& c, const AssessArgs
         const auto method = tension::tension_method(*args.method);
         if (!method)
             throw InputError({"--method"},
-                             "expects quasi-static, sam or external, not '" + *args.method + "'");
+                             "expects quasi-static, sam, external or fem, not '" + *args.method +
+                                 "'");
         auto options = c.file().tension_options;
         // The command line's method is every line's: the case file's per-line choices go.
         options.method = *method;
@@ -111,7 +112,8 @@ Runner add_assess_command(CLI::App& app) {
                     "wave directions in degrees, FIRST:LAST:STEP or a list (default: the case's)");
     cmd->add_option("--method",
                     args->method,
-                    "WF tension of every line: quasi-static, sam or external (replaces [tension])");
+                    "WF tension of every line: quasi-static, sam, external or fem (replaces "
+                    "[tension])");
     cmd->add_option("--threads", args->threads, "threads of the conditions' loop (default: all)");
     cmd->add_flag("--no-damaged", args->no_damaged, "leave out the one-line-damaged conditions");
     cmd->add_flag("--no-transient", args->no_transient, "leave out the transients");

@@ -38,7 +38,8 @@ tension::TensionOptions tension_options(const analysis::Case& c, const TensionAr
         const auto method = tension::tension_method(*args.method);
         if (!method)
             throw InputError({"--method"},
-                             "expects quasi-static, sam or external, not '" + *args.method + "'");
+                             "expects quasi-static, sam, external or fem, not '" + *args.method +
+                                 "'");
         // The command line's method is every line's: the case file's per-line choices go.
         options.method = *method;
         options.line_methods.clear();
@@ -87,7 +88,8 @@ Runner add_tension_command(CLI::App& app) {
         ->check(CLI::ExistingFile);
     cmd->add_option("--method",
                     args->method,
-                    "WF tension of every line: quasi-static, sam or external (replaces the case "
+                    "WF tension of every line: quasi-static, sam, external or fem (replaces the "
+                    "case "
                     "file's [tension])");
     cmd->add_option("--line", args->line, "only this line");
     auto* json = cmd->add_flag("--json", args->json, "one JSON object, SI units (N, m, s)");

@@ -245,7 +245,8 @@ method_word(const toml::node& node, std::string_view key, const std::filesystem:
     if (const auto method = text ? tension::tension_method(*text) : std::nullopt) return *method;
     throw InputError(
         location(file, node.source()),
-        fmt::format("key '{}' expects one of \"quasi-static\", \"sam\", \"external\"", key));
+        fmt::format("key '{}' expects one of \"quasi-static\", \"sam\", \"external\", \"fem\"",
+                    key));
 }
 
 /// A line number written as a TOML key: digits only.
@@ -717,6 +718,8 @@ CaseFile read_case_text(std::string_view text, const std::filesystem::path& path
     c.force_options.gravity = c.constants.gravity;
     c.tension_options.sam.gravity = c.constants.gravity;
     c.tension_options.sam.water_density = c.constants.water_density;
+    c.tension_options.fem.gravity = c.constants.gravity;
+    c.tension_options.fem.water_density = c.constants.water_density;
     return c;
 }
 

@@ -693,39 +693,63 @@ FemSpectralResponse fem_spectral_response(const FemDynamicModel& model,
                                           const FemSpectralExcitation& excitation,
                                           const FemDynamicsOptions& options,
                                           double spectrum_scale) {
+    return fem_spectral_response(
+        model, std::span<const FemSpectralExcitation>(&excitation, 1), options, spectrum_scale);
+}
+
+FemSpectralResponse fem_spectral_response(const FemDynamicModel& model,
+                                          std::span<const FemSpectralExcitation> components,
+                                          const FemDynamicsOptions& options,
+                                          double spectrum_scale) {
     fem_check_options(options);
     fem_check_model(model, "fem_spectral_response(model)");
-    const auto& w = excitation.omega;
     constexpr std::string_view where = "fem_spectral_response(excitation)";
-    if (w.size() < 2 || excitation.wave_spectrum.size() != w.size() ||
-        excitation.fairlead_rao.size() != w.size())
-        throw invalid_value(where,
-                            fmt::format("needs at least 2 frequencies and a spectrum and RAO "
-                                        "of the same size (found {}, {}, {})",
-                                        w.size(),
-                                        excitation.wave_spectrum.size(),
-                                        excitation.fairlead_rao.size()));
-    for (std::size_t k = 0; k < w.size(); ++k) {
-        if (!(w[k] > 0.0) || !std::isfinite(w[k]) || (k > 0 && !(w[k] > w[k - 1])))
-            throw invalid_value(where, "the frequencies must be positive and increasing");
-        if (!(excitation.wave_spectrum[k] >= 0.0) || !std::isfinite(excitation.wave_spectrum[k]))
-            throw invalid_value(where, "the spectrum must be finite and >= 0");
-    }
+    if (components.empty()) throw invalid_value(where, "needs at least one wave component");
     if (!(spectrum_scale >= 0.0) || !std::isfinite(spectrum_scale))
         throw invalid_value("fem_spectral_response(spectrum_scale)", "must be finite and >= 0");
-    const std::vector<double> q = fem_trapezoid_weights(w);
-    std::vector<double> s(w.size());
-    for (std::size_t k = 0; k < w.size(); ++k)
-        s[k] = spectrum_scale * excitation.wave_spectrum[k] * q[k];
-    std::vector<std::vector<Vec3c>> u(w.size());
-    for (std::size_t k = 0; k < w.size(); ++k)
-        fem_wave_velocity(model, excitation.waves, w[k], options.gravity, u[k]);
+    // Every component's frequencies one after the other: frequency, trapezoid weight times
+    // spectrum, fairlead RAO, wave velocities.
+    std::vector<double> w;
+    std::vector<double> s;
+    std::vector<double> spectrum; // the scaled spectrum's value [m^2 s/rad]
+    std::vector<const Vec3c*> rao;
+    std::vector<std::vector<Vec3c>> u;
+    for (const FemSpectralExcitation& excitation : components) {
+        const auto& wc = excitation.omega;
+        if (wc.size() < 2 || excitation.wave_spectrum.size() != wc.size() ||
+            excitation.fairlead_rao.size() != wc.size())
+            throw invalid_value(where,
+                                fmt::format("needs at least 2 frequencies and a spectrum and RAO "
+                                            "of the same size (found {}, {}, {})",
+                                            wc.size(),
+                                            excitation.wave_spectrum.size(),
+                                            excitation.fairlead_rao.size()));
+        for (std::size_t k = 0; k < wc.size(); ++k) {
+            if (!(wc[k] > 0.0) || !std::isfinite(wc[k]) || (k > 0 && !(wc[k] > wc[k - 1])))
+                throw invalid_value(where, "the frequencies must be positive and increasing");
+            if (!(excitation.wave_spectrum[k] >= 0.0) ||
+                !std::isfinite(excitation.wave_spectrum[k]))
+                throw invalid_value(where, "the spectrum must be finite and >= 0");
+        }
+        const std::vector<double> q = fem_trapezoid_weights(wc);
+        for (std::size_t k = 0; k < wc.size(); ++k) {
+            w.push_back(wc[k]);
+            spectrum.push_back(spectrum_scale * excitation.wave_spectrum[k]);
+            s.push_back(spectrum.back() * q[k]);
+            rao.push_back(&excitation.fairlead_rao[k]);
+            fem_wave_velocity(model, excitation.waves, wc[k], options.gravity, u.emplace_back());
+        }
+    }
     // Start as if every node moved with the fairlead's (or the surface particle's) velocity.
     double fairlead_velocity = 0.0;
-    for (std::size_t k = 0; k < w.size(); ++k) {
-        const double surface = excitation.waves.enabled ? w[k] : 0.0;
-        fairlead_velocity += s[k] * w[k] * w[k] * excitation.fairlead_rao[k].squaredNorm() +
-                             s[k] * surface * surface;
+    {
+        std::size_t k = 0;
+        for (const FemSpectralExcitation& excitation : components)
+            for (std::size_t m = 0; m < excitation.omega.size(); ++m, ++k) {
+                const double surface = excitation.waves.enabled ? w[k] : 0.0;
+                fairlead_velocity +=
+                    s[k] * w[k] * w[k] * rao[k]->squaredNorm() + s[k] * surface * surface;
+            }
     }
     FemLinearDrag drag = fem_coefficients(
         model, fem_uniform_measure(model, std::sqrt(fairlead_velocity)), stochastic_drag_factor);
@@ -744,12 +768,7 @@ FemSpectralResponse fem_spectral_response(const FemDynamicModel& model,
         out.tension_rate_std.assign(nn, 0.0);
         out.fairlead_rao.assign(w.size(), 0.0);
         for (std::size_t k = 0; k < w.size(); ++k) {
-            if (!solver.solve(w[k],
-                              damping,
-                              excitation.fairlead_rao[k],
-                              u[k],
-                              options.singular_pivot,
-                              failure)) {
+            if (!solver.solve(w[k], damping, *rao[k], u[k], options.singular_pivot, failure)) {
                 out.status = SolveStatus::numerical_failure;
                 out.message = fmt::format("finite-element line dynamics (spectral, omega {:.4g} "
                                           "rad/s, iteration {}): {}",
@@ -765,6 +784,8 @@ FemSpectralResponse fem_spectral_response(const FemDynamicModel& model,
         out.residual = relaxation.step(drag, next);
         if (out.residual <= options.tolerance) {
             // The tensions of the pass whose coefficients the fixed point accepted.
+            if (options.tension_density)
+                out.tension_density.assign(nn, std::vector<double>(w.size(), 0.0));
             for (std::size_t k = 0; k < w.size(); ++k) {
                 fem_tensions(model, displacement[k], element, node);
                 for (std::size_t i = 0; i < nn; ++i) {
@@ -773,6 +794,9 @@ FemSpectralResponse fem_spectral_response(const FemDynamicModel& model,
                     out.tension_rate_std[i] += w[k] * w[k] * a2;
                 }
                 out.fairlead_rao[k] = std::abs(node.back());
+                if (options.tension_density)
+                    for (std::size_t i = 0; i < nn; ++i)
+                        out.tension_density[i][k] = std::norm(node[i]) * spectrum[k];
             }
             for (std::size_t i = 0; i < nn; ++i) {
                 out.tension_std[i] = std::sqrt(out.tension_std[i]);

@@ -60,6 +60,9 @@ struct FemDynamicsOptions {
     double tolerance = fem_dynamics_defaults::linearisation_tolerance;             ///< [-]
     int max_iterations = fem_dynamics_defaults::max_linearisation_iterations;      ///< [-]
     double singular_pivot = fem_dynamics_defaults::singular_pivot;                 ///< [-]
+    /// fem_spectral_response also fills FemSpectralResponse::tension_density (every node's
+    /// tension spectrum: what a spectral fatigue analysis needs).
+    bool tension_density = false;
 };
 
 /// What the dynamics needs of a segment beyond the statics' model, per unstretched metre.
@@ -208,7 +211,12 @@ struct FemSpectralExcitation {
 struct FemSpectralResponse : FemSolveReport {
     std::vector<double> tension_std;      ///< at each node, as node_mean_tension [N]
     std::vector<double> tension_rate_std; ///< of dT/dt [N/s]
-    std::vector<double> fairlead_rao;     ///< |dT_fairlead| per unit wave amplitude [N/m]
+    /// |dT_fairlead| per unit wave amplitude [N/m]; with several wave components their
+    /// frequencies one after the other, in the order of the components.
+    std::vector<double> fairlead_rao;
+    /// With FemDynamicsOptions::tension_density: the tension spectrum |dT_i|^2 S (times the
+    /// spectrum scale) at node i, [node][frequency], frequencies as fairlead_rao [N^2 s/rad].
+    std::vector<std::vector<double>> tension_density;
     [[nodiscard]] double fairlead_std() const { return tension_std.back(); }
     [[nodiscard]] double fairlead_rate_std() const { return tension_rate_std.back(); }
 };
@@ -221,6 +229,16 @@ struct FemSpectralResponse : FemSolveReport {
                                                         const FemSpectralExcitation& excitation,
                                                         const FemDynamicsOptions& options = {},
                                                         double spectrum_scale = 1.0);
+
+/// The response to independent wave components (a short-crested sea as its directional
+/// components, waves and swell), each with its own grid, spectrum, fairlead RAO and wave
+/// kinematics: their variances add, in the one stochastic linearisation of the drag. Throws as
+/// the one-component form for each component, and for no component.
+[[nodiscard]] FemSpectralResponse
+fem_spectral_response(const FemDynamicModel& model,
+                      std::span<const FemSpectralExcitation> components,
+                      const FemDynamicsOptions& options = {},
+                      double spectrum_scale = 1.0);
 
 /// The linear coefficient of q v|v| for v = U + a cos(theta), harmonic balance (first Fourier
 /// coefficient over a): 8 a / (3 pi) at U = 0, 2 |U| for |U| >= a [m/s].

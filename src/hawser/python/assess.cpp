@@ -156,8 +156,9 @@ void bind_assessment(py::module_& m) {
             if (method) {
                 const auto chosen = tension::tension_method(*method);
                 if (!chosen)
-                    throw invalid_value(
-                        "method", "expects quasi-static, sam or external, not '" + *method + "'");
+                    throw invalid_value("method",
+                                        "expects quasi-static, sam, external or fem, not '" +
+                                            *method + "'");
                 auto options = c.loaded.file().tension_options;
                 // The method asked for is every line's: the case file's per-line choices go.
                 options.method = *chosen;

@@ -63,6 +63,8 @@ std::string method_words(TensionMethod method) {
         return "simplified dynamic model";
     case TensionMethod::external:
         return "external transfer functions";
+    case TensionMethod::fem:
+        return "finite element model";
     }
     return "unknown model";
 }
@@ -99,17 +101,23 @@ std::string footer(const TensionResult& r, std::string_view bound) {
             bound,
             r.lf_extremes == response::LfExtremeChoice::non_gaussian ? "Non-Rayleigh" : "Rayleigh");
     if (r.wf) {
-        const bool dynamic = by_method.contains(TensionMethod::sam);
+        const bool sam = by_method.contains(TensionMethod::sam);
+        const bool fem = by_method.contains(TensionMethod::fem);
+        const bool dynamic = sam || fem;
         const bool quasi_static = by_method.contains(TensionMethod::quasi_static) ||
                                   by_method.contains(TensionMethod::external);
         const std::string_view dynamic_words =
             r.options.wf_extremes == tension::WfTensionExtremes::non_rayleigh ? "Non-Rayleigh"
                                                                               : "Rayleigh";
+        const std::string_view dynamic_models = sam && fem ? "simplified dynamic and finite "
+                                                             "element models"
+                                                : sam      ? "simplified dynamic model"
+                                                           : "finite element model";
         if (dynamic && quasi_static)
-            text += fmt::format(" {} WF: {} based (simplified dynamic model), Rayleigh based "
-                                "(the other lines)\n",
+            text += fmt::format(" {} WF: {} based ({}), Rayleigh based (the other lines)\n",
                                 bound,
-                                dynamic_words);
+                                dynamic_words,
+                                dynamic_models);
         else
             text += fmt::format(" {} WF: {} based\n", bound, dynamic ? dynamic_words : "Rayleigh");
     }
@@ -193,6 +201,27 @@ nlohmann::json dynamic_json(const linedyn::SamResult& sam, const tension::SamExt
             {"residual", sam.residual}};
 }
 
+nlohmann::json fem_dynamic_json(const tension::FemLineDynamics& fem,
+                                const tension::SamExtreme& extreme) {
+    const tension::FemExtremeResult& r = fem.extremes;
+    return {{"model", "fem"},
+            {"std", r.first.tension_std.empty() ? 0.0 : r.first.fairlead_std()},
+            {"std_rate", r.first.tension_rate_std.empty() ? 0.0 : r.first.fairlead_rate_std()},
+            {"max", extreme.value},
+            {"extremes", std::string(to_string(r.method))},
+            {"statistic", std::string(response::to_string(extreme.statistic))},
+            {"cycles", extreme.cycles},
+            {"ratio", r.ratio},
+            {"anchor_std", r.first.tension_std.empty() ? 0.0 : r.first.tension_std.front()},
+            {"anchor_max", r.extreme.empty() ? 0.0 : r.extreme.front()},
+            {"arc_length", fem.arc},
+            {"node_std", r.first.tension_std},
+            {"node_max", r.extreme},
+            {"wave_components", fem.wave_components},
+            {"iterations", r.first.iterations},
+            {"residual", r.first.residual}};
+}
+
 nlohmann::json line_json(const LineTension& t) {
     nlohmann::json j = {{"line", t.line},
                         {"method", std::string(to_string(t.method))},
@@ -234,6 +263,9 @@ nlohmann::json line_json(const LineTension& t) {
     if (t.sam_max && t.dynamic_max)
         j["dynamic"] = {{"maximum_side", dynamic_json(*t.sam_max, *t.dynamic_max)},
                         {"minimum_side", dynamic_json(*t.sam_min, *t.dynamic_min)}};
+    if (t.fem_max && t.fem_min && t.dynamic_max && t.dynamic_min)
+        j["dynamic"] = {{"maximum_side", fem_dynamic_json(*t.fem_max, *t.dynamic_max)},
+                        {"minimum_side", fem_dynamic_json(*t.fem_min, *t.dynamic_min)}};
     const auto& q = t.quasi_static;
     j["wf_base_point"] = {{"horizontal_distance", q.max.wf_base.position.x()},
                           {"height_above_anchor", q.max.wf_base.position.y()},

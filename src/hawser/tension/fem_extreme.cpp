@@ -12,6 +12,18 @@ FemExtremeResult fem_extreme_tension(const linedyn::FemDynamicModel& model,
                                      const response::StatisticalParameters& parameters,
                                      WfTensionExtremes method,
                                      const linedyn::FemDynamicsOptions& options) {
+    return fem_extreme_tension(model,
+                               std::span<const linedyn::FemSpectralExcitation>(&excitation, 1),
+                               parameters,
+                               method,
+                               options);
+}
+
+FemExtremeResult fem_extreme_tension(const linedyn::FemDynamicModel& model,
+                                     std::span<const linedyn::FemSpectralExcitation> excitation,
+                                     const response::StatisticalParameters& parameters,
+                                     WfTensionExtremes method,
+                                     const linedyn::FemDynamicsOptions& options) {
     response::validate(parameters);
     FemExtremeResult r;
     r.method = method;
@@ -41,7 +53,9 @@ FemExtremeResult fem_extreme_tension(const linedyn::FemDynamicModel& model,
         r.message = "no dynamic tension";
         return r;
     }
-    r.second = linedyn::fem_spectral_response(model, excitation, options, 0.5 * r.ratio * r.ratio);
+    linedyn::FemDynamicsOptions second = options;
+    second.tension_density = false;
+    r.second = linedyn::fem_spectral_response(model, excitation, second, 0.5 * r.ratio * r.ratio);
     if (!r.second.ok()) {
         r.status = r.second.status;
         r.message = "modified extreme, second run: " + r.second.message;

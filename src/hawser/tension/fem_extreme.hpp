@@ -8,6 +8,7 @@
 //   does not change) and the response computed again; 6. T_ext = sqrt(2) sigma_T of that run,
 //   at every node.
 
+#include <span>
 #include <string>
 #include <vector>
 
@@ -38,6 +39,16 @@ struct FemExtremeResult {
 [[nodiscard]] FemExtremeResult
 fem_extreme_tension(const linedyn::FemDynamicModel& model,
                     const linedyn::FemSpectralExcitation& excitation,
+                    const response::StatisticalParameters& parameters,
+                    WfTensionExtremes method,
+                    const linedyn::FemDynamicsOptions& options = {});
+
+/// The same in independent wave components (fem_spectral_response's span form); the second run
+/// of the modified procedure scales every component's spectrum. Only the first run fills the
+/// tension spectra of FemDynamicsOptions::tension_density.
+[[nodiscard]] FemExtremeResult
+fem_extreme_tension(const linedyn::FemDynamicModel& model,
+                    std::span<const linedyn::FemSpectralExcitation> components,
                     const response::StatisticalParameters& parameters,
                     WfTensionExtremes method,
                     const linedyn::FemDynamicsOptions& options = {});

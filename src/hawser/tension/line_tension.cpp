@@ -8,6 +8,8 @@
 #include <tbb/parallel_for.h>
 #include <tbb/partitioner.h>
 
+#include "hawser/core/error.hpp"
+#include "hawser/mooring/line_state.hpp"
 #include "hawser/mooring/positioning.hpp"
 #include "hawser/tension/fairlead_motion.hpp"
 
@@ -246,6 +248,221 @@ void external_line(LineTension& t, const LineContext& x) {
     t.message = "external transfer function (" + table->second.file + ")";
 }
 
+/// The sea's wave components as the finite-element model of line `state` takes them: the
+/// fairlead's WF motion per unit wave amplitude in the line's axes (x from the anchor towards
+/// the fairlead, y to its left, z up), from the vessel's motion transfer functions at the mean
+/// pose; with `waves`, each component's long-crested kinematics (heading in the line's axes,
+/// phase 0 at the vessel's origin, where the transfer functions' phase is 0). Components of no
+/// energy on the grid are left out.
+std::vector<linedyn::FemSpectralExcitation> fem_wave_components(
+    const response::MotionResult& motion, const mooring::LineState& state, bool waves) {
+    std::vector<linedyn::FemSpectralExcitation> out;
+    if (!motion.wf_data) return out;
+    const response::WfSpectralData& data = *motion.wf_data;
+    const Mat3 line_to_global = state.line_to_global();
+    const Mat3 global_to_vessel = motion.dof.rotation(motion.mean_pose).transpose();
+    // The fairlead's displacement along each line axis as a combination of the six motions.
+    std::array<Vec6, 3> weights;
+    for (int c = 0; c < 3; ++c)
+        weights[static_cast<std::size_t>(c)] =
+            response::directed_point_response(state.fairlead_local,
+                                              global_to_vessel * line_to_global.col(c))
+                .displacement;
+    const double heading = motion.mean_pose(component::yaw);
+    const double anchor_depth = state.anchor_depth_or_fairlead();
+    const Vec3 origin(motion.mean_pose(component::surge) - state.anchor.x(),
+                      motion.mean_pose(component::sway) - state.anchor.y(),
+                      0.0);
+    const Vec2 reference = (line_to_global.transpose() * origin).head<2>();
+    for (std::size_t k = 0; k < data.density.size(); ++k) {
+        const std::vector<double>& S = data.density[k];
+        if (std::none_of(S.begin(), S.end(), [](double v) { return v > 0.0; })) continue;
+        linedyn::FemSpectralExcitation e;
+        e.omega = data.omega;
+        e.wave_spectrum = S;
+        e.fairlead_rao.assign(data.omega.size(), linedyn::Vec3c::Zero());
+        for (std::size_t i = 0; i < data.omega.size(); ++i)
+            for (int c = 0; c < 3; ++c) {
+                linedyn::Complex h = 0.0;
+                for (int j = 0; j < vessel::dof; ++j)
+                    h += weights[static_cast<std::size_t>(c)](j) *
+                         data.rao[k][i][static_cast<std::size_t>(j)];
+                e.fairlead_rao[i](c) = h;
+            }
+        if (waves) {
+            const double going = heading + data.relative_directions[k];
+            const Vec3 along =
+                line_to_global.transpose() * Vec3(std::cos(going), std::sin(going), 0.0);
+            e.waves.enabled = true;
+            e.waves.heading = std::atan2(along.y(), along.x());
+            e.waves.reference = reference;
+            e.waves.water_depth = anchor_depth;
+        }
+        out.push_back(std::move(e));
+    }
+    return out;
+}
+
+/// The node at the top of each segment of `model` (the upper end of its last element), anchor
+/// first; the fairlead for a segment the model has no element of.
+std::vector<std::size_t> fem_segment_tops(const linedyn::FemDynamicModel& model,
+                                          std::size_t segments) {
+    std::vector<std::size_t> top(segments, model.nodes() - 1);
+    for (std::size_t e = 0; e < model.elements() && e < model.node_segment.size(); ++e) {
+        const int s = model.node_segment[e];
+        if (s < 1 || static_cast<std::size_t>(s) > segments) continue;
+        top[static_cast<std::size_t>(s - 1)] = e + 1;
+    }
+    return top;
+}
+
+/// Why the finite-element model does not apply to line `t`, or nothing.
+std::optional<std::string> fem_not_applicable(const LineTension& t,
+                                              const line::LineCharacteristic* characteristic,
+                                              const mooring::LineState& state,
+                                              const linedyn::FemDynamicsOptions& options) {
+    if (!characteristic || state.is_table())
+        return "the finite-element dynamic model needs the line's make-up; line " +
+               std::to_string(t.line) + " has a direct characteristic table";
+    try {
+        (void)linedyn::fem_segment_properties(*characteristic, options);
+    } catch (const InputError& e) {
+        return std::string("the finite-element dynamic model does not apply: ") + e.what();
+    }
+    return std::nullopt;
+}
+
+/// The place `row` with the finite-element model's standard deviation and extreme at one node.
+void add_fem_place(TensionRow& row, const FemExtremeResult& r, std::size_t node, int sign) {
+    add_dynamic(row, r.first.tension_std[node], r.extreme[node], sign);
+}
+
+/// The dynamic tension of one side of line `t` by the finite-element model about that side's WF
+/// base: the line solved by the FEM statics with its fairlead there, linearised, excited by the
+/// fairlead's WF motion in three components. False (the line's status set) when the statics or
+/// the linearisation fail.
+bool fem_side(LineTension& t,
+              const QuasiStaticSide& side,
+              const line::LineCharacteristic& characteristic,
+              const mooring::LineState& state,
+              const response::MotionResult& motion,
+              const TensionOptions& options,
+              const mooring::PositioningOptions& positioning,
+              const line::FemStaticSolution* start) {
+    const bool max_side = side.sign > 0;
+    const std::string_view which = max_side ? "maximum" : "minimum";
+    const auto fail = [&](SolveStatus status, const std::string& what) {
+        t.status = status;
+        t.message =
+            fmt::format("line {}: the finite-element dynamic model at the {} side's WF base: {}",
+                        t.line,
+                        which,
+                        what);
+        return false;
+    };
+    // The fairlead at the WF base in the line's axes, in its vertical plane (as solve_line_at
+    // places a finite-element line).
+    const Vec2 rb = side.wf_base.position;
+    const Vec3 fairlead(rb.x(), 0.0, rb.y());
+    const mooring::LineSolveOptions lines = mooring::line_solve_options(positioning);
+    const line::FemLineInput input = mooring::fem_line_input(state, fairlead, lines, start);
+    const line::FemStaticSolution statics = mooring::solve_fem_at(state, fairlead, lines, start);
+    if (!statics.ok()) return fail(statics.status, "the static shape: " + statics.message);
+    linedyn::FemDynamicsOptions dynamics = options.fem;
+    dynamics.tension_density = options.spectra && max_side;
+    const auto properties = linedyn::fem_segment_properties(characteristic, dynamics);
+    const linedyn::FemDynamicModel model =
+        linedyn::build_fem_dynamic_model(input, statics, properties, dynamics);
+    const auto components = fem_wave_components(motion, state, options.fem_wave_kinematics);
+    FemLineDynamics d;
+    d.arc = model.arc;
+    d.segment_top = fem_segment_tops(model, t.segments.size());
+    d.wave_components = static_cast<int>(components.size());
+    if (components.empty()) {
+        // No wave energy on the grid: no dynamic tension.
+        d.extremes.status = SolveStatus::converged;
+        d.extremes.method = options.wf_extremes;
+        d.extremes.first.status = SolveStatus::converged;
+        d.extremes.first.tension_std.assign(model.nodes(), 0.0);
+        d.extremes.first.tension_rate_std.assign(model.nodes(), 0.0);
+        d.extremes.extreme.assign(model.nodes(), 0.0);
+        d.extremes.message = "no wave energy on the WF grid";
+    } else {
+        d.extremes = fem_extreme_tension(
+            model, components, motion.options.statistics, options.wf_extremes, dynamics);
+    }
+    if (!d.extremes.ok()) {
+        const FemExtremeResult& r = d.extremes;
+        (max_side ? t.fem_max : t.fem_min) = std::move(d);
+        return fail(r.status, r.message);
+    }
+    const FemExtremeResult& r = d.extremes;
+    const std::size_t fairlead_node = model.nodes() - 1;
+    SamExtreme extreme = sam_extreme_tension(r.first.fairlead_std(),
+                                             r.first.fairlead_rate_std(),
+                                             0.0,
+                                             0.0,
+                                             WfTensionExtremes::rayleigh,
+                                             motion.options.statistics);
+    if (!extreme.message.empty() && max_side) t.warnings.push_back(extreme.message);
+    extreme.method = options.wf_extremes;
+    extreme.value = r.extreme[fairlead_node];
+    TensionRow& top = max_side ? t.max : t.min;
+    add_fem_place(top, r, fairlead_node, side.sign);
+    add_fem_place(max_side ? t.anchor.max : t.anchor.min, r, 0, side.sign);
+    for (std::size_t k = 0; k < t.segments.size(); ++k)
+        add_fem_place(
+            max_side ? t.segments[k].max : t.segments[k].min, r, d.segment_top[k], side.sign);
+    (max_side ? t.dynamic_max : t.dynamic_min) = std::move(extreme);
+    (max_side ? t.fem_max : t.fem_min) = std::move(d);
+    return true;
+}
+
+/// The finite-element model on both sides where it applies; false when it failed (the line's
+/// status set).
+bool fem_line(LineTension& t, const LineContext& x) {
+    t.not_applicable = fem_not_applicable(t, x.characteristic, x.state, x.options.fem);
+    if (t.not_applicable) return true;
+    const QuasiStaticTension& q = t.quasi_static;
+    // A line the catenary solves has no finite-element shape yet: its shape at the mean
+    // position is where the solves at the WF bases start.
+    const line::FemStaticSolution* start = x.state.fem.get();
+    line::FemStaticSolution at_mean;
+    if (!start) {
+        const Vec2 r0 = q.mean.position;
+        const Vec3 mean_fairlead(r0.x(), 0.0, r0.y());
+        const mooring::LineSolveOptions lines = mooring::line_solve_options(x.positioning);
+        at_mean = mooring::solve_fem_at(x.state, mean_fairlead, lines);
+        if (!at_mean.ok()) {
+            // From the shape where the line was placed, which the built-in start reaches
+            // (the shapes of a line with buoys at an offset may need the way there).
+            const line::LineEnds ends = x.state.ends();
+            const line::FemStaticSolution placed = mooring::solve_fem_at(
+                x.state, Vec3(ends.horizontal_distance, 0.0, ends.vertical_span()), lines);
+            if (placed.ok())
+                at_mean = mooring::solve_fem_at(x.state, mean_fairlead, lines, &placed);
+        }
+        if (!at_mean.ok()) {
+            t.status = at_mean.status;
+            t.message = fmt::format("line {}: the finite-element dynamic model: the static shape "
+                                    "at the mean position: {}",
+                                    t.line,
+                                    at_mean.message);
+            return false;
+        }
+        start = &at_mean;
+    }
+    for (const QuasiStaticSide* side : {&q.max, &q.min})
+        if (!fem_side(
+                t, *side, *x.characteristic, x.state, x.motion, x.options, x.positioning, start))
+            return false;
+    fill_dynamic_anchor_load(t.anchor, q.max.wf_base.solution, t.fem_max->extremes.extreme.front());
+    t.message = fmt::format("finite-element dynamic model ({} extremes; {})",
+                            to_string(x.options.wf_extremes),
+                            t.fem_max->extremes.message);
+    return true;
+}
+
 /// The WF tension spectrum of a dynamic method (SAM, external) on the maximum side, the same
 /// along the line: |H_TD|^2 S_xt with S_xt the fairlead motion along the line's top tangent at
 /// the WF base, as sam_side and external_side take it. Empty for a quasi-static WF tension.
@@ -272,6 +489,17 @@ std::vector<double> dynamic_wf_spectrum(const LineTension& t, const LineContext&
         density[i] *= h * h;
     }
     return density;
+}
+
+/// One node's WF tension spectrum on the motion's grid of `frequencies` points from the
+/// finite-element model's, whose wave components follow one another on that grid: their sum.
+/// Empty when the sizes do not fit.
+std::vector<double> fem_wave_density(const std::vector<double>& node, std::size_t frequencies) {
+    if (frequencies == 0 || node.size() % frequencies != 0) return {};
+    std::vector<double> total(frequencies, 0.0);
+    for (std::size_t k = 0; k < node.size(); ++k)
+        total[k % frequencies] += node[k];
+    return total;
 }
 
 /// The motion spectrum `motion` scaled by gain^2 into the tension spectrum of one place: its
@@ -317,17 +545,29 @@ void fill_spectra(LineTension& t, const LineContext& x) {
         if (has_lf) s.lf_omega = lf_omega;
         if (has_wf) s.wf_omega = wf_omega;
     }
-    const auto place = [&](const TensionRow& row) {
+    // The finite-element model's own spectrum at each place (its node's).
+    const FemLineDynamics* fem = t.fem_max ? &*t.fem_max : nullptr;
+    static const std::vector<std::vector<double>> no_fem_density;
+    const std::vector<std::vector<double>>& fem_density =
+        fem ? fem->extremes.first.tension_density : no_fem_density;
+    const auto place = [&](const TensionRow& row, std::size_t node) {
         PointTensionSpectrum p;
         if (has_lf)
             scaled_part(p.lf, p.lf_density, lf_unit, lf_motion, row.lf_sdev / side.lf.sdev, keep);
-        if (has_wf) {
+        if (fem && node < fem_density.size()) {
+            std::vector<double> density = fem_wave_density(fem_density[node], wf_omega.size());
+            if (density.size() == wf_omega.size() && !density.empty()) {
+                p.wf = tension_moments(wf_omega, density);
+                if (keep) p.wf_density = std::move(density);
+            }
+        } else if (has_wf) {
             const double gain = dynamic.empty() ? row.wf_sdev / side.wf.sdev : 1.0;
             scaled_part(p.wf, p.wf_density, wf_unit, wf_shape, gain, keep);
         }
         return p;
     };
-    s.fairlead = place(t.max);
+    const std::size_t no_node = fem_density.size();
+    s.fairlead = place(t.max, fem_density.empty() ? no_node : fem_density.size() - 1);
     const line::LineCharacteristic* c = x.characteristic;
     for (const SegmentTension& segment : t.segments) {
         SegmentTensionSpectrum& out = s.segments.emplace_back();
@@ -337,7 +577,8 @@ void fill_spectra(LineTension& t, const LineContext& x) {
             out.diameter = c->segments[k].diameter;
             out.elasticity_factor = c->segments[k].elasticity_factor;
         }
-        out.tension = place(segment.max);
+        out.tension =
+            place(segment.max, fem && k < fem->segment_top.size() ? fem->segment_top[k] : no_node);
     }
     t.spectra = std::move(s);
 }
@@ -384,6 +625,7 @@ LineTension line_tension(const mooring::LineState& state,
     const LineContext context{state, characteristic, fairlead, motion, positioning, options};
     if (motion.wf_data && t.method == TensionMethod::sam && !sam_line(t, context)) return t;
     if (motion.wf_data && t.method == TensionMethod::external) external_line(t, context);
+    if (motion.wf_data && t.method == TensionMethod::fem && !fem_line(t, context)) return t;
     if (options.spectra) fill_spectra(t, context);
     const QuasiStaticTension& q = t.quasi_static;
     t.slack = t.min.total <= 0.0 || q.min.wf_extreme.solution.regime == line::LineRegime::slack;
@@ -437,13 +679,17 @@ std::string_view to_string(TensionMethod method) noexcept {
         return "sam";
     case TensionMethod::external:
         return "external";
+    case TensionMethod::fem:
+        return "fem";
     }
     return "unknown";
 }
 
 std::optional<TensionMethod> tension_method(std::string_view name) noexcept {
-    for (const TensionMethod m :
-         {TensionMethod::quasi_static, TensionMethod::sam, TensionMethod::external})
+    for (const TensionMethod m : {TensionMethod::quasi_static,
+                                  TensionMethod::sam,
+                                  TensionMethod::external,
+                                  TensionMethod::fem})
         if (name == to_string(m)) return m;
     return std::nullopt;
 }

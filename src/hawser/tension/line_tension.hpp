@@ -5,7 +5,8 @@
 // the anchor load. The LF part is always quasi-static (2.71). The WF part is quasi-static about
 // the WF base point (2.75), or dynamic: the simplified analytic model (SAM, 2.79-2.91) or an
 // external motion-to-tension transfer function (Appendix C), both at the WF base point, their
-// dynamic tension the same along the line.
+// dynamic tension the same along the line; or the finite-element model (2.92) linearised about
+// the static shape at the WF base point, its dynamic tension node by node.
 
 #include <map>
 #include <optional>
@@ -17,10 +18,12 @@
 #include "hawser/core/dof.hpp"
 #include "hawser/core/solve_status.hpp"
 #include "hawser/line/line_type.hpp"
+#include "hawser/linedyn/fem_dynamics.hpp"
 #include "hawser/linedyn/sam.hpp"
 #include "hawser/linedyn/transfer_table.hpp"
 #include "hawser/mooring/static_equilibrium.hpp"
 #include "hawser/response/motion.hpp"
+#include "hawser/tension/fem_extreme.hpp"
 #include "hawser/tension/quasi_static.hpp"
 #include "hawser/tension/sam_extreme.hpp"
 #include "hawser/tension/tension_spectrum.hpp"
@@ -32,8 +35,9 @@ enum class TensionMethod {
     quasi_static, ///< (2.75): the line's static tension at the WF offsets
     sam,          ///< simplified analytic model (2.79)-(2.91)
     external,     ///< an external transfer function file (Appendix C)
+    fem,          ///< the finite-element model (2.92) in the frequency domain (2.6.3.2)
 };
-/// "quasi-static", "sam", "external".
+/// "quasi-static", "sam", "external", "fem".
 [[nodiscard]] std::string_view to_string(TensionMethod method) noexcept;
 /// The method of a name as to_string writes it; nullopt for another name.
 [[nodiscard]] std::optional<TensionMethod> tension_method(std::string_view name) noexcept;
@@ -45,6 +49,12 @@ struct TensionOptions {
     /// non-Rayleigh); the quasi-static WF tension is always Rayleigh's.
     WfTensionExtremes wf_extremes = WfTensionExtremes::non_rayleigh;
     linedyn::SamOptions sam; ///< water density, gravity, added mass, the fixed point
+    /// The finite-element dynamics (method fem): water density, gravity, added mass, the drag
+    /// linearisation's fixed point.
+    linedyn::FemDynamicsOptions fem;
+    /// Method fem: the drag of the waves' particle velocity on the line (the sea state's wave
+    /// components, long-crested each) besides the line's own motion and the current.
+    bool fem_wave_kinematics = true;
     /// The external motion-to-tension transfer functions (Appendix C) by line number: what the
     /// method external uses.
     std::map<int, linedyn::LineTransferTable> external_tables;
@@ -90,6 +100,16 @@ struct AnchorLoad {
     bool uplift = false;
 };
 
+/// The finite-element model's dynamic tension on one side of a line (method fem).
+struct FemLineDynamics {
+    /// The extremes at every node, with the linearised model's statistics (FemExtremeResult::
+    /// first: sigma_T and sigma_T' at every node, anchor first).
+    FemExtremeResult extremes;
+    std::vector<double> arc;              ///< unstretched arc length of each node [m]
+    std::vector<std::size_t> segment_top; ///< the node at each segment's top, anchor first
+    int wave_components = 0;              ///< the sea's components that excite the line
+};
+
 /// One line's tensions.
 struct LineTension {
     int line = 0;
@@ -119,8 +139,12 @@ struct LineTension {
     /// The external transfer function's statistics at each side's WF base (method external).
     std::optional<linedyn::WfTensionStatistics> external_max;
     std::optional<linedyn::WfTensionStatistics> external_min;
+    /// The finite-element model at each side's WF base (method fem, where it applies).
+    std::optional<FemLineDynamics> fem_max;
+    std::optional<FemLineDynamics> fem_min;
     /// The largest dynamic tension of each side (its method, statistic, cycles, drag parameter;
-    /// Rayleigh for an external transfer function, which gives no drag).
+    /// Rayleigh for an external transfer function, which gives no drag; at the fairlead for the
+    /// finite-element model, whose other places have their own in the rows).
     std::optional<SamExtreme> dynamic_max;
     std::optional<SamExtreme> dynamic_min;
     /// The LF and WF tension spectra on the maximum side (TensionOptions::spectra), consistent
