@@ -273,6 +273,13 @@ FemVelocityMeasure fem_uniform_measure(const FemDynamicModel& m, double speed) {
     return v;
 }
 
+/// The coarse grid of a spectral response takes every this many frequencies of each wave
+/// component (and its last): the fixed point there is within the trapezoid rule's difference
+/// between the grids of the fine one, which a few fine iterations close [-].
+constexpr std::size_t fem_coarse_step = 4;
+/// Below this many frequencies in all the fixed point is sought on the fine grid at once [-].
+constexpr std::size_t fem_coarse_min_frequencies = 48;
+
 /// The smallest change of ln c between two steps from which the secant slope is taken: below
 /// it the difference is rounding and the first step's slope is used [-].
 constexpr double fem_secant_min_step = 1.0e-12;
@@ -754,70 +761,114 @@ FemSpectralResponse fem_spectral_response(const FemDynamicModel& model,
     FemLinearDrag drag = fem_coefficients(
         model, fem_uniform_measure(model, std::sqrt(fairlead_velocity)), stochastic_drag_factor);
     FemFrequencySolver solver(model);
-    FemRelaxation relaxation;
     FemSpectralResponse out;
     const std::size_t nn = model.nodes();
-    std::vector<Complex> element, node;
     std::vector<std::vector<Vec3c>> displacement(w.size());
     std::string failure;
-    for (int it = 1; it <= options.max_iterations; ++it) {
-        out.iterations = it;
-        const auto damping = fem_damping_matrices(model, drag);
-        FemVelocityMeasure v(model.elements());
-        out.tension_std.assign(nn, 0.0);
-        out.tension_rate_std.assign(nn, 0.0);
-        out.fairlead_rao.assign(w.size(), 0.0);
-        for (std::size_t k = 0; k < w.size(); ++k) {
-            if (!solver.solve(w[k], damping, *rao[k], u[k], options.singular_pivot, failure)) {
-                out.status = SolveStatus::numerical_failure;
-                out.message = fmt::format("finite-element line dynamics (spectral, omega {:.4g} "
-                                          "rad/s, iteration {}): {}",
-                                          w[k],
-                                          it,
-                                          failure);
-                return out;
-            }
-            fem_accumulate(model, w[k], solver.displacement(), u[k], s[k], v);
-            displacement[k] = solver.displacement();
-        }
-        const FemLinearDrag next = fem_coefficients(model, v, stochastic_drag_factor);
-        out.residual = relaxation.step(drag, next);
-        if (out.residual <= options.tolerance) {
-            // The tensions of the pass whose coefficients the fixed point accepted.
-            if (options.tension_density)
-                out.tension_density.assign(nn, std::vector<double>(w.size(), 0.0));
-            for (std::size_t k = 0; k < w.size(); ++k) {
-                fem_tensions(model, displacement[k], element, node);
-                for (std::size_t i = 0; i < nn; ++i) {
-                    const double a2 = std::norm(node[i]) * s[k];
-                    out.tension_std[i] += a2;
-                    out.tension_rate_std[i] += w[k] * w[k] * a2;
+    // The fixed point of the coefficients over the frequencies `lines` with the weights
+    // `weight` (spectrum times trapezoid weight): false at a singular solve or without
+    // convergence (out's status and message set).
+    const auto iterate = [&](const std::vector<std::size_t>& lines,
+                             const std::vector<double>& weight,
+                             std::string_view stage) {
+        FemRelaxation relaxation;
+        for (int it = 1; it <= options.max_iterations; ++it) {
+            out.iterations = it;
+            const auto damping = fem_damping_matrices(model, drag);
+            FemVelocityMeasure v(model.elements());
+            for (std::size_t n = 0; n < lines.size(); ++n) {
+                const std::size_t k = lines[n];
+                if (!solver.solve(w[k], damping, *rao[k], u[k], options.singular_pivot, failure)) {
+                    out.status = SolveStatus::numerical_failure;
+                    out.message = fmt::format("finite-element line dynamics (spectral{}, omega "
+                                              "{:.4g} rad/s, iteration {}): {}",
+                                              stage,
+                                              w[k],
+                                              it,
+                                              failure);
+                    return false;
                 }
-                out.fairlead_rao[k] = std::abs(node.back());
-                if (options.tension_density)
-                    for (std::size_t i = 0; i < nn; ++i)
-                        out.tension_density[i][k] = std::norm(node[i]) * spectrum[k];
+                fem_accumulate(model, w[k], solver.displacement(), u[k], weight[n], v);
+                displacement[k] = solver.displacement();
             }
-            for (std::size_t i = 0; i < nn; ++i) {
-                out.tension_std[i] = std::sqrt(out.tension_std[i]);
-                out.tension_rate_std[i] = std::sqrt(out.tension_rate_std[i]);
+            const FemLinearDrag next = fem_coefficients(model, v, stochastic_drag_factor);
+            out.residual = relaxation.step(drag, next);
+            if (out.residual <= options.tolerance) {
+                // The last pass solved with coefficients the fixed point accepted.
+                return true;
             }
-            out.status = SolveStatus::converged;
-            out.message = fmt::format("finite-element line dynamics (spectral): {} frequencies, "
-                                      "{} iterations, largest coefficient change {:.3g}",
-                                      w.size(),
-                                      it,
-                                      out.residual);
-            return out;
+        }
+        out.status = SolveStatus::max_iterations;
+        out.message = fmt::format("finite-element line dynamics (stochastic drag "
+                                  "linearisation{}): no fixed point in {} iterations (largest "
+                                  "coefficient change {:.3g} of the largest, tolerance {:.3g})",
+                                  stage,
+                                  options.max_iterations,
+                                  out.residual,
+                                  options.tolerance);
+        return false;
+    };
+    // A fine grid first finds the fixed point on every fem_coarse_step-th frequency of each
+    // component (its own trapezoid weights): the fine grid's iterations then start close to
+    // theirs and take a few steps only. The answer is the fine grid's fixed point either way.
+    int coarse_iterations = 0;
+    {
+        std::vector<std::size_t> coarse;
+        std::vector<double> coarse_weight;
+        std::size_t first = 0;
+        for (const FemSpectralExcitation& excitation : components) {
+            const std::size_t n = excitation.omega.size();
+            std::vector<std::size_t> picked;
+            for (std::size_t k = 0; k < n; k += fem_coarse_step)
+                picked.push_back(k);
+            if (picked.back() != n - 1) picked.push_back(n - 1);
+            std::vector<double> wc;
+            for (const std::size_t k : picked)
+                wc.push_back(excitation.omega[k]);
+            const std::vector<double> q = fem_trapezoid_weights(wc);
+            for (std::size_t m = 0; m < picked.size(); ++m) {
+                coarse.push_back(first + picked[m]);
+                coarse_weight.push_back(spectrum[first + picked[m]] * q[m]);
+            }
+            first += n;
+        }
+        if (w.size() >= fem_coarse_min_frequencies) {
+            if (!iterate(coarse, coarse_weight, ", coarse grid")) return out;
+            coarse_iterations = out.iterations;
         }
     }
-    out.status = SolveStatus::max_iterations;
-    out.message = fmt::format("finite-element line dynamics (stochastic drag linearisation): no "
-                              "fixed point in {} iterations (largest coefficient change {:.3g} "
-                              "of the largest, tolerance {:.3g})",
-                              options.max_iterations,
-                              out.residual,
-                              options.tolerance);
+    std::vector<std::size_t> all(w.size());
+    for (std::size_t k = 0; k < w.size(); ++k)
+        all[k] = k;
+    if (!iterate(all, s, "")) return out;
+    std::vector<Complex> element, node;
+    out.tension_std.assign(nn, 0.0);
+    out.tension_rate_std.assign(nn, 0.0);
+    out.fairlead_rao.assign(w.size(), 0.0);
+    if (options.tension_density) out.tension_density.assign(nn, std::vector<double>(w.size(), 0.0));
+    for (std::size_t k = 0; k < w.size(); ++k) {
+        fem_tensions(model, displacement[k], element, node);
+        for (std::size_t i = 0; i < nn; ++i) {
+            const double a2 = std::norm(node[i]) * s[k];
+            out.tension_std[i] += a2;
+            out.tension_rate_std[i] += w[k] * w[k] * a2;
+            if (options.tension_density)
+                out.tension_density[i][k] = std::norm(node[i]) * spectrum[k];
+        }
+        out.fairlead_rao[k] = std::abs(node.back());
+    }
+    for (std::size_t i = 0; i < nn; ++i) {
+        out.tension_std[i] = std::sqrt(out.tension_std[i]);
+        out.tension_rate_std[i] = std::sqrt(out.tension_rate_std[i]);
+    }
+    out.status = SolveStatus::converged;
+    out.message = fmt::format("finite-element line dynamics (spectral): {} frequencies, "
+                              "{} iterations ({} before on a coarse grid), largest coefficient "
+                              "change {:.3g}",
+                              w.size(),
+                              out.iterations,
+                              coarse_iterations,
+                              out.residual);
     return out;
 }
 
