@@ -1,7 +1,10 @@
 // Timings of the line tensions of the example case on top of its motion analysis
 // (docs/performance.md): examples/semi-400m in its 100-year storm, 3-DOF, every one of the 12
 // lines quasi-statically (15 line solves each), and with the simplified dynamic model where it
-// applies (7 lines, SAM at both sides' WF base; the others quasi-static). The argument is the
+// applies (7 lines, SAM at both sides' WF base; the others quasi-static), and with the
+// finite-element line model (11 lines with a make-up, each re-solved by the FEM statics at both
+// sides' WF base and its stochastically linearised dynamics over the 200-point WF grid, the
+// modified extreme's second run included; line 8, a direct table, quasi-static). The argument is the
 // number of threads the lines are spread over (oneTBB). The *Spectra variants also keep the
 // tension spectra (TensionOptions::spectra, docs/theory/fatigue.md).
 
@@ -60,6 +63,9 @@ void BM_TensionsQuasiStatic12Lines(benchmark::State& state) {
 void BM_TensionsSam12Lines(benchmark::State& state) {
     tensions(state, tension::TensionMethod::sam);
 }
+void BM_TensionsFem12Lines(benchmark::State& state) {
+    tensions(state, tension::TensionMethod::fem);
+}
 // The same with the tension spectra fatigue needs (TensionOptions::spectra): the cost of the
 // LF and WF motion spectra along each line and of their moments.
 void BM_TensionsQuasiStatic12LinesSpectra(benchmark::State& state) {
@@ -70,6 +76,7 @@ void BM_TensionsSam12LinesSpectra(benchmark::State& state) {
 }
 BENCHMARK(BM_TensionsQuasiStatic12Lines)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_TensionsSam12Lines)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_TensionsFem12Lines)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_TensionsQuasiStatic12LinesSpectra)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_TensionsSam12LinesSpectra)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);
 

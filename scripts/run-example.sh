@@ -250,6 +250,9 @@ if [ -f "$fem_example/case.toml" ]; then
     "$hawser" restoring "$fem_example/case.toml" --direction 180 --offsets 0:40:10 --csv \
         > "$out/fem/restoring.csv"
     "$hawser" tension "$fem_example/case.toml" > "$out/fem/tension.txt"
+    # The WF tensions by the finite-element line model (manual 2.6.3.2) on every line with a
+    # make-up.
+    "$hawser" tension "$fem_example/case.toml" --method fem --json > "$out/fem/tension-fem.json"
     "$hawser" line "$fem_example/case.toml" > "$out/fem/lines.txt"
     "$hawser" line "$fem_example/case.toml" --json > "$out/fem/lines.json"
     "$hawser" line "$fem_example/case.toml" --line 1 --profile > "$out/fem/profile-line1.csv"
@@ -261,6 +264,14 @@ assert eq["converged"], eq["message"]
 lines = json.load(open(f"{out}/lines.json"))["lines"]
 fem = [l["line"] for l in lines if l["method"] == "finite_element"]
 assert fem == [1, 2, 3, 5], fem
+tension = json.load(open(f"{out}/tension-fem.json"))
+dynamic = [t for t in tension["lines"] if t.get("dynamic")]
+assert dynamic and all(t["status"] == "converged" for t in tension["lines"]), tension["lines"]
+worst = max(dynamic, key=lambda t: t["max_total"])
+print(f"hawser: finite-element example, WF tension by the FEM line model on {len(dynamic)} "
+      f"lines: line {worst['line']} WF std {worst['wf']['std'] / 1e3:.0f} kN at the fairlead, "
+      f"{worst['dynamic']['maximum_side']['anchor_std'] / 1e3:.0f} kN at the anchor, max total "
+      f"{worst['max_total'] / 1e3:.0f} kN")
 print(f"hawser: finite-element example: equilibrium offset {eq['offset']:.2f} m towards "
       f"{math.degrees(eq['offset_direction']):.1f} deg; lines {fem} by FEM, largest tension "
       f"{max(l['tension'] for l in eq['lines']) / 1e3:.0f} kN")

@@ -16,6 +16,8 @@
 #include "hawser/analysis/line_dynamics.hpp"
 #include "hawser/analysis/lines.hpp"
 #include "hawser/analysis/statics.hpp"
+#include "hawser/analysis/tension.hpp"
+#include "hawser/report/tension_report.hpp"
 
 namespace hawser::analysis {
 namespace {
@@ -130,6 +132,33 @@ TEST(FemCase, TheLineDynamicsSolveTheLineInTheCasesCurrentAndWater) {
     ASSERT_TRUE(dense.ok()) << dense.message;
     EXPECT_GT(std::abs(dense.fairlead_tension_amplitude - calm.fairlead_tension_amplitude),
               1e-3 * calm.fairlead_tension_amplitude);
+}
+
+TEST(FemCase, TheTensionTableByTheFiniteElementModelHasEveryFemLinesValues) {
+    TensionRequest request;
+    request.tension = fem_case().file().tension_options;
+    request.tension->method = tension::TensionMethod::fem;
+    const TensionAnalysis r = tension(fem_case(), request);
+    ASSERT_TRUE(r.ok()) << r.message;
+    for (const auto& t : r.tension.lines) {
+        if (!is_fem(t.line)) continue;
+        ASSERT_TRUE(t.ok()) << t.message;
+        EXPECT_FALSE(t.not_applicable) << t.line;
+        ASSERT_TRUE(t.fem_max && t.fem_min && t.dynamic_max) << t.line;
+        for (const tension::TensionRow* row : {&t.max, &t.anchor.max}) {
+            EXPECT_TRUE(std::isfinite(row->wf_sdev) && row->wf_sdev > 0.0) << t.line;
+            EXPECT_TRUE(std::isfinite(row->wf_extreme) && row->wf_extreme > 0.0) << t.line;
+            EXPECT_TRUE(std::isfinite(row->total) && row->total > 0.0) << t.line;
+        }
+        for (const auto& s : t.segments)
+            EXPECT_TRUE(std::isfinite(s.max.wf_sdev) && s.max.wf_sdev > 0.0)
+                << t.line << " segment " << s.segment;
+        ASSERT_TRUE(t.safety_factor.has_value());
+        EXPECT_GT(*t.safety_factor, 1.0) << t.line;
+    }
+    const std::string table = report::tension_report(r.tension);
+    EXPECT_NE(table.find("finite element model"), std::string::npos) << table;
+    EXPECT_EQ(table.find("nan"), std::string::npos) << table;
 }
 
 } // namespace
