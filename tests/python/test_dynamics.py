@@ -41,7 +41,7 @@ def test_motion_spectra_hold_the_variances(case):
     assert lf_area == pytest.approx(r.lf_std[0] ** 2, rel=1e-9)
 
 
-@pytest.mark.parametrize("method", [None, "sam"])
+@pytest.mark.parametrize("method", [None, "sam", "fem"])
 def test_tension_is_the_command_lines(case, cli, method):
     r = hawser.tension(case, method=method)
     args = ["tension", CASE, "--json"] + (["--method", method] if method else [])

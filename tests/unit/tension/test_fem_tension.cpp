@@ -31,7 +31,7 @@ const analysis::Case& semi_case() {
 
 /// The example's storm: its equilibrium and motion (the quasi-static tensions beside).
 const analysis::TensionAnalysis& semi_storm() {
-    static const analysis::TensionAnalysis r = analysis::tension(semi_case(), {});
+    static const analysis::TensionAnalysis r = analysis::tension(semi_case(), analysis::TensionRequest{});
     return r;
 }
 
