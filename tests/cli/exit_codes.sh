@@ -38,6 +38,9 @@ case_file=$example/case.toml
 expect 0 "COMPUTATION OF LINE DATA" good-run -- "$hawser" line "$example/mooring.mim" --line 3
 expect 0 "Usage" help -- "$hawser" --help
 expect 0 "--dt" subcommand-help -- "$hawser" transient --help
+# The finite-element line model's WF tensions (--method fem) on the example with LINPTY 3 lines.
+expect 0 "WF tensions calculated using finite element model" tension-fem -- \
+    "$hawser" tension "${example%/}-fem/case.toml" --method fem
 
 # 1: an analysis that fails. The example's lines cannot hold a fixed force of 100 GN within
 # the equilibrium solver's reach.
