@@ -7,6 +7,7 @@
 #include <cmath>
 #include <complex>
 #include <filesystem>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -31,7 +32,8 @@ const analysis::Case& semi_case() {
 
 /// The example's storm: its equilibrium and motion (the quasi-static tensions beside).
 const analysis::TensionAnalysis& semi_storm() {
-    static const analysis::TensionAnalysis r = analysis::tension(semi_case(), analysis::TensionRequest{});
+    static const analysis::TensionAnalysis r =
+        analysis::tension(semi_case(), analysis::TensionRequest{});
     return r;
 }
 
@@ -180,9 +182,13 @@ TEST(FemTension, ASlowMotionGivesTheQuasiStaticTension) {
         options.fem);
     const double first = linedyn::fem_natural_frequencies(model).front();
     const double ratio = omega_high / first;
+    // Found: FEM 5691 N, quasi-static 5636 N (+0.96 %), omega / omega_1 0.083 (0.70 %).
     constexpr double discretisation = 5e-3; // bars against the catenary, and the secant [-]
     const double tolerance = ratio * ratio + discretisation;
     ASSERT_GT(tq.max.wf_sdev, 0.0);
+    RecordProperty("fem_std_N", std::to_string(tf.max.wf_sdev));
+    RecordProperty("quasi_static_std_N", std::to_string(tq.max.wf_sdev));
+    RecordProperty("omega_over_omega_1", std::to_string(ratio));
     EXPECT_NEAR(tf.max.wf_sdev / tq.max.wf_sdev, 1.0, tolerance)
         << "FEM " << tf.max.wf_sdev << " N, quasi-static " << tq.max.wf_sdev
         << " N, omega / omega_1 " << ratio;
