@@ -135,7 +135,7 @@ Mat3c fem_inverse(const Mat3c& a, Complex& det) {
     adj(1, 2) = a(0, 2) * a(1, 0) - a(0, 0) * a(1, 2);
     adj(2, 2) = a(0, 0) * a(1, 1) - a(0, 1) * a(1, 0);
     det = a(0, 0) * adj(0, 0) + a(0, 1) * adj(1, 0) + a(0, 2) * adj(2, 0);
-    return adj / det;
+    return adj * (Complex(1.0) / det); // one division
 }
 
 /// The block-tridiagonal complex solve of one frequency, with its work space.
