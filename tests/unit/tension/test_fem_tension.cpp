@@ -7,6 +7,8 @@
 #include <cmath>
 #include <complex>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -242,6 +244,24 @@ TEST(FemTension, ADirectTableLineKeepsItsQuasiStaticValuesAndSaysWhy) {
     EXPECT_NE(t.not_applicable->find("direct characteristic"), std::string::npos);
     const LineTension& q = fem_test_line(semi_storm().tension, 8);
     EXPECT_DOUBLE_EQ(t.max.total, q.max.total);
+}
+
+TEST(FemTension, TheCaseFileGivesOneLineTheFiniteElementModel) {
+    const auto path =
+        std::filesystem::path(HAWSER_SOURCE_DIR) / "examples" / "semi-400m" / "case.toml";
+    std::ifstream in(path);
+    std::stringstream text;
+    text << in.rdbuf() << "\n[tension]\nlines = { \"10\" = \"fem\" }\n";
+    const analysis::Case c = analysis::Case::from_text(text.str(), path);
+    EXPECT_EQ(c.file().tension_options.method_of(wire_line), TensionMethod::fem);
+    EXPECT_EQ(c.file().tension_options.method_of(1), TensionMethod::quasi_static);
+    const auto r = analysis::tension(c, analysis::TensionRequest{});
+    ASSERT_TRUE(r.ok()) << r.message;
+    for (const auto& t : r.tension.lines)
+        EXPECT_EQ(t.fem_max.has_value(), t.line == wire_line) << t.line;
+    // The other lines are those of the quasi-static analysis, to the digit.
+    EXPECT_DOUBLE_EQ(fem_test_line(r.tension, 1).max.total,
+                     fem_test_line(semi_storm().tension, 1).max.total);
 }
 
 TEST(FemTension, TheSpectraFollowEachPlacesNode) {
