@@ -4,9 +4,9 @@
 // applies (7 lines, SAM at both sides' WF base; the others quasi-static), and with the
 // finite-element line model (11 lines with a make-up, each re-solved by the FEM statics at both
 // sides' WF base and its stochastically linearised dynamics over the 200-point WF grid, the
-// modified extreme's second run included; line 8, a direct table, quasi-static). The argument is the
-// number of threads the lines are spread over (oneTBB). The *Spectra variants also keep the
-// tension spectra (TensionOptions::spectra, docs/theory/fatigue.md).
+// modified extreme's second run included; line 8, a direct table, quasi-static). The argument
+// is the number of threads the lines are spread over (oneTBB). The *Spectra variants also keep
+// the tension spectra (TensionOptions::spectra, docs/theory/fatigue.md).
 
 #include <filesystem>
 
