@@ -38,6 +38,9 @@ case_file=$example/case.toml
 expect 0 "COMPUTATION OF LINE DATA" good-run -- "$hawser" line "$example/mooring.mim" --line 3
 expect 0 "Usage" help -- "$hawser" --help
 expect 0 "--dt" subcommand-help -- "$hawser" transient --help
+# The finite-element line model's WF tensions (--method fem) on the example with LINPTY 3 lines.
+expect 0 "WF tensions calculated using finite element model" tension-fem -- \
+    "$hawser" tension "${example%/}-fem/case.toml" --method fem
 
 # 1: an analysis that fails. The example's lines cannot hold a fixed force of 100 GN within
 # the equilibrium solver's reach.
@@ -52,8 +55,8 @@ expect 2 "--no-such-option" unknown-option -- "$hawser" equilibrium "$case_file"
 expect 2 "subcommand" unknown-command -- "$hawser" bogus
 # Without a command the menu program starts; standard input ends at its first prompt (MAIS: 2).
 expect 2 "End of input" menu-program-end-of-input -- bash -c '"$0" < /dev/null' "$hawser"
-expect 2 "expects quasi-static, sam or external" tension-method -- \
-    "$hawser" tension "$case_file" --method fem
+expect 2 "expects quasi-static, sam, external or fem" tension-method -- \
+    "$hawser" tension "$case_file" --method finite-element
 expect 2 "no intact line 99" tension-line -- "$hawser" tension "$case_file" --line 99
 expect 2 "needs a vessel" tension-without-vessel -- \
     "$hawser" tension "$cases/no-equilibrium/case.toml"
