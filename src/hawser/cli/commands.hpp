@@ -65,6 +65,11 @@ Runner add_move_command(CLI::App& app);
 /// equilibrium fails, 2 for a problem the method cannot take)
 Runner add_optimise_command(CLI::App& app);
 
+/// `hawser distances case.toml [--at-equilibrium] [--kind absolute|horizontal|vertical]
+/// [--curves FILE] [--write-geometry FILE [--lines N,...]] [--json] [--ata-off] [--broken N,...]`
+/// (exit 1 when the equilibrium fails)
+Runner add_distances_command(CLI::App& app);
+
 /// `hawser plot case.toml WHAT [-o FILE] [--data FILE.json]` with WHAT layout, plan, elevation,
 /// profiles, characteristic --line N, restoring [--direction D --offsets GRID | --yaw GRID],
 /// transient --break N,... or spectrum (exit 1 when the analysis behind the plot failed)

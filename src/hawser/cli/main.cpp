@@ -90,6 +90,7 @@ int main(int argc, char** argv) {
     const auto run_worst = hawser::cli::add_worst_environment_command(app);
     const auto run_lts = hawser::cli::add_lts_command(app);
     const auto run_plot = hawser::cli::add_plot_command(app);
+    const auto run_distances = hawser::cli::add_distances_command(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -117,6 +118,7 @@ int main(int argc, char** argv) {
         if (app.got_subcommand("worst-environment")) return run_worst();
         if (app.got_subcommand("lts")) return run_lts();
         if (app.got_subcommand("plot")) return run_plot();
+        if (app.got_subcommand("distances")) return run_distances();
         return exit_ok;
     } catch (const hawser::InputError& e) {
         fmt::print(stderr, "{}\n", e.describe());
