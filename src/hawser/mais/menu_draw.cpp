@@ -138,7 +138,7 @@ void MenuProgram::projection_item(bool horizontal) {
                                          0.0,
                                          -menu_max_direction,
                                          menu_max_direction));
-    const auto& curves = c->mooring().curves;
+    const auto& curves = *session_curves(*c);
     options.include_curves = !curves.empty() && ask_yes_no(input_, "Include curves ?", false);
     (void)run_analysis(input_, [&] {
         const analysis::SystemRef system(*c, system_variant());

@@ -539,6 +539,9 @@ void MenuProgram::read_menu() {
         case 7:
             read_mooring();
             break;
+        case 11:
+            read_curves();
+            break;
         case 12:
             read_environment_file();
             break;
@@ -970,6 +973,12 @@ void MenuProgram::print_menu() {
             break;
         case 5:
             projection_item(false);
+            break;
+        case 8:
+            store_geometry_item();
+            break;
+        case 9:
+            distance_item();
             break;
         default:
             not_available();

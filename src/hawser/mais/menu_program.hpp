@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "hawser/analysis/case.hpp"
+#include "hawser/analysis/distances.hpp"
 #include "hawser/analysis/lts.hpp"
 #include "hawser/analysis/statics.hpp"
 #include "hawser/io/lts_environment_file.hpp"
@@ -103,6 +104,9 @@ struct SessionState {
     std::array<double, 3> vessel_position{};
     /// FIXED FORCE: global force [kN], vessel-axes moment [kNm], point of attack [m].
     std::array<double, 3> fixed_force{}, fixed_moment{}, fixed_point{};
+    // Curves and distances (dialogue.md 4.1 item 11, 5.6 items 8 and 9).
+    std::string curve_file;                     ///< SYSTEM READ CURVE DATA's file ("" = none)
+    std::string geometry_file = "LINEGEOM.DAT"; ///< STORE LINE GEOMETRY ON FILE's default
 };
 
 /// The menu program of one session. `directory` is where relative file names are found and the
@@ -156,6 +160,18 @@ private:
     /// The environment line of the dialogues' groups; the case follows it.
     void compose_environment();
     void print_menu();
+
+    // The curve and distance items (menu_distances.cpp, decisions D-200).
+    /// SYSTEM READ 11 CURVE DATA: the curves of a mooring-format file replace the session's.
+    void read_curves();
+    /// The session's curves: those read by CURVE DATA, else the mooring file's of `c`.
+    [[nodiscard]] const std::vector<mooring::Curve>* session_curves(const analysis::Case& c) const;
+    /// analysis::distances of `kind` at the vessel's position (the equilibrium when the vessel
+    /// was moved there); false (message shown) when it cannot be had.
+    bool distance_analysis(mooring::DistanceKind kind, analysis::DistanceAnalysis& r);
+    /// PRINT/DRAW/STORE 8 and 9.
+    void store_geometry_item();
+    void distance_item();
 
     // The items of menu_analyses.cpp: each an analysis/ entry point and its report/ tables.
     void vessel_motion_item();
@@ -227,9 +243,11 @@ private:
         double value = 0.0;
     };
     std::vector<PickedValue> picked_;
-    std::string response_open_;     ///< the response file written to last ("" = none)
-    std::size_t last_set_size_ = 0; ///< values of the set written last
-    int plots_ = 0;                 ///< the number of the plot drawn last
+    std::string response_open_;          ///< the response file written to last ("" = none)
+    std::size_t last_set_size_ = 0;      ///< values of the set written last
+    int plots_ = 0;                      ///< the number of the plot drawn last
+    std::vector<mooring::Curve> curves_; ///< read by SYSTEM READ CURVE DATA
+    bool curves_read_ = false;           ///< curves_ replace the mooring file's curves
 };
 
 /// Runs one session of the menu program on `input`; returns the exit status.
