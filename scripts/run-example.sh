@@ -55,6 +55,12 @@ if [ -f "$example/case.toml" ]; then
     "$hawser" plot "$example/case.toml" profiles -o "$out/plot-profiles" > /dev/null
     "$hawser" plot "$example/case.toml" restoring --direction 180 --offsets 0:40:5 \
         -o "$out/plot-restoring" --data "$out/plot-restoring.json" > /dev/null
+    # Clearances (docs/user/distances.md): the least distance between every pair of lines and
+    # from each line to the pipeline and the deck outline (CURVE DATA), at the storm equilibrium,
+    # and the geometry of lines 1 to 3 there as curves.
+    "$hawser" distances "$example/case.toml" --at-equilibrium > "$out/distances.txt"
+    "$hawser" distances "$example/case.toml" --at-equilibrium --json \
+        --write-geometry "$out/line-geometry.dat" --lines 1,2,3 > "$out/distances.json"
     # The vessel's WF and LF motion statistics about the storm equilibrium, with the LF model
     # matrices, the eigensystem and the iterations of the linearisation.
     "$hawser" motion "$example/case.toml" --matrices > "$out/motion.txt"
@@ -185,6 +191,13 @@ for name in ("layout", "profiles", "restoring"):
     assert open(f"{out}/plot-{name}.svg").read(200).lstrip().startswith("<?xml"), name
     assert open(f"{out}/plot-{name}.png", "rb").read(8) == b"\x89PNG\r\n\x1a\n", name
 assert json.load(open(f"{out}/plot-restoring.json"))["panels"][0]["series"], "no restoring series"
+distances = json.load(open(f"{out}/distances.json"))
+assert distances["converged"] and distances["line_pairs"], distances["message"]
+closest = min((p for p in distances["line_curves"] if p["found"]), key=lambda p: p["distance"])
+print(f"hawser: least line-line distance at equilibrium "
+      f"{min(p['distance'] for p in distances['line_pairs']):.1f} m; line "
+      f"{closest['first']['line']} passes {closest['distance']:.1f} m from curve "
+      f"{closest['second']['curve']}")
 yaw = open(f"{out}/restoring-yaw.csv").read().splitlines()
 assert yaw[0].startswith("rotation_deg,") and len(yaw) == 12, yaw[0]
 motion = json.load(open(f"{out}/motion.json"))

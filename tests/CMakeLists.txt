@@ -136,6 +136,12 @@ add_test(NAME cli_plot_command
                  ${CMAKE_CURRENT_BINARY_DIR}/plot-out)
 set_tests_properties(cli_plot_command PROPERTIES LABELS regression TIMEOUT 300)
 
+add_test(NAME cli_distances_command
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/cli/distances_command.sh $<TARGET_FILE:hawser>
+                 ${PROJECT_SOURCE_DIR}/examples/semi-400m/case.toml
+                 ${CMAKE_CURRENT_BINARY_DIR}/distances-out)
+set_tests_properties(cli_distances_command PROPERTIES LABELS regression)
+
 add_test(NAME cli_line_dynamics_command
          COMMAND ${PROJECT_SOURCE_DIR}/tests/cli/line_dynamics_command.sh $<TARGET_FILE:hawser>
                  ${PROJECT_SOURCE_DIR}/examples/semi-400m/case.toml
@@ -220,6 +226,10 @@ add_test(NAME mais_draw_session
          COMMAND ${PROJECT_SOURCE_DIR}/tests/mais/draw_session.sh $<TARGET_FILE:hawser>
                  ${PROJECT_SOURCE_DIR}/examples/semi-400m ${CMAKE_CURRENT_BINARY_DIR}/mais-draw-out)
 set_tests_properties(mais_draw_session PROPERTIES LABELS regression TIMEOUT 300)
+add_test(NAME mais_distances_session
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/mais/distances_session.sh $<TARGET_FILE:hawser>
+                 ${PROJECT_SOURCE_DIR}/examples/semi-400m ${CMAKE_CURRENT_BINARY_DIR}/mais-distances-out)
+set_tests_properties(mais_distances_session PROPERTIES LABELS regression TIMEOUT 300)
 add_test(NAME mais_mutated_macros
          COMMAND ${PROJECT_SOURCE_DIR}/tests/mais/mutated_macros.sh $<TARGET_FILE:hawser>
                  ${PROJECT_SOURCE_DIR}/examples/semi-400m ${CMAKE_CURRENT_BINARY_DIR}/mais-mutated-out)
