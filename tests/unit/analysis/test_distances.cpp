@@ -153,5 +153,21 @@ TEST(Distances, TheLineGeometryFileReadsBackAsTheLines) {
     EXPECT_THROW((void)line_geometry_curves(r, {99}), InputError);
 }
 
+TEST(Distances, AFiniteElementLineIsItsNodes) {
+    const Case c = Case::load(std::filesystem::path(HAWSER_SOURCE_DIR) / "examples" /
+                              "semi-400m-fem" / "case.toml");
+    const auto r = distances(c);
+    ASSERT_TRUE(r.ok()) << r.message;
+    const auto& state = c.positioning().lines.front();
+    ASSERT_TRUE(state.finite_element);
+    const auto& line = line_of(r, state.number).polyline;
+    ASSERT_EQ(line.nodes.size(), state.fem->nodes.size());
+    // Anchor first, fairlead last, arc lengths of the mesh: the nodes as solved, moved into
+    // global axes (round-off of the rotation of coordinates of some hundred metres).
+    EXPECT_NEAR((line.nodes.front().head<2>() - state.anchor).norm(), 0.0, coordinate_round_off);
+    EXPECT_NEAR((line.nodes.back() - state.fairlead).norm(), 0.0, 1e-6);
+    EXPECT_NEAR(line.along.back(), state.fem->nodes.back().arc_length, coordinate_round_off);
+}
+
 } // namespace
 } // namespace hawser::analysis
