@@ -103,6 +103,7 @@ bool MenuProgram::distance_analysis(mooring::DistanceKind kind, analysis::Distan
 }
 
 void MenuProgram::store_geometry_item() {
+    if (mooring_case() == nullptr) return;
     TextPrompt prompt;
     prompt.lead = "Line numbers (0 = all)";
     prompt.default_value = "0";

@@ -72,7 +72,8 @@ TEST(MenuProgram, EveryItemWithoutDataAnswersAndTheMenuComesBack) {
     // SYSTEM READ: every item (a file name that does not exist where one is asked), Return.
     input += "1\n";
     for (int item = 1; item <= 11; ++item)
-        input += std::to_string(item) + "\n" + ((item == 6 || item == 7) ? "missing.file\n" : "");
+        input += std::to_string(item) + "\n" +
+                 ((item == 6 || item == 7 || item == 11) ? "missing.file\n" : "");
     input += "0\n";
     // MODIFY SYSTEM: every item but the environment, Return. LINE DATA and SET STATISTICAL
     // PARAMETERS are menus (Return), ATA SYSTEM ON/OFF a question, FIXED FORCE six numbers
