@@ -79,6 +79,11 @@ sed 's|^mooring = "mooring.mim"|mooring = "'"$example"'/mooring.mim"|; s|^vessel
 printf '\n[motion]\nwf_frequencies = 1000000\n' >> "$work/many-frequencies.toml"
 expect 2 "wf_defaults::frequencies_limit" motion-wf-frequencies -- \
     "$hawser" motion "$work/many-frequencies.toml"
+# Distances: a line geometry file of more lines than CURVE DATA holds, a line not in the system.
+expect 2 "line numbers" distances-too-many-lines -- \
+    "$hawser" distances "$case_file" --write-geometry "$work/all-lines.dat"
+expect 2 "no line 99" distances-no-line -- \
+    "$hawser" distances "$case_file" --write-geometry "$work/line99.dat" --lines 99
 
 if [ "$failures" -ne 0 ]; then
     echo "$failures exit code check(s) failed"
