@@ -6,17 +6,13 @@
 #include <fmt/format.h>
 
 #include "hawser/analysis/statics.hpp"
+#include "hawser/core/error.hpp"
 #include "hawser/mooring/moves.hpp"
 #include "hawser/mooring/thrusters.hpp"
 
 namespace hawser::analysis {
 
 namespace {
-
-/// An azimuth thruster takes part as two components (vessel x1, x2), each within this share of
-/// its capacity: the resultant of two components within +-capacity/sqrt(2) is within the
-/// capacity whatever its direction (decisions D-187) [-].
-const double optimise_azimuth_component_share = 1.0 / std::sqrt(2.0);
 
 /// The planar triple (surge, sway, yaw) of a 6-vector.
 Vec3 optimise_planar(const Vec6& v) {
@@ -28,14 +24,24 @@ void optimise_fail(OptimiseAnalysis& r, SolveStatus status, const std::string& m
     r.message = message;
 }
 
+/// The weighting given for line (or thruster) `number`; null when none is.
+const LeastSquaresWeighting*
+optimise_weighting_of(const OptimiseRequest& request, int number, bool thruster) {
+    for (const auto& w : request.weighting)
+        if (w.number == number && w.thruster == thruster) return &w;
+    return nullptr;
+}
+
 /// The least-squares elements: the free lines, then the manual thrusters (a fixed one along its
-/// direction within +-capacity, an azimuth one as two components within +-capacity/sqrt(2) each,
-/// so that no thruster's force exceeds its capacity); `thruster_of` maps elements to thrusters.
+/// direction within +-capacity, an azimuth one as two components within +-capacity each and,
+/// in `azimuths`, the capacity polygon of their resultant, decisions D-203); `thruster_of` maps
+/// elements to thrusters.
 std::vector<mooring::LeastSquaresElement>
 least_squares_elements(const std::vector<mooring::OptimisedLine>& lines,
                        const mooring::PositioningSystem& system,
                        const OptimiseRequest& request,
                        std::vector<int>& thruster_of,
+                       std::vector<mooring::AzimuthCapacity>& azimuths,
                        std::vector<std::string>& warnings) {
     std::vector<mooring::LeastSquaresElement> out;
     for (std::size_t i = 0; i < lines.size(); ++i) {
@@ -50,6 +56,11 @@ least_squares_elements(const std::vector<mooring::OptimisedLine>& lines,
         e.reference = strength > 0.0 ? strength / request.solver.least_squares_strength_divisor
                                      : o.upper / request.solver.least_squares_strength_divisor;
         e.weight_factor = request.weight_factor;
+        if (const auto* w = optimise_weighting_of(request, o.number, false)) {
+            if (w->bias) e.bias = *w->bias;
+            if (w->reference) e.reference = *w->reference;
+            e.weight_factor = w->weight_factor;
+        }
         e.lower = o.lower;
         e.upper = o.upper;
         out.push_back(e);
@@ -76,15 +87,21 @@ least_squares_elements(const std::vector<mooring::OptimisedLine>& lines,
             e.bias = 0.0; // thrusters have no bias (2.6.2.2)
             e.reference = data.capacity;
             e.weight_factor = request.weight_factor;
+            if (const auto* w = optimise_weighting_of(request, t.number, true))
+                e.weight_factor = w->weight_factor;
             e.lower = -limit;
             e.upper = limit;
             out.push_back(e);
             thruster_of.push_back(static_cast<int>(k));
         };
         if (data.kind == mooring::ThrusterKind::azimuth) {
-            const double limit = optimise_azimuth_component_share * data.capacity;
-            add(Vec2::UnitX(), limit);
-            add(Vec2::UnitY(), limit);
+            mooring::AzimuthCapacity circle;
+            circle.x_element = static_cast<int>(out.size());
+            circle.y_element = circle.x_element + 1;
+            circle.capacity = data.capacity;
+            add(Vec2::UnitX(), data.capacity);
+            add(Vec2::UnitY(), data.capacity);
+            azimuths.push_back(circle);
         } else {
             add(mooring::unit_vector(data.direction), data.capacity);
         }
@@ -148,14 +165,55 @@ optimise(const Case& c, const mooring::SeaStateLoads& loads, const OptimiseReque
         optimise_fail(r, SolveStatus::numerical_failure, forces.message);
         return r;
     }
+    // The least squares winch only the lines that take part: the others keep their tension.
+    mooring::TensionLimits limits = request.limits;
+    if (request.method == OptimiseMethod::least_squares) {
+        const auto is_line = [&](int number) {
+            return std::any_of(placed.begin(), placed.end(), [number](const auto& l) {
+                return l.number == number;
+            });
+        };
+        for (const int n : request.least_squares_lines)
+            if (!is_line(n))
+                throw InputError({"least-squares lines", 0, 0, "line"},
+                                 fmt::format("{} is not a line", n));
+        for (const auto& w : request.weighting) {
+            const bool known =
+                w.thruster ? system->thrusters &&
+                                 std::any_of(system->thrusters->thrusters.begin(),
+                                             system->thrusters->thrusters.end(),
+                                             [&w](const auto& t) { return t.number == w.number; })
+                           : is_line(w.number);
+            if (!known)
+                throw InputError(
+                    {"weighting", 0, 0, w.thruster ? "thruster" : "line"},
+                    fmt::format("{} is not a {}", w.number, w.thruster ? "thruster" : "line"));
+            if (!(w.weight_factor > 0.0) || !std::isfinite(w.weight_factor) ||
+                (w.bias && !std::isfinite(*w.bias)) ||
+                (w.reference && (!(*w.reference > 0.0) || !std::isfinite(*w.reference))))
+                throw InputError({"weighting", 0, 0, w.thruster ? "thruster" : "line"},
+                                 fmt::format("{}: the weight parameter and the reference force "
+                                             "must be positive, the bias finite",
+                                             w.number));
+        }
+        for (const auto& l : placed) {
+            const bool taking_part =
+                request.include_lines && (request.least_squares_lines.empty() ||
+                                          std::find(request.least_squares_lines.begin(),
+                                                    request.least_squares_lines.end(),
+                                                    l.number) != request.least_squares_lines.end());
+            if (!taking_part) limits.fixed.push_back(l.number);
+        }
+    }
     const std::vector<mooring::OptimisedLine> lines = mooring::optimisation_lines(
-        placed, pose, request.offset, request.limits, request.solver, positioning);
+        placed, pose, request.offset, limits, request.solver, positioning);
     for (const auto& o : lines)
         if (o.free && !o.characteristic.ok()) {
             optimise_fail(r, SolveStatus::numerical_failure, o.characteristic.message);
             return r;
         }
-    if (std::none_of(lines.begin(), lines.end(), [](const auto& o) { return o.free; })) {
+    if (request.method == OptimiseMethod::minimax &&
+        std::none_of(lines.begin(), lines.end(), [](const auto& o) { return o.free; })) {
         optimise_fail(r,
                       SolveStatus::invalid_input,
                       "no line may be winched: every line is broken, fixed (--fixed) or has "
@@ -214,8 +272,10 @@ optimise(const Case& c, const mooring::SeaStateLoads& loads, const OptimiseReque
         r.largest_before = r.minimax->largest_before;
         r.largest_after = r.minimax->largest_after;
     } else {
-        elements = least_squares_elements(lines, at_pose, request, thruster_of, r.warnings);
-        r.least_squares = mooring::optimise_least_squares(elements, request.solver);
+        std::vector<mooring::AzimuthCapacity> azimuths;
+        elements =
+            least_squares_elements(lines, at_pose, request, thruster_of, azimuths, r.warnings);
+        r.least_squares = mooring::optimise_least_squares(elements, request.solver, azimuths);
         for (const auto& w : r.least_squares->warnings)
             r.warnings.push_back(w);
         if (!r.least_squares->ok()) {

@@ -22,6 +22,17 @@ enum class OptimiseMethod {
 /// "minimax" or "least-squares".
 [[nodiscard]] std::string_view to_string(OptimiseMethod method) noexcept;
 
+/// Least squares: what is given for one line or manual thruster (dialogue.md 5.9 item 9); an
+/// element without one takes the defaults (bias: a line's present H; reference: a line's
+/// breaking strength / 3, a thruster's capacity; c: OptimiseRequest::weight_factor).
+struct LeastSquaresWeighting {
+    int number = 0;
+    bool thruster = false;
+    std::optional<double> bias;      ///< H_i0 of a line [N]
+    std::optional<double> reference; ///< H_i,max of a line [N]
+    double weight_factor = 1.0;      ///< c_i [-]
+};
+
 struct OptimiseRequest {
     SystemVariant system;
     OptimiseMethod method = OptimiseMethod::minimax;
@@ -34,6 +45,13 @@ struct OptimiseRequest {
     /// Least squares: the weight parameter c of every line and thruster (manual 2.78) [-].
     double weight_factor = 1.0;
     bool include_thrusters = true; ///< least squares: the manual thrusters take part
+    /// Least squares: the lines take part (false: the thrusters alone, no line is winched).
+    bool include_lines = true;
+    /// Least squares: the free lines that take part (empty: every free line); the others keep
+    /// their tension.
+    std::vector<int> least_squares_lines;
+    /// Least squares: per line or thruster, its bias, reference and weight parameter.
+    std::vector<LeastSquaresWeighting> weighting;
     mooring::OptimisationOptions solver;
 };
 
@@ -93,7 +111,8 @@ struct OptimiseAnalysis : AnalysisStatus {
 /// The tension optimisation. Status invalid_input for a 6-DOF case, a case without a line that
 /// may be winched, a winch run longer than the top segment; numerical_failure with the located
 /// reason when no set of tensions holds the vessel (infeasible), the start or final equilibrium
-/// or a line fails. InputError for a fixed line number that is not a line.
+/// or a line fails. InputError for a fixed line number that is not a line, and for a least-squares
+/// line or weighting of a number that is no line (no manual thruster).
 [[nodiscard]] OptimiseAnalysis
 optimise(const Case& c, const mooring::SeaStateLoads& loads, const OptimiseRequest& request);
 [[nodiscard]] OptimiseAnalysis optimise(const Case& c, const OptimiseRequest& request = {});

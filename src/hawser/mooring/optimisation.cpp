@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 #include <ClpSimplex.hpp>
 #include <fmt/format.h>
 
+#include "hawser/core/constants.hpp"
 #include "hawser/core/dof.hpp"
 #include "hawser/core/error.hpp"
 #include "hawser/core/roots.hpp"
@@ -269,6 +271,77 @@ int opt_rank(const Eigen::Matrix<double, 3, Eigen::Dynamic>& a, double tolerance
     return rank;
 }
 
+/// Bisections of the share of the least-change step that keeps the largest tension within its
+/// cap: 2^-40 of the step.
+constexpr int opt_least_change_bisections = 40;
+
+struct OptLeastChange {
+    bool ok = false;
+    Eigen::VectorXd tension; ///< [N]
+    std::string message;
+};
+
+/// The least-change LP (decisions D-204): min sum u_j s.t. A H = required, lower <= H <= upper,
+/// constant_j + slope_j H_j <= cap, |H_j - present_j| <= u_j; scaled as solve_minimax_lp.
+OptLeastChange opt_least_change_lp(const MinimaxLp& lp,
+                                   const Eigen::VectorXd& present,
+                                   double cap,
+                                   double tolerance) {
+    const Eigen::Index n = lp.columns.cols();
+    const double S = lp.force_scale;
+    const Vec3 R(1.0, 1.0, 1.0 / lp.length_scale);
+    const int nn = static_cast<int>(n);
+    // Columns 0..n-1: h = H / S; n..2n-1: u / S. Rows 0..2: equilibrium; 3..3+n-1: the cap;
+    // then per line h_j - u_j <= present_j / S and -h_j - u_j <= -present_j / S.
+    OptClpLp c;
+    c.rows = 3 + 3 * nn;
+    for (int j = 0; j < nn; ++j) {
+        std::vector<std::pair<int, double>> col;
+        for (int row = 0; row < 3; ++row)
+            if (lp.columns(row, j) != 0.0) col.emplace_back(row, lp.columns(row, j) * R[row]);
+        col.emplace_back(3 + j, lp.slope[j]);
+        col.emplace_back(3 + nn + 2 * j, 1.0);
+        col.emplace_back(3 + nn + 2 * j + 1, -1.0);
+        c.columns.push_back(col);
+        c.col_lo.push_back(opt_clp_bound(lp.lower[j] / S));
+        c.col_up.push_back(opt_clp_bound(lp.upper[j] / S));
+        c.obj.push_back(0.0);
+    }
+    for (int j = 0; j < nn; ++j) {
+        c.columns.push_back({{3 + nn + 2 * j, -1.0}, {3 + nn + 2 * j + 1, -1.0}});
+        c.col_lo.push_back(0.0);
+        c.col_up.push_back(opt_clp_infinity);
+        c.obj.push_back(1.0);
+    }
+    for (int row = 0; row < 3; ++row) {
+        c.row_lo.push_back(lp.required[row] * R[row] / S);
+        c.row_up.push_back(lp.required[row] * R[row] / S);
+    }
+    for (int j = 0; j < nn; ++j) {
+        c.row_lo.push_back(-opt_clp_infinity);
+        c.row_up.push_back((cap - lp.constant[j]) / S);
+    }
+    for (int j = 0; j < nn; ++j) {
+        c.row_lo.push_back(-opt_clp_infinity);
+        c.row_up.push_back(present[j] / S);
+        c.row_lo.push_back(-opt_clp_infinity);
+        c.row_up.push_back(-present[j] / S);
+    }
+    const OptClpAnswer a = opt_run_clp(c, tolerance);
+    OptLeastChange out;
+    if (a.status != 0) {
+        out.message =
+            fmt::format("Clp stopped with status {} after {} iterations", a.status, a.iterations);
+        return out;
+    }
+    out.tension.resize(n);
+    for (Eigen::Index j = 0; j < n; ++j)
+        out.tension[j] = a.x[static_cast<std::size_t>(j)] * S;
+    out.ok = out.tension.allFinite();
+    if (!out.ok) out.message = "its answer is not finite";
+    return out;
+}
+
 } // namespace
 
 MinimaxResult optimise_minimax(const MinimaxProblem& problem, const OptimisationOptions& options) {
@@ -417,6 +490,41 @@ MinimaxResult optimise_minimax(const MinimaxProblem& problem, const Optimisation
             break;
         }
     }
+    r.minimax_optimum.assign(h.data(), h.data() + n);
+    const Eigen::VectorXd h_initial = Eigen::Map<const Eigen::VectorXd>(r.initial.data(), n);
+    r.change_before = (h - h_initial).cwiseAbs().sum();
+    r.change_after = r.change_before;
+    if (converged && options.least_change) {
+        // The least change among the optima (decisions D-204): linearised about the optimum,
+        // the largest tension capped at the optimum's plus the tolerance.
+        const double cap = largest + options.least_change_tolerance * std::abs(largest);
+        linearise(h);
+        lp.lower = lower;
+        lp.upper = upper;
+        const OptLeastChange lc = opt_least_change_lp(lp, h_initial, cap, options.lp_tolerance);
+        if (!lc.ok) {
+            r.least_change_step = -1;
+            r.warnings.push_back("the least-change step after the minimax was not taken: " +
+                                 lc.message);
+        } else {
+            // The offset tensions are not linear: along the step from the optimum take the
+            // longest share that keeps every tension within the cap (bisection).
+            const Eigen::VectorXd dh = lc.tension - h;
+            double share = 1.0;
+            if (opt_largest(problem.lines, lc.tension) > cap) {
+                double good = 0.0;
+                double bad = 1.0;
+                for (int k = 0; k < opt_least_change_bisections; ++k) {
+                    const double mid = 0.5 * (good + bad);
+                    (opt_largest(problem.lines, h + mid * dh) <= cap ? good : bad) = mid;
+                }
+                share = good;
+            }
+            r.least_change_step = share == 1.0 ? 1 : 2;
+            h += share * dh;
+            r.change_after = (h - h_initial).cwiseAbs().sum();
+        }
+    }
     r.optimum.assign(h.data(), h.data() + n);
     for (Eigen::Index j = 0; j < n; ++j)
         r.offset_optimum.push_back(
@@ -440,8 +548,56 @@ MinimaxResult optimise_minimax(const MinimaxProblem& problem, const Optimisation
     return r;
 }
 
+namespace {
+
+/// One inequality of the least-squares QP in the scaled variables z: row . z <= value.
+struct OptQpConstraint {
+    Eigen::VectorXd row;
+    double value = 0.0;
+    int first = -1;  ///< the element it bounds ...
+    int second = -1; ///< ... and the other component of an azimuth thruster's polygon side
+};
+
+/// A point with E z = e and every constraint within `tolerance`, found by Clp (zero objective);
+/// empty when there is none.
+Eigen::VectorXd opt_qp_feasible_point(const Eigen::MatrixXd& e_rows,
+                                      const Eigen::VectorXd& e_values,
+                                      const std::vector<OptQpConstraint>& constraints,
+                                      double tolerance) {
+    const auto n = static_cast<int>(e_rows.cols());
+    const auto m = static_cast<int>(e_rows.rows());
+    OptClpLp c;
+    c.rows = m + static_cast<int>(constraints.size());
+    for (int j = 0; j < n; ++j) {
+        std::vector<std::pair<int, double>> col;
+        for (int i = 0; i < m; ++i)
+            if (e_rows(i, j) != 0.0) col.emplace_back(i, e_rows(i, j));
+        for (std::size_t k = 0; k < constraints.size(); ++k)
+            if (constraints[k].row[j] != 0.0)
+                col.emplace_back(m + static_cast<int>(k), constraints[k].row[j]);
+        c.columns.push_back(col);
+        c.col_lo.push_back(-opt_clp_infinity);
+        c.col_up.push_back(opt_clp_infinity);
+        c.obj.push_back(0.0);
+    }
+    for (int i = 0; i < m; ++i) {
+        c.row_lo.push_back(e_values[i]);
+        c.row_up.push_back(e_values[i]);
+    }
+    for (const auto& k : constraints) {
+        c.row_lo.push_back(-opt_clp_infinity);
+        c.row_up.push_back(k.value);
+    }
+    const OptClpAnswer a = opt_run_clp(c, tolerance);
+    if (a.status != 0) return {};
+    return Eigen::Map<const Eigen::VectorXd>(a.x.data(), n);
+}
+
+} // namespace
+
 LeastSquaresResult optimise_least_squares(const std::vector<LeastSquaresElement>& elements,
-                                          const OptimisationOptions& options) {
+                                          const OptimisationOptions& options,
+                                          const std::vector<AzimuthCapacity>& azimuths) {
     LeastSquaresResult r;
     const auto n = static_cast<Eigen::Index>(elements.size());
     if (n == 0) {
@@ -455,9 +611,10 @@ LeastSquaresResult optimise_least_squares(const std::vector<LeastSquaresElement>
     for (Eigen::Index j = 0; j < n; ++j) {
         const LeastSquaresElement& e = elements[static_cast<std::size_t>(j)];
         if (!(e.reference > 0.0) || !(e.weight_factor > 0.0) || !std::isfinite(e.reference) ||
-            !std::isfinite(e.weight_factor) || !e.column.allFinite() || !std::isfinite(e.initial)) {
+            !std::isfinite(e.weight_factor) || !e.column.allFinite() || !std::isfinite(e.initial) ||
+            std::isnan(e.lower) || std::isnan(e.upper) || e.lower > e.upper) {
             r.message = fmt::format("{} {}: the reference force and the weight parameter must be "
-                                    "positive and finite",
+                                    "positive and finite, the lower limit not above the upper",
                                     e.thruster ? "thruster" : "line",
                                     e.number);
             return r;
@@ -472,6 +629,14 @@ LeastSquaresResult optimise_least_squares(const std::vector<LeastSquaresElement>
         scale = std::max({scale, std::abs(e.initial), e.reference});
         arm = std::max(arm, std::abs(e.column[opt_moment_row]));
     }
+    for (const AzimuthCapacity& t : azimuths)
+        if (t.x_element < 0 || t.x_element >= n || t.y_element < 0 || t.y_element >= n ||
+            t.x_element == t.y_element || !(t.capacity > 0.0) || !std::isfinite(t.capacity)) {
+            r.message = fmt::format("an azimuth thruster needs two elements (of {}) and a "
+                                    "positive capacity",
+                                    n);
+            return r;
+        }
     const Vec3 target = a * h0;
     r.resultant = target;
     const auto objective = [&](const Eigen::VectorXd& h) {
@@ -485,72 +650,128 @@ LeastSquaresResult optimise_least_squares(const std::vector<LeastSquaresElement>
         r.warnings.push_back(fmt::format("degenerate: the elements span only {} of the 3 planar "
                                          "components; the least-norm answer is taken",
                                          r.rank));
-    // Active set: held[j] = true keeps element j at its bound value.
-    std::vector<bool> held(static_cast<std::size_t>(n), false);
-    Eigen::VectorXd h = h0;
-    const int max_passes = static_cast<int>(2 * n + 1);
+    // The QP in z = H / (c H_max): J2 = |z - beta|^2. The equality is taken on its r independent
+    // rows (the SVD of the scaled columns), the forces over the force scale.
+    const Eigen::VectorXd s = winv.cwiseSqrt();
+    const double force_scale = std::max(scale, 1.0);
+    const Eigen::MatrixXd e_full = scaled * s.asDiagonal() / force_scale;
+    Vec3 e_target = target;
+    e_target[opt_moment_row] /= arm;
+    e_target /= force_scale;
+    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(e_full, Eigen::ComputeFullU);
+    const Eigen::MatrixXd u_rows = svd.matrixU().leftCols(r.rank).transpose();
+    const Eigen::MatrixXd e_rows = u_rows * e_full;
+    const Eigen::VectorXd e_values = u_rows * e_target;
+    const Eigen::VectorXd beta = bias.cwiseQuotient(s);
+    std::vector<OptQpConstraint> constraints;
+    for (Eigen::Index j = 0; j < n; ++j) {
+        const auto add_bound = [&](double sign, double value) {
+            OptQpConstraint k;
+            k.row = Eigen::VectorXd::Zero(n);
+            k.row[j] = sign;
+            k.value = sign * value / s[j];
+            k.first = static_cast<int>(j);
+            constraints.push_back(std::move(k));
+        };
+        if (std::isfinite(up[j])) add_bound(1.0, up[j]);
+        if (std::isfinite(lo[j])) add_bound(-1.0, lo[j]);
+    }
+    const double side_distance = std::cos(std::numbers::pi / azimuth_polygon_sides);
+    for (const AzimuthCapacity& t : azimuths)
+        for (int k = 0; k < azimuth_polygon_sides; ++k) {
+            // Side k's outward normal at 2 pi k / sides: n . F <= capacity cos(pi / sides).
+            const double angle = constants::two_pi * k / azimuth_polygon_sides;
+            OptQpConstraint c;
+            c.row = Eigen::VectorXd::Zero(n);
+            c.row[t.x_element] = std::cos(angle) * s[t.x_element] / t.capacity;
+            c.row[t.y_element] = std::sin(angle) * s[t.y_element] / t.capacity;
+            c.value = side_distance;
+            c.first = t.x_element;
+            c.second = t.y_element;
+            constraints.push_back(std::move(c));
+        }
+    const double tolerance = options.lp_tolerance;
+    const auto violation = [&](const Eigen::VectorXd& z) {
+        double worst = 0.0;
+        for (const auto& c : constraints)
+            worst = std::max(worst, c.row.dot(z) - c.value);
+        return worst;
+    };
+    Eigen::VectorXd z = h0.cwiseQuotient(s);
+    if (violation(z) > tolerance) {
+        z = opt_qp_feasible_point(e_rows, e_values, constraints, tolerance);
+        if (z.size() != n) {
+            r.status = SolveStatus::numerical_failure;
+            r.message = fmt::format("the present resultant ({}) cannot be kept with the elements "
+                                    "within their limits (no point within them gives it)",
+                                    opt_force_text(target));
+            return r;
+        }
+    }
+    // Primal active set: `working` holds the constraints kept active.
+    std::vector<std::size_t> working;
+    const auto m = static_cast<Eigen::Index>(e_rows.rows());
+    const int max_passes =
+        10 * static_cast<int>(n + static_cast<Eigen::Index>(constraints.size())) + 10;
     bool done = false;
     for (int pass = 0; pass < max_passes && !done; ++pass) {
         r.iterations = pass + 1;
-        Eigen::VectorXd wfree = winv;
-        Eigen::VectorXd fixed_value = Eigen::VectorXd::Zero(n);
-        for (Eigen::Index j = 0; j < n; ++j)
-            if (held[static_cast<std::size_t>(j)]) {
-                wfree[j] = 0.0;
-                fixed_value[j] = h[j];
-            }
-        // (T.6) on the free elements: H = H0 + W^-1 A^T (A W^-1 A^T)^+ (F - A H0), with the held
-        // elements' force moved to the right-hand side. Scaled moment row for conditioning.
-        Eigen::VectorXd start = bias;
-        for (Eigen::Index j = 0; j < n; ++j)
-            if (held[static_cast<std::size_t>(j)]) start[j] = fixed_value[j];
-        const Eigen::Matrix3d m = scaled * wfree.asDiagonal() * scaled.transpose();
-        Vec3 rhs = target - a * start;
-        rhs[opt_moment_row] /= arm;
-        const Vec3 lambda = m.completeOrthogonalDecomposition().solve(rhs);
-        const Eigen::VectorXd candidate =
-            start + wfree.asDiagonal() * (scaled.transpose() * lambda);
-        // The multiplier of a held element: the gradient of J2 against the force it would move.
-        bool changed = false;
-        for (Eigen::Index j = 0; j < n; ++j) {
-            const auto js = static_cast<std::size_t>(j);
-            if (held[js]) {
-                const double grad =
-                    2.0 * (h[j] - bias[j]) / winv[j] - 2.0 * scaled.col(j).dot(lambda);
-                // Held at the lower bound it should want to go lower (grad > 0), at the upper
-                // higher (grad < 0); else release it.
-                const bool at_lower = h[j] <= lo[j];
-                if ((at_lower && grad < 0.0) || (!at_lower && grad > 0.0)) {
-                    held[js] = false;
-                    changed = true;
+        const auto k = static_cast<Eigen::Index>(working.size());
+        Eigen::MatrixXd ct(n, m + k);
+        ct.leftCols(m) = e_rows.transpose();
+        for (Eigen::Index i = 0; i < k; ++i)
+            ct.col(m + i) = constraints[working[static_cast<std::size_t>(i)]].row;
+        // The step p to the minimum of |z + p - beta|^2 with C p = 0: p = d - C^T y, y the least
+        // squares solution of C^T y = d; the multipliers are 2 y.
+        const Eigen::VectorXd d = beta - z;
+        const Eigen::VectorXd y = ct.completeOrthogonalDecomposition().solve(d);
+        const Eigen::VectorXd p = d - ct * y;
+        if (p.cwiseAbs().maxCoeff() <= tolerance) {
+            Eigen::Index worst = -1;
+            double worst_multiplier = -tolerance;
+            for (Eigen::Index i = 0; i < k; ++i)
+                if (y[m + i] < worst_multiplier) {
+                    worst_multiplier = y[m + i];
+                    worst = i;
                 }
+            if (worst < 0) {
+                done = true;
+                break;
+            }
+            working.erase(working.begin() + worst);
+            continue;
+        }
+        // A constraint blocks when the step leaves it; one (nearly) parallel to the step's
+        // subspace, within `tolerance` of a right angle, cannot: it depends on the working set.
+        double step = 1.0;
+        std::size_t blocking = constraints.size();
+        const double p_norm = p.norm();
+        for (std::size_t i = 0; i < constraints.size(); ++i) {
+            if (std::find(working.begin(), working.end(), i) != working.end()) continue;
+            const double rate = constraints[i].row.dot(p);
+            if (rate <= tolerance * p_norm * constraints[i].row.norm()) continue;
+            const double room = std::max(0.0, constraints[i].value - constraints[i].row.dot(z));
+            if (room / rate < step) {
+                step = room / rate;
+                blocking = i;
             }
         }
-        if (changed) continue;
-        Eigen::Index worst = -1;
-        double worst_excess = 0.0;
-        for (Eigen::Index j = 0; j < n; ++j) {
-            if (held[static_cast<std::size_t>(j)]) continue;
-            const double excess = std::max(lo[j] - candidate[j], candidate[j] - up[j]);
-            if (excess > worst_excess) {
-                worst_excess = excess;
-                worst = j;
-            }
-        }
-        h = candidate;
-        if (worst < 0) {
-            done = true;
-            break;
-        }
-        h[worst] = std::clamp(candidate[worst], lo[worst], up[worst]);
-        held[static_cast<std::size_t>(worst)] = true;
+        z += step * p;
+        if (blocking < constraints.size()) working.push_back(blocking);
     }
+    const Eigen::VectorXd h = z.cwiseProduct(s);
     r.optimum.assign(h.data(), h.data() + n);
+    std::vector<bool> held(static_cast<std::size_t>(n), false);
+    for (const std::size_t i : working) {
+        held[static_cast<std::size_t>(constraints[i].first)] = true;
+        if (constraints[i].second >= 0)
+            held[static_cast<std::size_t>(constraints[i].second)] = true;
+    }
     for (Eigen::Index j = 0; j < n; ++j)
         if (held[static_cast<std::size_t>(j)]) r.at_bound.push_back(static_cast<int>(j));
     Vec3 misfit = a * h - target;
     misfit[opt_moment_row] /= arm;
-    r.residual = misfit.cwiseAbs().maxCoeff() / std::max(scale, 1.0);
+    r.residual = misfit.cwiseAbs().maxCoeff() / force_scale;
     r.objective_after = objective(h);
     if (!done) {
         r.status = SolveStatus::max_iterations;

@@ -12,9 +12,11 @@
 //                         a linear programme in (H, t) solved by COIN-OR Clp; with a dynamic
 //                         offset dx the tension there, g_i(H_i) = H_i(X_i(H_i) + delta_i), is
 //                         re-linearised about each new iterate (sequential LP) inside a trust
-//                         region until the step is below the tolerance
+//                         region until the step is below the tolerance; then a second LP takes
+//                         the least sum |H_i - H_i0| among the optima (decisions D-204)
 //   least squares (2.77): min sum W_i (H_i - H_i0)^2  s.t.  A H = F_now (T.6), lines and manual
-//                         thrusters, W_i = 1/(c_i H_i,max)^2; bounds by an active set
+//                         thrusters, W_i = 1/(c_i H_i,max)^2; bounds and each azimuth thruster's
+//                         capacity polygon (D-203) by a primal active set
 //   winching:             the winch change dl_i that realises H_i at L_i, found through the
 //                         characteristic and refined on the real line until the line solved at
 //                         L_i gives H_i
@@ -88,7 +90,19 @@ struct OptimisationOptions {
     /// Least-squares reference force of a line when none is given: its breaking strength over
     /// this (manual 2.6.2.2: one third) [-].
     double least_squares_strength_divisor = 3.0;
+    /// After the minimax, a second LP takes, among the tension sets whose largest (offset)
+    /// tension is the minimax optimum, the one of least change sum |H_i - H_i0| from the present
+    /// tensions (decisions D-204); false: the SLP's own optimum is kept.
+    bool least_change = true;
+    /// The second LP keeps the largest tension within this fraction above the minimax optimum:
+    /// ten times the LP's tolerance on the scaled problem, 0.1 N on 1000 kN [-].
+    double least_change_tolerance = 1e-7;
 };
+
+/// An azimuth thruster's force in the least squares lies within the regular polygon of this
+/// many sides inscribed in its capacity circle: never above the capacity and within
+/// cos(pi / sides) of it (98.1 %) in every direction (decisions D-203).
+inline constexpr int azimuth_polygon_sides = 16;
 
 // The linear programme --------------------------------------------------------------------------
 
@@ -171,6 +185,13 @@ struct MinimaxResult {
     SolveStatus status = SolveStatus::invalid_input;
     int iterations = 0;    ///< LP solves
     double residual = 0.0; ///< the last step, largest |dH| / force scale [-]
+    /// The SLP's optimum before the least-change step (= optimum without it) [N].
+    std::vector<double> minimax_optimum;
+    double change_before = 0.0; ///< sum |H_i - H_i0| of the SLP's optimum [N]
+    double change_after = 0.0;  ///< ... and of the optimum [N]
+    /// The least-change step: 0 not run, 1 its LP's answer taken, 2 a share of its step taken
+    /// (the offset tensions' curvature), -1 its LP failed (a warning says why).
+    int least_change_step = 0;
     std::string message;
     [[nodiscard]] bool ok() const noexcept { return status == SolveStatus::converged; }
 };
@@ -178,7 +199,11 @@ struct MinimaxResult {
 /// Minimises the largest (offset) horizontal tension keeping A H = required (2.76). The first LP
 /// is linearised about the initial tensions without a trust region (its answer is the first
 /// feasible point); later ones about the iterate within the trust region. Infeasible: status
-/// numerical_failure, a message naming the required force and the lines' limits.
+/// numerical_failure, a message naming the required force and the lines' limits. With
+/// OptimisationOptions::least_change a second LP, linearised about the SLP's optimum t*, takes
+/// the least sum |H_i - H_i0| with every tension at most t* (1 + least_change_tolerance); where
+/// the curvature of the offset tensions would lift the largest above that, the step from the
+/// SLP's optimum is shortened until it does not.
 [[nodiscard]] MinimaxResult optimise_minimax(const MinimaxProblem& problem,
                                              const OptimisationOptions& options = {});
 
@@ -200,7 +225,9 @@ struct LeastSquaresResult {
     Vec3 resultant = Vec3::Zero(); ///< A H, = the present resultant [N, N, N m]
     double objective_before = 0.0; ///< J2 at the present values [-]
     double objective_after = 0.0;  ///< J2 at the optimum [-]
-    std::vector<int> at_bound;     ///< element indices held at a bound
+    /// Element indices held at a bound (or, for an azimuth thruster's components, on a side of
+    /// its capacity polygon).
+    std::vector<int> at_bound;
     int rank = 3;
     std::vector<std::string> warnings;
     SolveStatus status = SolveStatus::invalid_input;
@@ -210,12 +237,24 @@ struct LeastSquaresResult {
     [[nodiscard]] bool ok() const noexcept { return status == SolveStatus::converged; }
 };
 
-/// Minimises J2 = sum W_i (H_i - H_i0)^2 keeping the present resultant (2.77), (T.6); an element
-/// that leaves its bounds is held at the bound and the rest solved again (active set, until no
-/// element leaves its bounds and every held one has a multiplier of the right sign).
+/// An azimuth thruster of the least squares: its two components (element indices, vessel x1 and
+/// x2) and its capacity, whose inscribed polygon (azimuth_polygon_sides) bounds their resultant.
+struct AzimuthCapacity {
+    int x_element = 0;
+    int y_element = 0;
+    double capacity = 0.0; ///< [N]
+};
+
+/// Minimises J2 = sum W_i (H_i - H_i0)^2 keeping the present resultant (2.77), (T.6), each element
+/// within its bounds and each azimuth thruster's force within its capacity polygon: a convex QP
+/// solved by a primal active set on the bounds and the polygons' sides (T.6 on the equality and
+/// the active constraints; a blocking constraint joins, one with a multiplier of the wrong sign
+/// leaves). It starts at the present values when they are within the limits, else at a point
+/// Clp finds within them; none: status numerical_failure.
 [[nodiscard]] LeastSquaresResult
 optimise_least_squares(const std::vector<LeastSquaresElement>& elements,
-                       const OptimisationOptions& options = {});
+                       const OptimisationOptions& options = {},
+                       const std::vector<AzimuthCapacity>& azimuths = {});
 
 // Lines, characteristics and winches --------------------------------------------------------------
 

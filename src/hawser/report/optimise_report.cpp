@@ -96,6 +96,12 @@ std::string optimise_report(const analysis::OptimiseAnalysis& r) {
                                : "Largest hor. tension optimum",
                            r.largest_after / units::kN,
                            "kN");
+    if (r.minimax && r.minimax->least_change_step > 0) {
+        text += labelled_value(
+            "Sum of tension changes, minimax", r.minimax->change_before / units::kN, "kN");
+        text += labelled_value(
+            "Sum of tension changes, least change", r.minimax->change_after / units::kN, "kN");
+    }
     text += labelled_value(
         "Largest hor. tension at new equilibrium", r.largest_final / units::kN, "kN");
     text += labelled_value("New equilibrium from optimised position", r.equilibrium_shift, "m");
@@ -147,7 +153,10 @@ nlohmann::json optimise_json(const analysis::OptimiseAnalysis& r) {
             {"iterations", r.minimax->iterations},
             {"largest", r.minimax->last_lp.largest},
             {"equilibrium_multipliers", vec3_json(r.minimax->last_lp.equilibrium_multipliers)},
-            {"rank", r.minimax->rank}};
+            {"rank", r.minimax->rank},
+            {"least_change_step", r.minimax->least_change_step},
+            {"change_before", r.minimax->change_before},
+            {"change_after", r.minimax->change_after}};
     j["equilibrium"] =
         r.equilibrium ? equilibrium_state_json(*r.equilibrium, r.dof) : nlohmann::json(nullptr);
     return j;

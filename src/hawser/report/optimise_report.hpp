@@ -26,7 +26,8 @@ namespace hawser::report {
 /// "optimum", "offset_initial", "offset_optimum", "lower", "upper", "winch_change", "winch_run",
 /// "achieved", "final_horizontal", "final_tension"}], "thrusters": [{"thruster", "azimuth",
 /// "initial": [f1, f2], "optimum": [f1, f2], "capacity"}], "lp": {"iterations", "largest",
-/// "equilibrium_multipliers", "rank"} (minimax), "equilibrium": equilibrium_state_json or
+/// "equilibrium_multipliers", "rank", "least_change_step", "change_before", "change_after"}
+/// (minimax; the sums of |dH| of the SLP's and the least-change optimum, decisions D-204), "equilibrium": equilibrium_state_json or
 /// null}. SI: N, N m, m, rad.
 [[nodiscard]] nlohmann::json optimise_json(const analysis::OptimiseAnalysis& r);
 

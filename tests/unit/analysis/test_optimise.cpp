@@ -119,7 +119,8 @@ TEST(Optimise, LeastSquaresKeepsAnAzimuthThrusterWithinItsCapacity) {
     // Manual thruster 4 (azimuth, 600 kN) at 550 kN at 45 deg and the tunnel thruster 5 at its
     // 250 kN, with line 5 the only free line: the three planar equations leave one free element,
     // and keeping the resultant while thruster 5 sheds load needs more of thruster 4 than it
-    // has. Bounded by +-600 kN per component its force would come out near 670 kN.
+    // has. Bounded by +-600 kN per component its force would come out near 670 kN; within its
+    // capacity polygon (16 sides, decisions D-203) it saturates at 600 cos(pi/16) kN or more.
     constexpr double kN = 1e3;
     mooring::MooringSystem m = example_case().mooring();
     ASSERT_TRUE(m.thrusters);
@@ -137,19 +138,53 @@ TEST(Optimise, LeastSquaresKeepsAnAzimuthThrusterWithinItsCapacity) {
     const OptimiseAnalysis r = optimise(c, q);
     ASSERT_TRUE(r.ok()) << r.message;
     ASSERT_TRUE(r.least_squares);
-    EXPECT_FALSE(r.least_squares->at_bound.empty()); // a thruster component saturates
+    EXPECT_FALSE(r.least_squares->at_bound.empty()); // a thruster saturates
     bool seen = false;
     for (const auto& t : r.thrusters) {
-        // The active set holds a component exactly at its bound: rounding only (1e-9).
+        // The active set holds the force exactly on a side or bound: rounding only (1e-9).
         EXPECT_LE(t.optimum.norm(), t.capacity * (1.0 + 1e-9)) << "thruster " << t.number;
         if (t.number == 4) {
             seen = true;
-            // Saturated: at least one component at its bound capacity/sqrt(2) (rounding only).
-            EXPECT_NEAR(
-                t.optimum.cwiseAbs().maxCoeff(), t.capacity / std::sqrt(2.0), 1e-9 * t.capacity);
+            // Saturated on a side of the polygon: at least capacity cos(pi/16) (rounding only),
+            // more than a box of +-capacity/sqrt(2) per component gives along its axes.
+            EXPECT_GE(t.optimum.norm(),
+                      t.capacity * std::cos(M_PI / mooring::azimuth_polygon_sides) * (1.0 - 1e-9));
         }
     }
     EXPECT_TRUE(seen);
+}
+
+TEST(Optimise, LeastSquaresOfTheThrustersAloneWinchesNoLine) {
+    // The lines left out (the menu's "Include mooring lines ? N"): only the manual thrusters
+    // share their resultant; no line is free or winched.
+    OptimiseRequest q;
+    q.method = OptimiseMethod::least_squares;
+    q.include_lines = false;
+    q.weighting = {{4, true, {}, {}, 2.0}};
+    const OptimiseAnalysis r = optimise(example_case(), q);
+    ASSERT_TRUE(r.ok()) << r.message;
+    EXPECT_FALSE(r.thrusters.empty());
+    for (const auto& l : r.lines) {
+        EXPECT_FALSE(l.free) << "line " << l.number;
+        EXPECT_EQ(l.winch_change, 0.0) << "line " << l.number;
+    }
+    OptimiseRequest bad = q;
+    bad.weighting = {{99, false, {}, {}, 1.0}};
+    EXPECT_THROW((void)optimise(example_case(), bad), InputError);
+    bad.weighting = {{4, true, {}, {}, 0.0}};
+    EXPECT_THROW((void)optimise(example_case(), bad), InputError);
+}
+
+TEST(Optimise, LeastSquaresOfChosenLinesKeepsTheOthers) {
+    OptimiseRequest q;
+    q.method = OptimiseMethod::least_squares;
+    q.least_squares_lines = {2, 5};
+    const OptimiseAnalysis r = optimise(example_case(), q);
+    ASSERT_TRUE(r.ok()) << r.message;
+    for (const auto& l : r.lines)
+        EXPECT_EQ(l.free, l.number == 2 || l.number == 5) << "line " << l.number;
+    q.least_squares_lines = {42};
+    EXPECT_THROW((void)optimise(example_case(), q), InputError);
 }
 
 TEST(Optimise, InfeasibleLimitsSayNoTensionsHoldTheVessel) {

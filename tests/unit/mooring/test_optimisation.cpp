@@ -1,9 +1,13 @@
 // The tension optimisation (mooring/optimisation.hpp): the LP's optimum checked by its KKT
 // conditions with Clp's multipliers, the SLP against an exhaustive grid search, an infeasible and
-// a degenerate case, and the least squares (T.6) against a hand solution.
+// a degenerate case, the least-change step among non-unique minimax optima against a hand
+// solution and a grid, and the least squares (T.6) against hand solutions, an azimuth thruster
+// within its capacity polygon.
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -308,6 +312,142 @@ TEST(LeastSquares, RejectsAZeroReference) {
     const LeastSquaresResult r = optimise_least_squares(e);
     EXPECT_EQ(r.status, SolveStatus::invalid_input);
     EXPECT_NE(r.message.find("line 2"), std::string::npos) << r.message;
+}
+
+/// Five lines on a turret (no moment arms), calm water: line 1 north is fixed at 800 kN, so no
+/// largest tension below 800 kN exists and every balance of lines 2 (south), 3 (east), 4 (240
+/// deg) and 5 (300 deg) within 800 kN is an optimum: a two-parameter family (H4, H5), with
+/// H2 = 800 + (H5 - H4) / 2 and H3 = sqrt(3) / 2 (H4 + H5) kN.
+MinimaxProblem fixed_line_problem() {
+    MinimaxProblem p;
+    const std::vector<double> dirs = {0, 180, 90, 240, 300};
+    const std::vector<double> present = {800, 900, 700, 450, 350};
+    for (std::size_t i = 0; i < dirs.size(); ++i) {
+        MinimaxLine l;
+        l.number = static_cast<int>(i + 1);
+        l.free = i != 0;
+        l.column = column_of(dirs[i]);
+        l.initial = present[i] * kN;
+        l.lower = 200 * kN;
+        l.upper = 2000 * kN;
+        p.lines.push_back(l);
+    }
+    return p;
+}
+
+TEST(MinimaxSlp, TheLeastChangeStepPicksTheUniqueNearestOptimum) {
+    const MinimaxProblem p = fixed_line_problem();
+    OptimisationOptions plain;
+    plain.least_change = false;
+    const MinimaxResult slp = optimise_minimax(p, plain);
+    const MinimaxResult r = optimise_minimax(p);
+    ASSERT_TRUE(slp.ok()) << slp.message;
+    ASSERT_TRUE(r.ok()) << r.message;
+    EXPECT_EQ(r.least_change_step, 1);
+    // Both at the floor of the fixed line; the second step does not lift the largest tension
+    // above the cap (1e-7 relative) beyond Clp's scaled tolerance (1e-9 x 2000 kN = 2 mN, 1 N
+    // with margin).
+    EXPECT_NEAR(slp.largest_after, 800 * kN, 1.0);
+    EXPECT_LE(r.largest_after, slp.largest_after * (1.0 + 1e-7) + 1.0);
+    EXPECT_GE(r.largest_after, slp.largest_after - 1.0);
+    // Hand solution of min sum |dH|: lines 3 and 4 keep 700 and 450 kN (two free parameters,
+    // an L1 optimum at a vertex), H5 = 700 / (sqrt 3 / 2) - 450, H2 = 800 + (H5 - 450) / 2. 1 N:
+    // the LP's tolerance as above.
+    const double s3 = std::sqrt(3.0) / 2.0;
+    const double h5 = 700.0 / s3 - 450.0;
+    const std::vector<double> hand = {800, 800 + 0.5 * (h5 - 450), 700, 450, h5};
+    for (std::size_t i = 0; i < hand.size(); ++i)
+        EXPECT_NEAR(r.optimum[i], hand[i] * kN, 1.0) << "line " << i + 1;
+    double change = 0.0;
+    for (std::size_t i = 0; i < hand.size(); ++i)
+        change += std::abs(r.optimum[i] - r.initial[i]);
+    EXPECT_NEAR(r.change_after, change, 1e-6);
+    // The first LP's vertex is another optimum that changes the tensions more: the second step
+    // is what finds the least change.
+    EXPECT_GT(slp.change_before, r.change_after + 1 * kN)
+        << slp.change_before << " vs " << r.change_after;
+    // An exhaustive grid over the family (0.5 kN spacing): no optimum changes the tensions less
+    // (the grid comes within its spacing times the largest coefficient, 1.5, of the hand
+    // answer), and the grid points within 0.5 kN of the least change all lie within 2 kN of it:
+    // the answer is unique (the sum grows by at least 0.37 kN per kN away from it, the least
+    // along H5 at fixed H4: -1 for H5 nearer 350, +sqrt(3)/2 for H3 off 700, +1/2 for H2
+    // further from 900; so 0.5 / 0.37 kN plus a spacing bounds the band).
+    const double spacing = 0.5;
+    double best = std::numeric_limits<double>::infinity();
+    double far = 0.0;
+    for (double h4 = 200; h4 <= 800; h4 += spacing)
+        for (double g5 = 200; g5 <= 800; g5 += spacing) {
+            const double h2 = 800 + 0.5 * (g5 - h4);
+            const double h3 = s3 * (h4 + g5);
+            if (h2 > 800 || h3 > 800 || h2 < 200 || h3 < 200) continue;
+            const double j =
+                std::abs(h2 - 900) + std::abs(h3 - 700) + std::abs(h4 - 450) + std::abs(g5 - 350);
+            best = std::min(best, j);
+            if (j <= change / kN + 0.5)
+                far = std::max(far, std::max(std::abs(h4 - 450), std::abs(g5 - h5)));
+        }
+    EXPECT_GE(best, change / kN - 1.5 * spacing);
+    EXPECT_LE(far, 2.0);
+}
+
+/// One line along `deg` with present H 600 kN and bias 100 kN (expensive: H_max 10 kN) and an
+/// azimuth thruster of 300 kN (present force 0): the optimum moves the line towards its bias
+/// and the thruster takes the difference along the line, saturated.
+std::vector<LeastSquaresElement> saturating_elements(double deg) {
+    std::vector<LeastSquaresElement> e(3);
+    e[0].number = 1;
+    e[0].column = column_of(deg);
+    e[0].initial = 600 * kN;
+    e[0].bias = 100 * kN;
+    e[0].reference = 10 * kN;
+    e[0].lower = 0.0;
+    e[0].upper = 2000 * kN;
+    for (std::size_t k = 1; k < 3; ++k) {
+        e[k].number = 7;
+        e[k].thruster = true;
+        e[k].column = k == 1 ? Vec3(1, 0, 0) : Vec3(0, 1, 0);
+        e[k].reference = 300 * kN;
+        e[k].lower = -300 * kN;
+        e[k].upper = 300 * kN;
+    }
+    return e;
+}
+
+TEST(LeastSquares, AnAzimuthThrusterStaysWithinItsCapacityPolygon) {
+    const double capacity = 300 * kN;
+    const std::vector<AzimuthCapacity> azimuth = {{1, 2, capacity}};
+    const double side = std::cos(std::numbers::pi / azimuth_polygon_sides);
+    // 45 deg (and 225, 0 deg) are the middles of sides: the force reaches capacity cos(pi / 16)
+    // there (a box of +-capacity / sqrt 2 per component would give only 0.707 capacity along
+    // an axis); 11.25 deg is a corner: the full capacity.
+    for (const double deg : {45.0, 225.0, 0.0, 11.25}) {
+        const LeastSquaresResult r = optimise_least_squares(saturating_elements(deg), {}, azimuth);
+        ASSERT_TRUE(r.ok()) << deg << ": " << r.message;
+        const Vec2 f(r.optimum[1], r.optimum[2]);
+        const Vec2 u = unit_vector(deg * std::numbers::pi / 180.0);
+        // The resultant is kept: H1 u + f = 600 kN u, so f lies along u (the sideways part
+        // zero) with |f| = 600 kN - H1. Tolerances: rounding of the active set's solves on a
+        // 600 kN scale, 1e-6 N.
+        const double reach = deg == 11.25 ? capacity : capacity * side;
+        EXPECT_LE(f.norm(), capacity * (1.0 + 1e-12)) << deg;
+        EXPECT_GT(f.norm(), 0.99 * capacity * side) << deg;
+        EXPECT_NEAR(f.norm(), reach, 1e-6) << deg;
+        EXPECT_NEAR(f.dot(u), reach, 1e-6) << deg;
+        EXPECT_NEAR(r.optimum[0], 600 * kN - reach, 1e-6) << deg;
+        if (deg == 0.0) {
+            EXPECT_GT(std::abs(f.x()), capacity / std::sqrt(2.0)) << deg;
+        }
+        EXPECT_EQ(r.at_bound, (std::vector<int>{1, 2})) << deg;
+    }
+    // A bias within reach leaves the thruster inside: H1 at 450 kN with the thruster at 150 kN
+    // in the direction that 2.77 shares out (weights 1/10^2 and 1/300^2: almost all on it).
+    auto e = saturating_elements(45.0);
+    e[0].bias = 450 * kN;
+    const LeastSquaresResult inside = optimise_least_squares(e, {}, azimuth);
+    ASSERT_TRUE(inside.ok()) << inside.message;
+    const double share = (1.0 / 100.0) / (1.0 / 100.0 + 1.0 / 90000.0);
+    EXPECT_NEAR(std::hypot(inside.optimum[1], inside.optimum[2]), 150 * kN * share, 1e-6);
+    EXPECT_TRUE(inside.at_bound.empty());
 }
 
 } // namespace
