@@ -220,6 +220,10 @@ add_test(NAME mais_draw_session
          COMMAND ${PROJECT_SOURCE_DIR}/tests/mais/draw_session.sh $<TARGET_FILE:hawser>
                  ${PROJECT_SOURCE_DIR}/examples/semi-400m ${CMAKE_CURRENT_BINARY_DIR}/mais-draw-out)
 set_tests_properties(mais_draw_session PROPERTIES LABELS regression TIMEOUT 300)
+add_test(NAME mais_optimise_session
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/mais/optimise_session.sh $<TARGET_FILE:hawser>
+                 ${PROJECT_SOURCE_DIR}/examples/semi-400m ${CMAKE_CURRENT_BINARY_DIR}/mais-optimise-out)
+set_tests_properties(mais_optimise_session PROPERTIES LABELS regression TIMEOUT 300)
 add_test(NAME mais_mutated_macros
          COMMAND ${PROJECT_SOURCE_DIR}/tests/mais/mutated_macros.sh $<TARGET_FILE:hawser>
                  ${PROJECT_SOURCE_DIR}/examples/semi-400m ${CMAKE_CURRENT_BINARY_DIR}/mais-mutated-out)

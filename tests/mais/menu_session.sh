@@ -38,9 +38,9 @@ head -1 SEMI400.REP | grep -qE '^ hawser [0-9.]+ +[0-9]{4}-[0-9]{2}-[0-9]{2}' ||
     fail "report file has no version and date at its top"
 sed -n 2,3p SEMI400.REP | grep -q "Semisubmersible at 400 m" || fail "no identification text"
 grep -q "LINE TENSIONS AT EQUILIBRIUM" SEMI400.REP || fail "line tensions not in the report"
-# The message right after the answer OPTIMUM LINE TENSIONS (not some other item's).
-awk 'previous ~ /OPTIMUM LINE TENSIONS *$/ && /Option not available yet/ { found = 1 } { previous = $0 }
-     END { exit !found }' screen.txt || fail "OPTIMUM LINE TENSIONS did not say not available"
+# The message right after the answer BUOY DATA (not some other item's).
+awk 'previous ~ /BUOY DATA *$/ && /Option not available yet/ { found = 1 } { previous = $0 }
+     END { exit !found }' screen.txt || fail "BUOY DATA did not say not available"
 # The same environment by the WAVE, WIND and CURRENT dialogues: the same position.
 cp "$here/semi400_dialogue.mac" . || fail "cp"
 echo "@DO semi400_dialogue" | "$hawser" --batch > dialogue.txt 2>&1 ||

@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
 # Bad answers at the prompts of batch sessions (macros.md 11, dialogue.md IN-1): the example's
 # study (examples/semi-400m/study.mac with its LTS cycle study-cycle.mac), and the sessions of
-# semi400_items.mac and semi400_draw.mac, each run once for a mutated answer line with that
-# line's answer replaced by a wrong one (in turn a word, a number out of every range, a negative
-# number, a huge number, an unknown MAIS command). A sample of the answer lines is mutated, to
-# keep the run short (about a minute): every second of the study's, every $stride-th of the two
-# item sessions', each macro from a different first line. Each run must end by itself with
+# semi400_items.mac, semi400_draw.mac and semi400_optimise.mac, each run once for a mutated
+# answer line with that line's answer replaced by a wrong one (in turn a word, a number out of
+# every range, a negative number, a huge number, an unknown MAIS command). A sample of the answer
+# lines is mutated, to keep the run short (about a minute): every second of the study's, every
+# $stride-th of the two item sessions', every (2 x $stride)-th of the optimisation's (mostly its
+# per-line weights), each macro from a different first line. Each run must end by itself with
 # status 0 (the prompt took the answer: a text or a file name), 1 with the batch error message of
 # the manual's input system, or 2 (standard input ended); never a crash or a hang.
 set -u
@@ -66,6 +67,8 @@ mutate "$here" semi400_items.mac semi400_items "$stride" 1 \
     "$example"/{mooring.mim,vessel.mos,case.toml} "$here/semi400_items.mac"
 mutate "$here" semi400_draw.mac semi400_draw "$stride" 2 \
     "$example"/{mooring.mim,vessel.mos} "$here/semi400_draw.mac"
+mutate "$here" semi400_optimise.mac semi400_optimise $((2 * stride)) 3 \
+    "$example"/{mooring.mim,vessel.mos} "$here/semi400_optimise.mac"
 [ "$study_runs" -ge 30 ] || fail "only $study_runs answer lines of the study mutated"
 [ $((runs - study_runs)) -ge 15 ] || fail "only $((runs - study_runs)) answer lines of the items and draw sessions mutated"
 [ "$errors" -eq 0 ] || fail "$errors of $runs mutated sessions did not end cleanly"

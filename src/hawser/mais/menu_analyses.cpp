@@ -14,6 +14,7 @@
 
 #include "hawser/analysis/lines.hpp"
 #include "hawser/analysis/motion.hpp"
+#include "hawser/analysis/optimise.hpp"
 #include "hawser/analysis/statics.hpp"
 #include "hawser/analysis/worst_environment.hpp"
 #include "hawser/core/error.hpp"
@@ -27,8 +28,10 @@
 #include "hawser/report/line_report.hpp"
 #include "hawser/report/motion_report.hpp"
 #include "hawser/report/move_report.hpp"
+#include "hawser/report/optimise_report.hpp"
 #include "hawser/report/plot_figure.hpp"
 #include "hawser/report/positioning_report.hpp"
+#include "hawser/report/tables.hpp"
 #include "hawser/report/transient_report.hpp"
 
 namespace hawser::mais {
@@ -49,9 +52,15 @@ constexpr double items_least_duration_h = 0.01;     ///< h (dialogue.md 5.5)
 constexpr double items_largest_duration_h = 100.0;
 constexpr double items_least_quantile = 0.001;
 constexpr double items_largest_quantile = 0.999;
-constexpr double items_max_force = 1.0e6;          ///< kN or kNm: the largest fixed force asked
-constexpr double items_least_segment_length = 0.1; ///< m
-constexpr double items_max_segment_length = 1.0e5; ///< m
+constexpr double items_max_force = 1.0e6;           ///< kN or kNm: the largest fixed force asked
+constexpr double items_least_segment_length = 0.1;  ///< m
+constexpr double items_max_segment_length = 1.0e5;  ///< m
+constexpr double items_max_weight = 1.0e6;          ///< the largest weight parameter c asked [-]
+constexpr double items_least_weight = 1.0e-6;       ///< the smallest (c > 0) [-]
+constexpr double items_least_reference_kn = 1.0e-3; ///< kN: the smallest reference force H_max
+/// Least squares: a line's reference force H_max is its breaking strength over this (manual
+/// 2.6.2.2, the prompt's default) [-].
+constexpr double items_strength_divisor = 3.0;
 
 /// VESSEL MOTION (dialogue.md 5.7): one-shot, no default.
 Menu vessel_motion_menu() {
@@ -666,6 +675,152 @@ void MenuProgram::line_data_menu() {
             break;
         }
     }
+}
+
+void MenuProgram::show_optimisation(const analysis::OptimiseAnalysis& r, std::string_view accept) {
+    const std::string table = report::warning_lines(r.warnings) + report::optimise_report(r);
+    input_.print(table);
+    if (r.ok()) state_.optimum_accepted = ask_yes_no(input_, accept, true);
+    if (ask_yes_no(input_, "Result to file ?", false)) to_report(table);
+    if (!r.ok()) input_.application_error("*** " + r.message + " ***");
+}
+
+void MenuProgram::optimum_tensions_item() {
+    const analysis::Case* c = mooring_case();
+    if (c == nullptr) return;
+    if (c->dof().six()) {
+        input_.application_error("*** The tension optimisation is a 3-DOF operation ***");
+        return;
+    }
+    analysis::OptimiseRequest request;
+    request.system = system_variant();
+    request.method = analysis::OptimiseMethod::minimax;
+    int largest = 0;
+    for (const auto& l : c->mooring().lines)
+        largest = std::max(largest, l.number);
+    for (;;) {
+        const int n = ask_integer(input_, "Line with unchanged tension (0 = end)", 0, 0, largest);
+        if (n == 0) break;
+        if (items_line_given(input_, c->mooring().lines, n)) request.limits.fixed.push_back(n);
+    }
+    // 0: each free line keeps half its present tension (decisions D-137, D-205).
+    const double lower =
+        ask_real(input_, "Lower limit for line tension (kN)", 0.0, 0.0, items_max_force);
+    if (lower > 0.0) request.limits.min_tension = lower * units::kN;
+    const double amplitude =
+        ask_real(input_, "Amplitude of dynamic offset (m)", 0.0, 0.0, items_max_offset);
+    const double direction = units::from_degrees(ask_real(
+        input_, "Direction of dynamic offset (deg)", 0.0, -menu_max_direction, menu_max_direction));
+    request.offset = amplitude * Vec2(std::cos(direction), std::sin(direction));
+    analysis::OptimiseAnalysis r;
+    if (!run_analysis(input_, [&] { r = analysis::optimise(*c, request); })) return;
+    show_optimisation(r, "Accept optimized tensions ?");
+}
+
+void MenuProgram::optimum_forces_item() {
+    const analysis::Case* c = mooring_case();
+    if (c == nullptr) return;
+    if (c->dof().six()) {
+        input_.application_error("*** The tension optimisation is a 3-DOF operation ***");
+        return;
+    }
+    analysis::OptimiseRequest request;
+    request.system = system_variant();
+    request.method = analysis::OptimiseMethod::least_squares;
+    request.include_lines = ask_yes_no(input_, "Include mooring lines ?", true);
+    request.include_thrusters = ask_yes_no(input_, "Include thrusters ?", true);
+    // The prompts' defaults: each line's H at the equilibrium where the optimisation works
+    // (decisions D-136), its strength / 3, each manual thruster.
+    analysis::EquilibriumAnalysis e;
+    if (!run_analysis(input_, [&] {
+            analysis::EquilibriumRequest er;
+            er.system = system_variant();
+            e = analysis::equilibrium(*c, er);
+        }))
+        return;
+    if (!e.ok()) {
+        input_.application_error(program_messages::equilibrium_not_found);
+        return;
+    }
+    const auto& lines = c->positioning().lines;
+    const auto& forces = e.equilibrium.forces.mooring.lines;
+    const auto& removed = state_.removed_lines;
+    const auto winched = [&](std::size_t i) {
+        return lines[i].intact && lines[i].winch_operable && i < forces.size() &&
+               forces[i].intact &&
+               std::find(removed.begin(), removed.end(), lines[i].number) == removed.end();
+    };
+    if (request.include_lines) {
+        int largest = 0;
+        for (const auto& l : lines)
+            largest = std::max(largest, l.number);
+        NumbersPrompt which;
+        which.lead = "Line numbers to optimize (0 = all)";
+        which.defaults = {0.0};
+        which.min = 0.0;
+        which.max = largest;
+        which.integer = true;
+        which.max_values = lines.size();
+        for (const double v : ask_numbers(input_, which)) {
+            const int n = static_cast<int>(v);
+            if (n == 0) continue;
+            if (!items_line_given(input_, lines, n)) continue;
+            request.least_squares_lines.push_back(n);
+        }
+        for (std::size_t i = 0; i < lines.size(); ++i) {
+            const int n = lines[i].number;
+            const auto& chosen = request.least_squares_lines;
+            if (!chosen.empty() && std::find(chosen.begin(), chosen.end(), n) == chosen.end())
+                continue;
+            if (!winched(i)) {
+                if (!chosen.empty())
+                    input_.print_line(fmt::format(
+                        "*** Line {} is broken or has no winch: its tension is kept ***", n));
+                continue;
+            }
+            analysis::LeastSquaresWeighting w;
+            w.number = n;
+            const double h = forces[i].solution.fairlead_horizontal / units::kN;
+            w.bias = units::kN * ask_real(input_,
+                                          fmt::format("Bias, horizontal tension, line {} (kN)", n),
+                                          h,
+                                          0.0,
+                                          items_max_force);
+            // Strength / 3; unknown: the present fairlead tension (D-138's three times it, / 3).
+            const double reference =
+                lines[i].breaking_strength > 0.0
+                    ? lines[i].breaking_strength / units::kN / items_strength_divisor
+                    : forces[i].solution.fairlead_tension / units::kN;
+            w.reference = units::kN * ask_real(input_,
+                                               fmt::format("Reference force Hmax, line {} (kN)", n),
+                                               reference,
+                                               items_least_reference_kn,
+                                               items_max_force);
+            w.weight_factor = ask_real(input_,
+                                       fmt::format("Weight parameter c, line {}", n),
+                                       1.0,
+                                       items_least_weight,
+                                       items_max_weight);
+            request.weighting.push_back(w);
+        }
+    }
+    if (request.include_thrusters && c->positioning().thrusters) {
+        for (const auto& t : c->positioning().thrusters->thrusters) {
+            if (t.control != mooring::ThrusterControl::manual) continue;
+            analysis::LeastSquaresWeighting w;
+            w.number = t.number;
+            w.thruster = true;
+            w.weight_factor = ask_real(input_,
+                                       fmt::format("Weight parameter c, thruster {}", t.number),
+                                       1.0,
+                                       items_least_weight,
+                                       items_max_weight);
+            request.weighting.push_back(w);
+        }
+    }
+    analysis::OptimiseAnalysis r;
+    if (!run_analysis(input_, [&] { r = analysis::optimise(*c, request); })) return;
+    show_optimisation(r, "Accept optimized forces ?");
 }
 
 } // namespace hawser::mais

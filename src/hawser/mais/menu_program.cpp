@@ -465,6 +465,12 @@ MenuProgram::MainMenu MenuProgram::mooring_menu(bool& terminate) {
         case 5:
             equilibrium_item();
             break;
+        case 8:
+            optimum_tensions_item();
+            break;
+        case 9:
+            optimum_forces_item();
+            break;
         case 10:
             transient_item();
             break;

@@ -18,6 +18,7 @@
 
 #include "hawser/analysis/case.hpp"
 #include "hawser/analysis/lts.hpp"
+#include "hawser/analysis/optimise.hpp"
 #include "hawser/analysis/statics.hpp"
 #include "hawser/io/lts_environment_file.hpp"
 #include "hawser/mais/input_system.hpp"
@@ -76,6 +77,8 @@ struct SessionState {
     std::string environment;      ///< the environment line (case file syntax; "" = calm)
     EnvironmentDialogue dialogue; ///< the dialogues' values and groups (decisions D-133)
     bool at_equilibrium = false;  ///< the vessel was moved to its equilibrium position
+    /// `Accept optimized tensions ?` / `forces ?` answered Y last (kept only, decisions D-205).
+    bool optimum_accepted = false;
     // Long-term simulation (dialogue.md 6).
     std::string environment_file = "ENV.DAT"; ///< READ ENVIRONMENT FILE's default
     int environment_record = 0;               ///< the record read last (0 = none)
@@ -165,6 +168,12 @@ private:
     void move_item();
     void mooring_force_item();
     void transient_item();
+    /// OPTIMUM LINE TENSIONS and OPTIMUM FORCES IN POSITIONING SYSTEM (dialogue.md 5.9 items 8,
+    /// 9; decisions D-205, D-206).
+    void optimum_tensions_item();
+    void optimum_forces_item();
+    /// The optimisation's table, `accept` asked (the answer kept, D-205), Result to file ?
+    void show_optimisation(const analysis::OptimiseAnalysis& r, std::string_view accept);
     void characteristics_item();
     void statistics_menu();
     void fixed_force_item();
