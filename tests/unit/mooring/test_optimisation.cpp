@@ -8,10 +8,12 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <random>
 #include <vector>
 
 #include <gtest/gtest.h>
 
+#include "hawser/core/constants.hpp"
 #include "hawser/mooring/optimisation.hpp"
 #include "hawser/mooring/thrusters.hpp"
 
@@ -448,6 +450,118 @@ TEST(LeastSquares, AnAzimuthThrusterStaysWithinItsCapacityPolygon) {
     const double share = (1.0 / 100.0) / (1.0 / 100.0 + 1.0 / 90000.0);
     EXPECT_NEAR(std::hypot(inside.optimum[1], inside.optimum[2]), 150 * kN * share, 1e-6);
     EXPECT_TRUE(inside.at_bound.empty());
+}
+
+TEST(LeastSquares, RandomProblemsReachAFeasibleMinimum) {
+    // Four lines with moment arms and two azimuth thrusters (16-sided polygons), random present
+    // values within the limits, random biases and references: the answer keeps the resultant and
+    // every limit, and no feasible point near it along the force balance's null space has a
+    // smaller J2 (the QP is convex: a local minimum is the minimum).
+    std::mt19937 rng(20261224);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    const double capacity = 400 * kN;
+    const double side = std::cos(std::numbers::pi / azimuth_polygon_sides);
+    int on_polygon = 0; // trials with a thruster on a side of its polygon
+    int on_bound = 0;   // ... and with a line at a limit
+    for (int trial = 0; trial < 50; ++trial) {
+        std::vector<LeastSquaresElement> e;
+        for (int i = 0; i < 4; ++i) {
+            LeastSquaresElement l;
+            l.number = i + 1;
+            l.column = column_of(90.0 * i + 60.0 * unit(rng),
+                                 Vec2(80.0 * unit(rng) - 40.0, 60.0 * unit(rng) - 30.0));
+            l.lower = 200 * kN;
+            l.upper = 2000 * kN;
+            l.initial = l.lower + (l.upper - l.lower) * unit(rng);
+            l.bias = 3000 * kN * unit(rng);
+            l.reference = (100 + 900 * unit(rng)) * kN;
+            e.push_back(l);
+        }
+        std::vector<AzimuthCapacity> azimuths;
+        for (int t = 0; t < 2; ++t) {
+            const Vec2 at(t == 0 ? 50.0 : -50.0, 20.0 * unit(rng));
+            const double angle = constants::two_pi * unit(rng);
+            const double magnitude = 0.9 * side * capacity * unit(rng);
+            azimuths.push_back(
+                {static_cast<int>(e.size()), static_cast<int>(e.size()) + 1, capacity});
+            for (int k = 0; k < 2; ++k) {
+                LeastSquaresElement c;
+                c.number = 10 + t;
+                c.thruster = true;
+                const Vec2 u = k == 0 ? Vec2::UnitX() : Vec2::UnitY();
+                c.column = planar_of(at, u);
+                c.initial = magnitude * (k == 0 ? std::cos(angle) : std::sin(angle));
+                c.reference = capacity;
+                c.weight_factor = 0.2 + unit(rng);
+                c.lower = -capacity;
+                c.upper = capacity;
+                e.push_back(c);
+            }
+        }
+        const LeastSquaresResult r = optimise_least_squares(e, {}, azimuths);
+        ASSERT_TRUE(r.ok()) << trial << ": " << r.message;
+        const auto n = static_cast<Eigen::Index>(e.size());
+        on_polygon +=
+            std::any_of(r.at_bound.begin(), r.at_bound.end(), [](int j) { return j >= 4; });
+        on_bound += std::any_of(r.at_bound.begin(), r.at_bound.end(), [](int j) { return j < 4; });
+        Eigen::Matrix<double, 3, Eigen::Dynamic> a(3, n);
+        Eigen::VectorXd h(n), h0(n);
+        for (Eigen::Index j = 0; j < n; ++j) {
+            a.col(j) = e[static_cast<std::size_t>(j)].column;
+            h[j] = r.optimum[static_cast<std::size_t>(j)];
+            h0[j] = e[static_cast<std::size_t>(j)].initial;
+        }
+        const auto j2 = [&](const Eigen::VectorXd& x) {
+            double sum = 0.0;
+            for (Eigen::Index j = 0; j < n; ++j) {
+                const auto& el = e[static_cast<std::size_t>(j)];
+                const double d = (x[j] - el.bias) / (el.weight_factor * el.reference);
+                sum += d * d;
+            }
+            return sum;
+        };
+        // Feasibility to the active set's rounding (1e-6 N on forces of 1000 kN; the moment row
+        // over its 50 m arms).
+        const double force_tol = 1e-6;
+        const auto feasible = [&](const Eigen::VectorXd& x) {
+            for (Eigen::Index j = 0; j < n; ++j) {
+                const auto& el = e[static_cast<std::size_t>(j)];
+                if (x[j] < el.lower - force_tol || x[j] > el.upper + force_tol) return false;
+            }
+            for (const auto& t : azimuths) {
+                const Vec2 f(x[t.x_element], x[t.y_element]);
+                for (int k = 0; k < azimuth_polygon_sides; ++k) {
+                    const double angle = constants::two_pi * k / azimuth_polygon_sides;
+                    if (f.dot(Vec2(std::cos(angle), std::sin(angle))) >
+                        t.capacity * side + force_tol)
+                        return false;
+                }
+            }
+            return true;
+        };
+        ASSERT_TRUE(feasible(h)) << trial;
+        for (const auto& t : azimuths)
+            EXPECT_LE(std::hypot(h[t.x_element], h[t.y_element]), capacity + force_tol);
+        const Vec3 misfit = a * (h - h0);
+        EXPECT_LE(misfit.head<2>().cwiseAbs().maxCoeff(), force_tol) << trial;
+        EXPECT_LE(std::abs(misfit[2]), 50.0 * force_tol) << trial;
+        // J2 relative rounding 1e-9: far below any change a feasible step makes here.
+        const double best = j2(h);
+        EXPECT_LE(best, j2(h0) * (1.0 + 1e-9)) << trial;
+        const Eigen::MatrixXd kernel = Eigen::FullPivLU<Eigen::MatrixXd>(a).kernel();
+        for (int probe = 0; probe < 100; ++probe) {
+            Eigen::VectorXd d = Eigen::VectorXd::Zero(n);
+            for (Eigen::Index k = 0; k < kernel.cols(); ++k)
+                d += (2.0 * unit(rng) - 1.0) * kernel.col(k);
+            d *= (10 * kN) * std::pow(10.0, -3.0 * unit(rng)) / d.norm();
+            const Eigen::VectorXd x = h + d;
+            if (!feasible(x)) continue;
+            EXPECT_GE(j2(x), best * (1.0 - 1e-9)) << trial << " probe " << probe;
+        }
+    }
+    // The sample exercises the active set on both kinds of constraint.
+    EXPECT_GE(on_polygon, 5) << on_polygon;
+    EXPECT_GE(on_bound, 5) << on_bound;
 }
 
 } // namespace
