@@ -17,6 +17,12 @@ def test_the_properties_are_the_case_files(case):
     assert [l["number"] for l in lines] == case.line_numbers
     assert all(l["fairlead_tension"] > 0 for l in lines)
     assert lines[0]["fairlead"].shape == (3,) and lines[0]["anchor"].shape == (2,)
+    # The make-up, anchor first: the segments add up to the line's length (a sum of the same
+    # doubles in another order: round-off of a few ulps of 2000 m).
+    for l in lines:
+        assert l["segments"] and all(s["axial_stiffness"] > 0 for s in l["segments"])
+        assert sum(s["length"] for s in l["segments"]) == pytest.approx(l["length"], rel=1e-12)
+        assert l["breaking_strength"] == min(s["breaking_strength"] for s in l["segments"])
     vessel = case.vessel
     assert vessel["raos"] and vessel["mass"].shape == (6, 6)
 

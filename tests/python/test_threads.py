@@ -61,3 +61,18 @@ def test_python_runs_while_an_analysis_computes(case):
     # Held through the call, the longest pause would be the whole call; released, the other
     # thread only waits for a core (two are shared here), far less than half of it.
     assert longest_pause < 0.5 * (end - start), (longest_pause, end - start)
+
+
+def test_the_new_analyses_from_threads_give_the_serial_answers(case):
+    """optimise, move, line_dynamics, forces and spectrum release the GIL too; their answers
+    from a pool are the serial ones bit for bit."""
+    cases = [case.with_environment(environment(hs, tp)) for hs, tp in SEA_STATES[:3]]
+
+    def other(c):
+        return (hawser.optimise(c).to_dict(), hawser.move(c, by=(5.0, 0.0, 0.0)).to_dict(),
+                hawser.forces(c).to_dict(), hawser.spectrum(c).to_dict(),
+                hawser.line_dynamics(c, 1, harmonic=("inline", 1.0, 10.0)).to_dict())
+
+    serial = [other(c) for c in cases]
+    with concurrent.futures.ThreadPoolExecutor(max_workers=2) as pool:
+        assert list(pool.map(other, cases)) == serial

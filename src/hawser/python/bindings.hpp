@@ -55,5 +55,8 @@ void bind_statics(py::module_& m);
 void bind_dynamics(py::module_& m);
 void bind_lts(py::module_& m);
 void bind_assess(py::module_& m);
+void bind_optimise(py::module_& m);
+void bind_line_dynamics(py::module_& m);
+void bind_environment(py::module_& m);
 
 } // namespace hawser::python

@@ -106,6 +106,23 @@ py::dict line_dict(const mooring::LineState& l) {
     d["fairlead_tension"] = l.solution.fairlead_tension;
     d["horizontal_distance"] = l.solution.horizontal_distance;
     d["length"] = l.is_table() ? py::object(py::none()) : py::float_(l.model.total_length());
+    d["breaking_strength"] = l.breaking_strength;
+    d["winch_operable"] = l.winch_operable;
+    d["winch_run"] = l.winch_run;
+    py::list segments;
+    for (const auto& s : l.model.segments) {
+        py::dict segment;
+        segment["length"] = s.length;
+        segment["weight"] = s.w;
+        // EA at zero tension: the slope of a linear line, the first of a stress-strain curve.
+        segment["axial_stiffness"] = s.elasticity.tangent_stiffness(0.0);
+        segment["linear"] = s.elasticity.is_linear();
+        segment["breaking_strength"] = s.breaking_strength;
+        segment["elements"] = s.elements;
+        segment["point_load"] = s.load.has_value();
+        segments.append(segment);
+    }
+    d["segments"] = segments;
     return d;
 }
 
@@ -183,7 +200,12 @@ void bind_case(py::module_& m) {
             "the lines placed at the initial position, file order: number, characteristic, "
             "intact, fairlead (global) and fairlead_local (vessel axes) [m], anchor (north, "
             "east) [m], anchor_depth [m], azimuth (fairlead to anchor, from north) [rad], "
-            "fairlead_tension [N], horizontal_distance [m], length (unstretched) [m]")
+            "fairlead_tension (the pretension) [N], horizontal_distance [m], length "
+            "(unstretched) [m] (None: direct table), breaking_strength (weakest segment) [N], "
+            "winch_operable, winch_run [m], segments (anchor first; empty for a direct table): "
+            "length [m], weight (submerged) [N/m], axial_stiffness (EA at zero tension) [N], "
+            "linear, breaking_strength [N], elements, point_load (a buoy or clump at its lower "
+            "end)")
         .def_property_readonly(
             "line_numbers",
             [](const PyCase& c) {

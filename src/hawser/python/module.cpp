@@ -67,4 +67,7 @@ PYBIND11_MODULE(hawser, m) {
     hawser::python::bind_dynamics(m);
     hawser::python::bind_lts(m);
     hawser::python::bind_assess(m);
+    hawser::python::bind_optimise(m);
+    hawser::python::bind_line_dynamics(m);
+    hawser::python::bind_environment(m);
 }
