@@ -10,7 +10,8 @@ Times in-process calls with timeit (best of several repeats, CPU time per call):
   --cpp, the C++ benchmark of the same solves (BM_SingleSegmentEnds) is run too and the
   difference is the binding's per-call overhead (argument conversion, GIL release, the result
   object);
-- a property read of a case and the stiffness and restoring of the shipped example.
+- a property read of a case, the stiffness, restoring, external forces and a line's
+  characteristic of the shipped example, and a result's to_dict().
 """
 
 import argparse
@@ -72,6 +73,7 @@ def main():
                        friction=1.0)
     case = hawser.Case.load(EXAMPLE)
     offsets = np.linspace(0.0, 30.0, 13)
+    forces = hawser.forces(case)
     rows = [
         ("Line.solve(distance), single chain", per_call(lambda: line.solve(next(cycle)), 20000)),
         ("solve_line(...), single chain", per_call(solve, 20000)),
@@ -79,6 +81,10 @@ def main():
         ("stiffness(case), 12 lines", per_call(lambda: hawser.stiffness(case), 2000)),
         ("restoring(case, 13 offsets), 12 lines",
          per_call(lambda: hawser.restoring(case, np.pi, offsets), 200)),
+        ("forces(case)", per_call(lambda: hawser.forces(case), 2000)),
+        ("characteristics(case, line=4)",
+         per_call(lambda: hawser.characteristics(case, line=4), 200)),
+        ("to_dict() of forces(case)", per_call(lambda: forces.to_dict(), 2000)),
     ]
     if args.cpp:
         cpp = cpp_single_segment(args.cpp)

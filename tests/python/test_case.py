@@ -19,7 +19,10 @@ def test_the_properties_are_the_case_files(case):
     assert lines[0]["fairlead"].shape == (3,) and lines[0]["anchor"].shape == (2,)
     # The make-up, anchor first: the segments add up to the line's length (a sum of the same
     # doubles in another order: round-off of a few ulps of 2000 m).
-    for l in lines:
+    made_up = [l for l in lines if not l["table"]]
+    assert len(made_up) == len(lines) - 1  # line 8 is a direct table: no make-up, no length
+    assert [l for l in lines if l["table"]][0]["segments"] == []
+    for l in made_up:
         assert l["segments"] and all(s["axial_stiffness"] > 0 for s in l["segments"])
         assert sum(s["length"] for s in l["segments"]) == pytest.approx(l["length"], rel=1e-12)
         assert l["breaking_strength"] == min(s["breaking_strength"] for s in l["segments"])

@@ -19,7 +19,7 @@ def test_the_spectra_are_the_command_lines(case, cli):
     assert r.wind["density"].shape == r.frequencies.shape
     # Hm0 = 4 sqrt(m0) (the summary's definition; equal to round-off of one sqrt).
     assert r.waves["Hm0"] == pytest.approx(4.0 * np.sqrt(r.waves["m0"]), rel=1e-15)
-    line = "WA JO 6 11 / 3.3 WI I 20 10 150"
+    line = "WA JO 6 11 / 3.3 / / 150 0 WI I 20 10 150"
     omega = [0.1, 0.5, 1.0]
     given = hawser.spectrum(environment=line, omega=omega, frequencies=[0.01, 0.1])
     assert_same_json(given.to_dict(), cli("spectrum", "--env", line, "--json", "--omega",

@@ -47,16 +47,16 @@ def test_line_dynamics_refuses_what_it_cannot_answer(case):
         hawser.line_dynamics(case, 1, transfer_function=(0.2, 1.6, 1))
 
 
-@pytest.mark.parametrize("line", [4, 10])
+@pytest.mark.parametrize("line", [4, 8, 10])
 def test_characteristics_are_the_command_lines(case, cli, line):
     expected = cli("characteristics", MOORING, "--json", "--line", line)
     assert_same_json(hawser.characteristics(MOORING, line=line).to_dict(), expected)
     r = hawser.characteristics(case, line=line)
     assert_same_json(r.to_dict(), expected)
-    assert r.line == line and not r.given
+    assert r.line == line and r.given == (line == 8)  # line 8 is a direct table
     rows = r.levels[0]["rows"]
     assert rows.shape[1] == len(r.columns) == 7
-    # Tabulated evenly in fairlead tension, increasing.
+    # Computed evenly in fairlead tension, or given so: increasing either way.
     assert np.all(np.diff(rows[:, r.columns.index("tension")]) > 0)
 
 
