@@ -7,7 +7,8 @@
 Runs each study of the shipped example (examples/semi-400m) over the same sea states, serially
 and in a concurrent.futures.ThreadPoolExecutor, and prints the best wall-clock time of
 `--repeats` runs of each, the speed-up, and the machine's load average and core count at the
-start and the end (a speed-up is only meaningful on cores the pool has to itself). Every
+start and the end (a speed-up is only meaningful on cores the pool has to itself), and the
+threaded run's CPU time over its wall time (above 1: the workers computed at once). Every
 threaded answer is checked equal to the serial one (tests/python/test_threads.py tests that).
 """
 
@@ -46,12 +47,16 @@ STUDIES = {
 
 
 def best_time(run, repeats):
-    best, answer = float("inf"), None
+    """The best wall-clock time [s] of `repeats` runs, the process's CPU time over wall time of
+    that run (above 1: the threads computed at once, the GIL released), and the answer."""
+    best, concurrency, answer = float("inf"), 0.0, None
     for _ in range(repeats):
-        start = time.perf_counter()
+        start, cpu = time.perf_counter(), time.process_time()
         answer = run()
-        best = min(best, time.perf_counter() - start)
-    return best, answer
+        wall = time.perf_counter() - start
+        if wall < best:
+            best, concurrency = wall, (time.process_time() - cpu) / wall
+    return best, concurrency, answer
 
 
 def main():
@@ -66,18 +71,18 @@ def main():
     load_before = os.getloadavg()
     print(f"{os.cpu_count()} cores, load average {load_before[0]:.2f} (1 min) at the start; "
           f"{args.sea_states} sea states, {args.workers} workers, best of {args.repeats}")
-    print(f"{'study':<32} {'serial':>10} {'threads':>10} {'speed-up':>9}")
+    print(f"{'study':<32} {'serial':>10} {'threads':>10} {'speed-up':>9} {'CPU/wall':>9}")
     for name, study in STUDIES.items():
-        serial, expected = best_time(lambda: [study(c) for c in cases], args.repeats)
+        serial, _, expected = best_time(lambda: [study(c) for c in cases], args.repeats)
 
         def threaded():
             with concurrent.futures.ThreadPoolExecutor(max_workers=args.workers) as pool:
                 return list(pool.map(study, cases))
 
-        parallel, answers = best_time(threaded, args.repeats)
+        parallel, concurrency, answers = best_time(threaded, args.repeats)
         assert answers == expected, name
         print(f"{name:<32} {serial * 1e3:8.1f} ms {parallel * 1e3:8.1f} ms "
-              f"{serial / parallel:9.2f}")
+              f"{serial / parallel:9.2f} {concurrency:9.2f}")
     print(f"load average {os.getloadavg()[0]:.2f} (1 min) at the end")
 
 
