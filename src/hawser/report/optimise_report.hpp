@@ -27,8 +27,8 @@ namespace hawser::report {
 /// "achieved", "final_horizontal", "final_tension"}], "thrusters": [{"thruster", "azimuth",
 /// "initial": [f1, f2], "optimum": [f1, f2], "capacity"}], "lp": {"iterations", "largest",
 /// "equilibrium_multipliers", "rank", "least_change_step", "change_before", "change_after"}
-/// (minimax; the sums of |dH| of the SLP's and the least-change optimum, decisions D-204), "equilibrium": equilibrium_state_json or
-/// null}. SI: N, N m, m, rad.
+/// (minimax; the sums of |dH| of the SLP's and the least-change optimum, decisions D-204),
+/// "equilibrium": equilibrium_state_json or null}. SI: N, N m, m, rad.
 [[nodiscard]] nlohmann::json optimise_json(const analysis::OptimiseAnalysis& r);
 
 } // namespace hawser::report
