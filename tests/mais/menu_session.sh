@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The menu program in batch on the shipped example (semi400.mac): the equilibrium position and
 # the maximum line tensions on its screen and in its report file are those of `hawser equilibrium`
-# and `hawser tension --method quasi-static` on examples/semi-400m/case.toml; a wrong answer in
-# batch ends the program with the input system's error status (1).
+# and `hawser tension --method quasi-static` on examples/semi-400m/case.toml, and with ELEMENT
+# METHOD those of `hawser tension --method fem`; a wrong answer in batch ends the program with
+# the input system's error status (1).
 set -u
 . "$(dirname "$0")/session.sh"
 session_folder "$example/mooring.mim" "$example/vessel.mos" "$here/semi400.mac" \
@@ -49,6 +50,17 @@ echo "@DO semi400_dialogue" | "$hawser" --batch > dialogue.txt 2>&1 ||
     diff <(position dialogue.txt) <(position cli_equilibrium.txt)
     fail "environment dialogues: position differs from the CLI's"; }
 [ "$(rows DIALOGUE.REP)" = "$(rows cli_tension.txt)" ] || fail "dialogues: tensions differ"
+# ELEMENT METHOD at METHOD OF TENSION CALCULATION: the table of `hawser tension --method fem`.
+sed -e "s/^QUASI-STATIC .*/ELEMENT METHOD      ' METHOD OF TENSION CALCULATION/" \
+    -e "s/^SEMI400.REP\$/FEM.REP/" semi400.mac > semi400_fem.mac || fail "sed"
+grep -q "^ELEMENT METHOD" semi400_fem.mac || fail "no ELEMENT METHOD answer in semi400_fem.mac"
+echo "@DO semi400_fem" | "$hawser" --batch > fem.txt 2>&1 || { tail -30 fem.txt; fail "the element method session failed"; }
+"$hawser" tension "$example/case.toml" --method fem > cli_tension_fem.txt 2>/dev/null ||
+    fail "hawser tension --method fem"
+[ "$(rows cli_tension_fem.txt | wc -l)" -ge 12 ] || fail "no tension rows in the CLI's fem table"
+[ "$(rows FEM.REP)" = "$(rows cli_tension_fem.txt)" ] || {
+    diff <(rows FEM.REP) <(rows cli_tension_fem.txt); fail "element method: tensions differ from the CLI's"; }
+[ "$(rows FEM.REP)" != "$(rows SEMI400.REP)" ] || fail "element method: the quasi-static table"
 # A wrong answer in batch: status 1 and the batch error message.
 echo "@DO semi400_wrong" | "$hawser" --batch > wrong.txt 2>&1
 status=$?

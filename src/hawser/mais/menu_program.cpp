@@ -1,6 +1,7 @@
 #include "hawser/mais/menu_program.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <ctime>
 #include <exception>
@@ -1083,19 +1084,18 @@ void MenuProgram::tension_item(bool maximum) {
     }
     const int method = ask_menu(input_, tension_method_menu());
     if (method == 0) return;
-    constexpr int element_method = 3;
-    if (method == element_method) {
-        not_available();
-        return;
-    }
     int max_line = 0;
     for (const auto& l : c->mooring().lines)
         max_line = std::max(max_line, l.number);
     const int line = ask_integer(input_, "Line number (0 = all lines)", 0, 0, max_line);
     analysis::TensionRequest request;
     auto options = c->file().tension_options;
-    options.method =
-        method == 1 ? tension::TensionMethod::quasi_static : tension::TensionMethod::sam;
+    // The menu's items in order; ELEMENT METHOD also in short-crested seas, each direction
+    // exciting the line on its own (decisions D-195, D-213).
+    constexpr std::array<tension::TensionMethod, 3> methods = {tension::TensionMethod::quasi_static,
+                                                               tension::TensionMethod::sam,
+                                                               tension::TensionMethod::fem};
+    options.method = methods.at(static_cast<std::size_t>(method - 1));
     options.line_methods.clear();
     request.tension = options;
     request.system = system_variant();
