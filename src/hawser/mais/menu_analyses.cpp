@@ -133,6 +133,13 @@ bool items_print_or_draw(InputSystem& input) {
     return ask_choice(input, {"Print or draw (P or D)", {"P", "D"}, 0}) == 0;
 }
 
+/// True when case `c` can be optimised (3 DOF); else the menu's message and false.
+bool optimisation_applies(InputSystem& input, const analysis::Case& c) {
+    if (!c.dof().six()) return true;
+    input.application_error("*** The tension optimisation is a 3-DOF operation ***");
+    return false;
+}
+
 } // namespace
 
 analysis::SystemVariant MenuProgram::system_variant() const {
@@ -687,11 +694,7 @@ void MenuProgram::show_optimisation(const analysis::OptimiseAnalysis& r, std::st
 
 void MenuProgram::optimum_tensions_item() {
     const analysis::Case* c = mooring_case();
-    if (c == nullptr) return;
-    if (c->dof().six()) {
-        input_.application_error("*** The tension optimisation is a 3-DOF operation ***");
-        return;
-    }
+    if (c == nullptr || !optimisation_applies(input_, *c)) return;
     analysis::OptimiseRequest request;
     request.system = system_variant();
     request.method = analysis::OptimiseMethod::minimax;
@@ -719,11 +722,7 @@ void MenuProgram::optimum_tensions_item() {
 
 void MenuProgram::optimum_forces_item() {
     const analysis::Case* c = mooring_case();
-    if (c == nullptr) return;
-    if (c->dof().six()) {
-        input_.application_error("*** The tension optimisation is a 3-DOF operation ***");
-        return;
-    }
+    if (c == nullptr || !optimisation_applies(input_, *c)) return;
     analysis::OptimiseRequest request;
     request.system = system_variant();
     request.method = analysis::OptimiseMethod::least_squares;
