@@ -1,7 +1,8 @@
 # The `hawser` Python module: a front end over analysis/ (docs/user/python.md). Built into
 # <build>/python, which is what PYTHONPATH names to import it from the build tree.
 pybind11_add_module(hawser_python MODULE module.cpp errors.cpp case.cpp lines.cpp statics.cpp dynamics.cpp
-                    lts.cpp assess.cpp optimise.cpp line_dynamics.cpp environment.cpp)
+                    lts.cpp assess.cpp optimise.cpp line_dynamics.cpp environment.cpp
+                    distances.cpp)
 set_target_properties(hawser_python PROPERTIES
     OUTPUT_NAME hawser
     LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python
