@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
-#include <memory>
 #include <stdexcept>
 #include <unordered_set>
+#include <vector>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -176,33 +176,40 @@ RunSummary run(const analysis::Case& c,
             analysis::LtsRecord record;
             analysis::LtsOutcome outcome;
         };
+        // The sea states in flight live in a ring of one slot per token, and the pipeline
+        // passes pointers into it: at most `tokens` items are in the pipeline, and a token is
+        // free again only once its item has left the last filter, so slot k % tokens is free
+        // when item k enters. Owning objects in flight would be lost when the pipeline is
+        // cancelled (a record source that throws), as oneTBB does not destroy them.
+        const auto tokens = static_cast<std::size_t>(threads * tokens_per_thread);
+        std::vector<Job> slots(tokens);
+        std::size_t entered = 0;
         tbb::parallel_pipeline(
-            static_cast<std::size_t>(threads * tokens_per_thread),
-            tbb::make_filter<void, std::shared_ptr<Job>>(
-                tbb::filter_mode::serial_in_order,
-                [&](tbb::flow_control& fc) -> std::shared_ptr<Job> {
-                    for (;;) {
-                        std::optional<analysis::LtsRecord> r = source();
-                        if (!r) {
-                            fc.stop();
-                            return {};
-                        }
-                        if (stored.contains(r->number)) {
-                            ++resumed;
-                            continue;
-                        }
-                        return std::make_shared<Job>(Job{std::move(*r), {}});
-                    }
-                }) &
-                tbb::make_filter<std::shared_ptr<Job>, std::shared_ptr<Job>>(
-                    tbb::filter_mode::parallel,
-                    [&](std::shared_ptr<Job> job) {
-                        job->outcome = analysis::analyse_sea_state(c, job->record, picks, request);
-                        return job;
-                    }) &
-                tbb::make_filter<
-                    std::shared_ptr<Job>,
-                    void>(tbb::filter_mode::serial_in_order, [&](std::shared_ptr<Job> job) {
+            tokens,
+            tbb::make_filter<void, Job*>(tbb::filter_mode::serial_in_order,
+                                         [&](tbb::flow_control& fc) -> Job* {
+                                             for (;;) {
+                                                 std::optional<analysis::LtsRecord> r = source();
+                                                 if (!r) {
+                                                     fc.stop();
+                                                     return nullptr;
+                                                 }
+                                                 if (stored.contains(r->number)) {
+                                                     ++resumed;
+                                                     continue;
+                                                 }
+                                                 Job& job = slots[entered++ % tokens];
+                                                 job = Job{std::move(*r), {}};
+                                                 return &job;
+                                             }
+                                         }) &
+                tbb::make_filter<Job*, Job*>(tbb::filter_mode::parallel,
+                                             [&](Job* job) {
+                                                 job->outcome = analysis::analyse_sea_state(
+                                                     c, job->record, picks, request);
+                                                 return job;
+                                             }) &
+                tbb::make_filter<Job*, void>(tbb::filter_mode::serial_in_order, [&](Job* job) {
                     store.put({job->outcome, job->record.identification, job->record.probability});
                     ++computed;
                     ++progress.done;
