@@ -55,12 +55,14 @@ Mesh make_mesh(const LineModel& model) {
     return mesh;
 }
 
-/// The seabed's height above the anchor at horizontal distance x (it slopes down towards the
-/// anchor for a positive slope) [m].
-/// How far above the seabed, in penetrations, the smoothed contact still pushes: there its force
-/// is below 1/(4 * 1000^2) of a penetration's, nothing against the tolerance.
+/// How far above the seabed, in penetrations d, the smoothed contact still pushes. There its
+/// force k d^2 / (4 |b|) is 1/4000 of the node's force at one penetration (k d, about the node's
+/// weight), a few newtons for the example's chain: nothing against the weights, but more than
+/// the solver's tolerance, so a node that settled right at this height would see the force step.
 constexpr double contact_reach = 1000.0;
 
+/// The seabed's height above the anchor at horizontal distance x (it slopes down towards the
+/// anchor for a positive slope) [m].
 double seabed_height(const LineModel& model, double x) {
     return x * std::tan(model.seabed_slope);
 }
