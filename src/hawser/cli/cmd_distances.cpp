@@ -34,19 +34,13 @@ struct DistancesArgs {
     bool ata_off = false;
 };
 
-mooring::DistanceKind distances_kind(const std::string& name) {
-    if (name == "horizontal") return mooring::DistanceKind::horizontal;
-    if (name == "vertical") return mooring::DistanceKind::vertical;
-    return mooring::DistanceKind::absolute;
-}
-
 int run_distances(const DistancesArgs& args) {
     const auto c = load_case(args.case_file);
     std::vector<mooring::Curve> curves;
     analysis::DistanceRequest request;
     request.system = system_variant(args.ata_off, args.broken);
     request.at_equilibrium = args.at_equilibrium;
-    request.kind = distances_kind(args.kind);
+    request.kind = mooring::distance_kind(args.kind).value_or(mooring::DistanceKind::absolute);
     if (!args.curves.empty()) {
         std::vector<io::Diagnostic> warnings;
         curves = io::read_mooring_file(args.curves, &warnings).curves;

@@ -55,10 +55,10 @@ Mesh make_mesh(const LineModel& model) {
     return mesh;
 }
 
-/// How far above the seabed, in penetrations d, the smoothed contact still pushes. There its
-/// force k d^2 / (4 |b|) is 1/4000 of the node's force at one penetration (k d, about the node's
-/// weight), a few newtons for the example's chain: nothing against the weights, but more than
-/// the solver's tolerance, so a node that settled right at this height would see the force step.
+/// How far above the seabed, in penetrations d, the smoothed contact still pushes. Its force,
+/// less its value here (k d / 4000, some 1/4000 of a node's weight), goes to zero at this height,
+/// so that it is continuous: a step of that size would exceed the solver's tolerance and could
+/// make Newton cycle about a node settled there.
 constexpr double contact_reach = 1000.0;
 
 /// The seabed's height above the anchor at horizontal distance x (it slopes down towards the
@@ -105,15 +105,18 @@ public:
     /// seabed b: a penalty smoothed over the penetration d, k (b + sqrt(b^2 + d^2)) / 2 with k
     /// the node's share of the support. Smooth, so that Newton does not cycle as nodes near
     /// the touchdown come on and off the seabed (a kinked penalty stalled it with coarse bars);
-    /// it is k b less k d^2 / (4 b) deep in the seabed, and k d^2 / (4 |b|) above it.
+    /// it is k b less k d^2 / (4 b) deep in the seabed, and k d^2 / (4 |b|) above it, each less
+    /// its value at contact_reach penetrations above the seabed, where it ends.
     [[nodiscard]] SeabedContact seabed_contact(const std::vector<Vec3>& r, std::size_t i) const {
         const double below = seabed_height(*input_.model, r[i].x()) - r[i].z();
         const double width = options_.seabed_penetration;
-        if (below <= -contact_reach * width) return {};
+        const double reach = -contact_reach * width;
+        if (below <= reach) return {};
         const double k =
             seabed_stiffness_ * 0.5 * (mesh_.bars[i - 1].length + mesh_.bars[i].length);
+        const auto push = [&](double b) { return 0.5 * k * (b + std::hypot(b, width)); };
         const double root = std::hypot(below, width);
-        return {0.5 * k * (below + root), 0.5 * k * (1.0 + below / root)};
+        return {push(below) - push(reach), 0.5 * k * (1.0 + below / root)};
     }
 
     /// Residual (and, when `tangent`, its Jacobian) at node positions r.

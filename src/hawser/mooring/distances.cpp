@@ -278,4 +278,23 @@ Curve polyline_curve(const Polyline& polyline, std::string description) {
     return c;
 }
 
+std::string_view to_string(DistanceKind kind) noexcept {
+    switch (kind) {
+    case DistanceKind::absolute:
+        return "absolute";
+    case DistanceKind::horizontal:
+        return "horizontal";
+    case DistanceKind::vertical:
+        return "vertical";
+    }
+    return "absolute";
+}
+
+std::optional<DistanceKind> distance_kind(std::string_view name) noexcept {
+    for (const DistanceKind kind :
+         {DistanceKind::absolute, DistanceKind::horizontal, DistanceKind::vertical})
+        if (name == to_string(kind)) return kind;
+    return std::nullopt;
+}
+
 } // namespace hawser::mooring

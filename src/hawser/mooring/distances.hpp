@@ -7,7 +7,9 @@
 
 #include <cstddef>
 #include <limits>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "hawser/core/dof.hpp"
@@ -30,6 +32,10 @@ struct Polyline {
 /// polylines' projections on the horizontal plane), or of its vertical part between points on
 /// one vertical (where the projections cross).
 enum class DistanceKind { absolute, horizontal, vertical };
+/// "absolute", "horizontal", "vertical".
+[[nodiscard]] std::string_view to_string(DistanceKind kind) noexcept;
+/// The kind of a name as to_string writes it; nullopt for another name.
+[[nodiscard]] std::optional<DistanceKind> distance_kind(std::string_view name) noexcept;
 
 /// Segments shorter than this are points, and two segments whose directions make a sine below
 /// this relative tolerance are parallel [m, -].

@@ -29,10 +29,8 @@ struct PyDistances {
     analysis::DistanceAnalysis analysis;
 };
 
-mooring::DistanceKind distance_kind(const std::string& kind) {
-    if (kind == "absolute") return mooring::DistanceKind::absolute;
-    if (kind == "horizontal") return mooring::DistanceKind::horizontal;
-    if (kind == "vertical") return mooring::DistanceKind::vertical;
+mooring::DistanceKind kind_of(const std::string& kind) {
+    if (const auto k = mooring::distance_kind(kind)) return *k;
     throw invalid_value("kind",
                         "expects 'absolute', 'horizontal' or 'vertical', not '" + kind + "'");
 }
@@ -179,7 +177,7 @@ void bind_distances(py::module_& m) {
             analysis::DistanceRequest request;
             request.system = c.variant;
             request.at_equilibrium = at_equilibrium;
-            request.kind = distance_kind(kind);
+            request.kind = kind_of(kind);
             std::vector<mooring::Curve> read;
             if (curves) {
                 read = io::read_mooring_file(*curves).curves;

@@ -46,7 +46,7 @@ std::string distances_position_block(const analysis::DistanceAnalysis& a) {
     text += labelled_value("X1 (north)", a.pose(0), "m");
     text += labelled_value("X2 (east)", a.pose(1), "m");
     text += labelled_line("Heading", degrees(a.pose(5)));
-    text += labelled_line("Distance type", distance_kind_name(a.kind));
+    text += labelled_line("Distance type", std::string(mooring::to_string(a.kind)));
     return text;
 }
 
@@ -152,18 +152,6 @@ nlohmann::json distances_pair_json(const analysis::DistancePair& p) {
 
 } // namespace
 
-std::string distance_kind_name(mooring::DistanceKind kind) {
-    switch (kind) {
-    case mooring::DistanceKind::absolute:
-        return "absolute";
-    case mooring::DistanceKind::horizontal:
-        return "horizontal";
-    case mooring::DistanceKind::vertical:
-        return "vertical";
-    }
-    return "absolute";
-}
-
 std::string distances_report(const analysis::DistanceAnalysis& a) {
     std::string text = title_block("DISTANCES BETWEEN MOORING LINES AND CURVES");
     text += distances_position_block(a);
@@ -171,7 +159,7 @@ std::string distances_report(const analysis::DistanceAnalysis& a) {
     for (const auto& l : a.lines)
         if (l.polyline.nodes.empty())
             text += fmt::format(" Line {} left out: {}\n", l.number, l.missing);
-    std::string kind = distance_kind_name(a.kind);
+    std::string kind = std::string(mooring::to_string(a.kind));
     std::transform(kind.begin(), kind.end(), kind.begin(), [](unsigned char ch) {
         return static_cast<char>(std::toupper(ch));
     });
@@ -212,7 +200,8 @@ std::string distance_pair_block(const analysis::DistanceAnalysis& a,
     text += distances_position_block(a);
     text += labelled_line("First object", distances_object_name(a, pair.first));
     text += labelled_line("Second object", distances_object_name(a, pair.second));
-    const std::string label = fmt::format("Minimum {} distance", distance_kind_name(a.kind));
+    const std::string label =
+        fmt::format("Minimum {} distance", std::string(mooring::to_string(a.kind)));
     const auto& c = pair.closest;
     if (!c.found) return text + labelled_line(label, "not found (no crossing in plan)");
     text += labelled_value(label, c.distance, "m");
@@ -254,7 +243,7 @@ nlohmann::json distances_json(const analysis::DistanceAnalysis& a) {
             {"warnings", a.warnings},
             {"dof", a.dof.six() ? 6 : 3},
             {"at_equilibrium", a.at_equilibrium},
-            {"kind", distance_kind_name(a.kind)},
+            {"kind", std::string(mooring::to_string(a.kind))},
             {"pose", pose_json(a.pose)},
             {"lines", std::move(lines)},
             {"curves", std::move(curves)},

@@ -12,9 +12,6 @@
 
 namespace hawser::report {
 
-/// "absolute", "horizontal" or "vertical".
-[[nodiscard]] std::string distance_kind_name(mooring::DistanceKind kind);
-
 /// The position block, the lines' least-distance matrix (blocks of ten columns, "-" on the
 /// diagonal, blank for a line without a shape), the closest points of every pair of lines,
 /// the curves and the table of each line against each curve; a line without a shape is listed
