@@ -102,14 +102,27 @@ for trial in 1 2 3; do
     fi
 done
 
-# A store of another run: rank 0 says so once, the job exits 2.
-output=$("${mpirun[@]}" -np 2 "$hawser" lts "$example/case.toml" storm.env -q -o three.dat \
-    --id three_id.dat 2>&1)
+# A store of another run: rank 0 says so once and the job exits 2, the other ranks quietly (a
+# rank that exited non-zero first would make mpirun kill rank 0 before it wrote its message: a
+# race, so tried a few times).
+for attempt in 1 2 3 4; do
+    output=$("${mpirun[@]}" -np 3 "$hawser" lts "$example/case.toml" storm.env -q -o three.dat \
+        --id three_id.dat 2>&1)
+    status=$?
+    if [ "$status" -ne 2 ] || [ "$(grep -c "another run" <<< "$output")" -ne 1 ]; then
+        fail "a store of another run under MPI, attempt $attempt: exit $status: $output"
+        break
+    fi
+done
+[ "$status" -eq 2 ] && echo "ok   a store of another run under MPI (exit 2, said once)"
+# An input error every rank finds alike (a pick no case has): rank 0 says it once, exit 2.
+output=$("${mpirun[@]}" -np 3 "$hawser" lts "$example/case.toml" storm.env --pick "No such pick" \
+    -q -o bad.dat 2>&1)
 status=$?
-if [ "$status" -ne 2 ] || [ "$(grep -c "another run" <<< "$output")" -ne 1 ]; then
-    fail "a store of another run under MPI: exit $status: $output"
+if [ "$status" -ne 2 ] || [ "$(grep -c "no pick item is named" <<< "$output")" -ne 1 ]; then
+    fail "an input error under MPI: exit $status: $output"
 else
-    echo "ok   a store of another run under MPI (exit 2, said once)"
+    echo "ok   an input error under MPI (exit 2, said once)"
 fi
 # A plain `hawser lts` does not start MPI: MPI_Init would load Open MPI's components (mca_*).
 if command -v strace > /dev/null; then

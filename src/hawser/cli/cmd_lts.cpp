@@ -64,8 +64,7 @@ struct LtsArgs {
     bool mpi = false;
 };
 
-// The exit codes main gives bad input and an internal error (cli/main.cpp).
-constexpr int lts_exit_bad_input = 2;
+// The exit code main gives an internal error (cli/main.cpp).
 constexpr int lts_exit_internal_error = 3;
 
 // The environment variables by which an MPI launcher tells a process it is one rank of a job:
@@ -223,11 +222,13 @@ int run_lts_mpi(const LtsArgs& args) {
         }
         return session.broadcast_from_root(code);
     } catch (const InputError&) {
-        // Every rank read the same inputs (or rank 0 told them its store failed): rank 0 says it.
+        // Every rank read the same inputs (or rank 0 told them its store failed): rank 0 says
+        // it and gives the job its exit status. The other ranks end quietly with 0: a rank that
+        // exits non-zero first makes mpirun kill the job, rank 0 with its message unwritten.
         if (root) throw;
-        return lts_exit_bad_input;
+        return 0;
     } catch (const lts::MpiRootFailed&) {
-        return lts_exit_bad_input;
+        return 0;
     }
 }
 #endif
