@@ -31,6 +31,29 @@ same "OPTIMUM LINE TENSIONS" cli_minimax.txt
 "$hawser" optimise case.toml --method least-squares > cli_least_squares.txt 2>/dev/null ||
     fail "hawser optimise --method least-squares"
 same "OPTIMUM FORCES IN POSITIONING SYSTEM (THRUSTERS, LINES)" cli_least_squares.txt
+# Accepted, the optimum is the session's system: the equilibrium's line tensions and thruster
+# forces are those of the mooring file `hawser optimise --write-mooring` writes.
+"$hawser" optimise case.toml --method least-squares --write-mooring optimised.mim > /dev/null \
+    2>&1 || fail "hawser optimise --write-mooring"
+sed 's|^mooring *=.*|mooring = "optimised.mim"|' case.toml > optimised.toml
+grep -q '^mooring = "optimised.mim"' optimised.toml || fail "no mooring in case.toml"
+"$hawser" equilibrium optimised.toml > cli_optimised.txt 2>/dev/null ||
+    fail "hawser equilibrium of the optimised system"
+table() { # title, file: the table to its first empty line
+    awk -v title="* $1 *" 'index($0, title) == 2 { on = 1 } on && /^$/ { exit } on { print }' "$2"
+}
+for title in "LINE TENSIONS AT EQUILIBRIUM" "THRUSTER FORCES"; do
+    expected=$(table "$title" cli_optimised.txt)
+    [ -n "$expected" ] || fail "no \"$title\" in hawser equilibrium's output"
+    [ "$(table "$title" OPTIMISE.REP)" = "$expected" ] || {
+        diff <(table "$title" OPTIMISE.REP) <(echo "$expected")
+        fail "\"$title\" after the accepted optimum differs from the optimised system's"
+    }
+done
+# ... and not those of the mooring file as read (the least squares winched every line).
+[ "$(table "LINE TENSIONS AT EQUILIBRIUM" OPTIMISE.REP)" != \
+    "$("$hawser" equilibrium case.toml 2>/dev/null | table "LINE TENSIONS AT EQUILIBRIUM" /dev/stdin)" ] ||
+    fail "the accepted optimum did not change the session's lines"
 # What the tables say: line 3 kept (marked *), the offset, the thrusters 4 (azimuth) and 5.
 block "OPTIMUM LINE TENSIONS" OPTIMISE.REP | grep -qE '^ +3\* ' || fail "line 3 not kept"
 block "OPTIMUM LINE TENSIONS" OPTIMISE.REP | grep -qE 'Dynamic offset X1 \(north\).* 10\.0' ||

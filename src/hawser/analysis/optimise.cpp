@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include <fmt/format.h>
 
 #include "hawser/analysis/statics.hpp"
+#include "hawser/core/dof.hpp"
 #include "hawser/core/error.hpp"
 #include "hawser/mooring/moves.hpp"
 #include "hawser/mooring/thrusters.hpp"
@@ -340,6 +342,20 @@ optimise(const Case& c, const mooring::SeaStateLoads& loads, const OptimiseReque
     }
     const Vec6& final_pose = r.equilibrium->solution.pose;
     r.equilibrium_shift = (final_pose.head<2>() - pose.head<2>()).norm();
+    if (r.equilibrium->ok()) {
+        r.optimised_system = mooring::mooring_system_at(
+            c.mooring(), mooring::place_lines(winched.lines, final_pose, positioning), final_pose);
+        if (winched.thrusters) {
+            r.optimised_system->thrusters = winched.thrusters;
+            // A fixed thruster may push either way; the file holds 0 <= TFORCE <= FTMAX, so a
+            // reversed thrust is written as its size along the opposite direction.
+            for (auto& t : r.optimised_system->thrusters->thrusters)
+                if (t.force < 0.0) {
+                    t.force = -t.force;
+                    t.direction = wrapped_angle(t.direction + std::numbers::pi);
+                }
+        }
+    }
 
     const mooring::MooringForce& final_force = r.equilibrium->forces.mooring;
     std::size_t w = 0;

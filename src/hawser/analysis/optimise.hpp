@@ -106,6 +106,10 @@ struct OptimiseAnalysis : AnalysisStatus {
     std::optional<mooring::Equilibrium> equilibrium;
     /// Distance of that equilibrium from the optimised position [m].
     double equilibrium_shift = 0.0;
+    /// The mooring file that reproduces the winched system at its new equilibrium (the lines'
+    /// winch runs and the manual thrusters' forces of the optimum): what the next analysis
+    /// starts from when the optimum is accepted. Set when that equilibrium was found.
+    std::optional<mooring::MooringSystem> optimised_system;
 };
 
 /// The tension optimisation. Status invalid_input for a 6-DOF case, a case without a line that

@@ -16,6 +16,7 @@
 #include "hawser/cli/commands.hpp"
 #include "hawser/cli/number_options.hpp"
 #include "hawser/core/units.hpp"
+#include "hawser/io/mooring_file.hpp"
 #include "hawser/report/json.hpp"
 #include "hawser/report/optimise_report.hpp"
 #include "hawser/report/tables.hpp"
@@ -37,6 +38,7 @@ struct OptimiseArgs {
     bool json = false;
     bool ata_off = false;
     std::vector<int> broken;
+    std::string write_mooring;
 };
 
 /// A tension option in kN, positive and finite, in N.
@@ -84,6 +86,11 @@ int run_optimise(const OptimiseArgs& args) {
         fmt::print(stderr, "error: {}: {}\n", args.case_file, r.message);
         return r.status == SolveStatus::invalid_input ? 2 : 1;
     }
+    if (!args.write_mooring.empty() && r.optimised_system) {
+        // The optimum accepted: the lines winched, the thrusters set, the vessel at rest.
+        io::write_mooring_file(*r.optimised_system, args.write_mooring);
+        fmt::print(stderr, "optimised system written to {}\n", args.write_mooring);
+    }
     return 0;
 }
 
@@ -124,6 +131,9 @@ Runner add_optimise_command(CLI::App& app) {
                   "optimise at the mooring file's position instead of the equilibrium");
     cmd->add_option("--broken", args->broken, "line number(s) broken for the analysis")
         ->delimiter(',');
+    cmd->add_option("--write-mooring",
+                    args->write_mooring,
+                    "OUT.mim: write the mooring file of the winched system at its equilibrium");
     cmd->add_flag("--json", args->json, "one JSON object, SI units");
     cmd->add_flag("--ata-off", args->ata_off, "switch the automatic thruster assistance off");
     return [args] { return run_optimise(*args); };

@@ -687,7 +687,18 @@ void MenuProgram::line_data_menu() {
 void MenuProgram::show_optimisation(const analysis::OptimiseAnalysis& r, std::string_view accept) {
     const std::string table = report::warning_lines(r.warnings) + report::optimise_report(r);
     input_.print(table);
-    if (r.ok()) state_.optimum_accepted = ask_yes_no(input_, accept, true);
+    if (r.ok()) {
+        state_.optimum_accepted = ask_yes_no(input_, accept, true);
+        if (state_.optimum_accepted && r.optimised_system) {
+            // The winches run and the thrusters are set: the next analyses start from there.
+            const auto previous = state_.accepted_mooring;
+            state_.accepted_mooring = *r.optimised_system;
+            if (!rebuild_case()) {
+                state_.accepted_mooring = previous;
+                rebuild_case();
+            }
+        }
+    }
     if (ask_yes_no(input_, "Result to file ?", false)) to_report(table);
     if (!r.ok()) input_.application_error("*** " + r.message + " ***");
 }

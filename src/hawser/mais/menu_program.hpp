@@ -11,6 +11,7 @@
 #include <fstream>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <tuple>
@@ -78,8 +79,12 @@ struct SessionState {
     std::string environment;      ///< the environment line (case file syntax; "" = calm)
     EnvironmentDialogue dialogue; ///< the dialogues' values and groups (decisions D-133)
     bool at_equilibrium = false;  ///< the vessel was moved to its equilibrium position
-    /// `Accept optimized tensions ?` / `forces ?` answered Y last (kept only, decisions D-205).
+    /// `Accept optimized tensions ?` / `forces ?` answered Y last (decisions D-205, D-214).
     bool optimum_accepted = false;
+    /// The mooring system an accepted optimum left (lines winched, manual thrusters set, the
+    /// vessel at the winched system's equilibrium): the next case is built on it instead of the
+    /// mooring file's data, until a mooring file is read again (decisions D-214).
+    std::optional<mooring::MooringSystem> accepted_mooring;
     // Long-term simulation (dialogue.md 6).
     std::string environment_file = "ENV.DAT"; ///< READ ENVIRONMENT FILE's default
     int environment_record = 0;               ///< the record read last (0 = none)
@@ -188,7 +193,8 @@ private:
     /// 9; decisions D-205, D-206).
     void optimum_tensions_item();
     void optimum_forces_item();
-    /// The optimisation's table, `accept` asked (the answer kept, D-205), Result to file ?
+    /// The optimisation's table, `accept` asked (Y: the session goes on with the winched
+    /// system, D-214), Result to file ?
     void show_optimisation(const analysis::OptimiseAnalysis& r, std::string_view accept);
     void characteristics_item();
     void statistics_menu();

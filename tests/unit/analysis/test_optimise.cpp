@@ -2,6 +2,7 @@
 // tension does not grow, the winched system rests where it was optimised with the optimum
 // tensions, and the problems the method cannot take are refused with their reason.
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -12,6 +13,7 @@
 #include <unistd.h>
 
 #include "hawser/analysis/optimise.hpp"
+#include "hawser/analysis/statics.hpp"
 
 namespace hawser::analysis {
 namespace {
@@ -113,6 +115,55 @@ TEST(Optimise, LeastSquaresKeepsTheResultant) {
     // The resultant kept and the start an equilibrium: the system stays put (1 cm as above).
     EXPECT_LT(r.equilibrium_shift, 0.01);
     EXPECT_FALSE(r.thrusters.empty()); // the example's manual thrusters take part
+}
+
+TEST(Optimise, TheOptimisedSystemReproducesTheWinchedEquilibrium) {
+    // The mooring file of the accepted optimum (lines winched, manual thrusters set, the vessel
+    // at rest): a case built on it rests where the winched system came to rest, with its final
+    // tensions. Least squares winches every line and moves both manual thrusters.
+    OptimiseRequest q;
+    q.method = OptimiseMethod::least_squares;
+    const OptimiseAnalysis r = optimise(all_winches_case(), q);
+    ASSERT_TRUE(r.ok()) << r.message;
+    ASSERT_TRUE(r.optimised_system);
+    ASSERT_TRUE(r.equilibrium);
+    const Case accepted = all_winches_case().with_mooring(*r.optimised_system);
+    const EquilibriumAnalysis e = equilibrium(accepted);
+    ASSERT_TRUE(e.ok()) << e.message;
+    // The same equilibrium (1 cm, 1e-4 rad: the solver's tolerance on a ~1e5 N/m system) ...
+    const Vec6& before = r.equilibrium->solution.pose;
+    const Vec6& after = e.equilibrium.solution.pose;
+    EXPECT_LT((after.head<2>() - before.head<2>()).norm(), 0.01);
+    EXPECT_NEAR(after[5], before[5], 1e-4);
+    // ... and the same fairlead tensions (0.1 %: that shift times the line stiffness).
+    const auto& lines = e.equilibrium.forces.mooring.lines;
+    ASSERT_EQ(lines.size(), r.lines.size());
+    int winched = 0;
+    for (std::size_t i = 0; i < lines.size(); ++i) {
+        EXPECT_NEAR(lines[i].solution.fairlead_tension,
+                    r.lines[i].final_tension,
+                    1e-3 * r.lines[i].final_tension)
+            << "line " << r.lines[i].number;
+        const auto* data = r.optimised_system->find_line(r.lines[i].number);
+        ASSERT_NE(data, nullptr);
+        EXPECT_DOUBLE_EQ(data->winch_run, r.lines[i].winch_run);
+        if (r.lines[i].winch_change != 0.0) ++winched;
+    }
+    EXPECT_GT(winched, 0);
+    // The manual thrusters carry the optimum: within the file's 0 <= TFORCE <= FTMAX.
+    ASSERT_TRUE(r.optimised_system->thrusters);
+    for (const auto& row : r.thrusters) {
+        const auto& ts = r.optimised_system->thrusters->thrusters;
+        const auto t = std::find_if(ts.begin(), ts.end(), [&](const mooring::Thruster& x) {
+            return x.number == row.number;
+        });
+        ASSERT_NE(t, ts.end());
+        EXPECT_GE(t->force, 0.0);
+        EXPECT_LE(t->force, t->capacity);
+        // Its force vector is the optimum (1 N: round-off of a few hundred kN).
+        const Vec2 vector = t->force * Vec2(std::cos(t->direction), std::sin(t->direction));
+        EXPECT_LT((vector - row.optimum).norm(), 1.0) << "thruster " << row.number;
+    }
 }
 
 TEST(Optimise, LeastSquaresKeepsAnAzimuthThrusterWithinItsCapacity) {
