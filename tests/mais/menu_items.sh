@@ -42,6 +42,23 @@ same "RESTORING MOMENT, HEADING ROTATION" cli_yaw.txt
 "$hawser" move case.toml --to 17.5,-8,20 > cli_move.txt 2>/dev/null || fail "hawser move"
 same "VESSEL MOVED" cli_move.txt
 same "LINE TENSIONS AFTER MOVE" cli_move.txt
+# The vessel stays where it was moved: the second move, back to the file's position with the
+# winches locked, starts from 17.5 m north, as `hawser move` does on the moved system's file.
+"$hawser" move case.toml --to 17.5,-8,20 --write-mooring moved_17.mim > /dev/null 2>&1 ||
+    fail "hawser move --write-mooring"
+sed 's|^mooring *=.*|mooring = "moved_17.mim"|' case.toml > moved_17.toml
+"$hawser" move moved_17.toml --to 12.5,-8,20 > cli_move_back.txt 2>/dev/null ||
+    fail "hawser move (back)"
+second_block() { # title, file: its second occurrence
+    awk -v title="* $1 *" '
+        index($0, title) == 2 { n++ }
+        n == 2 && on && /^ \* .* \*$/ { exit }
+        n == 2 { on = 1; print }' "$2" | sed -e :a -e '/^[[:space:]]*$/{$d;N;ba' -e '}'
+}
+[ -n "$(block "VESSEL MOVED" cli_move_back.txt)" ] || fail "no move back from hawser move"
+[ "$(second_block "VESSEL MOVED" ITEMS.REP)" = "$(block "VESSEL MOVED" cli_move_back.txt)" ] || {
+    diff <(second_block "VESSEL MOVED" ITEMS.REP) <(block "VESSEL MOVED" cli_move_back.txt)
+    fail "the second move did not start where the first left the vessel"; }
 "$hawser" transient case.toml --break 1 --dt 2 --duration 200 > cli_transient.txt 2>/dev/null ||
     fail "hawser transient"
 same "TRANSIENT MOTION" cli_transient.txt

@@ -375,8 +375,12 @@ void MenuProgram::move_item() {
         return;
     }
     result_to_file(report::move_report(r.move, r.dof, r.equilibrium));
-    // The session's vessel stays at the mooring file's position (decisions D-134).
-    if (!r.move.ok()) input_.application_error("*** " + r.move.message + " ***");
+    if (!r.move.ok()) {
+        input_.application_error("*** " + r.move.message + " ***");
+        return;
+    }
+    // The vessel stays where it was moved, a winch move's lines winched (decisions D-214).
+    if (r.moved_system) go_on_with(*r.moved_system);
 }
 
 void MenuProgram::mooring_force_item() {
@@ -689,15 +693,8 @@ void MenuProgram::show_optimisation(const analysis::OptimiseAnalysis& r, std::st
     input_.print(table);
     if (r.ok()) {
         state_.optimum_accepted = ask_yes_no(input_, accept, true);
-        if (state_.optimum_accepted && r.optimised_system) {
-            // The winches run and the thrusters are set: the next analyses start from there.
-            const auto previous = state_.accepted_mooring;
-            state_.accepted_mooring = *r.optimised_system;
-            if (!rebuild_case()) {
-                state_.accepted_mooring = previous;
-                rebuild_case();
-            }
-        }
+        // The winches run and the thrusters are set: the next analyses start from there.
+        if (state_.optimum_accepted && r.optimised_system) go_on_with(*r.optimised_system);
     }
     if (ask_yes_no(input_, "Result to file ?", false)) to_report(table);
     if (!r.ok()) input_.application_error("*** " + r.message + " ***");

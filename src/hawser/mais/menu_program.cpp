@@ -572,12 +572,12 @@ void MenuProgram::read_mooring() {
         return;
     }
     const std::string previous = state_.mooring_file;
-    auto accepted = std::move(state_.accepted_mooring);
+    auto accepted = std::move(state_.session_mooring);
     state_.mooring_file = name;
-    state_.accepted_mooring.reset(); // a file read again is the system as the file gives it
+    state_.session_mooring.reset(); // a file read again is the system as the file gives it
     if (!rebuild_case()) {
         state_.mooring_file = previous;
-        state_.accepted_mooring = std::move(accepted);
+        state_.session_mooring = std::move(accepted);
         rebuild_case();
         return;
     }
@@ -660,7 +660,7 @@ bool MenuProgram::rebuild_case() {
                         ? analysis::Case::load(resolve(state_.mooring_file))
                         : analysis::Case::from_text(text, resolve("session.toml"));
         // An accepted optimum's winched system replaces the mooring file's data (D-214).
-        if (state_.accepted_mooring) made = made.with_mooring(*state_.accepted_mooring);
+        if (state_.session_mooring) made = made.with_mooring(*state_.session_mooring);
         if (!state_.segment_lengths.empty() || state_.position_set) {
             // LINE CHARACTERISTICS DATA and RESET VESSEL POSITION on the files' data (D-156).
             auto modified = made.mooring();
@@ -681,6 +681,16 @@ bool MenuProgram::rebuild_case() {
         base_case_ = std::make_unique<analysis::Case>(std::move(made));
     };
     return run_analysis(input_, build);
+}
+
+void MenuProgram::go_on_with(const mooring::MooringSystem& system) {
+    const auto previous = state_;
+    state_.session_mooring = system;
+    state_.position_set = false; // the system's own position is where the session goes on
+    if (!rebuild_case()) {
+        state_ = previous;
+        rebuild_case();
+    }
 }
 
 const analysis::Case* MenuProgram::current_case() {

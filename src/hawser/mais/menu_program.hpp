@@ -81,10 +81,11 @@ struct SessionState {
     bool at_equilibrium = false;  ///< the vessel was moved to its equilibrium position
     /// `Accept optimized tensions ?` / `forces ?` answered Y last (decisions D-205, D-214).
     bool optimum_accepted = false;
-    /// The mooring system an accepted optimum left (lines winched, manual thrusters set, the
-    /// vessel at the winched system's equilibrium): the next case is built on it instead of the
-    /// mooring file's data, until a mooring file is read again (decisions D-214).
-    std::optional<mooring::MooringSystem> accepted_mooring;
+    /// The mooring system the session went on to: an accepted optimum's (lines winched, manual
+    /// thrusters set, the vessel at the winched system's equilibrium) or MOVE VESSEL's (the
+    /// vessel where the move put it, a winch move's lines winched). The next case is built on it
+    /// instead of the mooring file's data, until a mooring file is read again (D-214).
+    std::optional<mooring::MooringSystem> session_mooring;
     // Long-term simulation (dialogue.md 6).
     std::string environment_file = "ENV.DAT"; ///< READ ENVIRONMENT FILE's default
     int environment_record = 0;               ///< the record read last (0 = none)
@@ -234,6 +235,9 @@ private:
     [[nodiscard]] const analysis::Case* current_case();
     /// Rebuilds the case from the files read; false (message shown) when it cannot.
     bool rebuild_case();
+    /// The session goes on with `system` (session_mooring; RESET VESSEL POSITION's position is
+    /// in it): the case built again on it, the session as it was when that fails.
+    void go_on_with(const mooring::MooringSystem& system);
     /// Shows `table`; asks `question` and, on Y, writes it to the report file.
     void result_to_file(const std::string& table, std::string_view question = "Result to file ?");
     void to_report(const std::string& text);
