@@ -64,8 +64,14 @@ printf 'CURVE DATA\nbad\n1 GLOBAL\n1 0 0 0\nEND\n' > "$work/bad.dat"
 "$hawser" distances "$case_file" --curves "$work/bad.dat" > /dev/null 2> "$work/bad.txt"
 [ $? -eq 2 ] || fail "a bad curve file: not status 2"
 grep -q "bad.dat:3" "$work/bad.txt" || fail "the curve file's error is not located: $(cat "$work/bad.txt")"
+# Every line with a shape (11 of 12: line 8 is a table) to a geometry file: more curves than
+# MIMOSA's 10, said on the error stream; the file reads back with its 11 curves.
 "$hawser" distances "$case_file" --write-geometry "$work/all.dat" > /dev/null 2> "$work/all.txt"
-[ $? -eq 2 ] || fail "more than 10 lines to a geometry file: not status 2"
+[ $? -eq 0 ] || fail "every line to a geometry file: not status 0: $(cat "$work/all.txt")"
+[ "$(grep -c '^CURVE DATA' "$work/all.dat")" -eq 11 ] || fail "not 11 curves in the geometry file"
+grep -q "MIMOSA reads 10" "$work/all.txt" || fail "no note of MIMOSA's 10 curves: $(cat "$work/all.txt")"
+"$hawser" distances "$case_file" --curves "$work/all.dat" > /dev/null 2>&1 ||
+    fail "the geometry file of every line does not read back"
 "$hawser" distances "$case_file" --at-equilibrium --ata-off --broken 1,2,3,4,5,6,7,8,9,10,11,12 \
     > /dev/null 2>&1
 [ $? -eq 1 ] || fail "no equilibrium: not status 1"

@@ -19,6 +19,9 @@ grep -q 'Minimum vertical distance' DIST.REP || fail "no vertical distance"
 [ "$(grep -c '^CURVE DATA' LINES1.DAT)" -eq 3 ] || fail "LINES1.DAT does not hold 3 curves"
 [ "$(grep -c '^CURVE DATA' LINES2.DAT)" -eq 2 ] || fail "LINES2.DAT does not hold 2 curves"
 [ "$(tail -1 LINES2.DAT)" = "END" ] || fail "LINES2.DAT does not end with END"
+# 0 = all: every line with a shape (line 8 is a direct table), more than MIMOSA's 10, noted.
+[ "$(grep -c '^CURVE DATA' LINESALL.DAT)" -eq 11 ] || fail "LINESALL.DAT does not hold 11 curves"
+grep -q "note: 11 curves, where MIMOSA reads 10" screen.txt || fail "no note of MIMOSA's 10 curves"
 grep -q "Line geometry written: 2 lines as CURVE DATA to LINES2.DAT" DIST.REP ||
     fail "the geometry file is not named in the report"
 grep -q "Curve data read: 2 curves" screen.txt || fail "the curves were not read"

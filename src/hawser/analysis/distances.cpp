@@ -23,8 +23,8 @@ std::string distances_missing(const mooring::LineState& state, const mooring::Li
     return "no shape";
 }
 
-/// The curves must read back as CURVE DATA: at most 10 curves of at most 500 nodes (formats.md
-/// 2.10, decisions D-198).
+/// The curves must read back as CURVE DATA: at most max_curves curves of at most 500 nodes
+/// (formats.md 2.10, decisions D-198, D-215).
 void distances_check_limits(const std::vector<mooring::Curve>& curves) {
     if (curves.size() > static_cast<std::size_t>(io::mooring_limits::max_curves))
         throw invalid_value("line numbers",

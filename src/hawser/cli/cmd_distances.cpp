@@ -53,6 +53,8 @@ int run_distances(const DistancesArgs& args) {
         mooring::MooringSystem file;
         file.curves = analysis::line_geometry_curves(r, args.lines);
         io::write_mooring_file(file, args.write_geometry);
+        if (const auto note = report::geometry_file_note(file.curves.size()); !note.empty())
+            std::cerr << note << '\n';
     }
     if (args.json) {
         std::cout << report::dump(report::distances_json(r));

@@ -16,18 +16,21 @@ namespace hawser::io {
 
 /// Limits of the mooring system file (formats.md 2.10).
 namespace mooring_limits {
-inline constexpr int max_lines = 100;                    ///< MLIN, largest line number (A-01)
-inline constexpr int min_table_points = 3;               ///< NPOCHA
-inline constexpr int max_table_points = 40;              ///< NPOCHA
-inline constexpr int default_table_points = 40;          ///< NPOCHA when omitted
-inline constexpr int max_vertical_levels = 2;            ///< NVL
-inline constexpr int max_segments_in_system = 200;       ///< sum of NSEG over all characteristics
-inline constexpr int max_elements_per_segment = 10000;   ///< NEL (hawser's guard, not MIMOSA's)
-inline constexpr int max_stress_strain_points = 10;      ///< NEA
-inline constexpr int max_buoys = 20;                     ///< BUOY DATA groups
-inline constexpr int max_buoy_force_points = 6;          ///< NFZ
-inline constexpr int max_thrusters = 50;                 ///< NTHRUS
-inline constexpr int max_curves = 10;                    ///< CURVE DATA groups
+inline constexpr int max_lines = 100;                  ///< MLIN, largest line number (A-01)
+inline constexpr int min_table_points = 3;             ///< NPOCHA
+inline constexpr int max_table_points = 40;            ///< NPOCHA
+inline constexpr int default_table_points = 40;        ///< NPOCHA when omitted
+inline constexpr int max_vertical_levels = 2;          ///< NVL
+inline constexpr int max_segments_in_system = 200;     ///< sum of NSEG over all characteristics
+inline constexpr int max_elements_per_segment = 10000; ///< NEL (hawser's guard, not MIMOSA's)
+inline constexpr int max_stress_strain_points = 10;    ///< NEA
+inline constexpr int max_buoys = 20;                   ///< BUOY DATA groups
+inline constexpr int max_buoy_force_points = 6;        ///< NFZ
+inline constexpr int max_thrusters = 50;               ///< NTHRUS
+/// CURVE DATA groups: hawser's guard, one per line of the largest system (D-215) ...
+inline constexpr int max_curves = 100;
+/// ... where the manual's MIMOSA reads 10: a file with more is hawser's alone.
+inline constexpr int mimosa_max_curves = 10;
 inline constexpr int min_curve_nodes = 2;                ///< NNOD
 inline constexpr int max_curve_nodes = 500;              ///< NNOD
 inline constexpr double default_max_tension_kN = 6000.0; ///< TMAX when omitted [kN]

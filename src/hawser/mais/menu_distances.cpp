@@ -130,6 +130,8 @@ void MenuProgram::store_geometry_item() {
                 "Line geometry written: {} lines as CURVE DATA to {}", file.curves.size(), name);
             input_.print_line(line);
             to_report(" " + line);
+            if (const auto note = report::geometry_file_note(file.curves.size()); !note.empty())
+                input_.print_line(note);
         }))
         return;
 }

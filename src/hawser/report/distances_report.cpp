@@ -9,6 +9,7 @@
 
 #include "hawser/core/solve_status.hpp"
 #include "hawser/core/units.hpp"
+#include "hawser/io/mooring_file.hpp"
 #include "hawser/report/json.hpp"
 #include "hawser/report/tables.hpp"
 
@@ -249,6 +250,15 @@ nlohmann::json distances_json(const analysis::DistanceAnalysis& a) {
             {"curves", std::move(curves)},
             {"line_pairs", std::move(pairs)},
             {"line_curves", std::move(line_curves)}};
+}
+
+std::string geometry_file_note(std::size_t curves) {
+    const auto mimosa = static_cast<std::size_t>(io::mooring_limits::mimosa_max_curves);
+    if (curves <= mimosa) return {};
+    return fmt::format("note: {} curves, where MIMOSA reads {} CURVE DATA groups: the file is "
+                       "whole to hawser only",
+                       curves,
+                       mimosa);
 }
 
 } // namespace hawser::report

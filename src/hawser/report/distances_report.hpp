@@ -27,4 +27,8 @@ namespace hawser::report {
 /// The analysis as JSON, SI (m, rad): the pose, every line's and curve's nodes, every pair.
 [[nodiscard]] nlohmann::json distances_json(const analysis::DistanceAnalysis& a);
 
+/// The note on a line geometry file of `curves` curves: "" up to the 10 CURVE DATA groups
+/// MIMOSA reads, else that only hawser reads the file whole (decisions D-215).
+[[nodiscard]] std::string geometry_file_note(std::size_t curves);
+
 } // namespace hawser::report

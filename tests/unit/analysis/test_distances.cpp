@@ -144,12 +144,19 @@ TEST(Distances, TheLineGeometryFileReadsBackAsTheLines) {
                             line.nodes[k](j),
                             5e-6 * std::abs(line.nodes[k](j)) + 1e-9);
     }
-    // More than ten curves would not read back (10 CURVE DATA groups at most), nor a line that
-    // is not there.
+    // Every line with a shape (0 = all), more than MIMOSA's 10 curves, reads back in order; a
+    // line that is not there is refused.
     const auto shaped = std::count_if(
         r.lines.begin(), r.lines.end(), [](const auto& l) { return !l.polyline.nodes.empty(); });
-    ASSERT_GT(shaped, io::mooring_limits::max_curves);
-    EXPECT_THROW((void)line_geometry_curves(r, {}), InputError);
+    ASSERT_GT(shaped, io::mooring_limits::mimosa_max_curves);
+    mooring::MooringSystem all;
+    all.curves = line_geometry_curves(r, {});
+    ASSERT_EQ(static_cast<std::ptrdiff_t>(all.curves.size()), shaped);
+    const auto all_back = io::read_mooring_text(io::write_mooring_file(all), "all.dat").curves;
+    ASSERT_EQ(all_back.size(), all.curves.size());
+    for (std::size_t i = 0; i < all_back.size(); ++i)
+        EXPECT_EQ(all_back[i].nodes.size(), all.curves[i].nodes.size())
+            << all.curves[i].description;
     EXPECT_THROW((void)line_geometry_curves(r, {99}), InputError);
 }
 

@@ -664,7 +664,7 @@ std::vector<ErrorCase> error_cases() {
     for (int i = 1; i <= 21; ++i)
         many_buoys += "B\n" + std::to_string(i) + " 1\n0 1\n0 0 1 0 0\n";
     std::string many_curves;
-    for (int i = 1; i <= 11; ++i)
+    for (int i = 1; i <= mooring_limits::max_curves + 1; ++i) // 5 lines each
         many_curves += "C\nc\n2 G\n1 0 0 0\n2 1 1 1\n";
     std::string big_char = "LINE CHARACTERISTICS DATA\n1\n2\n150\n0 0 100\n";
     for (int i = 1; i <= 150; ++i)
@@ -1062,7 +1062,7 @@ std::vector<ErrorCase> error_cases() {
          5,
          1,
          "field 'INOD' (CURVE DATA 1, node line 2) must be 2"},
-        {"too_many_curves", many_curves, 51, 1, "more than 10 CURVE DATA groups"},
+        {"too_many_curves", many_curves, 501, 1, "more than 100 CURVE DATA groups"},
     };
 }
 
