@@ -59,10 +59,6 @@ private:
     std::ofstream out_;
 };
 
-nlohmann::json value_json(double v) {
-    return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
-}
-
 void count(RunSummary& summary, const analysis::LtsOutcome& o) {
     if (o.ok()) return;
     ++summary.failures[o.failure];
@@ -95,10 +91,7 @@ RunSummary write_outputs(const analysis::Case& c,
     std::optional<AtomicFile> json;
     if (options.json_lines) {
         json.emplace(*options.json_lines);
-        nlohmann::json header = {{"picks", nlohmann::json::array()}};
-        for (const auto& p : picks)
-            header["picks"].push_back({{"name", p.name}, {"si_unit", p.si_unit}});
-        json->stream() << header.dump() << '\n';
+        json->stream() << report::lts_json_lines_header(picks).dump() << '\n';
     }
     std::vector<double> in_file_units;
     store.for_each([&](const StoredSeaState& s) {
@@ -111,24 +104,8 @@ RunSummary write_outputs(const analysis::Case& c,
                                    : s.outcome.values[i];
         io::write_response_set(response.stream(), in_file_units, options.values_per_record);
         if (sums) sums->add(s.outcome, s.probability.value_or(hindcast_weight));
-        if (json) {
-            nlohmann::json values = nlohmann::json::array();
-            for (double v : s.outcome.values)
-                values.push_back(value_json(v));
-            nlohmann::json id = nlohmann::json::array();
-            for (double v : s.identification)
-                id.push_back(value_json(v));
-            json->stream() << nlohmann::json{{"record", s.outcome.number},
-                                             {"identification", id},
-                                             {"failure",
-                                              s.outcome.ok() ? nlohmann::json(nullptr)
-                                                             : nlohmann::json(analysis::to_string(
-                                                                   s.outcome.failure))},
-                                             {"message", s.outcome.message},
-                                             {"values", values}}
-                                  .dump()
-                           << '\n';
-        }
+        if (json)
+            json->stream() << report::lts_json_line(s.outcome, s.identification).dump() << '\n';
     });
     response.commit();
     AtomicFile identification(options.identification_file);

@@ -116,4 +116,31 @@ nlohmann::json long_term_json(const analysis::LtsLongTermResult& r) {
     return j;
 }
 
+nlohmann::json lts_json_lines_header(const std::vector<analysis::PickItem>& picks) {
+    nlohmann::json header = {{"picks", nlohmann::json::array()}};
+    for (const auto& p : picks)
+        header["picks"].push_back({{"name", p.name}, {"si_unit", p.si_unit}});
+    return header;
+}
+
+nlohmann::json lts_json_line(const analysis::LtsOutcome& outcome,
+                             std::span<const double> identification) {
+    const auto finite_or_null = [](double v) {
+        return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+    };
+    nlohmann::json values = nlohmann::json::array();
+    for (double v : outcome.values)
+        values.push_back(finite_or_null(v));
+    nlohmann::json id = nlohmann::json::array();
+    for (double v : identification)
+        id.push_back(finite_or_null(v));
+    return {{"record", outcome.number},
+            {"identification", id},
+            {"failure",
+             outcome.ok() ? nlohmann::json(nullptr)
+                          : nlohmann::json(analysis::to_string(outcome.failure))},
+            {"message", outcome.message},
+            {"values", values}};
+}
+
 } // namespace hawser::report
