@@ -2,7 +2,7 @@
 # <build>/python, which is what PYTHONPATH names to import it from the build tree.
 pybind11_add_module(hawser_python MODULE module.cpp errors.cpp case.cpp lines.cpp statics.cpp dynamics.cpp
                     lts.cpp assess.cpp optimise.cpp line_dynamics.cpp environment.cpp
-                    distances.cpp)
+                    distances.cpp convert.cpp)
 set_target_properties(hawser_python PROPERTIES
     OUTPUT_NAME hawser
     LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python

@@ -59,5 +59,6 @@ void bind_optimise(py::module_& m);
 void bind_line_dynamics(py::module_& m);
 void bind_environment(py::module_& m);
 void bind_distances(py::module_& m);
+void bind_convert(py::module_& m);
 
 } // namespace hawser::python

@@ -71,4 +71,5 @@ PYBIND11_MODULE(hawser, m) {
     hawser::python::bind_line_dynamics(m);
     hawser::python::bind_environment(m);
     hawser::python::bind_distances(m);
+    hawser::python::bind_convert(m);
 }
