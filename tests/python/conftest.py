@@ -21,6 +21,7 @@ SOURCE_DIR = pathlib.Path(__file__).resolve().parents[2]
 EXAMPLE = SOURCE_DIR / "examples" / "semi-400m"
 CASE = EXAMPLE / "case.toml"
 CASE_6DOF = EXAMPLE / "case-6dof.toml"
+FEM_CASE = SOURCE_DIR / "examples" / "semi-400m-fem" / "case.toml"
 MOORING = EXAMPLE / "mooring.mim"
 TEST_DATA = SOURCE_DIR / "tests" / "data"
 
@@ -30,19 +31,27 @@ def degrees(value):
     return value * (math.pi / 180.0)
 
 
-@pytest.fixture(scope="module")
-def cli():
-    """Runs the hawser executable (HAWSER_EXECUTABLE, set by ctest) and parses its JSON."""
+def run_command_line(*args):
+    """Runs the hawser executable (HAWSER_EXECUTABLE, set by ctest) with `args`; its standard
+    output, after checking that it answered (exit 0, or 1 for an analysis that failed)."""
     executable = os.environ.get("HAWSER_EXECUTABLE")
     if not executable:
         pytest.fail("HAWSER_EXECUTABLE must name the hawser executable (ctest sets it)")
+    done = subprocess.run([executable, *map(str, args)], capture_output=True, text=True)
+    assert done.returncode in (0, 1), done.stderr
+    return done.stdout
 
-    def run(*args):
-        done = subprocess.run([executable, *map(str, args)], capture_output=True, text=True)
-        assert done.returncode in (0, 1), done.stderr
-        return json.loads(done.stdout)
 
-    return run
+@pytest.fixture(scope="module")
+def cli():
+    """Runs the hawser executable and parses its JSON."""
+    return lambda *args: json.loads(run_command_line(*args))
+
+
+@pytest.fixture(scope="module")
+def cli_text():
+    """Runs the hawser executable and returns its standard output as text (CSV, reports)."""
+    return run_command_line
 
 
 @pytest.fixture(scope="module")

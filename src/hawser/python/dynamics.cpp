@@ -104,6 +104,40 @@ void bind_motion(py::module_& m) {
             },
             "WF maximum per component, the statistic of the options [m, rad]")
         .def_property_readonly(
+            "wf_velocity_std",
+            [=](const PyMotion& r) {
+                return per_component(result(r), [](const auto& c) {
+                    return c.wf ? std::optional(c.wf->velocity.sigma) : std::nullopt;
+                });
+            },
+            "WF velocity standard deviation per component (the command line's --velocity) "
+            "[m/s, rad/s]")
+        .def_property_readonly(
+            "wf_velocity_max",
+            [=](const PyMotion& r) {
+                return per_component(result(r), [](const auto& c) {
+                    return c.wf ? std::optional(c.wf->velocity.extreme.value) : std::nullopt;
+                });
+            },
+            "WF velocity maximum per component, the statistic of the options [m/s, rad/s]")
+        .def_property_readonly(
+            "wf_acceleration_std",
+            [=](const PyMotion& r) {
+                return per_component(result(r), [](const auto& c) {
+                    return c.wf ? std::optional(c.wf->acceleration.sigma) : std::nullopt;
+                });
+            },
+            "WF acceleration standard deviation per component (the command line's "
+            "--acceleration) [m/s^2, rad/s^2]")
+        .def_property_readonly(
+            "wf_acceleration_max",
+            [=](const PyMotion& r) {
+                return per_component(result(r), [](const auto& c) {
+                    return c.wf ? std::optional(c.wf->acceleration.extreme.value) : std::nullopt;
+                });
+            },
+            "WF acceleration maximum per component [m/s^2, rad/s^2]")
+        .def_property_readonly(
             "lf_std",
             [=](const PyMotion& r) {
                 return per_component(result(r), [](const auto& c) {
@@ -137,15 +171,33 @@ void bind_motion(py::module_& m) {
             "and lf_wave, lf_wind (one row per LF DOF: driven by wave drift, by wind gusts). "
             "Empty arrays for a part the motion lacks.")
         .def(
-            "to_dict",
+            "matrices",
             [=](const PyMotion& r) -> py::object {
+                if (!r.analysis.equilibrium.ok() || !result(r).lf) return py::none();
+                report::MotionReportOptions shown;
+                shown.matrices = true;
+                const auto j = report::motion_json(result(r), shown, &r.analysis.equilibrium);
+                return j.contains("matrices") ? to_python(j["matrices"]) : py::none();
+            },
+            "The LF model matrices (the command line's --matrices): {'dofs', 'M' [kg, kg m^2], "
+            "'C' (damping) [N s/m, N m s/rad], 'K' (stiffness) [N/m, N m/rad], 'parts' (what "
+            "each is made of), 'eigenvectors'}, the entry 'matrices' of to_dict(matrices=True); "
+            "None without an LF analysis")
+        .def(
+            "to_dict",
+            [=](const PyMotion& r, bool matrices) -> py::object {
                 if (!r.analysis.equilibrium.ok()) return py::none();
                 report::MotionReportOptions shown;
                 shown.wave_drift_damping = r.wave_drift_damping;
+                shown.matrices = matrices;
                 return to_python(report::motion_json(result(r), shown, &r.analysis.equilibrium));
             },
-            "the command line's `motion --json` (SI); None when the equilibrium failed (the "
-            "command line then writes no JSON)");
+            py::kw_only(),
+            py::arg("matrices") = false,
+            "the command line's `motion --json` (SI), with matrices=True that of `motion --json "
+            "--matrices`; None when the equilibrium failed (the command line then writes no "
+            "JSON). The velocity and acceleration statistics are in it either way (--velocity "
+            "and --acceleration add tables to the text report only).");
     m.def(
         "motion",
         [](const PyCase& c,
@@ -239,10 +291,19 @@ void bind_tension(py::module_& m) {
                 return to_python(report::tension_json(result(r)));
             },
             "the command line's `tension --json` (SI); None when the equilibrium or the LF "
-            "motion failed (the command line then writes no JSON)");
+            "motion failed (the command line then writes no JSON)")
+        .def(
+            "to_csv",
+            [=](const PyTension& r) -> py::object {
+                if (!r.analysis.equilibrium.ok() || (result(r).lines.empty() && !r.analysis.ok()))
+                    return py::none();
+                return py::str(report::tension_csv(result(r)));
+            },
+            "the command line's `tension --csv` (one row per line and place, tensions in kN); "
+            "None when to_dict() is");
     m.def(
         "tension",
-        [](const PyCase& c, std::optional<std::string> method) {
+        [](const PyCase& c, std::optional<std::string> method, std::optional<int> line) {
             analysis::TensionRequest request;
             request.system = c.variant;
             tension::TensionOptions options = c.loaded.file().tension_options;
@@ -257,15 +318,28 @@ void bind_tension(py::module_& m) {
                 options.line_methods.clear();
             }
             request.tension = options;
-            return PyTension{analysis::tension(c.loaded, request)};
+            PyTension r{analysis::tension(c.loaded, request)};
+            auto& lines = r.analysis.tension.lines;
+            const bool answered =
+                r.analysis.equilibrium.ok() && !(lines.empty() && !r.analysis.ok());
+            if (line && answered) {
+                // As the command line's --line: the other lines' rows go.
+                std::erase_if(lines, [&](const auto& t) { return t.line != *line; });
+                if (lines.empty())
+                    throw invalid_value("line",
+                                        "no intact line " + std::to_string(*line) + " in the case");
+            }
+            return r;
         },
         py::arg("case"),
         py::kw_only(),
         py::arg("method") = py::none(),
+        py::arg("line") = py::none(),
         py::call_guard<py::gil_scoped_release>(),
         "The line tensions of the case in its sea state: the equilibrium, the motion about it "
         "and every intact line's tensions. method: 'quasi-static', 'sam' or 'external' for every "
-        "line (default: the case file's [tension]).");
+        "line (default: the case file's [tension]); line: only that line's results (the command "
+        "line's --line), InputError when the case has no such intact line.");
 }
 
 } // namespace

@@ -119,7 +119,11 @@ void bind_spectrum(py::module_& m) {
             [](const PySpectrum& r) {
                 return to_python(report::spectrum_json(r.analysis.summary));
             },
-            "the command line's `spectrum --json` (SI)");
+            "the command line's `spectrum --json` (SI)")
+        .def(
+            "to_csv",
+            [](const PySpectrum& r) { return report::spectrum_csv(r.analysis.summary); },
+            "the command line's `spectrum --csv` (the tables, SI)");
     m.def(
         "spectrum",
         [](const std::optional<PyCase>& c,

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <optional>
 #include <string>
 #include <tuple>
@@ -17,6 +18,7 @@
 
 #include "hawser/analysis/lines.hpp"
 #include "hawser/core/error.hpp"
+#include "hawser/io/line_transfer_file.hpp"
 #include "hawser/python/bindings.hpp"
 #include "hawser/report/line_dynamics_report.hpp"
 #include "hawser/report/line_report.hpp"
@@ -64,6 +66,18 @@ py::array_t<double> line_dynamics_rows(const std::array<std::vector<double>, 3>&
                                        std::size_t count) {
     std::vector<std::vector<double>> rows(curves.begin(), curves.end());
     return to_array(rows, count);
+}
+
+/// The Appendix C file of a FEM transfer function at 1 to 8 frequencies (the command line's
+/// --write-table); InputError at "write_table" for anything else.
+std::string line_dynamics_table_text(const analysis::LineDynamicsAnswer& a) {
+    if (a.method != analysis::LineDynamicsMethod::fem || a.omega.empty())
+        throw invalid_value("write_table",
+                            "needs transfer_function=(from, to, count) with method 'fem'");
+    if (!a.has_table)
+        throw invalid_value("write_table",
+                            "the Appendix C file holds 1 to 8 frequencies: give count <= 8");
+    return io::write_line_transfer_table(a.table);
 }
 
 void bind_line_dynamics_result(py::module_& m) {
@@ -151,6 +165,33 @@ void bind_line_dynamics_result(py::module_& m) {
                 return line_dynamics_rows(r.analysis.anchor, r.analysis.omega.size());
             },
             "transfer functions: the same at the anchor [N/m]")
+        .def_property_readonly(
+            "has_table",
+            [](const PyLineDynamics& r) { return r.analysis.has_table; },
+            "FEM transfer functions at 1 to 8 frequencies: the Appendix C table exists")
+        .def(
+            "table_text",
+            [](const PyLineDynamics& r) { return line_dynamics_table_text(r.analysis); },
+            "The transfer function along the top tangent as the text of a line transfer "
+            "function file (Appendix C, docs/user/line-transfer-file.md): the file "
+            "`write_table` writes. InputError unless FEM transfer functions at 1 to 8 "
+            "frequencies.")
+        .def(
+            "write_table",
+            [](const PyLineDynamics& r, const std::filesystem::path& path) {
+                const std::string text = line_dynamics_table_text(r.analysis);
+                py::gil_scoped_release release;
+                std::ofstream file(path);
+                file << text;
+                if (!file)
+                    throw InputError(SourceLocation(path.string(), 0, 0, "write_table"),
+                                     "cannot write the line transfer function file");
+            },
+            py::arg("path"),
+            "Writes `table_text()` to `path`: the file of `hawser line-dynamics "
+            "--transfer-function FROM:TO:COUNT --write-table FILE` (tension per unit fairlead "
+            "motion along the top tangent [N/m] at COUNT <= 8 frequencies [rad/s], in the "
+            "file's units). InputError as table_text, or when the file cannot be written.")
         .def(
             "to_dict",
             [](const PyLineDynamics& r) {
@@ -289,7 +330,16 @@ void bind_characteristics(py::module_& m) {
                 return to_python(report::characteristic_json(a.characteristic, a.table));
             },
             "the command line's `characteristics --json` (SI); None when a row did not solve "
-            "(the command line then writes no JSON)");
+            "(the command line then writes no JSON)")
+        .def(
+            "to_csv",
+            [](const PyCharacteristic& r) -> py::object {
+                const auto& a = r.analysis;
+                if (!a.ok()) return py::none();
+                return py::str(a.is_given() ? report::characteristic_csv(a.given)
+                                            : report::characteristic_csv(a.table));
+            },
+            "the command line's `characteristics --csv` (its units); None when to_dict() is");
     m.def(
         "characteristics",
         [](const PyCase& c, int line) { return characteristic_of(c.loaded, line); },

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
 #include <optional>
 #include <string>
 #include <vector>
@@ -19,6 +20,8 @@
 
 #include "hawser/analysis/lts_input.hpp"
 #include "hawser/analysis/lts_long_term.hpp"
+#include "hawser/core/error.hpp"
+#include "hawser/io/response_file.hpp"
 #include "hawser/python/bindings.hpp"
 #include "hawser/report/lts_report.hpp"
 
@@ -48,6 +51,7 @@ PyLts run_lts(const PyCase& c,
               const std::filesystem::path& environment,
               const std::optional<std::vector<std::string>>& picks,
               int threads,
+              const std::vector<int>& transient_breaks,
               bool long_term,
               bool fatigue,
               double return_period,
@@ -58,6 +62,7 @@ PyLts run_lts(const PyCase& c,
         analysis::select_picks(catalogue, picks ? *picks : analysis::default_pick_names(c.loaded));
     analysis::LtsRequest request;
     request.system = c.variant;
+    request.transient_breaks = transient_breaks;
     request.long_term = long_term;
     if (c.loaded.file().fatigue)
         request.fatigue = *c.loaded.file().fatigue;
@@ -83,6 +88,44 @@ PyLts run_lts(const PyCase& c,
         out.long_term = sums.result();
     }
     return out;
+}
+
+/// Opens `path` for writing; InputError at it when it cannot.
+std::ofstream lts_output_file(const std::filesystem::path& path) {
+    std::ofstream out(path);
+    if (!out) throw InputError(SourceLocation(path.string()), "cannot write the file");
+    return out;
+}
+
+/// The response file (the picked values in the file's units, `values_per_record` a line, one set
+/// per record) and the identification file, as `hawser lts -o RESPONSE --id IDENTIFICATION
+/// --values-per-record N` writes them.
+void write_lts_response(const PyLts& r,
+                        const std::filesystem::path& response,
+                        const std::filesystem::path& identification,
+                        int values_per_record) {
+    const auto& allowed = io::response_file::allowed_values_per_record;
+    if (std::find(allowed.begin(), allowed.end(), values_per_record) == allowed.end())
+        throw invalid_value("values_per_record", "expects 5, 10 or 100");
+    {
+        std::ofstream out = lts_output_file(response);
+        std::vector<double> in_file_units;
+        for (const auto& o : r.outcomes) {
+            in_file_units.resize(o.values.size());
+            for (std::size_t i = 0; i < o.values.size(); ++i)
+                in_file_units[i] = i < r.picks.size()
+                                       ? io::response_file_unit(o.values[i], r.picks[i].file_unit)
+                                       : o.values[i];
+            io::write_response_set(out, in_file_units, values_per_record);
+        }
+        if (!out.flush()) throw InputError(SourceLocation(response.string()), "cannot write");
+    }
+    std::vector<std::string> names;
+    for (const auto& p : r.picks)
+        names.push_back(p.name);
+    std::ofstream out = lts_output_file(identification);
+    io::write_identification_file(out, names);
+    if (!out.flush()) throw InputError(SourceLocation(identification.string()), "cannot write");
 }
 
 } // namespace
@@ -171,7 +214,39 @@ void bind_lts(py::module_& m) {
                 return r.long_term ? to_python(report::long_term_json(*r.long_term)) : py::none();
             },
             "the long-term tensions and fatigue as `hawser lts --long-term` writes them (SI), or "
-            "None when not asked for");
+            "None when not asked for")
+        .def(
+            "json_lines",
+            [](const PyLts& r) {
+                py::list lines;
+                lines.append(to_python(report::lts_json_lines_header(r.picks)));
+                for (std::size_t k = 0; k < r.outcomes.size(); ++k)
+                    lines.append(to_python(
+                        report::lts_json_line(r.outcomes[k], r.records[k].identification)));
+                return lines;
+            },
+            "The objects of `hawser lts --json-lines FILE`, one a line of that file: first "
+            "{'picks': [{'name', 'si_unit'}]}, then per record {'record', 'identification' "
+            "(T1..T5), 'failure' (None or the reason), 'message', 'values' (SI, None where not "
+            "computed)}")
+        .def(
+            "write_response",
+            [](const PyLts& r,
+               const std::filesystem::path& response,
+               const std::filesystem::path& identification,
+               int values_per_record) {
+                py::gil_scoped_release release;
+                write_lts_response(r, response, identification, values_per_record);
+            },
+            py::arg("response") = "RES.DAT",
+            py::arg("identification") = "ID_RES.DAT",
+            py::kw_only(),
+            py::arg("values_per_record") = io::response_file::default_values_per_record,
+            "Writes the response file (the picked values in the file's units: kN, kNm, deg, m, "
+            "s; G14.6, values_per_record 5, 10 or 100 a line, one set per record, NaN where not "
+            "computed) and the identification file (the picks' names), as `hawser lts -o "
+            "RESPONSE --id IDENTIFICATION --values-per-record N` (formats.md 9). InputError for "
+            "another values_per_record or a file that cannot be written.");
 
     m.def("lts",
           &run_lts,
@@ -180,6 +255,7 @@ void bind_lts(py::module_& m) {
           py::kw_only(),
           py::arg("picks") = py::none(),
           py::arg("threads") = 0,
+          py::arg("transient_breaks") = std::vector<int>{},
           py::arg("long_term") = false,
           py::arg("fatigue") = false,
           py::arg("return_period") = 100.0,
@@ -188,7 +264,10 @@ void bind_lts(py::module_& m) {
           "Every record of an LTS environment file (or every row of a .csv scatter diagram) as "
           "one sea state of the case, on every core (threads=0) or `threads`: picks as "
           "`hawser lts --pick` names them (default: T1..T5, the equilibrium X, Y, heading and "
-          "every line's maximum total tension); long_term / fatigue as --long-term / --fatigue.");
+          "every line's maximum total tension); transient_breaks: the lines breaking for the "
+          "transient picks (--break); long_term / fatigue as --long-term / --fatigue, "
+          "return_period [years] as --return-period; old_form_spectrum as "
+          "--old-form-spectrum. InputError for a transient pick without transient_breaks.");
 }
 
 } // namespace hawser::python

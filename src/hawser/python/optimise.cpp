@@ -5,15 +5,18 @@
 #include "hawser/analysis/optimise.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
 
 #include "hawser/analysis/statics.hpp"
 #include "hawser/core/error.hpp"
+#include "hawser/io/mooring_file.hpp"
 #include "hawser/python/bindings.hpp"
 #include "hawser/report/equilibrium_report.hpp"
 #include "hawser/report/move_report.hpp"
@@ -345,6 +348,19 @@ void bind_move(py::module_& m) {
             "The case with the moved system (the command line's --write-mooring): at the "
             "equilibrium when it was asked for, else where the move put the vessel; None when "
             "nothing moved.")
+        .def(
+            "write_mooring",
+            [](const PyMove& r, const std::filesystem::path& path) {
+                if (!r.analysis.moved_system)
+                    throw NotApplicable("move: nothing moved, so there is no moved system to "
+                                        "write");
+                py::gil_scoped_release release;
+                io::write_mooring_file(*r.analysis.moved_system, path);
+            },
+            py::arg("path"),
+            "Writes the moved system as a mooring file (.mim) to `path`: the file of `hawser move "
+            "--write-mooring FILE`, the state the next analysis starts from. NotApplicable when "
+            "nothing moved (moved_case() is None); InputError when the file cannot be written.")
         .def(
             "to_dict",
             [](const PyMove& r) -> py::object {

@@ -3,13 +3,17 @@
 
 #include "hawser/analysis/statics.hpp"
 
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
 
+#include "hawser/core/error.hpp"
+#include "hawser/io/mooring_file.hpp"
 #include "hawser/python/bindings.hpp"
 #include "hawser/report/equilibrium_report.hpp"
 #include "hawser/report/json.hpp"
@@ -34,9 +38,12 @@ struct PyRestoring {
     std::vector<mooring::LineState> lines;
 };
 
+/// A transient, its options (its JSON names them) and the case it ran on (whose system the
+/// final position's case takes).
 struct PyTransient {
     analysis::TransientAnalysis analysis;
     mooring::TransientOptions options;
+    PyCase ran_on;
 };
 
 Eigen::MatrixXd dof_matrix(const Mat6& full, DofModel dof) {
@@ -252,7 +259,15 @@ void bind_restoring(py::module_& m) {
                 return to_python(a.yaw ? report::yaw_restoring_json(a.points, r.lines)
                                        : report::restoring_json(a.direction, a.points, r.lines));
             },
-            "the command line's `restoring --json` (SI)");
+            "the command line's `restoring --json` (SI)")
+        .def(
+            "to_csv",
+            [](const PyRestoring& r) {
+                const auto& a = r.analysis;
+                return a.yaw ? report::yaw_restoring_csv(a.points, r.lines)
+                             : report::restoring_csv(a.points, r.lines);
+            },
+            "the command line's `restoring --csv` (SI)");
     m.def(
         "restoring",
         [](const PyCase& c, double direction, const std::vector<double>& offsets, bool yaw) {
@@ -349,7 +364,42 @@ void bind_transient(py::module_& m) {
                 return to_python(j);
             },
             "the command line's `transient --json` (SI); None when the intact equilibrium "
-            "failed (the command line then writes no JSON)");
+            "failed (the command line then writes no JSON)")
+        .def(
+            "to_csv",
+            [=](const PyTransient& r) -> py::object {
+                if (!r.analysis.intact.ok()) return py::none();
+                return py::str(report::transient_csv(run(r)));
+            },
+            "the command line's `transient --csv` (the time series and the point's trajectory, "
+            "SI); None when to_dict() is")
+        .def(
+            "final_case",
+            [](const PyTransient& r) -> py::object {
+                if (!r.analysis.final_system) return py::none();
+                const PyCase& c = r.ran_on;
+                PyCase final_position = [&] {
+                    py::gil_scoped_release release;
+                    return PyCase{c.loaded.with_mooring(*r.analysis.final_system), c.variant};
+                }();
+                return py::cast(std::move(final_position));
+            },
+            "The case with the vessel remaining in its last position (manual 3.7.10; the "
+            "command line's --keep-final): the lines placed there, the broken ones INTACT = 0; "
+            "None when the run has no final position (the intact equilibrium failed).")
+        .def(
+            "write_final",
+            [](const PyTransient& r, const std::filesystem::path& path) {
+                if (!r.analysis.final_system)
+                    throw NotApplicable("transient: the run has no final position to write (the "
+                                        "intact equilibrium failed)");
+                py::gil_scoped_release release;
+                io::write_mooring_file(*r.analysis.final_system, path);
+            },
+            py::arg("path"),
+            "Writes the system at the final position as a mooring file (.mim) to `path`: the file "
+            "of `hawser transient --keep-final FILE`. NotApplicable when final_case() is None; "
+            "InputError when the file cannot be written.");
     m.def(
         "transient",
         [](const PyCase& c,
@@ -371,7 +421,7 @@ void bind_transient(py::module_& m) {
             o.fixed_point = fixed_point;
             request.tension_with_motion = tension_with_motion;
             (void)mooring::step_count(o.integration); // refuses a bad run before it starts
-            return PyTransient{analysis::transient(c.loaded, request), o};
+            return PyTransient{analysis::transient(c.loaded, request), o, c};
         },
         py::arg("case"),
         py::arg("broken"),
