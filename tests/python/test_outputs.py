@@ -149,6 +149,22 @@ def test_lts_transient_picks_break_the_command_lines_lines(records, tmp_path):
     assert np.all(np.isfinite(r.values))
 
 
+def test_a_pick_file_is_the_command_lines(records, tmp_path):
+    picks = tmp_path / "picks.txt"
+    # A comment, a blank line and a line end of another system: left out or dropped.
+    picks.write_text("' the sea state\r\nHS on ENVFIL\r\n\n  ' and the vessel\nX_pos Equilibrium\n")
+    r = hawser.lts(hawser.Case.load(CASE), records, picks=["TIME5 on ENVFIL; "],
+                   pick_file=picks)
+    assert r.names == ["TIME5 on ENVFIL", "HS on ENVFIL", "X_pos Equilibrium"]
+    run_command_line("lts", CASE, records, "-q", "--restart", "-o", tmp_path / "RES.DAT", "--id",
+                     tmp_path / "ID_RES.DAT", "--json-lines", tmp_path / "res.jsonl", "--pick",
+                     "TIME5 on ENVFIL; ", "--pick-file", picks)
+    assert r.json_lines() == [json.loads(l) for l in open(tmp_path / "res.jsonl")]
+    with pytest.raises(hawser.InputError) as e:
+        hawser.lts(hawser.Case.load(CASE), records, pick_file=tmp_path / "missing.txt")
+    assert e.value.file == str(tmp_path / "missing.txt")
+
+
 def test_lts_response_refuses_a_bad_layout(records, tmp_path):
     r = hawser.lts(hawser.Case.load(CASE), records, picks=PICKS[:2])
     with pytest.raises(hawser.InputError) as e:

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <fstream>
 #include <string>
 
 #include <fmt/format.h>
@@ -77,6 +78,34 @@ std::optional<LtsRecord> LtsRecordReader::next() {
 
 const std::vector<io::Diagnostic>& LtsRecordReader::warnings() const noexcept {
     return state_->warnings;
+}
+
+std::vector<std::string> split_pick_answers(std::string_view answer) {
+    std::vector<std::string> answers;
+    std::size_t from = 0;
+    for (;;) {
+        const std::size_t to = answer.find(';', from);
+        const std::string_view part =
+            answer.substr(from, to == std::string_view::npos ? std::string_view::npos : to - from);
+        if (part.find_first_not_of(" \t") != std::string_view::npos) answers.emplace_back(part);
+        if (to == std::string_view::npos) break;
+        from = to + 1;
+    }
+    return answers;
+}
+
+std::vector<std::string> read_pick_file(const std::filesystem::path& path) {
+    std::ifstream in(path);
+    if (!in) throw InputError(SourceLocation(path.string()), "cannot open the pick file");
+    std::vector<std::string> answers;
+    std::string line;
+    while (std::getline(in, line)) {
+        if (!line.empty() && line.back() == '\r') line.pop_back();
+        const auto first = line.find_first_not_of(" \t");
+        if (first == std::string::npos || line[first] == '\'') continue;
+        answers.push_back(line);
+    }
+    return answers;
 }
 
 } // namespace hawser::analysis

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <memory>
 #include <optional>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -16,6 +17,15 @@
 #include "hawser/io/tokenizer.hpp"
 
 namespace hawser::analysis {
+
+/// The pick answers of a `--pick` option: `answer` split at each ';', the parts that are blank
+/// left out ("X_pos Equilibrium; HS on ENVFIL" is two answers).
+[[nodiscard]] std::vector<std::string> split_pick_answers(std::string_view answer);
+
+/// The pick answers of a pick file, one a line: blank lines and lines whose first character
+/// that is not a blank is an apostrophe (a comment) left out, a carriage return before the line
+/// end dropped. InputError at `path` when it cannot be opened.
+[[nodiscard]] std::vector<std::string> read_pick_file(const std::filesystem::path& path);
 
 /// A `.csv` file (any case of the extension) is a scatter diagram; anything else an environment
 /// file.

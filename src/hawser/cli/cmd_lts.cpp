@@ -19,6 +19,7 @@
 #include <unistd.h>
 
 #include "hawser/analysis/lts.hpp"
+#include "hawser/analysis/lts_input.hpp"
 #include "hawser/cli/case_system.hpp"
 #include "hawser/cli/commands.hpp"
 #include "hawser/cli/lts_records.hpp"
@@ -79,32 +80,15 @@ bool started_by_mpi_launcher() {
                        [](const char* name) { return std::getenv(name) != nullptr; });
 }
 
-// The --pick answers (each may hold several separated by ';') and the lines of --pick-file
-// (blank lines and lines starting with an apostrophe skipped).
+// The --pick answers (each may hold several separated by ';') and the lines of --pick-file.
 std::vector<std::string> pick_answers(const LtsArgs& args, const analysis::Case& c) {
     std::vector<std::string> answers;
-    for (const auto& p : args.picks) {
-        std::size_t from = 0;
-        for (;;) {
-            const std::size_t to = p.find(';', from);
-            std::string part =
-                p.substr(from, to == std::string::npos ? std::string::npos : to - from);
-            if (part.find_first_not_of(" \t") != std::string::npos) answers.push_back(part);
-            if (to == std::string::npos) break;
-            from = to + 1;
-        }
-    }
-    if (args.pick_file) {
-        std::ifstream in(*args.pick_file);
-        if (!in) throw InputError({*args.pick_file}, "cannot open the pick file");
-        std::string line;
-        while (std::getline(in, line)) {
-            if (!line.empty() && line.back() == '\r') line.pop_back();
-            const auto first = line.find_first_not_of(" \t");
-            if (first == std::string::npos || line[first] == '\'') continue;
-            answers.push_back(line);
-        }
-    }
+    for (const auto& p : args.picks)
+        for (auto& a : analysis::split_pick_answers(p))
+            answers.push_back(std::move(a));
+    if (args.pick_file)
+        for (auto& a : analysis::read_pick_file(*args.pick_file))
+            answers.push_back(std::move(a));
     return answers.empty() ? analysis::default_pick_names(c) : answers;
 }
 

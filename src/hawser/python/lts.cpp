@@ -50,6 +50,7 @@ std::vector<analysis::LtsRecord> read_records(const analysis::Case& c,
 PyLts run_lts(const PyCase& c,
               const std::filesystem::path& environment,
               const std::optional<std::vector<std::string>>& picks,
+              const std::optional<std::filesystem::path>& pick_file,
               int threads,
               const std::vector<int>& transient_breaks,
               bool long_term,
@@ -58,8 +59,17 @@ PyLts run_lts(const PyCase& c,
               const std::string& old_form_spectrum) {
     PyLts out;
     const auto catalogue = analysis::pick_catalogue(c.loaded, {.swell = true});
-    out.picks =
-        analysis::select_picks(catalogue, picks ? *picks : analysis::default_pick_names(c.loaded));
+    // As the command line's --pick (each may hold several separated by ';') and --pick-file.
+    std::vector<std::string> answers;
+    if (picks)
+        for (const auto& p : *picks)
+            for (auto& a : analysis::split_pick_answers(p))
+                answers.push_back(std::move(a));
+    if (pick_file)
+        for (auto& a : analysis::read_pick_file(*pick_file))
+            answers.push_back(std::move(a));
+    out.picks = analysis::select_picks(
+        catalogue, answers.empty() ? analysis::default_pick_names(c.loaded) : answers);
     analysis::LtsRequest request;
     request.system = c.variant;
     request.transient_breaks = transient_breaks;
@@ -254,6 +264,7 @@ void bind_lts(py::module_& m) {
           py::arg("environment"),
           py::kw_only(),
           py::arg("picks") = py::none(),
+          py::arg("pick_file") = py::none(),
           py::arg("threads") = 0,
           py::arg("transient_breaks") = std::vector<int>{},
           py::arg("long_term") = false,
@@ -264,7 +275,9 @@ void bind_lts(py::module_& m) {
           "Every record of an LTS environment file (or every row of a .csv scatter diagram) as "
           "one sea state of the case, on every core (threads=0) or `threads`: picks as "
           "`hawser lts --pick` names them (default: T1..T5, the equilibrium X, Y, heading and "
-          "every line's maximum total tension); transient_breaks: the lines breaking for the "
+          "every line's maximum total tension; an answer may hold several separated by ';'), and "
+          "the lines of `pick_file` after them (--pick-file: one a line, blank lines and lines "
+          "starting with an apostrophe left out); transient_breaks: the lines breaking for the "
           "transient picks (--break); long_term / fatigue as --long-term / --fatigue, "
           "return_period [years] as --return-period; old_form_spectrum as "
           "--old-form-spectrum. InputError for a transient pick without transient_breaks.");
