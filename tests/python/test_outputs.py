@@ -55,6 +55,18 @@ def test_the_tension_of_one_line_is_the_command_lines(case, cli, cli_text):
     assert e.value.field == "line"
 
 
+def test_the_fem_examples_line_tension_is_the_command_lines(cli, cli_text):
+    fem = hawser.Case.load(FEM_CASE)
+    for method in (None, "fem"):
+        extra = () if method is None else ("--method", method)
+        r = hawser.tension(fem, line=2, method=method)
+        assert r.line_numbers == [2]
+        assert_same_json(r.to_dict(), cli("tension", FEM_CASE, "--json", "--line", 2, *extra))
+        assert r.to_csv() == cli_text("tension", FEM_CASE, "--csv", "--line", 2, *extra)
+    assert_same_json(hawser.motion(fem).to_dict(matrices=True),
+                     cli("motion", FEM_CASE, "--json", "--matrices"))
+
+
 def test_the_motion_matrices_and_derivatives_are_the_command_lines(case, cli):
     r = hawser.motion(case)
     expected = cli("motion", CASE, "--json", "--matrices")
