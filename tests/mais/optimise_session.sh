@@ -50,6 +50,25 @@ for title in "LINE TENSIONS AT EQUILIBRIUM" "THRUSTER FORCES"; do
         fail "\"$title\" after the accepted optimum differs from the optimised system's"
     }
 done
+# The vessel remaining in the transient's last position (line 12 broken): the equilibrium there
+# is that of the system `hawser transient --keep-final` writes.
+"$hawser" transient optimised.toml --break 12 --dt 2 --duration 200 --keep-final final.mim \
+    > /dev/null 2>&1 || fail "hawser transient --keep-final"
+sed 's|^mooring *=.*|mooring = "final.mim"|' case.toml > final.toml
+"$hawser" equilibrium final.toml > cli_final.txt 2>/dev/null || fail "hawser equilibrium (final)"
+last_table() { # title, file: its last occurrence, to its first empty line
+    awk -v title="* $1 *" 'index($0, title) == 2 { n++; delete t; k = 0; on = 1 }
+        on && /^$/ { on = 0 } on { t[++k] = $0 } END { for (i = 1; i <= k; i++) print t[i] }' "$2"
+}
+for title in "EQUILIBRIUM POSITION" "LINE TENSIONS AT EQUILIBRIUM"; do
+    # The solver's residual (round-off, some 1e-8 N) is not a result.
+    expected=$(table "$title" cli_final.txt | grep -v "residual")
+    [ -n "$expected" ] || fail "no \"$title\" in hawser equilibrium's output (final)"
+    [ "$(last_table "$title" OPTIMISE.REP | grep -v "residual")" = "$expected" ] || {
+        diff <(last_table "$title" OPTIMISE.REP | grep -v "residual") <(echo "$expected")
+        fail "\"$title\" after the transient differs from the final system's"
+    }
+done
 # ... and not those of the mooring file as read (the least squares winched every line).
 [ "$(table "LINE TENSIONS AT EQUILIBRIUM" OPTIMISE.REP)" != \
     "$("$hawser" equilibrium case.toml 2>/dev/null | table "LINE TENSIONS AT EQUILIBRIUM" /dev/stdin)" ] ||

@@ -104,6 +104,19 @@ def test_the_moved_system_is_the_command_lines_file(case, tmp_path):
     assert (tmp_path / "python.mim").read_text() == (tmp_path / "cli.mim").read_text()
 
 
+def test_the_optimised_system_is_the_command_lines_file(case, tmp_path):
+    r = hawser.optimise(case, method="least-squares")
+    r.write_mooring(tmp_path / "python.mim")
+    run_command_line("optimise", CASE, "--method", "least-squares", "--write-mooring",
+                     tmp_path / "cli.mim")
+    assert (tmp_path / "python.mim").read_text() == (tmp_path / "cli.mim").read_text()
+    # The case with the optimum accepted rests at the winched system's equilibrium (1 cm: the
+    # equilibrium solver's tolerance on a system of some 1e5 N/m).
+    accepted = hawser.equilibrium(r.optimised_case())
+    assert accepted.converged
+    assert np.hypot(*(accepted.pose[:2] - r.equilibrium_pose[:2])) < 0.01
+
+
 def test_the_csv_outputs_are_the_command_lines(case, cli_text):
     assert (hawser.restoring(case, degrees(180), [0, 10, 20]).to_csv()
             == cli_text("restoring", CASE, "--csv", "--direction", 180, "--offsets", "0,10,20"))

@@ -450,8 +450,10 @@ void MenuProgram::transient_item() {
             break;
         }
     }
-    // The vessel is not moved (decisions D-134, D-158): the answer is recorded.
-    (void)ask_yes_no(input_, "Shall vessel remain in last position of transient ?", false);
+    // Y: the session goes on from the last position, the lines that broke broken (D-214).
+    if (ask_yes_no(input_, "Shall vessel remain in last position of transient ?", false) &&
+        r.final_system)
+        go_on_with(*r.final_system);
 }
 
 void MenuProgram::characteristics_item() {

@@ -26,8 +26,10 @@ namespace hawser::python {
 
 namespace {
 
+/// An optimisation and the case it optimised, so that the optimised system can be made a case.
 struct PyOptimisation {
     analysis::OptimiseAnalysis analysis;
+    PyCase optimised_from;
 };
 
 /// A move and the case it moved, so that the moved system can be made a case.
@@ -180,6 +182,33 @@ void bind_optimisation(py::module_& m) {
             "least squares: per manual thruster its number, azimuth (bool), initial and optimum "
             "force (vessel axes) [N] and capacity [N]")
         .def(
+            "optimised_case",
+            [](const PyOptimisation& r) -> py::object {
+                if (!r.analysis.optimised_system) return py::none();
+                const PyCase& c = r.optimised_from;
+                PyCase optimised = [&] {
+                    py::gil_scoped_release release;
+                    return PyCase{c.loaded.with_mooring(*r.analysis.optimised_system), c.variant};
+                }();
+                return py::cast(std::move(optimised));
+            },
+            "The case with the optimum accepted (the command line's --write-mooring): the lines "
+            "winched, the manual thrusters set, the vessel at the winched system's equilibrium; "
+            "None when that equilibrium was not found.")
+        .def(
+            "write_mooring",
+            [](const PyOptimisation& r, const std::filesystem::path& path) {
+                if (!r.analysis.optimised_system)
+                    throw NotApplicable("optimise: the winched system has no equilibrium, so "
+                                        "there is no optimised system to write");
+                py::gil_scoped_release release;
+                io::write_mooring_file(*r.analysis.optimised_system, path);
+            },
+            py::arg("path"),
+            "Writes the optimised system as a mooring file (.mim) to `path`: the file of `hawser "
+            "optimise --write-mooring FILE`. NotApplicable when optimised_case() is None; "
+            "InputError when the file cannot be written.")
+        .def(
             "to_dict",
             [](const PyOptimisation& r) { return to_python(report::optimise_json(r.analysis)); },
             "the command line's `optimise --json` (SI)");
@@ -223,7 +252,7 @@ void bind_optimisation(py::module_& m) {
             // case (6-DOF, no line that may be winched).
             if (r.status == SolveStatus::invalid_input && r.lines.empty())
                 throw NotApplicable("optimise: " + r.message);
-            return PyOptimisation{std::move(r)};
+            return PyOptimisation{std::move(r), c};
         },
         py::arg("case"),
         py::kw_only(),
