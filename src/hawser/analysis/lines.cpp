@@ -111,15 +111,33 @@ CharacteristicAnalysis characteristics(const Case& c, int number) {
         r.given = state.table->rows();
         r.table.levels.push_back({state.fairlead.z(), state.fairlead.z(), r.given});
         r.table.status = SolveStatus::converged;
+        r.table.model = line::CharacteristicModel::given_table;
         r.message = "the given table";
         return r;
     }
-    r.table = line::compute_characteristic(state.model,
-                                           state.fairlead.z(),
-                                           *state.anchor_depth,
-                                           characteristic->points,
-                                           characteristic->max_tension,
-                                           characteristic->vertical_levels);
+    if (state.finite_element) {
+        // Still water: a characteristic is the line's own property (decisions D-216).
+        const mooring::LineSolveOptions options = line_solve_options(c);
+        line::FemOptions fem = options.fem;
+        fem.catenary = options.catenary;
+        line::CharacteristicOptions table_options;
+        table_options.catenary = options.catenary;
+        r.table = line::compute_fem_characteristic(state.model,
+                                                   state.fairlead.z(),
+                                                   *state.anchor_depth,
+                                                   characteristic->points,
+                                                   characteristic->max_tension,
+                                                   characteristic->vertical_levels,
+                                                   table_options,
+                                                   fem);
+    } else {
+        r.table = line::compute_characteristic(state.model,
+                                               state.fairlead.z(),
+                                               *state.anchor_depth,
+                                               characteristic->points,
+                                               characteristic->max_tension,
+                                               characteristic->vertical_levels);
+    }
     r.status = r.table.status;
     r.message = r.table.ok() ? fmt::format("{} levels", r.table.levels.size())
                              : fmt::format("line {}: {}", number, r.table.message);

@@ -60,9 +60,13 @@ struct CharacteristicArgs {
 int run_characteristics(const CharacteristicArgs& args) {
     const auto c = load_case(args.file);
     const auto r = analysis::characteristics(c, args.line);
+    // A finite-element table that stopped at a row keeps the rows it solved (those of higher
+    // tension, the levels before): they are written, the failure said on stderr (exit 1).
+    const bool partial =
+        r.table.model == line::CharacteristicModel::finite_element && !r.table.levels.empty();
     if (!r.ok()) {
         fmt::print(stderr, "error: {}\n", r.message);
-        return 1;
+        if (!partial) return 1;
     }
     if (r.is_given()) {
         if (args.csv)
@@ -80,7 +84,7 @@ int run_characteristics(const CharacteristicArgs& args) {
         std::cout << report::dump(report::characteristic_json(r.characteristic, r.table));
     else
         std::cout << report::characteristic_table(r.characteristic, r.table);
-    return 0;
+    return r.ok() ? 0 : 1;
 }
 
 } // namespace

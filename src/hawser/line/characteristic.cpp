@@ -1,7 +1,10 @@
 #include "hawser/line/characteristic.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <string>
 #include <string_view>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -196,6 +199,119 @@ CharacteristicPoint characteristic_point(const LineSolution& s) {
             s.anchor_tension};
 }
 
+namespace {
+/// The message of a characteristic that cannot have `points` rows and `levels` levels; empty
+/// when it can.
+std::string characteristic_size_error(int points, int levels) {
+    if (points >= min_points && points <= max_points && levels >= 1 && levels <= 2) return {};
+    return fmt::format("a characteristic has {}..{} points "
+                       "(characteristic_limits) and 1 or 2 vertical levels (asked "
+                       "for {} points, {} levels)",
+                       min_points,
+                       max_points,
+                       points,
+                       levels);
+}
+
+/// One level by the finite-element statics, as tabulate_level by the catenary: the rows solved
+/// until one fails (`failure` then says where and why).
+CharacteristicLevel tabulate_fem_level(const LineModel& line,
+                                       double fairlead_depth,
+                                       double anchor_depth,
+                                       int points,
+                                       double max_tension,
+                                       const CharacteristicOptions& options,
+                                       const FemOptions& fem,
+                                       double& least_tension,
+                                       std::string& failure) {
+    CharacteristicLevel level{fairlead_depth, anchor_depth, {}};
+    const auto hanging = solve_hanging_line(line, fairlead_depth, anchor_depth, options.catenary);
+    if (!hanging.ok()) {
+        failure = fmt::format("least possible tension not found: {}", hanging.message);
+        return level;
+    }
+    least_tension = hanging.fairlead_tension;
+    const double lowest = std::max(least_tension, options.min_tension);
+    if (!(max_tension > lowest)) {
+        failure = fmt::format("TMAX {:.6g} N is not above the lowest tension of the table {:.6g} N",
+                              max_tension,
+                              lowest);
+        return level;
+    }
+    FemLineInput input;
+    input.model = &line;
+    input.ends = {hanging.horizontal_distance, fairlead_depth, anchor_depth};
+    const auto fem_row = [&](const FemStaticSolution& s) {
+        const double x = s.nodes.back().position.x();
+        return characteristic_point(
+            fem_line_solution(line, {x, fairlead_depth, anchor_depth}, 0.0, s));
+    };
+    const auto row_failure = [&](int k, double tension, const FemStaticSolution& s) {
+        const double tried =
+            s.nodes.empty() ? input.ends.horizontal_distance : s.nodes.back().position.x();
+        return fmt::format("row {} (tension {:.6g} N) not solved by the finite-element "
+                           "statics, last horizontal distance {:.6g} m, residual {:.3g} N: {}",
+                           k + 1,
+                           tension,
+                           tried,
+                           s.residual,
+                           s.message);
+    };
+    // Newton from the catenary's shape balances a taut line but not one with much of it on the
+    // seabed: the rows are solved downwards in tension from TMAX, each from the row above. The
+    // hanging line (no horizontal force: the grounded part slack, a mechanism the bars cannot
+    // balance) is the first row as solve_hanging_line gives it, a vertical line and the rest
+    // straight on the seabed, whose statics no model changes (decisions D-216). A failure keeps
+    // the rows above it.
+    const bool hanging_row = lowest == least_tension;
+    const int first = hanging_row ? 1 : 0;
+    std::vector<CharacteristicPoint> rows; // from the top
+    FemStaticSolution previous;
+    const auto finish = [&] {
+        level.rows.assign(rows.rbegin(), rows.rend());
+        return level;
+    };
+    for (int k = points - 1; k >= first; --k) {
+        const double tension = lowest + (max_tension - lowest) * k / (points - 1);
+        input.start = previous.ok() ? &previous : nullptr;
+        FemStaticSolution s = solve_fem_line_tension(input, tension, fem);
+        if (!s.ok()) {
+            failure = row_failure(k, tension, s);
+            return finish();
+        }
+        rows.push_back(fem_row(s));
+        input.ends.horizontal_distance = s.nodes.back().position.x();
+        previous = std::move(s);
+    }
+    if (hanging_row) rows.push_back(characteristic_point(hanging));
+    return finish();
+}
+} // namespace
+
+const char* characteristic_model_name(CharacteristicModel model) {
+    switch (model) {
+    case CharacteristicModel::given_table:
+        return "given_table";
+    case CharacteristicModel::catenary:
+        return "catenary";
+    case CharacteristicModel::finite_element:
+        return "finite_element";
+    }
+    return "catenary";
+}
+
+const char* characteristic_model_text(CharacteristicModel model) {
+    switch (model) {
+    case CharacteristicModel::given_table:
+        return "given table (LINPTY 1)";
+    case CharacteristicModel::catenary:
+        return "catenary (LINPTY 2), still water";
+    case CharacteristicModel::finite_element:
+        return "finite-element statics (LINPTY 3), still water";
+    }
+    return "catenary (LINPTY 2), still water";
+}
+
 ComputedCharacteristic compute_characteristic(const LineModel& line,
                                               double fairlead_depth,
                                               double anchor_depth,
@@ -204,16 +320,8 @@ ComputedCharacteristic compute_characteristic(const LineModel& line,
                                               int levels,
                                               const CharacteristicOptions& options) {
     ComputedCharacteristic result;
-    if (points < min_points || points > max_points || levels < 1 || levels > 2) {
-        result.message = fmt::format("a characteristic has {}..{} points "
-                                     "(characteristic_limits) and 1 or 2 vertical levels (asked "
-                                     "for {} points, {} levels)",
-                                     min_points,
-                                     max_points,
-                                     points,
-                                     levels);
-        return result;
-    }
+    result.message = characteristic_size_error(points, levels);
+    if (!result.message.empty()) return result;
     for (int level = 0; level < levels; ++level) {
         const double depth = fairlead_depth + level * options.second_level_offset;
         std::string failure;
@@ -231,6 +339,42 @@ ComputedCharacteristic compute_characteristic(const LineModel& line,
     result.status = SolveStatus::converged;
     result.message = fmt::format(
         "{} points from {:.6g} N to {:.6g} N", points, result.least_tension, max_tension);
+    return result;
+}
+
+ComputedCharacteristic compute_fem_characteristic(const LineModel& model,
+                                                  double fairlead_depth,
+                                                  double anchor_depth,
+                                                  int points,
+                                                  double max_tension,
+                                                  int levels,
+                                                  const CharacteristicOptions& options,
+                                                  const FemOptions& fem) {
+    ComputedCharacteristic result;
+    result.model = CharacteristicModel::finite_element;
+    result.message = characteristic_size_error(points, levels);
+    if (!result.message.empty()) return result;
+    for (int level = 0; level < levels; ++level) {
+        const double depth = fairlead_depth + level * options.second_level_offset;
+        std::string failure;
+        double least = 0.0;
+        auto table = tabulate_fem_level(
+            model, depth, anchor_depth, points, max_tension, options, fem, least, failure);
+        if (level == 0) result.least_tension = least;
+        const bool solved_rows = !table.rows.empty();
+        if (solved_rows) result.levels.push_back(std::move(table));
+        if (!failure.empty()) {
+            result.status = SolveStatus::numerical_failure;
+            result.message = fmt::format("vertical level {}: {}", level + 1, failure);
+            return result;
+        }
+    }
+    result.status = SolveStatus::converged;
+    result.message = fmt::format("{} points from {:.6g} N to {:.6g} N by the finite-element "
+                                 "statics in still water",
+                                 points,
+                                 result.least_tension,
+                                 max_tension);
     return result;
 }
 

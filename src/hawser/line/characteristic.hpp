@@ -9,6 +9,7 @@
 #include "hawser/core/interp.hpp"
 #include "hawser/core/solve_status.hpp"
 #include "hawser/line/catenary.hpp"
+#include "hawser/line/fem_statics.hpp"
 #include "hawser/line/line_type.hpp"
 
 namespace hawser::line {
@@ -37,8 +38,23 @@ struct CharacteristicOptions {
     CatenaryOptions catenary;
 };
 
+/// The model a characteristic table comes from.
+enum class CharacteristicModel {
+    given_table,    ///< LINPTY 1: the table of the mooring file
+    catenary,       ///< LINPTY 2: the catenary (CAT) in still water
+    finite_element, ///< LINPTY 3: the finite-element statics (line/fem_statics.hpp) in still water
+};
+
+/// The model's name in CSV and JSON: "given_table", "catenary", "finite_element".
+[[nodiscard]] const char* characteristic_model_name(CharacteristicModel model);
+/// The model as the text report says it ("finite-element statics (LINPTY 3), still water").
+[[nodiscard]] const char* characteristic_model_text(CharacteristicModel model);
+
 struct ComputedCharacteristic {
+    /// The levels tabulated; when a finite-element row fails, the level it failed in holds the
+    /// rows solved before it (status and message say where it failed).
     std::vector<CharacteristicLevel> levels;
+    CharacteristicModel model = CharacteristicModel::catenary;
     double least_tension = 0.0; ///< of the first level [N]
     SolveStatus status = SolveStatus::invalid_input;
     std::string message;
@@ -56,6 +72,27 @@ compute_characteristic(const LineModel& line,
                        double max_tension,
                        int levels,
                        const CharacteristicOptions& options = {});
+
+/// The same table by the finite-element statics of a LINPTY 3 line (manual 2.6.1.1.2), in still
+/// water: a characteristic is a property of the line, not of a sea state. The rows are at the
+/// catenary's tensions (evenly spaced from the least possible tension, the line hanging straight
+/// down, to `max_tension`). Each row above the least tension is the tension-given problem
+/// (solve_fem_line_tension), solved from TMAX downwards, each started from the shape of the row
+/// above it; the least-tension row is the hanging line of solve_hanging_line (a vertical line,
+/// the rest straight on the seabed: no horizontal force, which the bars cannot balance, and the
+/// same statics in every model). `model`: the make-up with the NEL of each segment. A row that
+/// does not solve ends the level there: status numerical_failure, the rows solved (those above
+/// it) kept, and a message naming the vertical level, the row, its tension [N], the last
+/// horizontal distance tried [m] and the solver's residual [N]. model = finite_element.
+[[nodiscard]] ComputedCharacteristic
+compute_fem_characteristic(const LineModel& model,
+                           double fairlead_depth,
+                           double anchor_depth,
+                           int points,
+                           double max_tension,
+                           int levels,
+                           const CharacteristicOptions& options = {},
+                           const FemOptions& fem = {});
 
 /// A characteristic table used through interpolation (LINPTY = 1, manual 2.6.1.3): every column
 /// is a monotone cubic (PCHIP) of the horizontal distance, extended linearly with the end slopes

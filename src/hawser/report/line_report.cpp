@@ -62,13 +62,14 @@ std::string characteristic_title(int number) {
 
 constexpr std::string_view characteristic_csv_header =
     "level,horizontal_distance_m,tension_kN,horizontal_kN,transverse_kN,vertical_kN,"
-    "suspended_length_m,anchor_tension_kN\n";
+    "suspended_length_m,anchor_tension_kN,model\n";
 
 void append_csv_rows(std::string& csv,
                      std::size_t level,
-                     const std::vector<line::CharacteristicPoint>& rows) {
+                     const std::vector<line::CharacteristicPoint>& rows,
+                     line::CharacteristicModel model) {
     for (const auto& p : rows) {
-        csv += fmt::format("{},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g}\n",
+        csv += fmt::format("{},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{}\n",
                            level,
                            p.horizontal_distance,
                            p.tension / units::kN,
@@ -76,8 +77,13 @@ void append_csv_rows(std::string& csv,
                            p.transverse / units::kN,
                            p.vertical / units::kN,
                            p.suspended_length,
-                           p.anchor_tension / units::kN);
+                           p.anchor_tension / units::kN,
+                           line::characteristic_model_name(model));
     }
+}
+
+std::string characteristic_model_line(line::CharacteristicModel model) {
+    return labelled_line("Model", line::characteristic_model_text(model));
 }
 
 } // namespace
@@ -169,6 +175,7 @@ nlohmann::json line_solution_json(int line, const line::LineSolution& s) {
 std::string characteristic_table(int characteristic_number,
                                  const line::ComputedCharacteristic& characteristic) {
     std::string text = characteristic_title(characteristic_number);
+    text += characteristic_model_line(characteristic.model);
     const auto& levels = characteristic.levels;
     for (std::size_t k = 0; k < levels.size(); ++k) {
         if (k > 0) text += '\n';
@@ -186,19 +193,21 @@ std::string characteristic_table(int characteristic_number,
 
 std::string characteristic_table(int characteristic_number,
                                  const std::vector<line::CharacteristicPoint>& rows) {
-    return characteristic_title(characteristic_number) + characteristic_rows(rows);
+    return characteristic_title(characteristic_number) +
+           characteristic_model_line(line::CharacteristicModel::given_table) +
+           characteristic_rows(rows);
 }
 
 std::string characteristic_csv(const line::ComputedCharacteristic& characteristic) {
     std::string csv{characteristic_csv_header};
     for (std::size_t k = 0; k < characteristic.levels.size(); ++k)
-        append_csv_rows(csv, k + 1, characteristic.levels[k].rows);
+        append_csv_rows(csv, k + 1, characteristic.levels[k].rows, characteristic.model);
     return csv;
 }
 
 std::string characteristic_csv(const std::vector<line::CharacteristicPoint>& rows) {
     std::string csv{characteristic_csv_header};
-    append_csv_rows(csv, 1, rows);
+    append_csv_rows(csv, 1, rows, line::CharacteristicModel::given_table);
     return csv;
 }
 
@@ -221,9 +230,13 @@ nlohmann::json characteristic_json(int number, const line::ComputedCharacteristi
                           {"anchor_depth", level.anchor_depth},
                           {"rows", std::move(rows)}});
     }
-    return {{"characteristic", number},
-            {"least_tension", characteristic.least_tension},
-            {"levels", std::move(levels)}};
+    nlohmann::json j{{"characteristic", number},
+                     {"model", line::characteristic_model_name(characteristic.model)},
+                     {"converged", characteristic.ok()},
+                     {"least_tension", characteristic.least_tension},
+                     {"levels", std::move(levels)}};
+    if (!characteristic.ok()) j["failure"] = characteristic.message;
+    return j;
 }
 
 nlohmann::json characteristic_json(int number,
@@ -232,6 +245,7 @@ nlohmann::json characteristic_json(int number,
     line::ComputedCharacteristic given;
     given.levels.push_back({fairlead_depth, fairlead_depth, rows});
     given.status = SolveStatus::converged;
+    given.model = line::CharacteristicModel::given_table;
     return characteristic_json(number, given);
 }
 

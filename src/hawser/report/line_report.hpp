@@ -50,30 +50,35 @@ struct SolvedLine {
 
 /// The table " * LINE CHARACTERISTIC NO.  n *" of dialogue.md §8.10, one table per vertical level,
 /// each preceded by the level's fairlead and anchor depths (and its number when there are two
-/// levels). A failed computation prints the levels it finished, then a failure line.
+/// levels), after a line naming the model that made it (characteristic_model_text). A failed
+/// computation prints the levels and rows it finished, then a failure line.
 [[nodiscard]] std::string characteristic_table(int characteristic_number,
                                                const line::ComputedCharacteristic& characteristic);
 
-/// The same table for a directly given characteristic (LINPTY 1): the rows only.
+/// The same table for a directly given characteristic (LINPTY 1): the model line and the rows.
 [[nodiscard]] std::string characteristic_table(int characteristic_number,
                                                const std::vector<line::CharacteristicPoint>& rows);
 
 /// CSV with the header
-/// `level,horizontal_distance_m,tension_kN,horizontal_kN,transverse_kN,vertical_kN,suspended_length_m,anchor_tension_kN`
-/// and one row per point (level 1-based), numbers `%.9g`.
+/// `level,horizontal_distance_m,tension_kN,horizontal_kN,transverse_kN,vertical_kN,suspended_length_m,anchor_tension_kN,model`
+/// and one row per point (level 1-based), numbers `%.9g`, the model's name
+/// (line::characteristic_model_name: given_table, catenary, finite_element) in every row.
 [[nodiscard]] std::string characteristic_csv(const line::ComputedCharacteristic& characteristic);
 
 /// The same for a direct table; every row is level 1.
 [[nodiscard]] std::string characteristic_csv(const std::vector<line::CharacteristicPoint>& rows);
 
-/// A computed characteristic: `characteristic` (its number), `least_tension` and `levels`, each
+/// A computed characteristic: `characteristic` (its number), `model`
+/// (line::characteristic_model_name), `converged` (false: the rows solved before a failure,
+/// and `failure`, the message), `least_tension` and `levels`, each
 /// with `fairlead_depth`, `anchor_depth` and `rows` of the seven CharacteristicPoint quantities
 /// (`horizontal_distance`, `tension`, `horizontal`, `transverse`, `vertical`, `suspended_length`,
 /// `anchor_tension`). All values SI.
 [[nodiscard]] nlohmann::json
 characteristic_json(int number, const line::ComputedCharacteristic& characteristic);
 
-/// The same for a direct table: one level, at `fairlead_depth` for both depths, least tension 0.
+/// The same for a direct table: one level, at `fairlead_depth` for both depths, least tension 0,
+/// model "given_table".
 [[nodiscard]] nlohmann::json characteristic_json(int number,
                                                  const std::vector<line::CharacteristicPoint>& rows,
                                                  double fairlead_depth);
