@@ -87,9 +87,18 @@ struct SpacePoint {
     double depth = 0.0;
 };
 
-/// The intact line `state` as it hangs, anchor to fairlead, in global axes; a direct-table line
-/// (no make-up, no anchor depth) as its two ends at the fairlead's depth. Empty when the line's
-/// solution did not converge.
+/// The finite-element solution a LINPTY 3 line was placed with, which is drawn instead of a
+/// catenary; null for the other lines (and for a finite-element line without a solution).
+const line::FemStaticSolution* fem_shape(const mooring::LineState& state) {
+    if (!state.finite_element || !state.fem || state.fem->nodes.empty() || !state.anchor_depth)
+        return nullptr;
+    return state.fem.get();
+}
+
+/// The intact line `state` as it hangs, anchor to fairlead, in global axes: a LINPTY 3 line as
+/// its finite-element nodes, a catenary line as its profile, a direct-table line (no make-up, no
+/// anchor depth) as its two ends at the fairlead's depth. Empty when the line's solution did not
+/// converge.
 std::vector<SpacePoint> line_in_space(const mooring::LineState& state) {
     std::vector<SpacePoint> points;
     if (!state.solution.ok()) return points;
@@ -102,6 +111,16 @@ std::vector<SpacePoint> line_in_space(const mooring::LineState& state) {
     if (state.is_table()) {
         points.push_back({state.anchor.x(), state.anchor.y(), state.fairlead.z()});
         points.push_back({state.fairlead.x(), state.fairlead.y(), state.fairlead.z()});
+        return points;
+    }
+    if (const auto* fem = fem_shape(state)) {
+        // The finite-element nodes in 3-D: out of the line's plane where a current pushes it.
+        const Mat3 to_global = state.line_to_global();
+        for (const auto& n : fem->nodes) {
+            const Vec3 g = to_global * n.position; // north, east, down from the anchor
+            points.push_back(
+                {state.anchor.x() + g.x(), state.anchor.y() + g.y(), *state.anchor_depth + g.z()});
+        }
         return points;
     }
     for (const auto& p : line::line_profile(state.model, state.ends(), state.solution))
@@ -379,9 +398,17 @@ PlotFigure profiles_figure(const mooring::PositioningSystem& system, int only) {
         s.name = fmt::format("line {}", state.number);
         s.style.color = pfd::line_colour(i);
         s.style.line = pfd::line_dash(i);
-        for (const auto& q : line::line_profile(state.model, state.ends(), state.solution)) {
-            s.x.push_back(q.x);
-            s.y.push_back(-q.depth);
+        if (const auto* fem = pfd::fem_shape(state)) {
+            // The nodes' distance along the line's plane (x of its axes) and their height.
+            for (const auto& n : fem->nodes) {
+                s.x.push_back(n.position.x());
+                s.y.push_back(n.position.z() - *state.anchor_depth);
+            }
+        } else {
+            for (const auto& q : line::line_profile(state.model, state.ends(), state.solution)) {
+                s.x.push_back(q.x);
+                s.y.push_back(-q.depth);
+            }
         }
         const double depth = *state.anchor_depth;
         const double slope = state.model.seabed_contact ? state.model.seabed_slope : 0.0;
@@ -419,7 +446,10 @@ PlotFigure characteristic_figure(const analysis::CharacteristicAnalysis& table) 
     f.title = fmt::format("Characteristic of line {} (characteristic {}{})",
                           table.line,
                           table.characteristic,
-                          table.is_given() ? ", given table" : "");
+                          table.is_given() ? ", given table"
+                          : table.table.model == line::CharacteristicModel::finite_element
+                              ? ", finite-element statics"
+                              : "");
     PlotPanel p;
     p.title = "Forces at the fairlead";
     p.x = {"Horizontal distance to anchor", "m"};

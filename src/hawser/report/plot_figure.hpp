@@ -91,7 +91,9 @@ struct LayoutOptions {
 };
 
 /// The horizontal projection (plan, east to the right, north up): every intact line as it hangs
-/// from its anchor to its fairlead (a direct-table line straight, dashed), the anchors, the
+/// from its anchor to its fairlead (a direct-table line straight, dashed; a finite-element
+/// line, LINPTY 3, as the nodes of its static solution, out of its vertical plane under a
+/// current; a catenary line as its catenary profile), the anchors, the
 /// fairleads, the vessel origin and heading, and with options.include_curves the curves (local
 /// ones placed at the vessel's pose). Lines at system.lines' placement (the initial pose).
 [[nodiscard]] PlotFigure horizontal_projection_figure(const mooring::PositioningSystem& system,
@@ -115,8 +117,10 @@ struct LayoutOptions {
 
 /// Every intact line's profile in its own vertical plane: horizontal distance from the anchor
 /// [m] against height above still water [m], and the seabed under each distinct (anchor depth,
-/// slope). `only` > 0 keeps line `only` alone. Direct-table lines have no profile and are left
-/// out.
+/// slope). A finite-element line (LINPTY 3) is its static solution's nodes, anchor first: each
+/// node's distance along the line's vertical plane (LineState::plane) against its height; a
+/// catenary line its catenary profile. `only` > 0 keeps line `only` alone. Direct-table lines
+/// have no profile and are left out.
 [[nodiscard]] PlotFigure profiles_figure(const mooring::PositioningSystem& system, int only = 0);
 
 /// Line `line`'s profile as solved on its own (analysis::line_data with `profile`, at a given
