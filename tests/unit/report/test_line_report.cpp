@@ -2,6 +2,7 @@
 // (colon in column 48, F8.2), unit conversion (N -> kN, rad -> deg at the boundary only) and
 // that every number printed is the solution's own.
 
+#include <cctype>
 #include <cmath>
 #include <cstddef>
 #include <set>
@@ -434,29 +435,34 @@ void expect_row(const std::string& row, const line::CharacteristicPoint& p) {
 
 TEST_F(CharacteristicReport, TableHasTitleHeadersAndOneRowPerPoint) {
     const auto lines = lines_of(characteristic_table(1, one));
-    ASSERT_EQ(lines.size(), 2u + 2u + 2u + 12u);
+    ASSERT_EQ(lines.size(), 2u + 1u + 2u + 2u + 12u);
     EXPECT_EQ(lines[0], " * LINE CHARACTERISTIC NO.  1 *");
     EXPECT_EQ(lines[1], " ------------------------------");
-    EXPECT_EQ(lines[2].find(':'), colon_column - 1);
-    EXPECT_TRUE(is_close(value_in(labelled_lines(lines[2])[0], "m"), 20.0, 0.0, f82_atol));
-    EXPECT_TRUE(is_close(value_in(labelled_lines(lines[3])[0], "m"), 420.0, 0.0, f82_atol));
-    EXPECT_EQ(lines[4],
+    // The model that made the table.
+    const auto model = labelled_lines(lines[2]);
+    ASSERT_EQ(model.size(), 1u) << lines[2];
+    EXPECT_EQ(model[0].label, "Model");
+    EXPECT_EQ(model[0].value, "catenary (LINPTY 2), still water");
+    EXPECT_EQ(lines[3].find(':'), colon_column - 1);
+    EXPECT_TRUE(is_close(value_in(labelled_lines(lines[3])[0], "m"), 20.0, 0.0, f82_atol));
+    EXPECT_TRUE(is_close(value_in(labelled_lines(lines[4])[0], "m"), 420.0, 0.0, f82_atol));
+    EXPECT_EQ(lines[5],
               " Hor. dist.  Tension  Hor. comp.  Transv. comp.  Vert. comp.  Susp. "
               "length  Anchor force");
-    EXPECT_EQ(lines[5],
+    EXPECT_EQ(lines[6],
               "    (m)       (kN)      (kN)         (kN)           (kN)          (m)"
               "           (kN)");
     for (std::size_t k = 0; k < 12; ++k)
-        expect_row(lines[6 + k], one.levels[0].rows[k]);
+        expect_row(lines[7 + k], one.levels[0].rows[k]);
     // Each number ends under the end of its heading.
-    const std::string& row = lines[6 + 11];
+    const std::string& row = lines[7 + 11];
     for (std::size_t end : {11u, 20u, 32u, 47u, 60u, 74u, 88u}) {
         EXPECT_NE(row[end - 1], ' ') << row;
         if (end < row.size()) {
             EXPECT_EQ(row[end], ' ') << row;
         }
     }
-    EXPECT_EQ(row.size(), lines[4].size());
+    EXPECT_EQ(row.size(), lines[5].size());
 }
 
 TEST_F(CharacteristicReport, TwoLevelsGiveTwoTablesWithTheirDepths) {
@@ -490,12 +496,13 @@ TEST(CharacteristicTable, DirectTableHasNoDepths) {
         {1100.0, 2.4e6, 2.1e6, 0.0, 1.1e6, 900.0, 1.9e6},
     };
     const auto lines = lines_of(characteristic_table(3, rows));
-    ASSERT_EQ(lines.size(), 6u);
+    ASSERT_EQ(lines.size(), 7u);
     EXPECT_EQ(lines[0], " * LINE CHARACTERISTIC NO.  3 *");
-    EXPECT_EQ(lines[2].rfind(" Hor. dist.", 0), 0u);
-    expect_row(lines[4], rows[0]);
-    expect_row(lines[5], rows[1]);
-    EXPECT_EQ(lines[4],
+    EXPECT_EQ(labelled_lines(lines[2])[0].value, "given table (LINPTY 1)");
+    EXPECT_EQ(lines[3].rfind(" Hor. dist.", 0), 0u);
+    expect_row(lines[5], rows[0]);
+    expect_row(lines[6], rows[1]);
+    EXPECT_EQ(lines[5],
               "    1000.00  1200.00     1000.00          50.00       600.00        "
               "700.00        800.00");
 }
@@ -510,8 +517,35 @@ TEST(CharacteristicTable, FailureIsStated) {
         << text;
 }
 
+TEST_F(CharacteristicReport, AFiniteElementTableThatStoppedShowsItsRowsAndWhy) {
+    line::ComputedCharacteristic partial = one;
+    partial.model = line::CharacteristicModel::finite_element;
+    partial.status = SolveStatus::numerical_failure;
+    partial.message = "vertical level 1: row 3 (tension 5e+05 N) not solved";
+    const auto text = characteristic_table(1, partial);
+    EXPECT_NE(text.find("finite-element statics (LINPTY 3), still water"), std::string::npos)
+        << text;
+    EXPECT_NE(text.find("*** Line characteristic not computed: vertical level 1: row 3"),
+              std::string::npos)
+        << text;
+    std::size_t rows = 0;
+    for (const auto& l : lines_of(text)) {
+        const auto first = l.find_first_not_of(' ');
+        if (first != std::string::npos && std::isdigit(static_cast<unsigned char>(l[first])))
+            ++rows;
+    }
+    EXPECT_EQ(rows, partial.levels[0].rows.size()) << text;
+    const auto j = characteristic_json(1, partial);
+    EXPECT_EQ(j["model"].get<std::string>(), "finite_element");
+    EXPECT_FALSE(j["converged"].get<bool>());
+    EXPECT_EQ(j["failure"].get<std::string>(), partial.message);
+    const auto csv = lines_of(characteristic_csv(partial));
+    ASSERT_EQ(csv.size(), 1u + partial.levels[0].rows.size());
+    EXPECT_TRUE(csv[1].ends_with(",finite_element")) << csv[1];
+}
+
 const std::string csv_header = "level,horizontal_distance_m,tension_kN,horizontal_kN,transverse_kN,"
-                               "vertical_kN,suspended_length_m,anchor_tension_kN";
+                               "vertical_kN,suspended_length_m,anchor_tension_kN,model";
 
 TEST_F(CharacteristicReport, CsvHasTheHeaderAndOneRowPerPoint) {
     const auto lines = lines_of(characteristic_csv(two));
@@ -520,8 +554,9 @@ TEST_F(CharacteristicReport, CsvHasTheHeaderAndOneRowPerPoint) {
     for (std::size_t k = 0; k < 2; ++k) {
         for (std::size_t r = 0; r < 5; ++r) {
             const auto f = split(lines[1 + 5 * k + r], ',');
-            ASSERT_EQ(f.size(), 8u);
+            ASSERT_EQ(f.size(), 9u);
             EXPECT_EQ(f[0], std::to_string(k + 1));
+            EXPECT_EQ(f[8], "catenary");
             const auto& p = two.levels[k].rows[r];
             const double expected[7] = {p.horizontal_distance,
                                         p.tension / N_per_kN,
@@ -543,12 +578,15 @@ TEST(CharacteristicCsv, DirectTableIsLevelOneWithNineDigits) {
     const auto lines = lines_of(characteristic_csv(rows));
     ASSERT_EQ(lines.size(), 2u);
     EXPECT_EQ(lines[0], csv_header);
-    EXPECT_EQ(lines[1], "1,1234.56789,1234.56789,1000,0,600,700.25,800");
+    EXPECT_EQ(lines[1], "1,1234.56789,1234.56789,1000,0,600,700.25,800,given_table");
 }
 
 TEST_F(CharacteristicReport, JsonIsSI) {
     const auto j = characteristic_json(5, two);
     EXPECT_EQ(j["characteristic"].get<int>(), 5);
+    EXPECT_EQ(j["model"].get<std::string>(), "catenary");
+    EXPECT_TRUE(j["converged"].get<bool>());
+    EXPECT_FALSE(j.contains("failure"));
     EXPECT_DOUBLE_EQ(j["least_tension"].get<double>(), two.least_tension);
     ASSERT_EQ(j["levels"].size(), 2u);
     for (std::size_t k = 0; k < 2; ++k) {
@@ -577,6 +615,7 @@ TEST(CharacteristicJson, DirectTableIsOneLevelAtTheFairleadDepth) {
         {1600.0, 2.0e6, 1.8e6, 0.0, 8.7e5, 800.0, 1.6e6}};
     const auto j = characteristic_json(5, rows, 20.0);
     EXPECT_EQ(j["characteristic"].get<int>(), 5);
+    EXPECT_EQ(j["model"].get<std::string>(), "given_table");
     EXPECT_EQ(j["least_tension"].get<double>(), 0.0);
     ASSERT_EQ(j["levels"].size(), 1u);
     EXPECT_EQ(j["levels"][0]["fairlead_depth"].get<double>(), 20.0);
