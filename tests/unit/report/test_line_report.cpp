@@ -442,7 +442,7 @@ TEST_F(CharacteristicReport, TableHasTitleHeadersAndOneRowPerPoint) {
     const auto model = labelled_lines(lines[2]);
     ASSERT_EQ(model.size(), 1u) << lines[2];
     EXPECT_EQ(model[0].label, "Model");
-    EXPECT_EQ(model[0].value, "catenary (LINPTY 2), still water");
+    EXPECT_EQ(model[0].value, " catenary (LINPTY 2), still water"); // after ": "
     EXPECT_EQ(lines[3].find(':'), colon_column - 1);
     EXPECT_TRUE(is_close(value_in(labelled_lines(lines[3])[0], "m"), 20.0, 0.0, f82_atol));
     EXPECT_TRUE(is_close(value_in(labelled_lines(lines[4])[0], "m"), 420.0, 0.0, f82_atol));
@@ -498,7 +498,7 @@ TEST(CharacteristicTable, DirectTableHasNoDepths) {
     const auto lines = lines_of(characteristic_table(3, rows));
     ASSERT_EQ(lines.size(), 7u);
     EXPECT_EQ(lines[0], " * LINE CHARACTERISTIC NO.  3 *");
-    EXPECT_EQ(labelled_lines(lines[2])[0].value, "given table (LINPTY 1)");
+    EXPECT_EQ(labelled_lines(lines[2])[0].value, " given table (LINPTY 1)");
     EXPECT_EQ(lines[3].rfind(" Hor. dist.", 0), 0u);
     expect_row(lines[5], rows[0]);
     expect_row(lines[6], rows[1]);
