@@ -82,9 +82,8 @@ sed 's|^mooring = "mooring.mim"|mooring = "'"$example"'/mooring.mim"|; s|^vessel
 printf '\n[motion]\nwf_frequencies = 1000000\n' >> "$work/many-frequencies.toml"
 expect 2 "wf_defaults::frequencies_limit" motion-wf-frequencies -- \
     "$hawser" motion "$work/many-frequencies.toml"
-# Distances: a line geometry file of more lines than CURVE DATA holds, a line not in the system.
-expect 2 "line numbers" distances-too-many-lines -- \
-    "$hawser" distances "$case_file" --write-geometry "$work/all-lines.dat"
+# Distances: a line geometry file of a line not in the system (every line of the system fits:
+# tests/cli/distances_command.sh).
 expect 2 "no line 99" distances-no-line -- \
     "$hawser" distances "$case_file" --write-geometry "$work/line99.dat" --lines 99
 

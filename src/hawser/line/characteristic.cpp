@@ -16,6 +16,31 @@ namespace {
 using characteristic_limits::max_points;
 using characteristic_limits::min_points;
 
+/// The hanging line of one level (its least tension) and the table's lowest tension: false,
+/// with `failure`, when the hanging line is not found or TMAX is not above the lowest tension.
+bool level_bounds(const LineModel& line,
+                  double fairlead_depth,
+                  double anchor_depth,
+                  double max_tension,
+                  const CharacteristicOptions& options,
+                  LineSolution& hanging,
+                  double& lowest,
+                  std::string& failure) {
+    hanging = solve_hanging_line(line, fairlead_depth, anchor_depth, options.catenary);
+    if (!hanging.ok()) {
+        failure = fmt::format("least possible tension not found: {}", hanging.message);
+        return false;
+    }
+    lowest = std::max(hanging.fairlead_tension, options.min_tension);
+    if (!(max_tension > lowest)) {
+        failure = fmt::format("TMAX {:.6g} N is not above the lowest tension of the table {:.6g} N",
+                              max_tension,
+                              lowest);
+        return false;
+    }
+    return true;
+}
+
 CharacteristicLevel tabulate_level(const LineModel& line,
                                    double fairlead_depth,
                                    double anchor_depth,
@@ -25,19 +50,12 @@ CharacteristicLevel tabulate_level(const LineModel& line,
                                    double& least_tension,
                                    std::string& failure) {
     CharacteristicLevel level{fairlead_depth, anchor_depth, {}};
-    const auto hanging = solve_hanging_line(line, fairlead_depth, anchor_depth, options.catenary);
-    if (!hanging.ok()) {
-        failure = fmt::format("least possible tension not found: {}", hanging.message);
+    LineSolution hanging;
+    double lowest = 0.0;
+    if (!level_bounds(
+            line, fairlead_depth, anchor_depth, max_tension, options, hanging, lowest, failure))
         return level;
-    }
     least_tension = hanging.fairlead_tension;
-    const double lowest = std::max(least_tension, options.min_tension);
-    if (!(max_tension > lowest)) {
-        failure = fmt::format("TMAX {:.6g} N is not above the lowest tension of the table {:.6g} N",
-                              max_tension,
-                              lowest);
-        return level;
-    }
     for (int k = 0; k < points; ++k) {
         const double tension = lowest + (max_tension - lowest) * k / (points - 1);
         if (k == 0 && lowest == least_tension) {
@@ -225,19 +243,12 @@ CharacteristicLevel tabulate_fem_level(const LineModel& line,
                                        double& least_tension,
                                        std::string& failure) {
     CharacteristicLevel level{fairlead_depth, anchor_depth, {}};
-    const auto hanging = solve_hanging_line(line, fairlead_depth, anchor_depth, options.catenary);
-    if (!hanging.ok()) {
-        failure = fmt::format("least possible tension not found: {}", hanging.message);
+    LineSolution hanging;
+    double lowest = 0.0;
+    if (!level_bounds(
+            line, fairlead_depth, anchor_depth, max_tension, options, hanging, lowest, failure))
         return level;
-    }
     least_tension = hanging.fairlead_tension;
-    const double lowest = std::max(least_tension, options.min_tension);
-    if (!(max_tension > lowest)) {
-        failure = fmt::format("TMAX {:.6g} N is not above the lowest tension of the table {:.6g} N",
-                              max_tension,
-                              lowest);
-        return level;
-    }
     FemLineInput input;
     input.model = &line;
     input.ends = {hanging.horizontal_distance, fairlead_depth, anchor_depth};
