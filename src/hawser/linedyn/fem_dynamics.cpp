@@ -135,15 +135,18 @@ Mat3c fem_inverse(const Mat3c& a, Complex& det) {
     adj(1, 2) = a(0, 2) * a(1, 0) - a(0, 0) * a(1, 2);
     adj(2, 2) = a(0, 0) * a(1, 1) - a(0, 1) * a(1, 0);
     det = a(0, 0) * adj(0, 0) + a(0, 1) * adj(1, 0) + a(0, 2) * adj(2, 0);
-    return adj * (Complex(1.0) / det); // one division
+    // 1/det as conj(det)/|det|^2: one real division (a complex one calls __divdc3, whose
+    // overflow guards cost more than the whole cofactor product here; |det| is checked
+    // against the singular bound by the caller).
+    return adj * (std::conj(det) / std::norm(det));
 }
 
 /// The block-tridiagonal complex solve of one frequency, with its work space.
 class FemFrequencySolver {
 public:
     explicit FemFrequencySolver(const FemDynamicModel& m)
-        : model_(m), static_(m.nodes(), Mat3::Zero()), pivots_(m.nodes()), forward_(m.nodes()),
-          x_(m.nodes()) {
+        : model_(m), static_(m.nodes(), Mat3::Zero()), pivot_real_(m.nodes(), Mat3::Zero()),
+          pivot_imag_(m.nodes(), Mat3::Zero()), forward_(m.nodes()), x_(m.nodes()) {
         for (std::size_t i = 1; i + 1 < m.nodes(); ++i)
             static_[i] = m.stiffness[i - 1] + m.stiffness[i] + m.support[i];
     }
@@ -164,13 +167,24 @@ public:
             Mat3c a;
             a.real() = static_[i] - w2 * model_.mass[i];
             a.imag() = omega * damping[i];
-            Vec3c b = damping[i] * u[i];
-            if (i + 2 == n) b += model_.stiffness[i] * x_f;
+            Vec3c b;
+            b.real() = damping[i] * u[i].real();
+            b.imag() = damping[i] * u[i].imag();
+            if (i + 2 == n) {
+                b.real() += model_.stiffness[i] * x_f.real();
+                b.imag() += model_.stiffness[i] * x_f.imag();
+            }
             if (i > 1) {
                 // The coupling to node i - 1 is -K_(i-1); eliminate it with
-                // x_(i-1) = forward_(i-1) + pivots_(i-1) x_i.
-                a -= model_.stiffness[i - 1] * pivots_[i - 1];
-                b += model_.stiffness[i - 1] * forward_[i - 1];
+                // x_(i-1) = forward_(i-1) + P_(i-1) x_i. K is real: its products with the
+                // pivot's real and imaginary parts are real products (Eigen would promote K to
+                // complex, twice the multiplications).
+                const Mat3& k = model_.stiffness[i - 1];
+                a.real() -= k * pivot_real_[i - 1];
+                a.imag() -= k * pivot_imag_[i - 1];
+                const Vec3c& f = forward_[i - 1];
+                b.real() += k * f.real();
+                b.imag() += k * f.imag();
             }
             const double scale2 = a.cwiseAbs2().maxCoeff();
             Complex det;
@@ -184,12 +198,27 @@ public:
                                       std::sqrt(scale2 * scale2 * scale2));
                 return false;
             }
-            // The coupling to node i + 1 is -K_i: x_i = forward_i + pivots_i x_(i+1).
-            pivots_[i] = i + 2 < n ? Mat3c(inverse * model_.stiffness[i]) : Mat3c(Mat3c::Zero());
+            // The coupling to node i + 1 is -K_i: x_i = forward_i + P_i x_(i+1), P_i = A^-1 K_i.
+            if (i + 2 < n) {
+                const Mat3 inverse_real = inverse.real();
+                const Mat3 inverse_imag = inverse.imag();
+                pivot_real_[i].noalias() = inverse_real * model_.stiffness[i];
+                pivot_imag_[i].noalias() = inverse_imag * model_.stiffness[i];
+            } else {
+                pivot_real_[i].setZero();
+                pivot_imag_[i].setZero();
+            }
             forward_[i] = inverse * b;
         }
         for (std::size_t i = n - 2; i >= 1; --i) {
-            x_[i] = forward_[i] + (i + 2 < n ? Vec3c(pivots_[i] * x_[i + 1]) : Vec3c::Zero());
+            x_[i] = forward_[i];
+            if (i + 2 < n) {
+                const Vec3c& next = x_[i + 1];
+                const Vec3 next_real = next.real();
+                const Vec3 next_imag = next.imag();
+                x_[i].real() += pivot_real_[i] * next_real - pivot_imag_[i] * next_imag;
+                x_[i].imag() += pivot_real_[i] * next_imag + pivot_imag_[i] * next_real;
+            }
             if (i == 1) break;
         }
         return true;
@@ -199,8 +228,8 @@ public:
 
 private:
     const FemDynamicModel& model_;
-    std::vector<Mat3> static_; ///< K_(i-1) + K_i + support_i of each free node
-    std::vector<Mat3c> pivots_;
+    std::vector<Mat3> static_;                  ///< K_(i-1) + K_i + support_i of each free node
+    std::vector<Mat3> pivot_real_, pivot_imag_; ///< P_i = A_i^-1 K_i, split (K is real)
     std::vector<Vec3c> forward_;
     std::vector<Vec3c> x_;
 };
