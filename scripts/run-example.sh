@@ -47,6 +47,10 @@ if [ -f "$example/case.toml" ]; then
     "$hawser" optimise "$example/case.toml" --offset 10,0 --json > "$out/optimise-offset.json"
     "$hawser" optimise "$example/case.toml" --method least-squares > "$out/optimise-ls.txt"
     "$hawser" optimise "$example/case.toml" --method least-squares --json > "$out/optimise-ls.json"
+    # The least-squares optimum accepted: the mooring file of the winched system (lines winched,
+    # manual thrusters set, the vessel at its equilibrium), what the menus' session goes on with.
+    "$hawser" optimise "$example/case.toml" --method least-squares \
+        --write-mooring "$out/optimised.mim" > /dev/null 2>&1
     "$hawser" restoring "$example/case.toml" --yaw=-10:10:2 > "$out/restoring-yaw.txt"
     "$hawser" restoring "$example/case.toml" --yaw=-10:10:2 --csv > "$out/restoring-yaw.csv"
     # Plots (docs/user/plot.md): the mooring system in plan and vertical projection, the line
@@ -269,6 +273,11 @@ if [ -f "$fem_example/case.toml" ]; then
     "$hawser" line "$fem_example/case.toml" > "$out/fem/lines.txt"
     "$hawser" line "$fem_example/case.toml" --json > "$out/fem/lines.json"
     "$hawser" line "$fem_example/case.toml" --line 1 --profile > "$out/fem/profile-line1.csv"
+    # A finite-element line's characteristic by its statics (still water), and the lines drawn
+    # from their nodes: the plan shows them pushed out of their planes by the current.
+    "$hawser" characteristics "$fem_example/mooring.mim" --line 1 > "$out/fem/characteristic-line1.txt"
+    "$hawser" plot "$fem_example/case.toml" layout -o "$out/fem/plot-layout" > /dev/null
+    "$hawser" plot "$fem_example/case.toml" profiles -o "$out/fem/plot-profiles" > /dev/null
     python3 - "$out/fem" <<'PY'
 import json, math, sys
 out = sys.argv[1]
