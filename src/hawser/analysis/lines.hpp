@@ -49,6 +49,12 @@ struct CharacteristicAnalysis : AnalysisStatus {
     /// table, the given table as one level.
     line::ComputedCharacteristic table;
     [[nodiscard]] bool is_given() const noexcept { return !given.empty(); }
+    /// A finite-element table that stopped at a row: not ok, with the rows solved before it
+    /// (those of higher tension, the levels before) to show beside the failure.
+    [[nodiscard]] bool partial() const noexcept {
+        return !ok() && table.model == line::CharacteristicModel::finite_element &&
+               !table.levels.empty() && !table.levels.front().rows.empty();
+    }
 };
 
 /// The characteristic of line `number` (manual 2.6.1.3). Status numerical_failure with the

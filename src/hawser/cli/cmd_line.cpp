@@ -60,13 +60,11 @@ struct CharacteristicArgs {
 int run_characteristics(const CharacteristicArgs& args) {
     const auto c = load_case(args.file);
     const auto r = analysis::characteristics(c, args.line);
-    // A finite-element table that stopped at a row keeps the rows it solved (those of higher
-    // tension, the levels before): they are written, the failure said on stderr (exit 1).
-    const bool partial =
-        r.table.model == line::CharacteristicModel::finite_element && !r.table.levels.empty();
+    // A finite-element table that stopped at a row keeps the rows it solved: they are written,
+    // the failure said on stderr (exit 1).
     if (!r.ok()) {
         fmt::print(stderr, "error: {}\n", r.message);
-        if (!partial) return 1;
+        if (!r.partial()) return 1;
     }
     if (r.is_given()) {
         if (args.csv)

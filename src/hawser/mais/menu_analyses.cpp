@@ -474,16 +474,17 @@ void MenuProgram::characteristics_item() {
     }
     analysis::CharacteristicAnalysis r;
     if (!run_analysis(input_, [&] { r = analysis::characteristics(*c, line->number); })) return;
-    if (!r.ok()) {
+    if (!r.ok() && !r.partial()) {
         input_.application_error("*** " + r.message + " ***");
         return;
     }
-    if (!print) {
+    // A finite-element table that stopped at a row: the rows solved, then why it stopped.
+    if (!print)
         draw(report::characteristic_figure(r), fmt::format("characteristic-{}", number));
-        return;
-    }
-    result_to_file(r.is_given() ? report::characteristic_table(r.characteristic, r.given)
-                                : report::characteristic_table(r.characteristic, r.table));
+    else
+        result_to_file(r.is_given() ? report::characteristic_table(r.characteristic, r.given)
+                                    : report::characteristic_table(r.characteristic, r.table));
+    if (!r.ok()) input_.application_error("*** " + r.message + " ***");
 }
 
 void MenuProgram::statistics_menu() {
