@@ -572,12 +572,12 @@ void MenuProgram::read_mooring() {
         return;
     }
     const std::string previous = state_.mooring_file;
-    auto accepted = std::move(state_.session_mooring);
+    auto went_on_with = std::move(state_.session_mooring);
     state_.mooring_file = name;
     state_.session_mooring.reset(); // a file read again is the system as the file gives it
     if (!rebuild_case()) {
         state_.mooring_file = previous;
-        state_.session_mooring = std::move(accepted);
+        state_.session_mooring = std::move(went_on_with);
         rebuild_case();
         return;
     }
@@ -659,7 +659,8 @@ bool MenuProgram::rebuild_case() {
         auto made = state_.vessel_file.empty() && !options_set
                         ? analysis::Case::load(resolve(state_.mooring_file))
                         : analysis::Case::from_text(text, resolve("session.toml"));
-        // An accepted optimum's winched system replaces the mooring file's data (D-214).
+        // The system the session went on to (an accepted optimum, a move, the transient's last
+        // position) replaces the mooring file's data (D-214).
         if (state_.session_mooring) made = made.with_mooring(*state_.session_mooring);
         if (!state_.segment_lengths.empty() || state_.position_set) {
             // LINE CHARACTERISTICS DATA and RESET VESSEL POSITION on the files' data (D-156).
