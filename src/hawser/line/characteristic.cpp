@@ -323,6 +323,35 @@ const char* characteristic_model_text(CharacteristicModel model) {
     return "catenary (LINPTY 2), still water";
 }
 
+namespace {
+/// The levels of a characteristic, each tabulated by `tabulate(fairlead_depth, least, failure)`,
+/// into `result`: the first failure stops it (`keep_partial`: the rows its level solved are
+/// kept, as a finite-element table's are; else the level is left out, as a catenary's is).
+template <class Tabulate>
+void tabulate_levels(ComputedCharacteristic& result,
+                     double fairlead_depth,
+                     int levels,
+                     const CharacteristicOptions& options,
+                     bool keep_partial,
+                     Tabulate tabulate) {
+    for (int level = 0; level < levels; ++level) {
+        const double depth = fairlead_depth + level * options.second_level_offset;
+        std::string failure;
+        double least = 0.0;
+        auto table = tabulate(depth, least, failure);
+        if (level == 0) result.least_tension = least;
+        if (!failure.empty()) {
+            if (keep_partial && !table.rows.empty()) result.levels.push_back(std::move(table));
+            result.status = SolveStatus::numerical_failure;
+            result.message = fmt::format("vertical level {}: {}", level + 1, failure);
+            return;
+        }
+        result.levels.push_back(std::move(table));
+    }
+    result.status = SolveStatus::converged;
+}
+} // namespace
+
 ComputedCharacteristic compute_characteristic(const LineModel& line,
                                               double fairlead_depth,
                                               double anchor_depth,
@@ -333,23 +362,14 @@ ComputedCharacteristic compute_characteristic(const LineModel& line,
     ComputedCharacteristic result;
     result.message = characteristic_size_error(points, levels);
     if (!result.message.empty()) return result;
-    for (int level = 0; level < levels; ++level) {
-        const double depth = fairlead_depth + level * options.second_level_offset;
-        std::string failure;
-        double least = 0.0;
-        auto table =
-            tabulate_level(line, depth, anchor_depth, points, max_tension, options, least, failure);
-        if (!failure.empty()) {
-            result.status = SolveStatus::numerical_failure;
-            result.message = fmt::format("vertical level {}: {}", level + 1, failure);
-            return result;
-        }
-        if (level == 0) result.least_tension = least;
-        result.levels.push_back(std::move(table));
-    }
-    result.status = SolveStatus::converged;
-    result.message = fmt::format(
-        "{} points from {:.6g} N to {:.6g} N", points, result.least_tension, max_tension);
+    tabulate_levels(
+        result, fairlead_depth, levels, options, false, [&](double depth, double& least, auto& f) {
+            return tabulate_level(
+                line, depth, anchor_depth, points, max_tension, options, least, f);
+        });
+    if (result.ok())
+        result.message = fmt::format(
+            "{} points from {:.6g} N to {:.6g} N", points, result.least_tension, max_tension);
     return result;
 }
 
@@ -365,27 +385,17 @@ ComputedCharacteristic compute_fem_characteristic(const LineModel& model,
     result.model = CharacteristicModel::finite_element;
     result.message = characteristic_size_error(points, levels);
     if (!result.message.empty()) return result;
-    for (int level = 0; level < levels; ++level) {
-        const double depth = fairlead_depth + level * options.second_level_offset;
-        std::string failure;
-        double least = 0.0;
-        auto table = tabulate_fem_level(
-            model, depth, anchor_depth, points, max_tension, options, fem, least, failure);
-        if (level == 0) result.least_tension = least;
-        const bool solved_rows = !table.rows.empty();
-        if (solved_rows) result.levels.push_back(std::move(table));
-        if (!failure.empty()) {
-            result.status = SolveStatus::numerical_failure;
-            result.message = fmt::format("vertical level {}: {}", level + 1, failure);
-            return result;
-        }
-    }
-    result.status = SolveStatus::converged;
-    result.message = fmt::format("{} points from {:.6g} N to {:.6g} N by the finite-element "
-                                 "statics in still water",
-                                 points,
-                                 result.least_tension,
-                                 max_tension);
+    tabulate_levels(
+        result, fairlead_depth, levels, options, true, [&](double depth, double& least, auto& f) {
+            return tabulate_fem_level(
+                model, depth, anchor_depth, points, max_tension, options, fem, least, f);
+        });
+    if (result.ok())
+        result.message = fmt::format("{} points from {:.6g} N to {:.6g} N by the finite-element "
+                                     "statics in still water",
+                                     points,
+                                     result.least_tension,
+                                     max_tension);
     return result;
 }
 

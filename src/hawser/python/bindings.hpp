@@ -2,6 +2,8 @@
 // What the sources of the Python module share: the case as Python holds it, the conversions of
 // results into Python objects, and one registration function per part of the module.
 
+#include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -47,6 +49,16 @@ template <class Result> void add_status(py::class_<Result>& cls) {
         .def_property_readonly(
             "warnings", [](const Result& r) { return r.analysis.warnings; }, "met on the way");
 }
+
+/// `c` with `system` as its mooring (the state an analysis left: a move, a transient's last
+/// position, an accepted optimum), built with the GIL released; None without a system.
+[[nodiscard]] py::object case_with_mooring(const PyCase& c,
+                                           const std::optional<mooring::MooringSystem>& system);
+/// Writes `system` as a mooring file to `path` with the GIL released; NotApplicable(`missing`)
+/// without a system, InputError when the file cannot be written.
+void write_mooring_system(const std::optional<mooring::MooringSystem>& system,
+                          const std::filesystem::path& path,
+                          const char* missing);
 
 void bind_errors(py::module_& m);
 void bind_case(py::module_& m);

@@ -12,6 +12,8 @@
 #include <toml++/toml.h>
 
 #include "hawser/analysis/statics.hpp"
+#include "hawser/core/error.hpp"
+#include "hawser/io/mooring_file.hpp"
 #include "hawser/python/bindings.hpp"
 
 namespace hawser::python {
@@ -145,6 +147,23 @@ PyCase with_variant(const PyCase& c, analysis::SystemVariant variant) {
 }
 
 } // namespace
+
+py::object case_with_mooring(const PyCase& c, const std::optional<mooring::MooringSystem>& system) {
+    if (!system) return py::none();
+    PyCase made = [&] {
+        py::gil_scoped_release release;
+        return PyCase{c.loaded.with_mooring(*system), c.variant};
+    }();
+    return py::cast(std::move(made));
+}
+
+void write_mooring_system(const std::optional<mooring::MooringSystem>& system,
+                          const std::filesystem::path& path,
+                          const char* missing) {
+    if (!system) throw NotApplicable(missing);
+    py::gil_scoped_release release;
+    io::write_mooring_file(*system, path);
+}
 
 void bind_case(py::module_& m) {
     py::class_<PyCase>(m,

@@ -16,7 +16,6 @@
 
 #include "hawser/analysis/statics.hpp"
 #include "hawser/core/error.hpp"
-#include "hawser/io/mooring_file.hpp"
 #include "hawser/python/bindings.hpp"
 #include "hawser/report/equilibrium_report.hpp"
 #include "hawser/report/move_report.hpp"
@@ -183,14 +182,8 @@ void bind_optimisation(py::module_& m) {
             "force (vessel axes) [N] and capacity [N]")
         .def(
             "optimised_case",
-            [](const PyOptimisation& r) -> py::object {
-                if (!r.analysis.optimised_system) return py::none();
-                const PyCase& c = r.optimised_from;
-                PyCase optimised = [&] {
-                    py::gil_scoped_release release;
-                    return PyCase{c.loaded.with_mooring(*r.analysis.optimised_system), c.variant};
-                }();
-                return py::cast(std::move(optimised));
+            [](const PyOptimisation& r) {
+                return case_with_mooring(r.optimised_from, r.analysis.optimised_system);
             },
             "The case with the optimum accepted (the command line's --write-mooring): the lines "
             "winched, the manual thrusters set, the vessel at the winched system's equilibrium; "
@@ -198,11 +191,10 @@ void bind_optimisation(py::module_& m) {
         .def(
             "write_mooring",
             [](const PyOptimisation& r, const std::filesystem::path& path) {
-                if (!r.analysis.optimised_system)
-                    throw NotApplicable("optimise: the winched system has no equilibrium, so "
-                                        "there is no optimised system to write");
-                py::gil_scoped_release release;
-                io::write_mooring_file(*r.analysis.optimised_system, path);
+                write_mooring_system(r.analysis.optimised_system,
+                                     path,
+                                     "optimise: the winched system has no equilibrium, so there "
+                                     "is no optimised system to write");
             },
             py::arg("path"),
             "Writes the optimised system as a mooring file (.mim) to `path`: the file of `hawser "
@@ -365,14 +357,8 @@ void bind_move(py::module_& m) {
             "the equilibrium of the moved system when asked for, global [m, rad]; else None")
         .def(
             "moved_case",
-            [](const PyMove& r) -> py::object {
-                if (!r.analysis.moved_system) return py::none();
-                const PyCase& c = r.moved_from;
-                PyCase moved = [&] {
-                    py::gil_scoped_release release;
-                    return PyCase{c.loaded.with_mooring(*r.analysis.moved_system), c.variant};
-                }();
-                return py::cast(std::move(moved));
+            [](const PyMove& r) {
+                return case_with_mooring(r.moved_from, r.analysis.moved_system);
             },
             "The case with the moved system (the command line's --write-mooring): at the "
             "equilibrium when it was asked for, else where the move put the vessel; None when "
@@ -380,11 +366,9 @@ void bind_move(py::module_& m) {
         .def(
             "write_mooring",
             [](const PyMove& r, const std::filesystem::path& path) {
-                if (!r.analysis.moved_system)
-                    throw NotApplicable("move: nothing moved, so there is no moved system to "
-                                        "write");
-                py::gil_scoped_release release;
-                io::write_mooring_file(*r.analysis.moved_system, path);
+                write_mooring_system(r.analysis.moved_system,
+                                     path,
+                                     "move: nothing moved, so there is no moved system to write");
             },
             py::arg("path"),
             "Writes the moved system as a mooring file (.mim) to `path`: the file of `hawser move "

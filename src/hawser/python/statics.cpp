@@ -13,7 +13,6 @@
 #include <pybind11/stl/filesystem.h>
 
 #include "hawser/core/error.hpp"
-#include "hawser/io/mooring_file.hpp"
 #include "hawser/python/bindings.hpp"
 #include "hawser/report/equilibrium_report.hpp"
 #include "hawser/report/json.hpp"
@@ -375,14 +374,8 @@ void bind_transient(py::module_& m) {
             "SI); None when to_dict() is")
         .def(
             "final_case",
-            [](const PyTransient& r) -> py::object {
-                if (!r.analysis.final_system) return py::none();
-                const PyCase& c = r.ran_on;
-                PyCase final_position = [&] {
-                    py::gil_scoped_release release;
-                    return PyCase{c.loaded.with_mooring(*r.analysis.final_system), c.variant};
-                }();
-                return py::cast(std::move(final_position));
+            [](const PyTransient& r) {
+                return case_with_mooring(r.ran_on, r.analysis.final_system);
             },
             "The case with the vessel remaining in its last position (manual 3.7.10; the "
             "command line's --keep-final): the lines placed there, the broken ones INTACT = 0; "
@@ -390,11 +383,10 @@ void bind_transient(py::module_& m) {
         .def(
             "write_final",
             [](const PyTransient& r, const std::filesystem::path& path) {
-                if (!r.analysis.final_system)
-                    throw NotApplicable("transient: the run has no final position to write (the "
-                                        "intact equilibrium failed)");
-                py::gil_scoped_release release;
-                io::write_mooring_file(*r.analysis.final_system, path);
+                write_mooring_system(r.analysis.final_system,
+                                     path,
+                                     "transient: the run has no final position to write (the "
+                                     "intact equilibrium failed)");
             },
             py::arg("path"),
             "Writes the system at the final position as a mooring file (.mim) to `path`: the file "
